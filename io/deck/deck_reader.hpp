@@ -1,0 +1,112 @@
+// Validated reading of TOML decks: typed getters that record which keys were read,
+// so unknown keys, wrong types, out-of-range values and missing required keys all
+// raise a DeckError naming the file, line and key with what was expected.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace geospar::io {
+
+// "file:line: key 'time.dt': expected a positive number of seconds, got -1".
+class DeckError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class DeckTable;  // one [table] of a deck
+
+// Owns the parsed document. Parse errors of TOML itself become DeckError.
+class Deck {
+ public:
+  static Deck from_file(const std::string& path);
+  static Deck from_string(const std::string& text, const std::string& name = "<string>");
+  ~Deck();
+  Deck(Deck&&) noexcept;
+  Deck& operator=(Deck&&) noexcept;
+
+  DeckTable root();
+  const std::string& path() const { return path_; }
+
+  // Applies "a.b.c=value" overrides (value parsed as TOML) before reading.
+  void set(const std::string& assignment);
+
+  // Throws DeckError naming the first key that no getter read (unknown key),
+  // with its file and line. Call after everything was read.
+  void check_all_keys_used() const;
+
+  // The deck re-serialised as TOML, with every default that a getter filled in.
+  std::string resolved_toml() const;
+
+ private:
+  Deck();
+  struct Impl;
+  Impl* impl_;
+  std::string path_;
+  friend class DeckTable;
+};
+
+// Range checks for numbers: [min, max] or open ends.
+struct Range {
+  double min = -1e308;
+  double max = 1e308;
+  bool min_open = false;  // true: value must be > min
+  bool max_open = false;  // true: value must be < max
+  static Range positive() { return {0.0, 1e308, true, false}; }
+  static Range non_negative() { return {0.0, 1e308, false, false}; }
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static Range half_open(double lo, double hi) { return {lo, hi, false, true}; }
+};
+
+// A view of one table. Every getter marks the key as used. `what` is the sentence
+// that ends the error message ("the time step in seconds").
+class DeckTable {
+ public:
+  // Numbers: integers are accepted where reals are expected.
+  double real(const std::string& key, Range range, const std::string& what) const;
+  double real_or(const std::string& key, double fallback, Range range, const std::string& what) const;
+  std::optional<double> real_opt(const std::string& key, Range range, const std::string& what) const;
+  // A value given either as `key` (SI) or `key_<unit>` with the factor to SI
+  // (e.g. real_unit("kn", "kPa", 1e3, ...)); giving both is an error.
+  double real_unit(const std::string& key, const std::string& unit, double to_si, Range range,
+                   const std::string& what) const;
+  std::optional<double> real_unit_opt(const std::string& key, const std::string& unit, double to_si,
+                                      Range range, const std::string& what) const;
+  std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max, const std::string& what) const;
+  std::int64_t integer_or(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max,
+                          const std::string& what) const;
+  bool boolean_or(const std::string& key, bool fallback, const std::string& what) const;
+  std::string string(const std::string& key, const std::string& what) const;
+  std::string string_or(const std::string& key, const std::string& fallback, const std::string& what) const;
+  // One of a fixed set of words; the message lists them.
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback,
+                     const std::string& what) const;
+  // [x, y] arrays of two numbers.
+  Eigen::Vector2d vec2(const std::string& key, const std::string& what) const;
+  Eigen::Vector2d vec2_or(const std::string& key, const Eigen::Vector2d& fallback, const std::string& what) const;
+  std::vector<double> reals(const std::string& key, const std::string& what) const;
+  std::vector<std::string> strings(const std::string& key, const std::string& what) const;
+
+  bool has(const std::string& key) const;  // does not mark the key as used
+  DeckTable table(const std::string& key, const std::string& what) const;  // required sub-table
+  std::optional<DeckTable> table_opt(const std::string& key) const;
+  std::vector<DeckTable> array_of_tables(const std::string& key) const;  // [[key]]; empty if absent
+
+  // A DeckError for this table's `key` (file, line of the key or table, dotted path).
+  DeckError error(const std::string& key, const std::string& message) const;
+  const std::string& path() const { return dotted_; }  // "walls[2]" style path
+
+ private:
+  friend class Deck;
+  DeckTable(Deck::Impl* deck, void* node, std::string dotted);
+  Deck::Impl* deck_;
+  void* node_;  // toml::table*
+  std::string dotted_;
+};
+
+}  // namespace geospar::io

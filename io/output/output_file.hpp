@@ -1,0 +1,81 @@
+// One HDF5 file per run, written collectively by every rank of a communicator
+// (parallel HDF5, MPI-IO driver), with an XDMF index beside it for ParaView.
+#pragma once
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace geospar::io {
+
+// What a run records about itself; written as root attributes of the file.
+struct RunMetadata {
+  std::string deck_path;      // the deck as given on the command line
+  std::string resolved_deck;  // the fully resolved deck (TOML text, defaults filled in)
+  std::string command_line;   // argv joined by spaces
+  std::string kind;           // deck kind: "simulation", "biaxial", "pullout", "bench"
+  std::string version;        // geospar version
+  std::string git_sha;        // git commit the binary was built from
+  int ranks = 1;
+  int threads = 1;
+  std::vector<std::pair<std::string, std::string>> extra;  // more string attributes
+};
+
+// A column of real values: `components` values per row, rows = this rank's owned entries.
+struct RealColumn {
+  std::string name;
+  std::span<const double> values;  // row-major, size = rows × components
+  int components = 1;
+  std::string unit;  // written as the dataset's "unit" attribute
+};
+
+// A column of 64-bit integers, one per row (gids, body gids, flags).
+struct IntColumn {
+  std::string name;
+  std::span<const std::int64_t> values;
+};
+
+// One snapshot of one kind of entity ("discs", later "nodes"): this rank's rows.
+// The column named `position_column` (2 components) is the XDMF geometry.
+struct SnapshotTable {
+  std::string entity = "discs";
+  std::vector<RealColumn> real;
+  std::vector<IntColumn> integer;
+  std::string position_column = "position";
+};
+
+class OutputFile {
+ public:
+  // Collective. Creates (truncates) `path` and writes `meta` as attributes.
+  OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta);
+  ~OutputFile();  // closes the file (writes the XDMF if not yet done)
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  // Collective. Names the time-series columns (SI unit strings beside them).
+  void define_timeseries(const std::vector<std::string>& names, const std::vector<std::string>& units);
+  // Collective. Appends one row; every rank passes the same (globally reduced) values.
+  void append_timeseries(std::span<const double> values);
+
+  // Collective. Writes /snapshots/<entity>/<index 6 digits>/<column> for every column,
+  // each rank its rows at the offset given by an exclusive scan of row counts, with
+  // attributes step and time on the group.
+  void write_snapshot(std::int64_t step, double time, const SnapshotTable& table);
+
+  // Collective. Flushes, writes the XDMF (rank 0) and the CSV of the time series, closes.
+  void close();
+
+  const std::string& path() const { return path_; }
+  std::string xdmf_path() const;  // path with .h5 replaced by .xdmf
+  std::string csv_path() const;   // path with .h5 replaced by .csv
+
+ private:
+  struct Impl;
+  Impl* impl_;
+  std::string path_;
+};
+
+}  // namespace geospar::io

@@ -1,0 +1,50 @@
+# Test suite: Catch2 v2 through CTest. Tests mirror the source tree.
+#
+#   geospar_add_test(NAME SOURCES ... LIBS ...)            serial test of core/
+#   geospar_add_mpi_test(NAME SOURCES ... LIBS ... RANKS 1 2 4 THREADS 1 2)
+#       registers NAME.r<ranks>.t<threads> for every pair, run by mpirun
+#       (--oversubscribe when ranks exceed the cores).
+
+add_library(geospar_catch_main OBJECT main_serial.cpp)
+target_link_libraries(geospar_catch_main PUBLIC Catch2::Catch2)
+add_library(geospar_catch_mpi_main OBJECT main_mpi.cpp)
+target_link_libraries(geospar_catch_mpi_main PUBLIC Catch2::Catch2 MPI::MPI_CXX)
+
+set(GEOSPAR_TEST_TIMEOUT 600 CACHE STRING "Per-test timeout in seconds")
+cmake_host_system_information(RESULT GEOSPAR_CORES QUERY NUMBER_OF_PHYSICAL_CORES)
+
+function(geospar_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE geospar_catch_main ${T_LIBS} geospar_flags)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${GEOSPAR_TEST_TIMEOUT})
+endfunction()
+
+function(geospar_add_mpi_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;RANKS;THREADS" ${ARGN})
+  if(NOT T_RANKS)
+    set(T_RANKS 1)
+  endif()
+  if(NOT T_THREADS)
+    set(T_THREADS 1)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE geospar_catch_mpi_main ${T_LIBS} geospar_flags)
+  foreach(ranks IN LISTS T_RANKS)
+    foreach(threads IN LISTS T_THREADS)
+      add_test(NAME ${name}.r${ranks}.t${threads}
+               COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe --bind-to none
+                       ${MPIEXEC_NUMPROC_FLAG} ${ranks} -x OMP_NUM_THREADS=${threads}
+                       $<TARGET_FILE:${name}>)
+      set_tests_properties(${name}.r${ranks}.t${threads} PROPERTIES
+                           TIMEOUT ${GEOSPAR_TEST_TIMEOUT} PROCESSORS ${ranks}
+                           ENVIRONMENT "OMP_NUM_THREADS=${threads}")
+    endforeach()
+  endforeach()
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(parallel)
+add_subdirectory(io)
+add_subdirectory(drivers)
