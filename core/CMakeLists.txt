@@ -9,6 +9,7 @@ if(GEOSPAR_ENABLE_OPENMP)
 endif()
 
 add_subdirectory(storage)
+add_subdirectory(bodies)
 add_subdirectory(contact)
 add_subdirectory(grid)
 add_subdirectory(walls)

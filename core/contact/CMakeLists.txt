@@ -1,0 +1,1 @@
+target_sources(geospar_core PRIVATE contact_table.cpp pair_forces.cpp)

@@ -1,0 +1,1 @@
+target_sources(geospar_core PRIVATE exact_sum.cpp)

@@ -1,0 +1,79 @@
+// Verlet lists of candidate contacts (pairs closer than the skin), with their
+// history keyed by gid pair and per-step results, in structure-of-arrays form.
+//
+// Disc pairs are a half list in canonical orientation: a is the disc with the lower
+// gid, b the higher, so a pair's force is computed identically whatever the storage
+// order. Each disc's incidences (CSR) are sorted by partner gid: a body sums its
+// forces in that canonical order (DESIGN §4, determinism). Wall pairs come grouped
+// by disc, in wall-gid order.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/grid/cell_grid.hpp"
+#include "core/storage/body_store.hpp"
+#include "core/storage/disc_store.hpp"
+#include "core/walls/wall_store.hpp"
+
+namespace geospar::core {
+
+// History of one contact, carried across list rebuilds by gid pair.
+struct ContactHistory {
+  Vec2 shear = Vec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
+};
+
+struct DiscPairs {
+  std::vector<std::int32_t> a, b;          // disc indices, gid(a) < gid(b)
+  std::vector<ContactHistory> history;     // last step's history in, this step's out
+  std::vector<std::uint8_t> touching;      // 1 when in contact this step
+  std::vector<Vec2> force;                 // on b this step (a receives −force), N/m
+  std::vector<double> torque_a, torque_b;  // about each body's centroid, N·m/m
+  std::vector<double> kn;                  // normal stiffness when touching, else 0 (time step, servo)
+
+  // Incidence CSR: entries of disc d are incidence[begin[d] .. begin[d+1]),
+  // each 2·pair + (1 if d is the pair's b), sorted by partner gid.
+  std::vector<std::int32_t> begin;
+  std::vector<std::int32_t> incidence;
+
+  std::size_t size() const { return a.size(); }
+};
+
+struct WallPairs {
+  std::vector<std::int32_t> disc, wall;  // disc index, wall index; grouped by disc, walls in gid order
+  std::vector<ContactHistory> history;
+  std::vector<std::uint8_t> touching;
+  std::vector<Vec2> force;               // on the disc, N/m
+  std::vector<double> torque;            // on the disc's body about its centroid, N·m/m
+  std::vector<double> kn;                // normal stiffness when touching, else 0
+  std::vector<std::int32_t> begin;       // CSR over discs into the arrays above
+
+  std::size_t size() const { return disc.size(); }
+};
+
+// Rebuilds both lists from a binned grid (cell side ≥ 2·r_max + skin), carrying over
+// by gid pair the history of every contact that was touching; new pairs start from
+// zero history. Discs of the same body never pair. O(N) plus a sort of the previous
+// contacts.
+class ContactPairBuilder {
+ public:
+  // Records the touching contacts of the current lists by gid pair. Call before the
+  // storage is reordered (pair entries hold indices).
+  void remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
+                         const WallPairs& wall_pairs);
+  // Builds new lists; histories come from the last remember_touching().
+  void build(const DiscStore& discs, const WallStore& walls, const CellGrid& grid, double skin, DiscPairs& pairs,
+             WallPairs& wall_pairs);
+
+ private:
+  struct Keyed {
+    std::int64_t first, second;
+    ContactHistory history;
+  };
+  std::vector<Keyed> old_;  // previous touching contacts, sorted by key (scratch)
+  std::vector<std::int32_t> count_;
+  std::vector<std::int32_t> wall_order_;
+};
+
+}  // namespace geospar::core

@@ -1,0 +1,91 @@
+// Force summation in canonical order, local damping and the leap-frog update.
+#include "core/integration/leapfrog.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geospar::core {
+
+namespace {
+
+// Cundall local damping of one component (DESIGN §2.4).
+inline double damp(double f, double v_estimate, double alpha) {
+  if (v_estimate == 0.0) return f;
+  return f - alpha * std::abs(f) * (v_estimate > 0.0 ? 1.0 : -1.0);
+}
+
+}  // namespace
+
+void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
+                     const Vec2& gravity, double local_damping, double dt, std::size_t owned_bodies) {
+  const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
+    const auto k = static_cast<std::size_t>(kk);
+    Vec2 f = Vec2::Zero();
+    double t = 0.0;
+    const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
+    const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
+    for (std::size_t d = first; d < last; ++d) {
+      for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
+        const std::int32_t entry = pairs.incidence[static_cast<std::size_t>(e)];
+        const auto p = static_cast<std::size_t>(entry >> 1);
+        if (entry & 1) {
+          f += pairs.force[p];
+          t += pairs.torque_b[p];
+        } else {
+          f -= pairs.force[p];
+          t += pairs.torque_a[p];
+        }
+      }
+      for (auto w = wall_pairs.begin[d]; w < wall_pairs.begin[d + 1]; ++w) {
+        f += wall_pairs.force[static_cast<std::size_t>(w)];
+        t += wall_pairs.torque[static_cast<std::size_t>(w)];
+      }
+    }
+    const double m = bodies.mass[k];
+    f += m * gravity;
+    if (local_damping > 0.0) {
+      const Vec2 v_est = bodies.v[k] + (0.5 * dt / m) * f;
+      const double w_est = bodies.omega[k] + (0.5 * dt / bodies.inertia[k]) * t;
+      f = Vec2(damp(f.x(), v_est.x(), local_damping), damp(f.y(), v_est.y(), local_damping));
+      t = damp(t, w_est, local_damping);
+    }
+    bodies.force[k] = f;
+    bodies.torque[k] = t;
+  }
+}
+
+void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies) {
+  const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
+    const auto k = static_cast<std::size_t>(kk);
+    bodies.v[k] += (dt / bodies.mass[k]) * bodies.force[k];
+    bodies.omega[k] += (dt / bodies.inertia[k]) * bodies.torque[k];
+    bodies.x[k] += dt * bodies.v[k];
+    bodies.theta[k] += dt * bodies.omega[k];
+  }
+}
+
+double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference) {
+  const auto n = static_cast<std::ptrdiff_t>(discs.size());
+  double max_d2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_d2)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const auto k = static_cast<std::size_t>(discs.body[i]);
+    const Vec2& o = discs.offset[i];
+    if (o.x() == 0.0 && o.y() == 0.0) {
+      discs.x[i] = bodies.x[k];
+    } else {
+      const double c = std::cos(bodies.theta[k]);
+      const double s = std::sin(bodies.theta[k]);
+      discs.x[i] = bodies.x[k] + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+    }
+    max_d2 = std::max(max_d2, (discs.x[i] - reference[i]).squaredNorm());
+  }
+  return max_d2;
+}
+
+}  // namespace geospar::core

@@ -1,0 +1,30 @@
+// Wall geometry and motion: closest point, servo control, advance.
+#include "core/walls/wall_store.hpp"
+
+#include <algorithm>
+
+namespace geospar::core {
+
+Vec2 closest_point(const Wall& wall, const Vec2& p) {
+  if (wall.shape == WallShape::line) return p - (p - wall.a).dot(wall.normal) * wall.normal;
+  const Vec2 ab = wall.b - wall.a;
+  const double t = std::clamp((p - wall.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return wall.a + t * ab;
+}
+
+void update_servo_velocity(Wall& wall, double dt) {
+  const double error = wall.servo.target_stress - wall.normal_stress();  // > 0: push harder
+  const double max_step = wall.servo.max_speed * dt;
+  double step = error > 0.0 ? max_step : 0.0;  // no contact: advance towards the discs
+  if (wall.stiffness > 0.0) step = std::clamp(wall.servo.gain * error * wall.length / wall.stiffness, -max_step, max_step);
+  wall.velocity = (step / dt) * wall.normal;
+}
+
+double advance_wall(Wall& wall, double dt) {
+  const Vec2 dx = wall.velocity * dt;
+  wall.a += dx;
+  wall.b += dx;
+  return dx.norm();
+}
+
+}  // namespace geospar::core

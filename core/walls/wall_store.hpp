@@ -1,0 +1,60 @@
+// Rigid walls: infinite lines (one-sided, contact on the side the normal points to)
+// and finite segments (two-sided), each with its own material row in the contact
+// table, moving kinematically or servo-controlled to a target normal stress.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/storage/vec2.hpp"
+
+namespace geospar::core {
+
+enum class WallShape : std::uint8_t { line, segment };
+enum class WallMotion : std::uint8_t { fixed, kinematic, servo };
+
+// Servo (DESIGN §2.5, after Yade's TriaxialStressController): each step the wall
+// moves along its normal by gain·(σ_target − σ)·length / K, K the summed normal
+// stiffness of its contacts, capped at max_speed·dt; with no contact it advances
+// at max_speed.
+struct ServoParams {
+  double target_stress = 0.0;  // Pa, compression positive
+  double gain = 0.5;           // dimensionless, (0, 1]
+  double max_speed = 0.0;      // m/s
+};
+
+struct Wall {
+  std::int64_t gid = 0;
+  std::string name;
+  WallShape shape = WallShape::line;
+  Vec2 a = Vec2::Zero();       // line: a point on it; segment: first end
+  Vec2 b = Vec2::Zero();       // segment: second end
+  Vec2 normal = Vec2::UnitY(); // line: unit normal towards the discs; segment: unit left normal of b − a
+  double length = 1.0;         // m over which the normal force is spread for the stress
+  int material = 0;            // row of the contact table
+  WallMotion motion = WallMotion::fixed;
+  Vec2 velocity = Vec2::Zero();  // m/s (kinematic: prescribed; servo: set by the servo)
+  ServoParams servo;
+
+  // Outputs, refreshed every step.
+  Vec2 force = Vec2::Zero();  // force the discs exert on the wall, N/m
+  double stiffness = 0.0;     // Σ kn of its contacts, Pa
+  int contacts = 0;
+
+  // Normal stress the discs exert on the wall, Pa (compression positive).
+  double normal_stress() const { return -force.dot(normal) / length; }
+};
+
+using WallStore = std::vector<Wall>;
+
+// Closest point of the wall to p (lines: the projection; segments: clamped).
+Vec2 closest_point(const Wall& wall, const Vec2& p);
+
+// Sets the servo wall's velocity from this step's force and stiffness (DESIGN §2.5).
+void update_servo_velocity(Wall& wall, double dt);
+
+// Moves the wall by velocity·dt; returns the displacement length.
+double advance_wall(Wall& wall, double dt);
+
+}  // namespace geospar::core
