@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "core/contact/linear_law.hpp"
+#include "core/storage/threading.hpp"
 
 namespace geospar::core {
 
 void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, const ContactTable& table, double dt,
                               DiscPairs& pairs) {
   const auto np = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (np >= min_parallel_items)
   for (std::ptrdiff_t p = 0; p < np; ++p) {
     const auto up = static_cast<std::size_t>(p);
     const auto i = static_cast<std::size_t>(pairs.a[up]);
@@ -52,24 +53,14 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
 void compute_wall_pair_forces(const BodyStore& bodies, const DiscStore& discs, const WallStore& walls,
                               const ContactTable& table, double dt, WallPairs& pairs) {
   const auto np = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (np >= min_parallel_items)
   for (std::ptrdiff_t p = 0; p < np; ++p) {
     const auto up = static_cast<std::size_t>(p);
     const auto i = static_cast<std::size_t>(pairs.disc[up]);
     const Wall& wall = walls[static_cast<std::size_t>(pairs.wall[up])];
     const Vec2& xi = discs.x[i];
     const double r = discs.radius[i];
-    Vec2 n;  // unit normal from the wall to the disc
-    double overlap;
-    if (wall.shape == WallShape::line) {
-      n = wall.normal;
-      overlap = r - (xi - wall.a).dot(n);
-    } else {
-      const Vec2 d = xi - closest_point(wall, xi);
-      const double dist = d.norm();
-      n = dist > 0.0 ? Vec2(d / dist) : wall.normal;
-      overlap = r - dist;
-    }
+    const auto [n, overlap] = wall_contact_geometry(wall, xi, r);
     if (overlap <= 0.0) {
       pairs.touching[up] = 0;
       pairs.history[up] = ContactHistory{};

@@ -13,11 +13,12 @@ namespace geospar::core {
 
 class ExactSum {
  public:
-  // Digits of 32 bits from 2^-1088 up to 2^1056 cover every finite double and sums of
+  // Digits of 32 bits from 2^-1152 (below the unit of the smallest subnormal, 2^-1126
+  // as frexp scales it) up to 2^1088 cover every finite double and sums of
   // up to 2^31 terms near the largest double without overflow of the top limb.
   static constexpr int digit_bits = 32;
-  static constexpr int lowest_exponent = -1088;
-  static constexpr int limbs = 68;
+  static constexpr int lowest_exponent = -1152;
+  static constexpr int limbs = 70;
 
   void add(double value);
   void add(const ExactSum& other);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/storage/threading.hpp"
+
 namespace geospar::core {
 
 namespace {
@@ -19,7 +21,7 @@ inline double damp(double f, double v_estimate, double alpha) {
 void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
                      const Vec2& gravity, double local_damping, double dt, std::size_t owned_bodies) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
     Vec2 f = Vec2::Zero();
@@ -58,7 +60,7 @@ void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs&
 
 void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
     bodies.v[k] += (dt / bodies.mass[k]) * bodies.force[k];
@@ -71,7 +73,7 @@ void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies) {
 double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference) {
   const auto n = static_cast<std::ptrdiff_t>(discs.size());
   double max_d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (n >= min_parallel_items)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const auto k = static_cast<std::size_t>(discs.body[i]);

@@ -138,6 +138,24 @@ Diagnostics DemSystem::diagnostics() const {
     energy.add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
   }
   d.kinetic_energy = energy.value();
+  ExactSum elastic;
+  auto add_elastic = [&](const ContactParams& c, double overlap, const Vec2& shear) {
+    if (overlap > 0.0) elastic.add(0.5 * c.kn * overlap * overlap);
+    if (c.ks > 0.0) elastic.add(0.5 * shear.squaredNorm() / c.ks);
+  };
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto i = static_cast<std::size_t>(pairs_.a[p]);
+    const auto j = static_cast<std::size_t>(pairs_.b[p]);
+    const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
+    add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p].shear);
+  }
+  for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
+    const auto i = static_cast<std::size_t>(wall_pairs_.disc[p]);
+    const Wall& wall = walls[static_cast<std::size_t>(wall_pairs_.wall[p])];
+    const double overlap = wall_contact_geometry(wall, discs.x[i], discs.radius[i]).overlap;
+    add_elastic(table(wall.material, discs.material[i]), overlap, wall_pairs_.history[p].shear);
+  }
+  d.elastic_energy = elastic.value();
   for (const auto t : pairs_.touching) d.disc_contacts += t;
   for (const auto t : wall_pairs_.touching) d.wall_contacts += t;
   d.contacts_per_disc = discs.size() ? 2.0 * static_cast<double>(d.disc_contacts) / static_cast<double>(discs.size()) : 0.0;

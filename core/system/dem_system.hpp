@@ -26,6 +26,7 @@ struct SystemParams {
 // Global measures of the state; sums are exact (order-independent).
 struct Diagnostics {
   double kinetic_energy = 0.0;     // translational + rotational, J/m
+  double elastic_energy = 0.0;     // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
   std::int64_t disc_contacts = 0;  // touching disc–disc pairs
   std::int64_t wall_contacts = 0;  // touching disc–wall pairs
   double contacts_per_disc = 0.0;  // 2·disc_contacts / discs (as LAMMPS contact/atom)

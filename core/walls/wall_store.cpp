@@ -12,6 +12,13 @@ Vec2 closest_point(const Wall& wall, const Vec2& p) {
   return wall.a + t * ab;
 }
 
+WallContactGeometry wall_contact_geometry(const Wall& wall, const Vec2& x, double r) {
+  if (wall.shape == WallShape::line) return {wall.normal, r - (x - wall.a).dot(wall.normal)};
+  const Vec2 d = x - closest_point(wall, x);
+  const double dist = d.norm();
+  return {dist > 0.0 ? Vec2(d / dist) : wall.normal, r - dist};
+}
+
 void update_servo_velocity(Wall& wall, double dt) {
   const double error = wall.servo.target_stress - wall.normal_stress();  // > 0: push harder
   const double max_step = wall.servo.max_speed * dt;

@@ -51,6 +51,14 @@ using WallStore = std::vector<Wall>;
 // Closest point of the wall to p (lines: the projection; segments: clamped).
 Vec2 closest_point(const Wall& wall, const Vec2& p);
 
+// Contact geometry of a disc (centre x, radius r) on a wall: unit normal from the
+// wall to the disc and overlap (> 0 when touching).
+struct WallContactGeometry {
+  Vec2 normal;
+  double overlap;
+};
+WallContactGeometry wall_contact_geometry(const Wall& wall, const Vec2& x, double r);
+
 // Sets the servo wall's velocity from this step's force and stiffness (DESIGN §2.5).
 void update_servo_velocity(Wall& wall, double dt);
 

@@ -21,7 +21,10 @@ class DeckError : public std::runtime_error {
 
 class DeckTable;  // one [table] of a deck
 
-// Owns the parsed document. Parse errors of TOML itself become DeckError.
+// Owns the parsed document. Parse errors of TOML itself become DeckError
+// ("file:line: <toml++ description>"). DeckTables are views into a Deck and must not
+// outlive it; moving a Deck keeps them valid, a moved-from Deck may only be destroyed
+// or assigned to.
 class Deck {
  public:
   static Deck from_file(const std::string& path);
@@ -33,7 +36,10 @@ class Deck {
   DeckTable root();
   const std::string& path() const { return path_; }
 
-  // Applies "a.b.c=value" overrides (value parsed as TOML) before reading.
+  // Applies "a.b.c=value" overrides (value parsed as TOML) before reading. Missing
+  // tables on the path are created; an intermediate part may index an array of tables
+  // ("walls[1].kn=2"). Errors about a value set this way are located at
+  // "set 'a.b.c=value'" instead of a file line.
   void set(const std::string& assignment);
 
   // Throws DeckError naming the first key that no getter read (unknown key),
@@ -64,7 +70,9 @@ struct Range {
 };
 
 // A view of one table. Every getter marks the key as used. `what` is the sentence
-// that ends the error message ("the time step in seconds").
+// that ends the error message ("the time step in seconds"). Getters with a fallback
+// write it into the document when the key is absent (see Deck::resolved_toml); the
+// fallback itself is not range-checked.
 class DeckTable {
  public:
   // Numbers: integers are accepted where reals are expected.
@@ -83,7 +91,8 @@ class DeckTable {
   bool boolean_or(const std::string& key, bool fallback, const std::string& what) const;
   std::string string(const std::string& key, const std::string& what) const;
   std::string string_or(const std::string& key, const std::string& fallback, const std::string& what) const;
-  // One of a fixed set of words; the message lists them.
+  // One of a fixed set of words; the message lists them. `fallback` should be one of
+  // `allowed`; an empty fallback makes the key required.
   std::string choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback,
                      const std::string& what) const;
   // [x, y] arrays of two numbers.
@@ -97,7 +106,8 @@ class DeckTable {
   std::optional<DeckTable> table_opt(const std::string& key) const;
   std::vector<DeckTable> array_of_tables(const std::string& key) const;  // [[key]]; empty if absent
 
-  // A DeckError for this table's `key` (file, line of the key or table, dotted path).
+  // A DeckError for this table's `key` (file, line of the key or table, dotted path),
+  // returned for the caller to throw; does not mark the key as used.
   DeckError error(const std::string& key, const std::string& message) const;
   const std::string& path() const { return dotted_; }  // "walls[2]" style path
 

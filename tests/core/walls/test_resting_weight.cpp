@@ -1,0 +1,46 @@
+// Statics under gravity: a disc at rest on a wall carries Fn = m·g; a column of
+// discs carries their summed weight at the bottom wall.
+#include <catch2/catch.hpp>
+
+#include "tests/core/system_fixture.hpp"
+
+using namespace geospar;
+using test::Vec2;
+
+namespace {
+
+core::DemSystem column(int discs) {
+  core::DemSystem s;
+  const core::ContactParams law{1.0e6, 0.5e6, 0.5, 0.0, 0.0};
+  const auto m = test::add_materials(s, 2000.0, law, law);
+  const double r = 0.01;
+  for (int i = 0; i < discs; ++i) test::add_disc(s, i + 1, Vec2(0.0, r + 2.0 * r * i), r * (1.0 - 0.02 * i), m.grain);
+  test::add_line_wall(s, 100, Vec2(0.0, 0.0), Vec2(0.0, 1.0), m.wall);
+  s.params.gravity = Vec2(0.0, -9.81);
+  s.params.skin = 0.2 * r;
+  s.params.local_damping = 0.7;
+  s.params.dt = 0.1 * std::sqrt(2000.0 * std::numbers::pi * r * r / law.kn);
+  s.prepare();
+  for (int k = 0; k < 40000; ++k) s.step();
+  return s;
+}
+
+double weight(const core::DemSystem& s) {
+  double w = 0.0;
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) w += s.bodies.mass[k] * 9.81;
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("a disc at rest on a wall carries its weight", "[walls]") {
+  const core::DemSystem s = column(1);
+  CHECK(s.walls[0].normal_stress() * s.walls[0].length == Approx(weight(s)).epsilon(1e-6));
+  CHECK(s.walls[0].force.x() == Approx(0.0).margin(1e-9 * weight(s)));
+}
+
+TEST_CASE("a column of discs carries its summed weight at the bottom", "[walls]") {
+  const core::DemSystem s = column(8);
+  CHECK(s.diagnostics().disc_contacts == 7);
+  CHECK(-s.walls[0].force.y() == Approx(weight(s)).epsilon(1e-6));
+}
