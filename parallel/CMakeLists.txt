@@ -5,3 +5,4 @@ target_include_directories(geospar_parallel PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE
 target_link_libraries(geospar_parallel PUBLIC geospar::core MPI::MPI_CXX PRIVATE ${METIS_LIBRARY})
 
 add_subdirectory(mpi)
+add_subdirectory(reduce)

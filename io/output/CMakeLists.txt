@@ -1,1 +1,1 @@
-target_sources(geospar_io PRIVATE output_file.cpp)
+target_sources(geospar_io PRIVATE output_file.cpp system_snapshot.cpp xdmf_writer.cpp timeseries_csv.cpp)

@@ -47,9 +47,12 @@ struct SnapshotTable {
   std::string position_column = "position";
 };
 
+// Every call marked collective is made by every rank of `comm`, in the same order; `comm`
+// must outlive the object, which must be closed (or destroyed) before MPI_Finalize.
 class OutputFile {
  public:
-  // Collective. Creates (truncates) `path` and writes `meta` as attributes.
+  // Collective. Creates (truncates) `path` and writes `meta` as attributes (rank 0's `meta`,
+  // broadcast, so every rank writes the same). The XDMF and CSV go beside `path`.
   OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta);
   ~OutputFile();  // closes the file (writes the XDMF if not yet done)
   OutputFile(const OutputFile&) = delete;
@@ -62,10 +65,14 @@ class OutputFile {
 
   // Collective. Writes /snapshots/<entity>/<index 6 digits>/<column> for every column,
   // each rank its rows at the offset given by an exclusive scan of row counts, with
-  // attributes step and time on the group.
+  // attributes step and time on the group. Index = snapshots of this entity so far. If any
+  // rank's table is malformed, or ranks disagree on its columns, every rank throws
+  // std::invalid_argument. The XDMF is rewritten (rank 0) after every snapshot.
   void write_snapshot(std::int64_t step, double time, const SnapshotTable& table);
 
   // Collective. Flushes, writes the XDMF (rank 0) and the CSV of the time series, closes.
+  // (Rank 0 appends to the CSV as rows are flushed; it exists if define_timeseries was called.)
+  // A CSV or XDMF write failure on rank 0 is raised here, on every rank, as std::runtime_error.
   void close();
 
   const std::string& path() const { return path_; }

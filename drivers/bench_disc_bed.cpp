@@ -1,0 +1,92 @@
+// geospar bench disc-bed: the scenario of the LAMMPS peer deck
+// (shared/peers/lammps-disc-bed.in), in its reduced (LJ) units:
+//   discs on a square lattice of spacing 1.3 at (1.3·i, 1.3·j), i = 1..NX−1, j = 1..NY
+//   (LAMMPS's `lattice sq 0.591716` points inside its fill region), x jittered by
+//   U[−0.05, 0.05], diameters U[0.8, 1.2], areal density 4/π, disc inertia;
+//   gran/hooke/history kn = 2000, kt = 2/7·kn, γn = 50, no tangential damping
+//   (the peer's dampflag 0), friction 0.5; walls x = 0, x = W, y = 0 with the same
+//   law; gravity 1 along −y; dt = 0.001.
+// Settles S steps, then times K steps: particles × K / wall time = particle-steps/s.
+#include <chrono>
+#include <cstdio>
+#include <numbers>
+
+#include "core/bodies/lattice_fill.hpp"
+#include "core/system/dem_system.hpp"
+#include "drivers/commands.hpp"
+
+namespace geospar::drivers {
+
+int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
+  // ---- materials and contact table ----
+  core::DemSystem s;
+  const int grain = s.table.add_material("disc", 4.0 / std::numbers::pi);
+  const int wall = s.table.add_material("wall", 0.0);
+  const double kn = 2000.0;
+  const core::ContactParams law{kn, 2.0 / 7.0 * kn, 0.5, 50.0, 0.0};
+  s.table.set_pair(grain, grain, law);
+  s.table.set_pair(grain, wall, law);
+
+  // ---- geometry ----
+  const double spacing = 1.3;
+  const double width = o.nx * spacing;
+  auto add_wall = [&](std::int64_t gid, const char* name, const core::Vec2& point, const core::Vec2& normal) {
+    core::Wall w;
+    w.gid = gid;
+    w.name = name;
+    w.a = point;
+    w.normal = normal;
+    w.material = wall;
+    s.walls.push_back(w);
+  };
+  add_wall(1, "left", {0.0, 0.0}, {1.0, 0.0});
+  add_wall(2, "right", {width, 0.0}, {-1.0, 0.0});
+  add_wall(3, "floor", {0.0, 0.0}, {0.0, 1.0});
+  if (mpi.rank() == 0) {  // bodies live on rank 0 until the domain decomposition (issue #3)
+    core::LatticeFill fill;
+    fill.lower = {spacing, spacing};
+    fill.upper = {width - 0.6, o.ny * spacing + 0.6};
+    fill.spacing = spacing;
+    fill.radius_min = 0.4;
+    fill.radius_max = 0.6;
+    fill.jitter_x = 0.05;
+    fill.seed = 4321;
+    fill.material = grain;
+    core::lattice_fill(fill, 10, s.table, s.bodies, s.discs);
+  }
+  s.params.gravity = {0.0, -1.0};
+  s.params.skin = o.skin;
+  s.params.dt = 0.001;
+
+  // ---- solver ----
+  s.prepare();
+  const double dt_critical = s.critical_time_step();
+  const std::size_t n = s.bodies.size();
+  if (mpi.rank() == 0)
+    std::printf("disc bed: %zu discs, %d × %d lattice, dt = %g (critical estimate %.4g), skin %g\n", n, o.nx - 1, o.ny,
+                s.params.dt, dt_critical, o.skin);
+
+  // ---- run: settle, then time ----
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0; k < o.settle; ++k) s.step();
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::int64_t builds_before = s.list_builds();
+  for (std::int64_t k = 0; k < o.steps; ++k) s.step();
+  const auto t2 = std::chrono::steady_clock::now();
+
+  // ---- report ----
+  if (mpi.rank() != 0) return 0;
+  const core::Diagnostics d = s.diagnostics();
+  const double settle_s = std::chrono::duration<double>(t1 - t0).count();
+  const double timed_s = std::chrono::duration<double>(t2 - t1).count();
+  const double rate = static_cast<double>(n) * static_cast<double>(o.steps) / timed_s;
+  std::printf("settled %lld steps in %.1f s; timed %lld steps in %.2f s; list builds while timed: %lld\n",
+              static_cast<long long>(o.settle), settle_s, static_cast<long long>(o.steps), timed_s,
+              static_cast<long long>(s.list_builds() - builds_before));
+  std::printf("kinetic_energy_per_particle=%.4g\n", d.kinetic_energy / static_cast<double>(n));
+  std::printf("particle_steps_per_s=%.4g contacts_per_particle=%.3f particles=%zu steps=%lld\n", rate,
+              d.contacts_per_disc, n, static_cast<long long>(o.steps));
+  return 0;
+}
+
+}  // namespace geospar::drivers

@@ -1,0 +1,35 @@
+// The subcommands of the geospar executable; each returns the process exit status
+// (0 success, 1 run-time failure, 2 bad deck or arguments).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "parallel/mpi/mpi_session.hpp"
+
+namespace geospar::drivers {
+
+struct RunOptions {
+  std::string deck;                  // path of the TOML deck
+  std::string output;                // HDF5 path; empty: out/<deck stem>.h5
+  std::optional<std::int64_t> steps; // stop when the step counter reaches this
+  std::vector<std::string> sets;     // "key.path=value" deck overrides
+  bool quiet = false;
+  std::string command_line;
+};
+
+int run_deck(const RunOptions& options, const parallel::MpiSession& mpi);
+
+struct DiscBedOptions {
+  int nx = 100;                 // lattice columns (the peer's NX)
+  int ny = 200;                 // lattice rows (NY)
+  std::int64_t settle = 80000;  // steps before timing
+  std::int64_t steps = 10000;   // timed steps
+  double skin = 0.2;            // Verlet skin (the peer's neighbor 0.2 bin)
+};
+
+int bench_disc_bed(const DiscBedOptions& options, const parallel::MpiSession& mpi);
+
+}  // namespace geospar::drivers

@@ -1,0 +1,51 @@
+// geospar: the command line. Each subcommand is a thin driver (commands.hpp).
+#include <CLI/CLI.hpp>
+
+#include <sstream>
+
+#include "drivers/commands.hpp"
+#include "parallel/mpi/thread_count.hpp"
+#include "geospar/build_info.hpp"
+
+int main(int argc, char** argv) {
+  geospar::parallel::MpiSession mpi(argc, argv);
+  geospar::parallel::configure_threads(mpi.world());
+  std::string command_line;
+  for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
+
+  CLI::App app{"geospar: parallel 2D DEM–DSEM solver for geosynthetic-reinforced soil"};
+  app.set_version_flag("--version", std::string("geospar ") + geospar::build_info::version + " (" +
+                                        geospar::build_info::git_sha + ")");
+  app.require_subcommand(1);
+
+  geospar::drivers::RunOptions run;
+  run.command_line = command_line;
+  auto* run_cmd = app.add_subcommand("run", "Run a deck (its `kind` says which test)");
+  run_cmd->add_option("deck", run.deck, "TOML deck")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("-o,--output", run.output, "HDF5 output file (default out/<deck stem>.h5)");
+  run_cmd->add_option("--steps", run.steps, "Stop when the step counter reaches N")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--set", run.sets, "Override a deck key: --set run.steps=1000 (repeatable)");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
+
+  geospar::drivers::DiscBedOptions bed;
+  auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
+  bench_cmd->require_subcommand(1);
+  auto* bed_cmd = bench_cmd->add_subcommand("disc-bed", "2D disc bed under gravity (the LAMMPS peer deck)");
+  bed_cmd->add_option("--nx", bed.nx, "Lattice columns")->check(CLI::PositiveNumber);
+  bed_cmd->add_option("--ny", bed.ny, "Lattice rows")->check(CLI::PositiveNumber);
+  bed_cmd->add_option("--settle", bed.settle, "Steps before timing")->check(CLI::NonNegativeNumber);
+  bed_cmd->add_option("--steps", bed.steps, "Timed steps")->check(CLI::PositiveNumber);
+  bed_cmd->add_option("--skin", bed.skin, "Verlet skin")->check(CLI::PositiveNumber);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Every rank parsed the same argv; only rank 0 prints the help or the error.
+    std::ostringstream sink;
+    const int status = mpi.rank() == 0 ? app.exit(e) : app.exit(e, sink, sink);
+    return status == 0 ? 0 : 2;
+  }
+  if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
+  if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
+  return 2;
+}

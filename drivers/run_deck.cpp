@@ -1,0 +1,149 @@
+// geospar run DECK: read deck → materials and contact table → geometry → solver →
+// run → report. Until the domain decomposition (issue #3) lands, the bodies live on
+// rank 0; other ranks take part in the collective output with no rows.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/system/dem_system.hpp"
+#include "drivers/commands.hpp"
+#include "geospar/build_info.hpp"
+#include "io/deck/deck_reader.hpp"
+#include "io/deck/system_deck.hpp"
+#include "io/log/progress.hpp"
+#include "io/output/output_file.hpp"
+#include "io/output/system_snapshot.hpp"
+#include "parallel/mpi/errors.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace geospar::drivers {
+
+namespace {
+
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+std::string default_output(const std::string& deck) {
+  return (std::filesystem::path("out") / std::filesystem::path(deck).stem()).string() + ".h5";
+}
+
+}  // namespace
+
+int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
+  // ---- read deck: every rank reads and validates the same deck (collective errors) ----
+  core::DemSystem system;
+  io::RunControl control;
+  std::string resolved;
+  std::string title;
+  double dt_critical = 0.0;
+  try {
+    io::Deck deck = io::Deck::from_file(options.deck);
+    for (const std::string& s : options.sets) deck.set(s);
+    const io::DeckTable root = deck.root();
+    root.choice("kind", {"simulation"}, "", "the kind of run (\"simulation\"; biaxial and pullout come later)");
+    title = root.string_or("title", "", "a one-line description of the run");
+    control = io::read_run_control(root);
+    // ---- materials and contact table, geometry ----
+    io::read_system(root, system);
+    deck.check_all_keys_used();
+    // ---- solver: contacts of the initial state, then the time step ----
+    system.prepare();
+    dt_critical = system.critical_time_step();
+    if (control.dt && *control.dt > dt_critical) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg, "run.dt = %.6g s is above the critical time step estimate %.6g s", *control.dt,
+                    dt_critical);
+      throw root.error("run", msg);
+    }
+    system.params.dt = control.dt ? *control.dt : control.safety * dt_critical;
+    resolved = deck.resolved_toml();
+  } catch (const io::DeckError& e) {
+    parallel::report_collective_error(mpi.world(), e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    parallel::report_collective_error(mpi.world(), options.deck + ": " + e.what());
+    return 2;
+  }
+  if (mpi.rank() != 0) {  // bodies live on rank 0 until issue #3
+    system.bodies.resize(0);
+    system.discs.resize(0);
+    system.prepare();
+  }
+  const std::int64_t last_step = options.steps ? *options.steps : control.steps;
+  const bool talk = mpi.rank() == 0 && !options.quiet;
+  if (talk) {
+    std::printf("geospar %s (%s), %d rank(s) × %d thread(s)\n", build_info::version, build_info::git_sha, mpi.size(),
+                thread_count());
+    if (!title.empty()) std::printf("%s\n", title.c_str());
+    std::printf("%zu bodies, %zu walls; dt = %.4g s (critical estimate %.4g s); %lld steps\n", system.bodies.size(),
+                system.walls.size(), system.params.dt, dt_critical, static_cast<long long>(last_step));
+  }
+
+  // ---- output ----
+  const std::string path = options.output.empty() ? default_output(options.deck) : options.output;
+  if (mpi.rank() == 0 && std::filesystem::path(path).has_parent_path())
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  io::RunMetadata meta;
+  meta.deck_path = options.deck;
+  meta.resolved_deck = resolved;
+  meta.command_line = options.command_line;
+  meta.kind = "simulation";
+  meta.version = build_info::version;
+  meta.git_sha = build_info::git_sha;
+  meta.ranks = mpi.size();
+  meta.threads = thread_count();
+  char numbers[128];
+  std::snprintf(numbers, sizeof numbers, "%.17g", system.params.dt);
+  meta.extra = {{"dt", numbers}, {"title", title}};
+  std::snprintf(numbers, sizeof numbers, "%.17g", system.params.local_damping);
+  meta.extra.emplace_back("local_damping", numbers);
+  io::OutputFile out(mpi.world(), path, meta);
+  out.define_timeseries(io::series_names(system), io::series_units(system));
+  io::SystemSnapshot snapshot;
+  std::vector<double> row;
+  auto record_series = [&] {
+    io::series_row(system, row);
+    if (!std::isfinite(row[2])) parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
+    out.append_timeseries(row);
+  };
+  out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
+  record_series();
+
+  // ---- run ----
+  io::Progress progress(last_step, talk);
+  std::int64_t snapshots = 1;
+  while (system.step_index() < last_step) {
+    system.step();
+    const std::int64_t step = system.step_index();
+    if (step % control.series_every == 0) record_series();
+    if (control.snapshot_every > 0 && step % control.snapshot_every == 0 && step < last_step) {
+      out.write_snapshot(step, system.time(), snapshot.discs(system));
+      ++snapshots;
+    }
+    if (progress.due(step)) progress.print(step, system.time(), "kinetic energy", system.diagnostics().kinetic_energy);
+  }
+  if (system.step_index() % control.series_every != 0) record_series();
+  out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
+  ++snapshots;
+  out.close();
+
+  // ---- report ----
+  const core::Diagnostics d = system.diagnostics();
+  if (mpi.rank() == 0)
+    std::printf("geospar run: steps=%lld time_s=%.6g kinetic_energy_J_per_m=%.6g contacts_per_disc=%.3f "
+                "snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+                static_cast<long long>(system.step_index()), system.time(), d.kinetic_energy, d.contacts_per_disc,
+                static_cast<long long>(snapshots), progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(),
+                out.csv_path().c_str());
+  return 0;
+}
+
+}  // namespace geospar::drivers

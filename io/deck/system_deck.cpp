@@ -1,0 +1,152 @@
+// Reading the shared deck sections into materials, contacts, walls and bodies.
+#include "io/deck/system_deck.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/bodies/lattice_fill.hpp"
+
+namespace geospar::io {
+
+namespace {
+
+constexpr double kPa = 1.0e3;
+constexpr double degree = std::numbers::pi / 180.0;
+
+void read_materials(const DeckTable& root, core::DemSystem& s) {
+  const auto materials = root.array_of_tables("materials");
+  if (materials.empty()) throw root.error("materials", "missing required key (at least one [[materials]] table)");
+  for (const DeckTable& m : materials) {
+    const std::string name = m.string("name", "the material's name, used by [[contacts]], [[walls]] and [[lattice]]");
+    const bool wall = m.boolean_or("wall", false, "true for a wall material (no density)");
+    const double density = wall ? 0.0 : m.real("density", Range::positive(), "the solid density in kg/m³");
+    if (s.table.find(name) >= 0) throw m.error("name", "material '" + name + "' is defined twice");
+    s.table.add_material(name, density);
+  }
+}
+
+int material_of(const DeckTable& t, const std::string& key, const core::DemSystem& s, const std::string& what) {
+  const std::string name = t.string(key, what);
+  const int m = s.table.find(name);
+  if (m < 0) throw t.error(key, "unknown material '" + name + "' (define it in a [[materials]] table)");
+  return m;
+}
+
+void read_contacts(const DeckTable& root, core::DemSystem& s) {
+  for (const DeckTable& c : root.array_of_tables("contacts")) {
+    const auto pair = c.strings("pair", "the two material names [a, b]");
+    if (pair.size() != 2) throw c.error("pair", "expected two material names [a, b]");
+    int ids[2];
+    for (int k = 0; k < 2; ++k) {
+      ids[k] = s.table.find(pair[static_cast<std::size_t>(k)]);
+      if (ids[k] < 0) throw c.error("pair", "unknown material '" + pair[static_cast<std::size_t>(k)] + "'");
+    }
+    core::ContactParams p;
+    p.kn = c.real_unit("kn", "kPa", kPa, Range::positive(), "the normal contact stiffness in Pa");
+    p.ks = c.real_unit("ks", "kPa", kPa, Range::non_negative(), "the tangential contact stiffness in Pa");
+    const double friction = c.real_unit("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
+                                        "the contact friction angle in radians");
+    p.tan_friction = std::tan(friction);
+    p.gamma_n = c.real_or("damping_normal", 0.0, Range::non_negative(), "the normal viscous damping rate γn in 1/s");
+    p.gamma_t = c.real_or("damping_tangential", 0.0, Range::non_negative(),
+                          "the tangential viscous damping rate γt in 1/s");
+    try {
+      s.table.set_pair(ids[0], ids[1], p);
+    } catch (const std::invalid_argument& e) {
+      throw c.error("pair", e.what());
+    }
+  }
+}
+
+void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
+  for (const DeckTable& t : root.array_of_tables("walls")) {
+    core::Wall w;
+    w.gid = next_gid++;
+    w.name = t.string_or("name", "wall" + std::to_string(w.gid), "the wall's name in outputs");
+    const std::string shape = t.choice("shape", {"line", "segment"}, "line", "the wall's shape");
+    w.material = material_of(t, "material", s, "the wall's material");
+    if (s.table.density(w.material) != 0.0) throw t.error("material", "a wall needs a wall material (wall = true)");
+    if (shape == "line") {
+      w.shape = core::WallShape::line;
+      w.a = t.vec2("point", "a point on the line [x, y] in m");
+      const core::Vec2 n = t.vec2("normal", "the normal pointing towards the discs [nx, ny]");
+      if (!(n.norm() > 0.0)) throw t.error("normal", "the normal must not be zero");
+      w.normal = n.normalized();
+    } else {
+      w.shape = core::WallShape::segment;
+      w.a = t.vec2("from", "the first end [x, y] in m");
+      w.b = t.vec2("to", "the second end [x, y] in m");
+      if (!((w.b - w.a).norm() > 0.0)) throw t.error("to", "a segment needs two distinct ends");
+      const core::Vec2 d = (w.b - w.a).normalized();
+      w.normal = core::Vec2(-d.y(), d.x());
+    }
+    const double default_length = shape == "segment" ? (w.b - w.a).norm() : 1.0;
+    w.length = t.real_or("length", default_length, Range::positive(),
+                         "the length in m over which the wall's normal force gives its stress");
+    const std::string motion = t.choice("motion", {"fixed", "kinematic", "servo"}, "fixed", "how the wall moves");
+    if (motion == "kinematic") {
+      w.motion = core::WallMotion::kinematic;
+      w.velocity = t.vec2("velocity", "the prescribed velocity [vx, vy] in m/s");
+    } else if (motion == "servo") {
+      w.motion = core::WallMotion::servo;
+      const DeckTable servo = t.table("servo", "the servo control of the wall's normal stress");
+      w.servo.target_stress = servo.real_unit("target_stress", "kPa", kPa, Range::positive(),
+                                              "the target normal stress in Pa");
+      w.servo.gain = servo.real_or("gain", 0.5, {0.0, 1.0, true, false}, "the servo gain in (0, 1]");
+      w.servo.max_speed = servo.real("max_speed", Range::positive(), "the largest wall speed in m/s");
+    }
+    s.walls.push_back(w);
+  }
+}
+
+void read_lattices(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
+  for (const DeckTable& t : root.array_of_tables("lattice")) {
+    core::LatticeFill f;
+    f.material = material_of(t, "material", s, "the discs' material");
+    if (s.table.density(f.material) == 0.0) throw t.error("material", "discs need a material with a density");
+    f.lower = t.vec2("lower", "the first lattice point [x, y] in m");
+    f.upper = t.vec2("upper", "the corner no disc centre goes beyond [x, y] in m");
+    f.spacing = t.real("spacing", Range::positive(), "the lattice spacing in m");
+    f.radius_min = t.real("radius_min", Range::positive(), "the smallest disc radius in m");
+    f.radius_max = t.real_or("radius_max", f.radius_min, Range::positive(), "the largest disc radius in m");
+    if (f.radius_max < f.radius_min) throw t.error("radius_max", "must not be smaller than radius_min");
+    if (2.0 * f.radius_max > f.spacing) throw t.error("spacing", "must be at least the largest diameter");
+    f.jitter_x = t.real_or("jitter", 0.0, Range::non_negative(), "the random shift of centres in x, in m");
+    f.seed = static_cast<std::uint64_t>(t.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
+    next_gid += core::lattice_fill(f, next_gid, s.table, s.bodies, s.discs);
+  }
+}
+
+}  // namespace
+
+RunControl read_run_control(const DeckTable& root) {
+  const DeckTable run = root.table("run", "how long the run is and how often it writes");
+  RunControl c;
+  c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps of the run");
+  c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
+  c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
+  c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");
+  c.series_every = run.integer_or("series_every", 100, 1, INT64_MAX, "steps between time-series rows");
+  return c;
+}
+
+void read_system(const DeckTable& root, core::DemSystem& s) {
+  const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
+  s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
+  s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),
+                                           "Cundall's local damping coefficient α in [0, 1)");
+  s.params.skin = physics.real("skin", Range::positive(), "the Verlet skin in m");
+  read_materials(root, s);
+  read_contacts(root, s);
+  std::int64_t next_gid = 1;  // walls first, then bodies: one gid space
+  read_walls(root, s, next_gid);
+  read_lattices(root, s, next_gid);
+  if (s.bodies.size() == 0) throw root.error("lattice", "the deck creates no discs (add a [[lattice]] table)");
+  try {
+    s.table.check_complete();
+  } catch (const std::invalid_argument& e) {
+    throw root.error("contacts", e.what());
+  }
+}
+
+}  // namespace geospar::io

@@ -1,0 +1,576 @@
+// Parallel HDF5 output of one run (metadata, time series, snapshots) with its XDMF and CSV.
+#include "io/output/output_file.hpp"
+
+#include "io/output/h5_check.hpp"
+#include "io/output/timeseries_csv.hpp"
+#include "io/output/xdmf_writer.hpp"
+#include "parallel/mpi/mpi_check.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string_view>
+
+namespace geospar::io {
+namespace {
+
+// File layout:
+//   /                             attributes: every RunMetadata field and the extra pairs
+//   /deck/resolved                the resolved deck, one string
+//   /timeseries/<column>          (rows) double, extendible, attribute "unit"
+//   /snapshots/<entity>/<index>/  attributes step (int64) and time (double, s)
+//       <real column>             (rows) or (rows, components) double, attribute "unit"
+//       <integer column>          (rows) int64
+// Rows of a snapshot are in rank order (rank 0's rows first), each rank's in its own order.
+
+constexpr std::size_t kTimeseriesBlockRows = 256;  // rows buffered before a collective write
+constexpr hsize_t kTimeseriesChunkRows = 1024;     // chunk length of a time-series dataset
+
+// Names that become HDF5 links and XDMF paths: letters, digits, '_', '-', '.'; not only dots.
+bool valid_name(std::string_view name) {
+  if (name.find_first_not_of('.') == std::string_view::npos) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-' || c == '.';
+  });
+}
+
+void bcast_string(MPI_Comm comm, std::string& text) {
+  unsigned long long size = text.size();
+  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm));
+  if (size > static_cast<unsigned long long>(INT_MAX)) {
+    throw std::invalid_argument("OutputFile: a metadata string exceeds 2 GiB");
+  }
+  text.resize(size);
+  if (size > 0) GEOSPAR_MPI(MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, comm));
+}
+
+// Rank 0's metadata on every rank, so that every rank writes identical attributes.
+RunMetadata bcast_metadata(MPI_Comm comm, const RunMetadata& meta) {
+  RunMetadata m = meta;
+  for (std::string* field : {&m.deck_path, &m.resolved_deck, &m.command_line, &m.kind,
+                             &m.version, &m.git_sha}) {
+    bcast_string(comm, *field);
+  }
+  std::array<int, 2> counts{m.ranks, m.threads};
+  GEOSPAR_MPI(MPI_Bcast(counts.data(), 2, MPI_INT, 0, comm));
+  m.ranks = counts[0];
+  m.threads = counts[1];
+  unsigned long long extras = m.extra.size();
+  GEOSPAR_MPI(MPI_Bcast(&extras, 1, MPI_UNSIGNED_LONG_LONG, 0, comm));
+  m.extra.resize(extras);
+  for (auto& [key, value] : m.extra) {
+    bcast_string(comm, key);
+    bcast_string(comm, value);
+  }
+  return m;
+}
+
+constexpr std::array<std::string_view, 8> kMetadataNames = {
+    "deck_path", "resolved_deck", "command_line", "kind", "version", "git_sha", "ranks", "threads"};
+
+void validate_extra(const RunMetadata& meta) {
+  for (std::size_t i = 0; i < meta.extra.size(); ++i) {
+    const std::string& key = meta.extra[i].first;
+    const bool reserved =
+        std::find(kMetadataNames.begin(), kMetadataNames.end(), key) != kMetadataNames.end();
+    bool repeated = false;
+    for (std::size_t j = 0; j < i; ++j) repeated = repeated || meta.extra[j].first == key;
+    if (key.empty() || reserved || repeated) {
+      throw std::invalid_argument("OutputFile: extra metadata key '" + key +
+                                  "' is empty, repeated or a reserved name");
+    }
+  }
+}
+
+// Fixed-length, null-terminated UTF-8 string type holding `length` bytes of text.
+H5Id string_type(std::size_t length) {
+  H5Id type{GEOSPAR_H5(H5Tcopy(H5T_C_S1)), H5Tclose};
+  GEOSPAR_H5(H5Tset_size(type.get(), length + 1));
+  GEOSPAR_H5(H5Tset_strpad(type.get(), H5T_STR_NULLTERM));
+  GEOSPAR_H5(H5Tset_cset(type.get(), H5T_CSET_UTF8));
+  return type;
+}
+
+void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
+  H5Id type = string_type(value.size());
+  H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
+  H5Id attribute{GEOSPAR_H5(H5Acreate2(object, name.c_str(), type.get(), space.get(),
+                                       H5P_DEFAULT, H5P_DEFAULT)),
+                 H5Aclose};
+  GEOSPAR_H5(H5Awrite(attribute.get(), type.get(), value.c_str()));
+}
+
+template <class T>
+void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type,
+                            T value) {
+  H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
+  H5Id attribute{
+      GEOSPAR_H5(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT)),
+      H5Aclose};
+  GEOSPAR_H5(H5Awrite(attribute.get(), memory_type, &value));
+}
+
+// FNV-1a over the parts of a snapshot table that every rank must pass identically.
+class SchemaHash {
+ public:
+  void add(std::string_view text) {
+    for (char c : text) mix(static_cast<unsigned char>(c));
+    mix(0xff);  // separator: ("ab","c") and ("a","bc") differ
+  }
+  void add(long long number) {
+    for (int byte = 0; byte < 8; ++byte) mix(static_cast<unsigned char>(number >> (8 * byte)));
+  }
+  unsigned long long value() const { return hash_; }
+
+ private:
+  void mix(unsigned char byte) {
+    hash_ ^= byte;
+    hash_ *= 1099511628211ULL;
+  }
+  unsigned long long hash_ = 14695981039346656037ULL;
+};
+
+unsigned long long schema_hash(const SnapshotTable& table) {
+  SchemaHash hash;
+  hash.add(table.entity);
+  hash.add(table.position_column);
+  for (const RealColumn& column : table.real) {
+    hash.add(column.name);
+    hash.add(static_cast<long long>(column.components));
+    hash.add(column.unit);
+  }
+  hash.add(static_cast<long long>(table.integer.size()));
+  for (const IntColumn& column : table.integer) hash.add(column.name);
+  return hash.value();
+}
+
+// What is wrong with this rank's table, or "" (rows set to this rank's row count).
+std::string table_problem(const SnapshotTable& table, std::size_t& rows) {
+  rows = 0;
+  if (!valid_name(table.entity)) return "entity name '" + table.entity + "' is not a valid name";
+  const auto position = std::find_if(table.real.begin(), table.real.end(), [&](const RealColumn& c) {
+    return c.name == table.position_column;
+  });
+  if (position == table.real.end() || position->components != 2) {
+    return "entity '" + table.entity + "' has no 2-component real column '" +
+           table.position_column + "' for the positions";
+  }
+  rows = position->values.size() / 2;
+  std::vector<std::string_view> names;
+  names.reserve(table.real.size() + table.integer.size());
+  const auto check_name = [&](const std::string& name) -> std::string {
+    if (!valid_name(name)) return "column name '" + name + "' is not a valid name";
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
+      return "column '" + name + "' appears twice";
+    }
+    names.push_back(name);
+    return "";
+  };
+  for (const RealColumn& column : table.real) {
+    if (std::string problem = check_name(column.name); !problem.empty()) return problem;
+    if (column.components < 1 ||
+        column.values.size() != rows * static_cast<std::size_t>(column.components)) {
+      return "column '" + column.name + "' holds " + std::to_string(column.values.size()) +
+             " values, not " + std::to_string(rows) + " rows of " +
+             std::to_string(column.components);
+    }
+  }
+  for (const IntColumn& column : table.integer) {
+    if (std::string problem = check_name(column.name); !problem.empty()) return problem;
+    if (column.values.size() != rows) {
+      return "column '" + column.name + "' holds " + std::to_string(column.values.size()) +
+             " values, not " + std::to_string(rows);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+struct OutputFile::Impl {
+  Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file, std::string csv_file,
+       const RunMetadata& meta);
+
+  void require_open(const char* call) const {
+    if (closed) throw std::logic_error(std::string("OutputFile::") + call + " after close()");
+  }
+  // Records a rank-0 CSV or XDMF failure; close() raises the first one on every rank.
+  void defer(const std::exception& error) {
+    if (deferred_error.empty()) deferred_error = error.what();
+  }
+  void flush_timeseries();
+  // Creates dataset `name` of shape (total[, components]) in `group` and writes this rank's
+  // `rows` rows at row `offset`, collectively. Returns the open dataset.
+  H5Id write_column(hid_t group, const std::string& name, const void* data, int components,
+                    hsize_t offset, hsize_t rows, hsize_t total, hid_t file_type,
+                    hid_t memory_type);
+  void write_xdmf();
+  void close();
+
+  MPI_Comm comm;
+  int rank = 0;
+  H5Id file;
+  H5Id transfer;    // dataset transfer: collective MPI-IO
+  H5Id contiguous;  // dataset creation: contiguous, no fill
+  H5Id ordered;     // group creation: links listed in creation order
+  H5Id timeseries_group;
+  H5Id snapshots_group;
+
+  bool timeseries_defined = false;
+  std::vector<H5Id> timeseries;                    // one dataset per column
+  std::vector<std::vector<double>> pending;        // pending[c]: buffered rows of column c
+  std::size_t pending_rows = 0;
+  hsize_t written_rows = 0;                        // rows already in the datasets
+
+  std::map<std::string, std::int64_t> snapshot_counts;  // entity → snapshots written
+
+  std::string xdmf_path;
+  std::string csv_path;
+  XdmfWriter xdmf;    // rank 0
+  TimeseriesCsv csv;  // rank 0
+  bool xdmf_failed = false;
+  std::string deferred_error;  // rank 0
+  bool closed = false;
+};
+
+OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file,
+                       std::string csv_file, const RunMetadata& meta_in)
+    : comm(comm_in),
+      xdmf_path(std::move(xdmf_file)),
+      csv_path(std::move(csv_file)),
+      xdmf(std::filesystem::path(path).filename().string()) {
+  GEOSPAR_MPI(MPI_Comm_rank(comm, &rank));
+  const RunMetadata meta = bcast_metadata(comm, meta_in);
+  validate_extra(meta);
+
+  H5Id access{GEOSPAR_H5(H5Pcreate(H5P_FILE_ACCESS)), H5Pclose};
+  GEOSPAR_H5(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL));
+  // 1.8 object headers: attributes beyond 64 KiB go to dense storage; readable by HDF5 >= 1.8.
+  GEOSPAR_H5(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18));
+  GEOSPAR_H5(H5Pset_all_coll_metadata_ops(access.get(), true));
+  GEOSPAR_H5(H5Pset_coll_metadata_write(access.get(), true));
+  file = H5Id{GEOSPAR_H5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get())),
+              H5Fclose};
+
+  transfer = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_XFER)), H5Pclose};
+  GEOSPAR_H5(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE));
+  contiguous = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
+  GEOSPAR_H5(H5Pset_fill_time(contiguous.get(), H5D_FILL_TIME_NEVER));
+  ordered = H5Id{GEOSPAR_H5(H5Pcreate(H5P_GROUP_CREATE)), H5Pclose};
+  GEOSPAR_H5(H5Pset_link_creation_order(ordered.get(),
+                                        H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED));
+
+  const hid_t root = file.get();
+  write_string_attribute(root, "deck_path", meta.deck_path);
+  write_string_attribute(root, "resolved_deck", meta.resolved_deck);
+  write_string_attribute(root, "command_line", meta.command_line);
+  write_string_attribute(root, "kind", meta.kind);
+  write_string_attribute(root, "version", meta.version);
+  write_string_attribute(root, "git_sha", meta.git_sha);
+  write_scalar_attribute(root, "ranks", H5T_STD_I32LE, H5T_NATIVE_INT, meta.ranks);
+  write_scalar_attribute(root, "threads", H5T_STD_I32LE, H5T_NATIVE_INT, meta.threads);
+  for (const auto& [key, value] : meta.extra) write_string_attribute(root, key, value);
+
+  {  // /deck/resolved: one string, written by rank 0 inside a collective write
+    H5Id deck{GEOSPAR_H5(H5Gcreate2(root, "deck", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
+              H5Gclose};
+    H5Id type = string_type(meta.resolved_deck.size());
+    H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
+    H5Id dataset{GEOSPAR_H5(H5Dcreate2(deck.get(), "resolved", type.get(), space.get(),
+                                       H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
+                 H5Dclose};
+    H5Id memory_space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
+    if (rank != 0) {
+      GEOSPAR_H5(H5Sselect_none(space.get()));
+      GEOSPAR_H5(H5Sselect_none(memory_space.get()));
+    }
+    GEOSPAR_H5(H5Dwrite(dataset.get(), type.get(), memory_space.get(), space.get(),
+                        transfer.get(), meta.resolved_deck.c_str()));
+  }
+
+  timeseries_group = H5Id{
+      GEOSPAR_H5(H5Gcreate2(root, "timeseries", H5P_DEFAULT, ordered.get(), H5P_DEFAULT)),
+      H5Gclose};
+  snapshots_group = H5Id{
+      GEOSPAR_H5(H5Gcreate2(root, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
+      H5Gclose};
+}
+
+void OutputFile::Impl::flush_timeseries() {
+  if (pending_rows == 0) return;
+  const hsize_t rows = pending_rows;
+  const hsize_t new_size = written_rows + rows;
+  for (std::size_t c = 0; c < timeseries.size(); ++c) {
+    const hid_t dataset = timeseries[c].get();
+    GEOSPAR_H5(H5Dset_extent(dataset, &new_size));
+    H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
+    H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
+    if (rank == 0) {
+      GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &written_rows, nullptr,
+                                     &rows, nullptr));
+    } else {
+      GEOSPAR_H5(H5Sselect_none(file_space.get()));
+      GEOSPAR_H5(H5Sselect_none(memory_space.get()));
+    }
+    GEOSPAR_H5(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
+                        transfer.get(), pending[c].data()));
+  }
+  written_rows = new_size;
+  if (rank == 0 && csv.is_open()) {
+    try {
+      csv.append(pending, pending_rows);
+    } catch (const std::exception& error) {
+      defer(error);
+      csv.abandon();
+    }
+  }
+  for (std::vector<double>& column : pending) column.clear();
+  pending_rows = 0;
+}
+
+H5Id OutputFile::Impl::write_column(hid_t group, const std::string& name, const void* data,
+                                    int components, hsize_t offset, hsize_t rows, hsize_t total,
+                                    hid_t file_type, hid_t memory_type) {
+  const int dims = components == 1 ? 1 : 2;
+  const std::array<hsize_t, 2> total_shape{total, static_cast<hsize_t>(components)};
+  const std::array<hsize_t, 2> local_shape{rows, static_cast<hsize_t>(components)};
+  const std::array<hsize_t, 2> start{offset, 0};
+  H5Id file_space{GEOSPAR_H5(H5Screate_simple(dims, total_shape.data(), nullptr)), H5Sclose};
+  H5Id dataset{GEOSPAR_H5(H5Dcreate2(group, name.c_str(), file_type, file_space.get(),
+                                     H5P_DEFAULT, contiguous.get(), H5P_DEFAULT)),
+               H5Dclose};
+  if (total == 0) return dataset;  // nothing to write, and no storage to write to
+  H5Id memory_space{GEOSPAR_H5(H5Screate_simple(dims, local_shape.data(), nullptr)), H5Sclose};
+  if (rows == 0) {  // still part of the collective write, with nothing selected
+    GEOSPAR_H5(H5Sselect_none(file_space.get()));
+    GEOSPAR_H5(H5Sselect_none(memory_space.get()));
+  } else {
+    GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                   local_shape.data(), nullptr));
+  }
+  const std::int64_t placeholder = 0;  // an empty span may have no data pointer
+  GEOSPAR_H5(H5Dwrite(dataset.get(), memory_type, memory_space.get(), file_space.get(),
+                      transfer.get(), data != nullptr ? data : &placeholder));
+  return dataset;
+}
+
+void OutputFile::Impl::write_xdmf() {
+  if (rank != 0 || xdmf_failed) return;
+  try {
+    xdmf.write(xdmf_path);
+  } catch (const std::exception& error) {
+    defer(error);
+    xdmf_failed = true;
+  }
+}
+
+void OutputFile::Impl::close() {
+  if (closed) return;
+  closed = true;
+  flush_timeseries();
+  for (H5Id& dataset : timeseries) dataset.close("H5Dclose(time-series dataset)");
+  timeseries.clear();
+  timeseries_group.close("H5Gclose(/timeseries)");
+  snapshots_group.close("H5Gclose(/snapshots)");
+  ordered.close("H5Pclose(group creation)");
+  contiguous.close("H5Pclose(dataset creation)");
+  transfer.close("H5Pclose(dataset transfer)");
+  file.close("H5Fclose");
+  if (rank == 0) {
+    try {
+      csv.close();
+    } catch (const std::exception& error) {
+      defer(error);
+    }
+    write_xdmf();
+  }
+  int failed = rank == 0 && !deferred_error.empty() ? 1 : 0;
+  GEOSPAR_MPI(MPI_Bcast(&failed, 1, MPI_INT, 0, comm));
+  if (failed != 0) {
+    bcast_string(comm, deferred_error);
+    throw std::runtime_error("OutputFile: " + deferred_error);
+  }
+}
+
+OutputFile::OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta)
+    : impl_(nullptr), path_(path) {
+  auto impl = std::make_unique<Impl>(comm, path, xdmf_path(), csv_path(), meta);
+  impl_ = impl.release();
+}
+
+OutputFile::~OutputFile() {
+  if (impl_ != nullptr && !impl_->closed) {
+    try {
+      impl_->close();
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "geospar: closing %s failed: %s\n", path_.c_str(), error.what());
+    }
+  }
+  delete impl_;
+}
+
+void OutputFile::define_timeseries(const std::vector<std::string>& names,
+                                   const std::vector<std::string>& units) {
+  Impl& m = *impl_;
+  m.require_open("define_timeseries");
+  if (m.timeseries_defined) throw std::logic_error("OutputFile::define_timeseries called twice");
+  if (names.empty() || names.size() != units.size()) {
+    throw std::invalid_argument("define_timeseries: needs one unit per name and at least one "
+                                "column; got " + std::to_string(names.size()) + " names and " +
+                                std::to_string(units.size()) + " units");
+  }
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (!valid_name(names[c]) || std::find(names.begin(), names.begin() + static_cast<long>(c),
+                                           names[c]) != names.begin() + static_cast<long>(c)) {
+      throw std::invalid_argument("define_timeseries: column name '" + names[c] +
+                                  "' is invalid or repeated");
+    }
+  }
+
+  const hsize_t empty = 0;
+  const hsize_t unlimited = H5S_UNLIMITED;
+  H5Id space{GEOSPAR_H5(H5Screate_simple(1, &empty, &unlimited)), H5Sclose};
+  H5Id creation{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
+  GEOSPAR_H5(H5Pset_chunk(creation.get(), 1, &kTimeseriesChunkRows));
+  GEOSPAR_H5(H5Pset_fill_time(creation.get(), H5D_FILL_TIME_NEVER));
+  m.timeseries.reserve(names.size());
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    H5Id dataset{GEOSPAR_H5(H5Dcreate2(m.timeseries_group.get(), names[c].c_str(),
+                                       H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, creation.get(),
+                                       H5P_DEFAULT)),
+                 H5Dclose};
+    write_string_attribute(dataset.get(), "unit", units[c]);
+    m.timeseries.push_back(std::move(dataset));
+  }
+  m.pending.assign(names.size(), {});
+  for (std::vector<double>& column : m.pending) column.reserve(kTimeseriesBlockRows);
+  m.timeseries_defined = true;
+
+  if (m.rank == 0) {
+    try {
+      m.csv.open(m.csv_path, names, units);
+    } catch (const std::exception& error) {
+      m.defer(error);
+      m.csv.abandon();
+    }
+  }
+}
+
+void OutputFile::append_timeseries(std::span<const double> values) {
+  Impl& m = *impl_;
+  m.require_open("append_timeseries");
+  if (!m.timeseries_defined) {
+    throw std::logic_error("OutputFile::append_timeseries before define_timeseries");
+  }
+  if (values.size() != m.pending.size()) {
+    throw std::invalid_argument("append_timeseries: " + std::to_string(values.size()) +
+                                " values for " + std::to_string(m.pending.size()) + " columns");
+  }
+  for (std::size_t c = 0; c < values.size(); ++c) m.pending[c].push_back(values[c]);
+  if (++m.pending_rows == kTimeseriesBlockRows) m.flush_timeseries();
+}
+
+void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTable& table) {
+  Impl& m = *impl_;
+  m.require_open("write_snapshot");
+
+  // Every rank checks its own table, then all agree: a bad or differing table on any rank
+  // makes every rank throw, so no rank is left waiting in a collective call.
+  std::size_t local_rows = 0;
+  const std::string problem = table_problem(table, local_rows);
+  const unsigned long long hash = schema_hash(table);
+  std::array<unsigned long long, 3> agreement{problem.empty() ? 0ULL : 1ULL, hash, ~hash};
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, agreement.data(), 3, MPI_UNSIGNED_LONG_LONG, MPI_MAX,
+                            m.comm));
+  if (agreement[0] != 0) {
+    throw std::invalid_argument("write_snapshot: " +
+                                (problem.empty() ? "the table of entity '" + table.entity +
+                                                       "' is invalid on another rank"
+                                                 : problem));
+  }
+  if (agreement[1] != ~agreement[2]) {
+    throw std::invalid_argument("write_snapshot: ranks passed different columns (names, "
+                                "components or units) for entity '" + table.entity + "'");
+  }
+
+  m.flush_timeseries();  // the file is then consistent up to this snapshot
+
+  const std::int64_t rows = static_cast<std::int64_t>(local_rows);
+  std::int64_t offset = 0;
+  std::int64_t total = 0;
+  GEOSPAR_MPI(MPI_Exscan(&rows, &offset, 1, MPI_INT64_T, MPI_SUM, m.comm));
+  if (m.rank == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
+  GEOSPAR_MPI(MPI_Allreduce(&rows, &total, 1, MPI_INT64_T, MPI_SUM, m.comm));
+
+  const auto counted = m.snapshot_counts.find(table.entity);
+  const std::int64_t index = counted == m.snapshot_counts.end() ? 0 : counted->second;
+  const hid_t snapshots = m.snapshots_group.get();
+  H5Id entity_group{
+      index == 0 ? GEOSPAR_H5(H5Gcreate2(snapshots, table.entity.c_str(), H5P_DEFAULT,
+                                         H5P_DEFAULT, H5P_DEFAULT))
+                 : GEOSPAR_H5(H5Gopen2(snapshots, table.entity.c_str(), H5P_DEFAULT)),
+      H5Gclose};
+  char index_name[24];
+  std::snprintf(index_name, sizeof index_name, "%06lld", static_cast<long long>(index));
+  H5Id group{GEOSPAR_H5(H5Gcreate2(entity_group.get(), index_name, H5P_DEFAULT, m.ordered.get(),
+                                   H5P_DEFAULT)),
+             H5Gclose};
+  write_scalar_attribute(group.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, step);
+  write_scalar_attribute(group.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, time);
+
+  const auto h_offset = static_cast<hsize_t>(offset);
+  const auto h_rows = static_cast<hsize_t>(rows);
+  const auto h_total = static_cast<hsize_t>(total);
+  for (const RealColumn& column : table.real) {
+    H5Id dataset = m.write_column(group.get(), column.name, column.values.data(),
+                                  column.components, h_offset, h_rows, h_total, H5T_IEEE_F64LE,
+                                  H5T_NATIVE_DOUBLE);
+    write_string_attribute(dataset.get(), "unit", column.unit);
+  }
+  for (const IntColumn& column : table.integer) {
+    m.write_column(group.get(), column.name, column.values.data(), 1, h_offset, h_rows, h_total,
+                   H5T_STD_I64LE, H5T_NATIVE_INT64);
+  }
+  group.close("H5Gclose(snapshot group)");
+  entity_group.close("H5Gclose(entity group)");
+  m.snapshot_counts[table.entity] = index + 1;
+  GEOSPAR_H5(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL));  // an interrupted run keeps this snapshot
+
+  if (m.rank == 0) {
+    XdmfSnapshot snapshot;
+    snapshot.entity = table.entity;
+    snapshot.group = "/snapshots/" + table.entity + "/" + index_name;
+    snapshot.step = step;
+    snapshot.time = time;
+    snapshot.rows = total;
+    snapshot.position_column = table.position_column;
+    snapshot.columns.reserve(table.real.size() + table.integer.size());
+    for (const RealColumn& column : table.real) {
+      snapshot.columns.push_back({column.name, column.components, false});
+    }
+    for (const IntColumn& column : table.integer) snapshot.columns.push_back({column.name, 1, true});
+    m.xdmf.add(snapshot);
+    m.write_xdmf();
+  }
+}
+
+void OutputFile::close() { impl_->close(); }
+
+std::string OutputFile::xdmf_path() const {
+  return std::filesystem::path(path_).replace_extension(".xdmf").string();
+}
+
+std::string OutputFile::csv_path() const {
+  return std::filesystem::path(path_).replace_extension(".csv").string();
+}
+
+}  // namespace geospar::io

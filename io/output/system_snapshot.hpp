@@ -1,0 +1,30 @@
+// The columns of a disc snapshot and of the time series, taken from a DemSystem.
+// Owns its buffers so repeated snapshots allocate nothing after the first.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/system/dem_system.hpp"
+#include "io/output/output_file.hpp"
+
+namespace geospar::io {
+
+class SystemSnapshot {
+ public:
+  // Disc rows: gid, body gid, position, velocity (of the disc centre), radius,
+  // material, force and torque of its body, coordination (touching contacts).
+  const SnapshotTable& discs(const core::DemSystem& system);
+
+ private:
+  SnapshotTable table_;
+  std::vector<std::int64_t> gid_, body_gid_, material_, contacts_;
+  std::vector<double> position_, velocity_, radius_, force_, torque_;
+};
+
+// Time-series columns of a system: names, units, and one row of values.
+std::vector<std::string> series_names(const core::DemSystem& system);
+std::vector<std::string> series_units(const core::DemSystem& system);
+void series_row(const core::DemSystem& system, std::vector<double>& row);
+
+}  // namespace geospar::io

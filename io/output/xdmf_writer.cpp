@@ -1,0 +1,124 @@
+// XDMF 3 text for snapshot groups: Polyvertex grids in per-entity temporal collections.
+#include "io/output/xdmf_writer.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+namespace geospar::io {
+namespace {
+
+std::string xml_escape(const std::string& text) {
+  std::string escaped;
+  escaped.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      case '\'': escaped += "&apos;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+std::string format_double(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+std::string dimensions(std::int64_t rows, int components) {
+  return components == 1 ? std::to_string(rows)
+                         : std::to_string(rows) + " " + std::to_string(components);
+}
+
+std::string number_type(bool integer) {
+  return integer ? R"(NumberType="Int" Precision="8")" : R"(NumberType="Float" Precision="8")";
+}
+
+// <DataItem> reading a whole dataset of the HDF5 file.
+std::string hdf_item(const std::string& h5_name, const std::string& dataset, std::int64_t rows,
+                     const XdmfColumn& column, const std::string& indent) {
+  return indent + "<DataItem Dimensions=\"" + dimensions(rows, column.components) + "\" " +
+         number_type(column.integer) + " Format=\"HDF\">" + xml_escape(h5_name) + ":" +
+         xml_escape(dataset) + "</DataItem>\n";
+}
+
+std::string attribute_type(int components) {
+  if (components == 1) return "Scalar";
+  if (components == 2) return "Vector";  // 2-D vector: the XDMF Reader appends z = 0
+  return "Matrix";                        // (rows, components) as it is
+}
+
+}  // namespace
+
+void XdmfWriter::add(const XdmfSnapshot& s) {
+  if (s.rows == 0) return;  // the XDMF Reader fails on empty heavy data; leave the grid out
+  const std::string ind = "      ";
+  const std::string base = s.group + "/";
+  const std::string index = s.group.substr(s.group.find_last_of('/') + 1);
+  std::string grid;
+  grid += ind + "<Grid Name=\"" + xml_escape(s.entity + "_" + index) + "\" GridType=\"Uniform\">\n";
+  grid += ind + "  <Time Value=\"" + format_double(s.time) + "\"/>\n";
+  grid += ind + "  <Information Name=\"step\" Value=\"" + std::to_string(s.step) + "\"/>\n";
+  grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" +
+          std::to_string(s.rows) + "\" NodesPerElement=\"1\"/>\n";
+  grid += ind + "  <Geometry GeometryType=\"XY\">\n";
+  grid += hdf_item(h5_name_, base + s.position_column, s.rows, XdmfColumn{s.position_column, 2, false},
+                   ind + "    ");
+  grid += ind + "  </Geometry>\n";
+  for (const XdmfColumn& column : s.columns) {
+    if (column.name == s.position_column) continue;
+    grid += ind + "  <Attribute Name=\"" + xml_escape(column.name) + "\" AttributeType=\"" +
+            attribute_type(column.components) + "\" Center=\"Node\">\n";
+    grid += hdf_item(h5_name_, base + column.name, s.rows, column, ind + "    ");
+    grid += ind + "  </Attribute>\n";
+  }
+  grid += ind + "</Grid>\n";
+
+  const auto found = std::find(entities_.begin(), entities_.end(), s.entity);
+  if (found == entities_.end()) {
+    entities_.push_back(s.entity);
+    grids_.emplace_back();
+    grids_.back().push_back(std::move(grid));
+  } else {
+    grids_[static_cast<std::size_t>(found - entities_.begin())].push_back(std::move(grid));
+  }
+}
+
+void XdmfWriter::write(const std::string& xdmf_path) const {
+  std::string text;
+  text += "<?xml version=\"1.0\" ?>\n";
+  text += "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
+  text += "<Xdmf Version=\"3.0\">\n";
+  text += "  <Domain>\n";
+  for (std::size_t e = 0; e < entities_.size(); ++e) {
+    text += "    <Grid Name=\"" + xml_escape(entities_[e]) +
+            "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const std::string& grid : grids_[e]) text += grid;
+    text += "    </Grid>\n";
+  }
+  text += "  </Domain>\n";
+  text += "</Xdmf>\n";
+
+  const std::string temporary = xdmf_path + ".tmp";
+  const auto fail = [&](const char* what) {
+    throw std::runtime_error("XDMF " + xdmf_path + ": " + what + " failed: " + std::strerror(errno));
+  };
+  struct FileCloser {
+    void operator()(std::FILE* file) const { std::fclose(file); }
+  };
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temporary.c_str(), "w"));
+  if (!file) fail("fopen");
+  if (std::fwrite(text.data(), 1, text.size(), file.get()) != text.size()) fail("fwrite");
+  if (std::fclose(file.release()) != 0) fail("fclose");
+  if (std::rename(temporary.c_str(), xdmf_path.c_str()) != 0) fail("rename");
+}
+
+}  // namespace geospar::io
