@@ -1,0 +1,128 @@
+// `geospar run` as a user meets it: every kind of deck error prints file, line and
+// key with what was expected, exits with status 2 and writes no output file; a good
+// deck writes HDF5 + XDMF + CSV.
+#include <hdf5.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(GEOSPAR_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string text;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The demo deck with one line replaced (or removed, when `replacement` is empty),
+// written to a fresh folder; returns the deck path.
+fs::path edited_demo(const std::string& name, const std::string& line, const std::string& replacement) {
+  std::string deck = read_file(fs::path(GEOSPAR_DECKS) / "demo.toml");
+  const auto at = deck.find(line);
+  REQUIRE(at != std::string::npos);
+  deck.replace(at, line.size(), replacement);
+  const fs::path dir = fs::temp_directory_path() / ("geospar-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / (name + ".toml")) << deck;
+  return dir / (name + ".toml");
+}
+
+int line_of(const fs::path& deck, const std::string& text) {
+  std::ifstream in(deck);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(text) != std::string::npos) return n;
+  return -1;
+}
+
+void check_rejected(const fs::path& deck, const std::string& expected) {
+  const fs::path out = deck.parent_path() / "out.h5";
+  const Result r = run("run " + deck.string() + " -o " + out.string() + " --quiet");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Matchers::Contains(expected));
+  CHECK_FALSE(fs::exists(out));
+  CHECK_FALSE(fs::exists(deck.parent_path() / "out.xdmf"));
+}
+
+}  // namespace
+
+TEST_CASE("an unknown key names file, line and key and suggests the right one", "[drivers]") {
+  const fs::path deck = edited_demo("unknown", "series_every = 200", "series_evry = 200");
+  check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "series_evry")) +
+                           ": key 'run.series_evry': unknown key");
+  check_rejected(deck, "did you mean 'series_every'?");
+}
+
+TEST_CASE("a value of the wrong type is refused", "[drivers]") {
+  const fs::path deck = edited_demo("type", "skin = 0.0015", "skin = \"thin\"");
+  check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "skin =")) + ": key 'physics.skin': expected");
+}
+
+TEST_CASE("an out-of-range value is refused with its range", "[drivers]") {
+  const fs::path deck = edited_demo("range", "friction_deg = 38.7", "friction_deg = 95.0");
+  check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "friction_deg = 95")) +
+                           ": key 'contacts[0].friction_deg': expected a number in [0, 90)");
+}
+
+TEST_CASE("a missing required key is named", "[drivers]") {
+  const fs::path deck = edited_demo("missing", "skin = 0.0015", "");
+  check_rejected(deck, "key 'physics.skin': missing required key");
+}
+
+TEST_CASE("a time step above the critical estimate is refused with both numbers", "[drivers]") {
+  const fs::path deck = edited_demo("dt", "safety = 0.3", "dt = 1.0e-3");
+  const fs::path out = deck.parent_path() / "out.h5";
+  const Result r = run("run " + deck.string() + " -o " + out.string() + " --quiet");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK(std::regex_search(r.output, std::regex("run.dt = 0.001 s is above the critical time step estimate [0-9.e-]+ s")));
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("the demo deck writes HDF5, XDMF and CSV", "[drivers]") {
+  const fs::path dir = fs::temp_directory_path() / "geospar-test-demo";
+  fs::remove_all(dir);
+  const fs::path out = dir / "demo.h5";
+  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + out.string() +
+                       " --steps 400 --quiet --set run.snapshot_every=200");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("geospar run: steps=400"));
+  REQUIRE(fs::exists(out));
+  CHECK(fs::exists(dir / "demo.xdmf"));
+  CHECK(fs::exists(dir / "demo.csv"));
+  const hid_t file = H5Fopen(out.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  for (const char* path : {"/snapshots/discs/000000/position", "/snapshots/discs/000002/velocity",
+                           "/timeseries/kinetic_energy", "/timeseries/floor.stress", "/deck/resolved"})
+    CHECK(H5Lexists(file, path, H5P_DEFAULT) > 0);
+  CHECK(H5Aexists(file, "git_sha") > 0);
+  H5Fclose(file);
+  const std::string xdmf = read_file(dir / "demo.xdmf");
+  CHECK_THAT(xdmf, Catch::Matchers::Contains("demo.h5:/snapshots/discs/000002/position"));
+}
