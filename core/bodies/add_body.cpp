@@ -14,7 +14,9 @@ BodyMassProperties mass_properties(std::span<const DiscSpec> discs, const Contac
     p.centroid += m * d.centre;
   }
   if (!(p.mass > 0.0)) throw std::invalid_argument("a body needs at least one disc of positive mass");
-  p.centroid /= p.mass;
+  // A single disc is its own centroid exactly (m·c/m may differ from c in the last bit,
+  // which would give the disc a tiny offset and a needless rotation each step).
+  p.centroid = discs.size() == 1 ? discs.front().centre : Vec2(p.centroid / p.mass);
   for (const DiscSpec& d : discs) {
     const double m = table.density(d.material) * std::numbers::pi * d.radius * d.radius;
     p.inertia += 0.5 * m * d.radius * d.radius + m * (d.centre - p.centroid).squaredNorm();

@@ -26,8 +26,7 @@ class H5Id {
   H5Id() = default;
   H5Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
   ~H5Id() { reset(); }
-  H5Id(H5Id&& other) noexcept
-      : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
+  H5Id(H5Id&& other) noexcept : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
   H5Id& operator=(H5Id&& other) noexcept {
     if (this != &other) {
       reset();

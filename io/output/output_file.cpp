@@ -31,15 +31,15 @@ namespace {
 //       <integer column>          (rows) int64
 // Rows of a snapshot are in rank order (rank 0's rows first), each rank's in its own order.
 
-constexpr std::size_t kTimeseriesBlockRows = 256;  // rows buffered before a collective write
-constexpr hsize_t kTimeseriesChunkRows = 1024;     // chunk length of a time-series dataset
+constexpr std::size_t timeseries_block_rows = 256;  // rows buffered before a collective write
+constexpr hsize_t timeseries_chunk_rows = 1024;     // chunk length of a time-series dataset
 
 // Names that become HDF5 links and XDMF paths: letters, digits, '_', '-', '.'; not only dots.
 bool valid_name(std::string_view name) {
   if (name.find_first_not_of('.') == std::string_view::npos) return false;
   return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+           c == '.';
   });
 }
 
@@ -56,8 +56,7 @@ void bcast_string(MPI_Comm comm, std::string& text) {
 // Rank 0's metadata on every rank, so that every rank writes identical attributes.
 RunMetadata bcast_metadata(MPI_Comm comm, const RunMetadata& meta) {
   RunMetadata m = meta;
-  for (std::string* field : {&m.deck_path, &m.resolved_deck, &m.command_line, &m.kind,
-                             &m.version, &m.git_sha}) {
+  for (std::string* field : {&m.deck_path, &m.resolved_deck, &m.command_line, &m.kind, &m.version, &m.git_sha}) {
     bcast_string(comm, *field);
   }
   std::array<int, 2> counts{m.ranks, m.threads};
@@ -74,19 +73,17 @@ RunMetadata bcast_metadata(MPI_Comm comm, const RunMetadata& meta) {
   return m;
 }
 
-constexpr std::array<std::string_view, 8> kMetadataNames = {
-    "deck_path", "resolved_deck", "command_line", "kind", "version", "git_sha", "ranks", "threads"};
+constexpr std::array<std::string_view, 8> metadata_names = {"deck_path", "resolved_deck", "command_line", "kind",
+                                                            "version",   "git_sha",       "ranks",        "threads"};
 
 void validate_extra(const RunMetadata& meta) {
   for (std::size_t i = 0; i < meta.extra.size(); ++i) {
     const std::string& key = meta.extra[i].first;
-    const bool reserved =
-        std::find(kMetadataNames.begin(), kMetadataNames.end(), key) != kMetadataNames.end();
+    const bool reserved = std::find(metadata_names.begin(), metadata_names.end(), key) != metadata_names.end();
     bool repeated = false;
     for (std::size_t j = 0; j < i; ++j) repeated = repeated || meta.extra[j].first == key;
     if (key.empty() || reserved || repeated) {
-      throw std::invalid_argument("OutputFile: extra metadata key '" + key +
-                                  "' is empty, repeated or a reserved name");
+      throw std::invalid_argument("OutputFile: extra metadata key '" + key + "' is empty, repeated or a reserved name");
     }
   }
 }
@@ -103,19 +100,15 @@ H5Id string_type(std::size_t length) {
 void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
   H5Id type = string_type(value.size());
   H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
-  H5Id attribute{GEOSPAR_H5(H5Acreate2(object, name.c_str(), type.get(), space.get(),
-                                       H5P_DEFAULT, H5P_DEFAULT)),
+  H5Id attribute{GEOSPAR_H5(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT)),
                  H5Aclose};
   GEOSPAR_H5(H5Awrite(attribute.get(), type.get(), value.c_str()));
 }
 
 template <class T>
-void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type,
-                            T value) {
+void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type, T value) {
   H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
-  H5Id attribute{
-      GEOSPAR_H5(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT)),
-      H5Aclose};
+  H5Id attribute{GEOSPAR_H5(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT)), H5Aclose};
   GEOSPAR_H5(H5Awrite(attribute.get(), memory_type, &value));
 }
 
@@ -157,12 +150,11 @@ unsigned long long schema_hash(const SnapshotTable& table) {
 std::string table_problem(const SnapshotTable& table, std::size_t& rows) {
   rows = 0;
   if (!valid_name(table.entity)) return "entity name '" + table.entity + "' is not a valid name";
-  const auto position = std::find_if(table.real.begin(), table.real.end(), [&](const RealColumn& c) {
-    return c.name == table.position_column;
-  });
+  const auto position = std::find_if(table.real.begin(), table.real.end(),
+                                     [&](const RealColumn& c) { return c.name == table.position_column; });
   if (position == table.real.end() || position->components != 2) {
-    return "entity '" + table.entity + "' has no 2-component real column '" +
-           table.position_column + "' for the positions";
+    return "entity '" + table.entity + "' has no 2-component real column '" + table.position_column +
+           "' for the positions";
   }
   rows = position->values.size() / 2;
   std::vector<std::string_view> names;
@@ -177,18 +169,16 @@ std::string table_problem(const SnapshotTable& table, std::size_t& rows) {
   };
   for (const RealColumn& column : table.real) {
     if (std::string problem = check_name(column.name); !problem.empty()) return problem;
-    if (column.components < 1 ||
-        column.values.size() != rows * static_cast<std::size_t>(column.components)) {
-      return "column '" + column.name + "' holds " + std::to_string(column.values.size()) +
-             " values, not " + std::to_string(rows) + " rows of " +
-             std::to_string(column.components);
+    if (column.components < 1 || column.values.size() != rows * static_cast<std::size_t>(column.components)) {
+      return "column '" + column.name + "' holds " + std::to_string(column.values.size()) + " values, not " +
+             std::to_string(rows) + " rows of " + std::to_string(column.components);
     }
   }
   for (const IntColumn& column : table.integer) {
     if (std::string problem = check_name(column.name); !problem.empty()) return problem;
     if (column.values.size() != rows) {
-      return "column '" + column.name + "' holds " + std::to_string(column.values.size()) +
-             " values, not " + std::to_string(rows);
+      return "column '" + column.name + "' holds " + std::to_string(column.values.size()) + " values, not " +
+             std::to_string(rows);
     }
   }
   return "";
@@ -197,8 +187,7 @@ std::string table_problem(const SnapshotTable& table, std::size_t& rows) {
 }  // namespace
 
 struct OutputFile::Impl {
-  Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file, std::string csv_file,
-       const RunMetadata& meta);
+  Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file, std::string csv_file, const RunMetadata& meta);
 
   void require_open(const char* call) const {
     if (closed) throw std::logic_error(std::string("OutputFile::") + call + " after close()");
@@ -210,9 +199,8 @@ struct OutputFile::Impl {
   void flush_timeseries();
   // Creates dataset `name` of shape (total[, components]) in `group` and writes this rank's
   // `rows` rows at row `offset`, collectively. Returns the open dataset.
-  H5Id write_column(hid_t group, const std::string& name, const void* data, int components,
-                    hsize_t offset, hsize_t rows, hsize_t total, hid_t file_type,
-                    hid_t memory_type);
+  H5Id write_column(hid_t group, const std::string& name, const void* data, int components, hsize_t offset,
+                    hsize_t rows, hsize_t total, hid_t file_type, hid_t memory_type);
   void write_xdmf();
   void close();
 
@@ -226,10 +214,10 @@ struct OutputFile::Impl {
   H5Id snapshots_group;
 
   bool timeseries_defined = false;
-  std::vector<H5Id> timeseries;                    // one dataset per column
-  std::vector<std::vector<double>> pending;        // pending[c]: buffered rows of column c
+  std::vector<H5Id> timeseries;              // one dataset per column
+  std::vector<std::vector<double>> pending;  // pending[c]: buffered rows of column c
   std::size_t pending_rows = 0;
-  hsize_t written_rows = 0;                        // rows already in the datasets
+  hsize_t written_rows = 0;  // rows already in the datasets
 
   std::map<std::string, std::int64_t> snapshot_counts;  // entity → snapshots written
 
@@ -242,8 +230,8 @@ struct OutputFile::Impl {
   bool closed = false;
 };
 
-OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file,
-                       std::string csv_file, const RunMetadata& meta_in)
+OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file, std::string csv_file,
+                       const RunMetadata& meta_in)
     : comm(comm_in),
       xdmf_path(std::move(xdmf_file)),
       csv_path(std::move(csv_file)),
@@ -258,16 +246,14 @@ OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xd
   GEOSPAR_H5(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18));
   GEOSPAR_H5(H5Pset_all_coll_metadata_ops(access.get(), true));
   GEOSPAR_H5(H5Pset_coll_metadata_write(access.get(), true));
-  file = H5Id{GEOSPAR_H5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get())),
-              H5Fclose};
+  file = H5Id{GEOSPAR_H5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get())), H5Fclose};
 
   transfer = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_XFER)), H5Pclose};
   GEOSPAR_H5(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE));
   contiguous = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
   GEOSPAR_H5(H5Pset_fill_time(contiguous.get(), H5D_FILL_TIME_NEVER));
   ordered = H5Id{GEOSPAR_H5(H5Pcreate(H5P_GROUP_CREATE)), H5Pclose};
-  GEOSPAR_H5(H5Pset_link_creation_order(ordered.get(),
-                                        H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED));
+  GEOSPAR_H5(H5Pset_link_creation_order(ordered.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED));
 
   const hid_t root = file.get();
   write_string_attribute(root, "deck_path", meta.deck_path);
@@ -281,28 +267,24 @@ OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xd
   for (const auto& [key, value] : meta.extra) write_string_attribute(root, key, value);
 
   {  // /deck/resolved: one string, written by rank 0 inside a collective write
-    H5Id deck{GEOSPAR_H5(H5Gcreate2(root, "deck", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
-              H5Gclose};
+    H5Id deck{GEOSPAR_H5(H5Gcreate2(root, "deck", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)), H5Gclose};
     H5Id type = string_type(meta.resolved_deck.size());
     H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
-    H5Id dataset{GEOSPAR_H5(H5Dcreate2(deck.get(), "resolved", type.get(), space.get(),
-                                       H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
-                 H5Dclose};
+    H5Id dataset{
+        GEOSPAR_H5(H5Dcreate2(deck.get(), "resolved", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
+        H5Dclose};
     H5Id memory_space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
     if (rank != 0) {
       GEOSPAR_H5(H5Sselect_none(space.get()));
       GEOSPAR_H5(H5Sselect_none(memory_space.get()));
     }
-    GEOSPAR_H5(H5Dwrite(dataset.get(), type.get(), memory_space.get(), space.get(),
-                        transfer.get(), meta.resolved_deck.c_str()));
+    GEOSPAR_H5(H5Dwrite(dataset.get(), type.get(), memory_space.get(), space.get(), transfer.get(),
+                        meta.resolved_deck.c_str()));
   }
 
-  timeseries_group = H5Id{
-      GEOSPAR_H5(H5Gcreate2(root, "timeseries", H5P_DEFAULT, ordered.get(), H5P_DEFAULT)),
-      H5Gclose};
-  snapshots_group = H5Id{
-      GEOSPAR_H5(H5Gcreate2(root, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
-      H5Gclose};
+  timeseries_group =
+      H5Id{GEOSPAR_H5(H5Gcreate2(root, "timeseries", H5P_DEFAULT, ordered.get(), H5P_DEFAULT)), H5Gclose};
+  snapshots_group = H5Id{GEOSPAR_H5(H5Gcreate2(root, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)), H5Gclose};
 }
 
 void OutputFile::Impl::flush_timeseries() {
@@ -315,14 +297,13 @@ void OutputFile::Impl::flush_timeseries() {
     H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
     H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
     if (rank == 0) {
-      GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &written_rows, nullptr,
-                                     &rows, nullptr));
+      GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &written_rows, nullptr, &rows, nullptr));
     } else {
       GEOSPAR_H5(H5Sselect_none(file_space.get()));
       GEOSPAR_H5(H5Sselect_none(memory_space.get()));
     }
-    GEOSPAR_H5(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
-                        transfer.get(), pending[c].data()));
+    GEOSPAR_H5(
+        H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), transfer.get(), pending[c].data()));
   }
   written_rows = new_size;
   if (rank == 0 && csv.is_open()) {
@@ -337,16 +318,15 @@ void OutputFile::Impl::flush_timeseries() {
   pending_rows = 0;
 }
 
-H5Id OutputFile::Impl::write_column(hid_t group, const std::string& name, const void* data,
-                                    int components, hsize_t offset, hsize_t rows, hsize_t total,
-                                    hid_t file_type, hid_t memory_type) {
+H5Id OutputFile::Impl::write_column(hid_t group, const std::string& name, const void* data, int components,
+                                    hsize_t offset, hsize_t rows, hsize_t total, hid_t file_type, hid_t memory_type) {
   const int dims = components == 1 ? 1 : 2;
   const std::array<hsize_t, 2> total_shape{total, static_cast<hsize_t>(components)};
   const std::array<hsize_t, 2> local_shape{rows, static_cast<hsize_t>(components)};
   const std::array<hsize_t, 2> start{offset, 0};
   H5Id file_space{GEOSPAR_H5(H5Screate_simple(dims, total_shape.data(), nullptr)), H5Sclose};
-  H5Id dataset{GEOSPAR_H5(H5Dcreate2(group, name.c_str(), file_type, file_space.get(),
-                                     H5P_DEFAULT, contiguous.get(), H5P_DEFAULT)),
+  H5Id dataset{GEOSPAR_H5(H5Dcreate2(group, name.c_str(), file_type, file_space.get(), H5P_DEFAULT, contiguous.get(),
+                                     H5P_DEFAULT)),
                H5Dclose};
   if (total == 0) return dataset;  // nothing to write, and no storage to write to
   H5Id memory_space{GEOSPAR_H5(H5Screate_simple(dims, local_shape.data(), nullptr)), H5Sclose};
@@ -354,12 +334,12 @@ H5Id OutputFile::Impl::write_column(hid_t group, const std::string& name, const 
     GEOSPAR_H5(H5Sselect_none(file_space.get()));
     GEOSPAR_H5(H5Sselect_none(memory_space.get()));
   } else {
-    GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                   local_shape.data(), nullptr));
+    GEOSPAR_H5(
+        H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, local_shape.data(), nullptr));
   }
   const std::int64_t placeholder = 0;  // an empty span may have no data pointer
-  GEOSPAR_H5(H5Dwrite(dataset.get(), memory_type, memory_space.get(), file_space.get(),
-                      transfer.get(), data != nullptr ? data : &placeholder));
+  GEOSPAR_H5(H5Dwrite(dataset.get(), memory_type, memory_space.get(), file_space.get(), transfer.get(),
+                      data != nullptr ? data : &placeholder));
   return dataset;
 }
 
@@ -401,8 +381,7 @@ void OutputFile::Impl::close() {
   }
 }
 
-OutputFile::OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta)
-    : impl_(nullptr), path_(path) {
+OutputFile::OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta) : impl_(nullptr), path_(path) {
   auto impl = std::make_unique<Impl>(comm, path, xdmf_path(), csv_path(), meta);
   impl_ = impl.release();
 }
@@ -418,21 +397,20 @@ OutputFile::~OutputFile() {
   delete impl_;
 }
 
-void OutputFile::define_timeseries(const std::vector<std::string>& names,
-                                   const std::vector<std::string>& units) {
+void OutputFile::define_timeseries(const std::vector<std::string>& names, const std::vector<std::string>& units) {
   Impl& m = *impl_;
   m.require_open("define_timeseries");
   if (m.timeseries_defined) throw std::logic_error("OutputFile::define_timeseries called twice");
   if (names.empty() || names.size() != units.size()) {
-    throw std::invalid_argument("define_timeseries: needs one unit per name and at least one "
-                                "column; got " + std::to_string(names.size()) + " names and " +
-                                std::to_string(units.size()) + " units");
+    throw std::invalid_argument(
+        "define_timeseries: needs one unit per name and at least one "
+        "column; got " +
+        std::to_string(names.size()) + " names and " + std::to_string(units.size()) + " units");
   }
   for (std::size_t c = 0; c < names.size(); ++c) {
-    if (!valid_name(names[c]) || std::find(names.begin(), names.begin() + static_cast<long>(c),
-                                           names[c]) != names.begin() + static_cast<long>(c)) {
-      throw std::invalid_argument("define_timeseries: column name '" + names[c] +
-                                  "' is invalid or repeated");
+    if (!valid_name(names[c]) || std::find(names.begin(), names.begin() + static_cast<long>(c), names[c]) !=
+                                     names.begin() + static_cast<long>(c)) {
+      throw std::invalid_argument("define_timeseries: column name '" + names[c] + "' is invalid or repeated");
     }
   }
 
@@ -440,19 +418,18 @@ void OutputFile::define_timeseries(const std::vector<std::string>& names,
   const hsize_t unlimited = H5S_UNLIMITED;
   H5Id space{GEOSPAR_H5(H5Screate_simple(1, &empty, &unlimited)), H5Sclose};
   H5Id creation{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
-  GEOSPAR_H5(H5Pset_chunk(creation.get(), 1, &kTimeseriesChunkRows));
+  GEOSPAR_H5(H5Pset_chunk(creation.get(), 1, &timeseries_chunk_rows));
   GEOSPAR_H5(H5Pset_fill_time(creation.get(), H5D_FILL_TIME_NEVER));
   m.timeseries.reserve(names.size());
   for (std::size_t c = 0; c < names.size(); ++c) {
-    H5Id dataset{GEOSPAR_H5(H5Dcreate2(m.timeseries_group.get(), names[c].c_str(),
-                                       H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, creation.get(),
-                                       H5P_DEFAULT)),
+    H5Id dataset{GEOSPAR_H5(H5Dcreate2(m.timeseries_group.get(), names[c].c_str(), H5T_IEEE_F64LE, space.get(),
+                                       H5P_DEFAULT, creation.get(), H5P_DEFAULT)),
                  H5Dclose};
     write_string_attribute(dataset.get(), "unit", units[c]);
     m.timeseries.push_back(std::move(dataset));
   }
   m.pending.assign(names.size(), {});
-  for (std::vector<double>& column : m.pending) column.reserve(kTimeseriesBlockRows);
+  for (std::vector<double>& column : m.pending) column.reserve(timeseries_block_rows);
   m.timeseries_defined = true;
 
   if (m.rank == 0) {
@@ -472,11 +449,11 @@ void OutputFile::append_timeseries(std::span<const double> values) {
     throw std::logic_error("OutputFile::append_timeseries before define_timeseries");
   }
   if (values.size() != m.pending.size()) {
-    throw std::invalid_argument("append_timeseries: " + std::to_string(values.size()) +
-                                " values for " + std::to_string(m.pending.size()) + " columns");
+    throw std::invalid_argument("append_timeseries: " + std::to_string(values.size()) + " values for " +
+                                std::to_string(m.pending.size()) + " columns");
   }
   for (std::size_t c = 0; c < values.size(); ++c) m.pending[c].push_back(values[c]);
-  if (++m.pending_rows == kTimeseriesBlockRows) m.flush_timeseries();
+  if (++m.pending_rows == timeseries_block_rows) m.flush_timeseries();
 }
 
 void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTable& table) {
@@ -489,17 +466,17 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   const std::string problem = table_problem(table, local_rows);
   const unsigned long long hash = schema_hash(table);
   std::array<unsigned long long, 3> agreement{problem.empty() ? 0ULL : 1ULL, hash, ~hash};
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, agreement.data(), 3, MPI_UNSIGNED_LONG_LONG, MPI_MAX,
-                            m.comm));
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, agreement.data(), 3, MPI_UNSIGNED_LONG_LONG, MPI_MAX, m.comm));
   if (agreement[0] != 0) {
-    throw std::invalid_argument("write_snapshot: " +
-                                (problem.empty() ? "the table of entity '" + table.entity +
-                                                       "' is invalid on another rank"
-                                                 : problem));
+    throw std::invalid_argument(
+        "write_snapshot: " +
+        (problem.empty() ? "the table of entity '" + table.entity + "' is invalid on another rank" : problem));
   }
   if (agreement[1] != ~agreement[2]) {
-    throw std::invalid_argument("write_snapshot: ranks passed different columns (names, "
-                                "components or units) for entity '" + table.entity + "'");
+    throw std::invalid_argument(
+        "write_snapshot: ranks passed different columns (names, "
+        "components or units) for entity '" +
+        table.entity + "'");
   }
 
   m.flush_timeseries();  // the file is then consistent up to this snapshot
@@ -514,15 +491,13 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   const auto counted = m.snapshot_counts.find(table.entity);
   const std::int64_t index = counted == m.snapshot_counts.end() ? 0 : counted->second;
   const hid_t snapshots = m.snapshots_group.get();
-  H5Id entity_group{
-      index == 0 ? GEOSPAR_H5(H5Gcreate2(snapshots, table.entity.c_str(), H5P_DEFAULT,
-                                         H5P_DEFAULT, H5P_DEFAULT))
-                 : GEOSPAR_H5(H5Gopen2(snapshots, table.entity.c_str(), H5P_DEFAULT)),
-      H5Gclose};
+  H5Id entity_group{index == 0
+                        ? GEOSPAR_H5(H5Gcreate2(snapshots, table.entity.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT))
+                        : GEOSPAR_H5(H5Gopen2(snapshots, table.entity.c_str(), H5P_DEFAULT)),
+                    H5Gclose};
   char index_name[24];
   std::snprintf(index_name, sizeof index_name, "%06lld", static_cast<long long>(index));
-  H5Id group{GEOSPAR_H5(H5Gcreate2(entity_group.get(), index_name, H5P_DEFAULT, m.ordered.get(),
-                                   H5P_DEFAULT)),
+  H5Id group{GEOSPAR_H5(H5Gcreate2(entity_group.get(), index_name, H5P_DEFAULT, m.ordered.get(), H5P_DEFAULT)),
              H5Gclose};
   write_scalar_attribute(group.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, step);
   write_scalar_attribute(group.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, time);
@@ -531,14 +506,13 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   const auto h_rows = static_cast<hsize_t>(rows);
   const auto h_total = static_cast<hsize_t>(total);
   for (const RealColumn& column : table.real) {
-    H5Id dataset = m.write_column(group.get(), column.name, column.values.data(),
-                                  column.components, h_offset, h_rows, h_total, H5T_IEEE_F64LE,
-                                  H5T_NATIVE_DOUBLE);
+    H5Id dataset = m.write_column(group.get(), column.name, column.values.data(), column.components, h_offset, h_rows,
+                                  h_total, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
     write_string_attribute(dataset.get(), "unit", column.unit);
   }
   for (const IntColumn& column : table.integer) {
-    m.write_column(group.get(), column.name, column.values.data(), 1, h_offset, h_rows, h_total,
-                   H5T_STD_I64LE, H5T_NATIVE_INT64);
+    m.write_column(group.get(), column.name, column.values.data(), 1, h_offset, h_rows, h_total, H5T_STD_I64LE,
+                   H5T_NATIVE_INT64);
   }
   group.close("H5Gclose(snapshot group)");
   entity_group.close("H5Gclose(entity group)");
@@ -565,12 +539,8 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
 
 void OutputFile::close() { impl_->close(); }
 
-std::string OutputFile::xdmf_path() const {
-  return std::filesystem::path(path_).replace_extension(".xdmf").string();
-}
+std::string OutputFile::xdmf_path() const { return std::filesystem::path(path_).replace_extension(".xdmf").string(); }
 
-std::string OutputFile::csv_path() const {
-  return std::filesystem::path(path_).replace_extension(".csv").string();
-}
+std::string OutputFile::csv_path() const { return std::filesystem::path(path_).replace_extension(".csv").string(); }
 
 }  // namespace geospar::io

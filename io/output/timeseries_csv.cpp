@@ -24,8 +24,7 @@ std::string csv_field(const std::string& text) {
 
 void TimeseriesCsv::check(bool ok, const char* what) const {
   if (!ok) {
-    throw std::runtime_error("time-series CSV " + path_ + ": " + what + " failed: " +
-                             std::strerror(errno));
+    throw std::runtime_error("time-series CSV " + path_ + ": " + what + " failed: " + std::strerror(errno));
   }
 }
 
@@ -48,8 +47,7 @@ void TimeseriesCsv::append(const std::vector<std::vector<double>>& columns, std:
   if (!file_) return;
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      check(std::fprintf(file_.get(), c == 0 ? "%.17g" : ",%.17g", columns[c][r]) >= 0,
-            "writing a row");
+      check(std::fprintf(file_.get(), c == 0 ? "%.17g" : ",%.17g", columns[c][r]) >= 0, "writing a row");
     }
     check(std::fputc('\n', file_.get()) != EOF, "writing a row");
   }

@@ -13,8 +13,7 @@ class TimeseriesCsv {
  public:
   // Creates (truncates) `path` and writes the header line `name[unit],...` (a column with an
   // empty unit is headed by its name alone). Throws std::runtime_error on I/O failure.
-  void open(const std::string& path, const std::vector<std::string>& names,
-            const std::vector<std::string>& units);
+  void open(const std::string& path, const std::vector<std::string>& names, const std::vector<std::string>& units);
   // Appends `rows` lines; columns[c][r] is column c of row r, printed with 17 significant
   // digits (round-trips a double). Flushes, so the file is complete up to here.
   // Throws std::runtime_error on I/O failure.

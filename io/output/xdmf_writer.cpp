@@ -16,12 +16,23 @@ std::string xml_escape(const std::string& text) {
   escaped.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&apos;";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -34,8 +45,7 @@ std::string format_double(double value) {
 }
 
 std::string dimensions(std::int64_t rows, int components) {
-  return components == 1 ? std::to_string(rows)
-                         : std::to_string(rows) + " " + std::to_string(components);
+  return components == 1 ? std::to_string(rows) : std::to_string(rows) + " " + std::to_string(components);
 }
 
 std::string number_type(bool integer) {
@@ -46,14 +56,14 @@ std::string number_type(bool integer) {
 std::string hdf_item(const std::string& h5_name, const std::string& dataset, std::int64_t rows,
                      const XdmfColumn& column, const std::string& indent) {
   return indent + "<DataItem Dimensions=\"" + dimensions(rows, column.components) + "\" " +
-         number_type(column.integer) + " Format=\"HDF\">" + xml_escape(h5_name) + ":" +
-         xml_escape(dataset) + "</DataItem>\n";
+         number_type(column.integer) + " Format=\"HDF\">" + xml_escape(h5_name) + ":" + xml_escape(dataset) +
+         "</DataItem>\n";
 }
 
 std::string attribute_type(int components) {
   if (components == 1) return "Scalar";
   if (components == 2) return "Vector";  // 2-D vector: the XDMF Reader appends z = 0
-  return "Matrix";                        // (rows, components) as it is
+  return "Matrix";                       // (rows, components) as it is
 }
 
 }  // namespace
@@ -67,11 +77,10 @@ void XdmfWriter::add(const XdmfSnapshot& s) {
   grid += ind + "<Grid Name=\"" + xml_escape(s.entity + "_" + index) + "\" GridType=\"Uniform\">\n";
   grid += ind + "  <Time Value=\"" + format_double(s.time) + "\"/>\n";
   grid += ind + "  <Information Name=\"step\" Value=\"" + std::to_string(s.step) + "\"/>\n";
-  grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" +
-          std::to_string(s.rows) + "\" NodesPerElement=\"1\"/>\n";
+  grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(s.rows) +
+          "\" NodesPerElement=\"1\"/>\n";
   grid += ind + "  <Geometry GeometryType=\"XY\">\n";
-  grid += hdf_item(h5_name_, base + s.position_column, s.rows, XdmfColumn{s.position_column, 2, false},
-                   ind + "    ");
+  grid += hdf_item(h5_name_, base + s.position_column, s.rows, XdmfColumn{s.position_column, 2, false}, ind + "    ");
   grid += ind + "  </Geometry>\n";
   for (const XdmfColumn& column : s.columns) {
     if (column.name == s.position_column) continue;
@@ -99,8 +108,8 @@ void XdmfWriter::write(const std::string& xdmf_path) const {
   text += "<Xdmf Version=\"3.0\">\n";
   text += "  <Domain>\n";
   for (std::size_t e = 0; e < entities_.size(); ++e) {
-    text += "    <Grid Name=\"" + xml_escape(entities_[e]) +
-            "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    text +=
+        "    <Grid Name=\"" + xml_escape(entities_[e]) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const std::string& grid : grids_[e]) text += grid;
     text += "    </Grid>\n";
   }

@@ -10,15 +10,15 @@ namespace geospar::io {
 
 // One dataset of a snapshot group, as the XDMF needs to describe it.
 struct XdmfColumn {
-  std::string name;     // dataset name inside the snapshot group
-  int components = 1;   // 1: shape (rows); otherwise shape (rows, components)
-  bool integer = false; // int64 if true, else double
+  std::string name;      // dataset name inside the snapshot group
+  int components = 1;    // 1: shape (rows); otherwise shape (rows, components)
+  bool integer = false;  // int64 if true, else double
 };
 
 // One snapshot of one entity: the group /snapshots/<entity>/<index> and its datasets.
 struct XdmfSnapshot {
-  std::string entity;           // "discs", "nodes", ...
-  std::string group;            // absolute HDF5 path of the snapshot group
+  std::string entity;  // "discs", "nodes", ...
+  std::string group;   // absolute HDF5 path of the snapshot group
   std::int64_t step = 0;
   double time = 0.0;            // s
   std::int64_t rows = 0;        // total rows over all ranks
@@ -55,7 +55,7 @@ class XdmfWriter {
 
  private:
   std::string h5_name_;
-  std::vector<std::string> entities_;          // first-seen order
+  std::vector<std::string> entities_;            // first-seen order
   std::vector<std::vector<std::string>> grids_;  // grids_[e]: rendered grids of entities_[e]
 };
 

@@ -1,7 +1,7 @@
 // OutputFile at 1 and 2 ranks: written collectively, then reread serially on rank 0 and
 // compared value by value (attributes, time series, snapshots by gid, XDMF and CSV text).
-#include <catch2/catch.hpp>
 #include <mpi.h>
+#include <catch2/catch.hpp>
 
 #include "io/output/h5_check.hpp"
 #include "io/output/output_file.hpp"
@@ -46,8 +46,7 @@ std::string test_path(const std::string& tag) {
     const char* keep_dir = std::getenv("GEOSPAR_TEST_OUTPUT_DIR");
     const std::filesystem::path dir =
         keep_dir != nullptr ? std::filesystem::path(keep_dir) : std::filesystem::temp_directory_path();
-    path = (dir / ("geospar_" + tag + "_r" + std::to_string(comm_size()) + "_" +
-                   std::to_string(::getpid()) + ".h5"))
+    path = (dir / ("geospar_" + tag + "_r" + std::to_string(comm_size()) + "_" + std::to_string(::getpid()) + ".h5"))
                .string();
   }
   unsigned long size = path.size();
@@ -131,8 +130,7 @@ std::string read_string_dataset(hid_t file, const std::string& path) {
 
 // Whole dataset, with its shape in `shape`.
 template <class T>
-std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t type,
-                            std::vector<hsize_t>& shape) {
+std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t type, std::vector<hsize_t>& shape) {
   H5Id dataset{GEOSPAR_H5(H5Dopen2(file, path.c_str(), H5P_DEFAULT)), H5Dclose};
   H5Id space{GEOSPAR_H5(H5Dget_space(dataset.get())), H5Sclose};
   const int dims = GEOSPAR_H5(H5Sget_simple_extent_ndims(space.get()));
@@ -216,7 +214,7 @@ RunMetadata test_metadata() {
   RunMetadata meta;
   meta.deck_path = "decks/biaxial.toml";
   std::string deck = "[run]\nkind = \"biaxial\"\n";
-  for (int i = 0; deck.size() < 100 * 1024; ++i) deck += "value_" + std::to_string(i) + " = 1.5\n";
+  for (int i = 0; deck.size() < std::size_t{100} * 1024; ++i) deck += "value_" + std::to_string(i) + " = 1.5\n";
   meta.resolved_deck = deck;  // beyond the 64 KiB of a compact attribute
   meta.command_line = "geospar biaxial decks/biaxial.toml";
   meta.kind = "biaxial";
@@ -254,9 +252,7 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
   CHECK(out.csv_path().ends_with(".csv"));
 
   out.define_timeseries({"time", "kinetic_energy", "ratio"}, {"s", "J", ""});
-  const auto row = [](int i) {
-    return std::vector<double>{0.1 * i, 1e3 + 0.3 * i, 1.0 / (i + 3)};
-  };
+  const auto row = [](int i) { return std::vector<double>{0.1 * i, 1e3 + 0.3 * i, 1.0 / (i + 3)}; };
   for (int i = 0; i < 3; ++i) out.append_timeseries(row(i));
 
   const DiscRows first(rank, 0);
@@ -304,8 +300,7 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
     const std::vector<std::string> units{"s", "J", ""};
     for (std::size_t c = 0; c < names.size(); ++c) {
       std::vector<hsize_t> shape;
-      const auto values =
-          read_dataset<double>(f, "/timeseries/" + names[c], H5T_NATIVE_DOUBLE, shape);
+      const auto values = read_dataset<double>(f, "/timeseries/" + names[c], H5T_NATIVE_DOUBLE, shape);
       REQUIRE(shape == std::vector<hsize_t>{3});
       for (int i = 0; i < 3; ++i) CHECK(values[static_cast<std::size_t>(i)] == row(i)[c]);
       CHECK(read_string_attribute(f, "/timeseries/" + names[c], "unit") == units[c]);
@@ -317,49 +312,43 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
       const std::string group = s == 0 ? "/snapshots/discs/000000" : "/snapshots/discs/000001";
       const DiscRows expected = expected_rows(s);
       const auto rows = static_cast<hsize_t>(expected.gid.size());
-      CHECK(read_scalar_attribute<std::int64_t>(f, group, "step", H5T_NATIVE_INT64) ==
-            (s == 0 ? 10 : 20));
-      CHECK(read_scalar_attribute<double>(f, group, "time", H5T_NATIVE_DOUBLE) ==
-            (s == 0 ? 0.5 : 1.25));
+      CHECK(read_scalar_attribute<std::int64_t>(f, group, "step", H5T_NATIVE_INT64) == (s == 0 ? 10 : 20));
+      CHECK(read_scalar_attribute<double>(f, group, "time", H5T_NATIVE_DOUBLE) == (s == 0 ? 0.5 : 1.25));
       std::vector<hsize_t> shape;
-      CHECK(read_dataset<double>(f, group + "/position", H5T_NATIVE_DOUBLE, shape) ==
-            expected.position);
+      CHECK(read_dataset<double>(f, group + "/position", H5T_NATIVE_DOUBLE, shape) == expected.position);
       CHECK(shape == std::vector<hsize_t>{rows, 2});
-      CHECK(read_dataset<double>(f, group + "/velocity", H5T_NATIVE_DOUBLE, shape) ==
-            expected.velocity);
+      CHECK(read_dataset<double>(f, group + "/velocity", H5T_NATIVE_DOUBLE, shape) == expected.velocity);
       CHECK(shape == std::vector<hsize_t>{rows, 2});
-      CHECK(read_dataset<double>(f, group + "/radius", H5T_NATIVE_DOUBLE, shape) ==
-            expected.radius);
+      CHECK(read_dataset<double>(f, group + "/radius", H5T_NATIVE_DOUBLE, shape) == expected.radius);
       CHECK(shape == std::vector<hsize_t>{rows});
-      CHECK(read_dataset<double>(f, group + "/stress", H5T_NATIVE_DOUBLE, shape) ==
-            expected.stress);
+      CHECK(read_dataset<double>(f, group + "/stress", H5T_NATIVE_DOUBLE, shape) == expected.stress);
       CHECK(shape == std::vector<hsize_t>{rows, 3});
-      CHECK(read_dataset<std::int64_t>(f, group + "/gid", H5T_NATIVE_INT64, shape) ==
-            expected.gid);
+      CHECK(read_dataset<std::int64_t>(f, group + "/gid", H5T_NATIVE_INT64, shape) == expected.gid);
       CHECK(shape == std::vector<hsize_t>{rows});
-      CHECK(read_dataset<std::int64_t>(f, group + "/body", H5T_NATIVE_INT64, shape) ==
-            expected.body);
+      CHECK(read_dataset<std::int64_t>(f, group + "/body", H5T_NATIVE_INT64, shape) == expected.body);
       CHECK(read_string_attribute(f, group + "/position", "unit") == "m");
       CHECK(read_string_attribute(f, group + "/velocity", "unit") == "m/s");
     }
     std::vector<hsize_t> shape;
     std::vector<std::int64_t> node_gids;
+    node_gids.reserve(static_cast<std::size_t>(comm_size()));
     for (int r = 0; r < comm_size(); ++r) node_gids.push_back(5000 + r);
-    CHECK(read_dataset<std::int64_t>(f, "/snapshots/nodes/000000/gid", H5T_NATIVE_INT64, shape) ==
-          node_gids);
+    CHECK(read_dataset<std::int64_t>(f, "/snapshots/nodes/000000/gid", H5T_NATIVE_INT64, shape) == node_gids);
   }
 
   {  // XDMF names every snapshot dataset, relative to the file, with the row counts
     const std::string xdmf = read_text(out.xdmf_path());
     CHECK(xdmf.find("CollectionType=\"Temporal\"") != std::string::npos);
-    CHECK(xdmf.find(std::filesystem::path(out.path()).parent_path().string() + "/") ==
-          std::string::npos);
+    CHECK(xdmf.find(std::filesystem::path(out.path()).parent_path().string() + "/") == std::string::npos);
     int snapshot_datasets = 0;
     for (const std::string& path : dataset_paths(f)) {
       if (!path.starts_with("/snapshots/")) continue;
       ++snapshot_datasets;
       INFO(path);
-      CHECK(xdmf.find(">" + h5_name + ":" + path + "<") != std::string::npos);
+      std::string reference = ">" + h5_name;
+      reference += ":" + path;
+      reference += "<";
+      CHECK(xdmf.find(reference) != std::string::npos);
     }
     CHECK(snapshot_datasets == 2 * 6 + 2);
     CHECK(occurrences(xdmf, "<Grid Name=\"discs_") == 2);
@@ -368,10 +357,8 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
       const std::string grid = grid_text(xdmf, s == 0 ? "discs_000000" : "discs_000001");
       const std::string rows = std::to_string(expected_rows(s).gid.size());
       REQUIRE(!grid.empty());
-      CHECK(grid.find("<Time Value=\"" + std::string(s == 0 ? "0.5" : "1.25") + "\"/>") !=
-            std::string::npos);
-      CHECK(grid.find("TopologyType=\"Polyvertex\" NumberOfElements=\"" + rows + "\"") !=
-            std::string::npos);
+      CHECK(grid.find("<Time Value=\"" + std::string(s == 0 ? "0.5" : "1.25") + "\"/>") != std::string::npos);
+      CHECK(grid.find("TopologyType=\"Polyvertex\" NumberOfElements=\"" + rows + "\"") != std::string::npos);
       CHECK(grid.find("GeometryType=\"XY\"") != std::string::npos);
       CHECK(grid.find("Dimensions=\"" + rows + " 2\"") != std::string::npos);
       CHECK(grid.find("Dimensions=\"" + rows + "\"") != std::string::npos);
@@ -385,8 +372,7 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
       CHECK(grid.find("<Attribute Name=\"position") == std::string::npos);
     }
     const std::string node_grid = grid_text(xdmf, "nodes_000000");
-    CHECK(node_grid.find("NumberOfElements=\"" + std::to_string(comm_size()) + "\"") !=
-          std::string::npos);
+    CHECK(node_grid.find("NumberOfElements=\"" + std::to_string(comm_size()) + "\"") != std::string::npos);
   }
 
   {  // CSV holds the header with units and every row
@@ -404,16 +390,17 @@ TEST_CASE("OutputFile flushes the time series in blocks and at close", "[io][mpi
   const int rank = comm_rank();
   OutputFile out(MPI_COMM_WORLD, test_path("blocks"), RunMetadata{});
   out.define_timeseries({"step", "energy"}, {"1", "J"});
-  const int rows = 700;  // two full blocks of 256 and a partial one
+  const int rows = 700;  // full blocks of 256, early flushes by snapshots, the rest at close
   for (int i = 0; i < rows; ++i) {
     out.append_timeseries(std::vector<double>{static_cast<double>(i), 0.5 * i * i});
     if (i == 300) {  // a snapshot in between also flushes the buffered rows
       const DiscRows discs(rank, 0);
       out.write_snapshot(i, 1.0, discs.table());
     }
+    if (i == 600) {  // no rank owns a row: zero-length datasets; rows 601.. wait for close
+      out.write_snapshot(i, 2.0, DiscRows().table());
+    }
   }
-  SnapshotTable empty = DiscRows().table();  // no rank owns a row: zero-length datasets
-  out.write_snapshot(rows, 2.0, empty);
   out.close();
   out.close();  // a second close does nothing
   CHECK_THROWS_AS(out.append_timeseries(std::vector<double>{1.0, 2.0}), std::logic_error);
@@ -424,8 +411,7 @@ TEST_CASE("OutputFile flushes the time series in blocks and at close", "[io][mpi
     std::vector<hsize_t> shape;
     const auto step = read_dataset<double>(file.get(), "/timeseries/step", H5T_NATIVE_DOUBLE, shape);
     REQUIRE(shape == std::vector<hsize_t>{rows});
-    const auto energy =
-        read_dataset<double>(file.get(), "/timeseries/energy", H5T_NATIVE_DOUBLE, shape);
+    const auto energy = read_dataset<double>(file.get(), "/timeseries/energy", H5T_NATIVE_DOUBLE, shape);
     REQUIRE(shape == std::vector<hsize_t>{rows});
     int wrong = 0;
     for (int i = 0; i < rows; ++i) {
@@ -434,9 +420,7 @@ TEST_CASE("OutputFile flushes the time series in blocks and at close", "[io][mpi
     }
     CHECK(wrong == 0);
     CHECK(read_string_attribute(file.get(), "kind") == "");
-    CHECK(read_dataset<double>(file.get(), "/snapshots/discs/000001/velocity", H5T_NATIVE_DOUBLE,
-                               shape)
-              .empty());
+    CHECK(read_dataset<double>(file.get(), "/snapshots/discs/000001/velocity", H5T_NATIVE_DOUBLE, shape).empty());
     CHECK(shape == std::vector<hsize_t>{0, 2});
   }
   const std::string xdmf = read_text(out.xdmf_path());  // the empty snapshot is left out
@@ -473,8 +457,7 @@ TEST_CASE("OutputFile rejects a bad snapshot table on every rank", "[io][mpi]") 
   if (rank != 0) return;
   {
     H5Id file = open_read_only(out.path());
-    CHECK(read_scalar_attribute<std::int64_t>(file.get(), "/snapshots/discs/000000", "step",
-                                              H5T_NATIVE_INT64) == 2);
+    CHECK(read_scalar_attribute<std::int64_t>(file.get(), "/snapshots/discs/000000", "step", H5T_NATIVE_INT64) == 2);
     CHECK(H5Lexists(file.get(), "/snapshots/discs/000001", H5P_DEFAULT) == 0);
   }
   const std::string xdmf = read_text(out.xdmf_path());
