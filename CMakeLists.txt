@@ -52,7 +52,8 @@ if(GEOSPAR_NATIVE)
   target_compile_options(geospar_flags INTERFACE -march=native)
 endif()
 if(GEOSPAR_SANITIZE)
-  target_compile_options(geospar_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(geospar_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                                               -fno-omit-frame-pointer)
   target_link_options(geospar_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -100,7 +99,12 @@ TEST_CASE("a time step above the critical estimate is refused with both numbers"
   const Result r = run("run " + deck.string() + " -o " + out.string() + " --quiet");
   INFO(r.output);
   CHECK(r.status == 2);
-  CHECK(std::regex_search(r.output, std::regex("run.dt = 0.001 s is above the critical time step estimate [0-9.e-]+ s")));
+  const std::string expected = "run.dt = 0.001 s is above the critical time step estimate ";
+  const auto at = r.output.find(expected);
+  REQUIRE(at != std::string::npos);
+  const double estimate = std::stod(r.output.substr(at + expected.size()));  // the second number
+  CHECK(estimate > 0.0);
+  CHECK(estimate < 1.0e-3);
   CHECK_FALSE(fs::exists(out));
 }
 
