@@ -7,9 +7,11 @@
 //   (the peer's dampflag 0), friction 0.5; walls x = 0, x = W, y = 0 with the same
 //   law; gravity 1 along −y; dt = 0.001.
 // Settles S steps, then times K steps: particles × K / wall time = particle-steps/s.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "core/bodies/lattice_fill.hpp"
 #include "core/system/dem_system.hpp"
@@ -71,8 +73,19 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   for (std::int64_t k = 0; k < o.settle; ++k) s.step();
   const auto t1 = std::chrono::steady_clock::now();
   const std::int64_t builds_before = s.list_builds();
-  for (std::int64_t k = 0; k < o.steps; ++k) s.step();
+  // Ten equal segments: the spread shows how noisy the machine was.
+  std::vector<double> segment_rates;
+  const std::int64_t segment = std::max<std::int64_t>(1, o.steps / 10);
+  for (std::int64_t done = 0; done < o.steps;) {
+    const std::int64_t count = std::min(segment, o.steps - done);
+    const auto start = std::chrono::steady_clock::now();
+    for (std::int64_t k = 0; k < count; ++k) s.step();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    segment_rates.push_back(static_cast<double>(s.bodies.size()) * static_cast<double>(count) / seconds);
+    done += count;
+  }
   const auto t2 = std::chrono::steady_clock::now();
+  std::sort(segment_rates.begin(), segment_rates.end());
 
   // ---- report ----
   if (mpi.rank() != 0) return 0;
@@ -83,7 +96,12 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   std::printf("settled %lld steps in %.1f s; timed %lld steps in %.2f s; list builds while timed: %lld\n",
               static_cast<long long>(o.settle), settle_s, static_cast<long long>(o.steps), timed_s,
               static_cast<long long>(s.list_builds() - builds_before));
-  std::printf("kinetic_energy_per_particle=%.4g\n", d.kinetic_energy / static_cast<double>(n));
+  std::printf("segments of %lld steps: particle-steps/s min %.4g median %.4g max %.4g\n",
+              static_cast<long long>(segment), segment_rates.front(), segment_rates[segment_rates.size() / 2],
+              segment_rates.back());
+  std::printf("kinetic_energy_per_particle=%.4g candidate_pairs_per_particle=%.3f\n",
+              d.kinetic_energy / static_cast<double>(n),
+              static_cast<double>(s.disc_pairs().size()) / static_cast<double>(n));
   std::printf("particle_steps_per_s=%.4g contacts_per_particle=%.3f particles=%zu steps=%lld\n", rate,
               d.contacts_per_disc, n, static_cast<long long>(o.steps));
   return 0;

@@ -29,10 +29,10 @@ inline ContactForce linear_contact(const ContactParams& p, const Vec2& n, double
   // Rotate the stored shear force into the current tangent line, keeping its magnitude.
   const double along_n = shear.dot(n);
   if (along_n != 0.0) {
-    const double magnitude = shear.norm();
-    Vec2 projected = shear - along_n * n;
-    const double projected_norm = projected.norm();
-    shear = projected_norm > 0.0 ? Vec2(projected * (magnitude / projected_norm)) : Vec2(Vec2::Zero());
+    const double magnitude2 = shear.squaredNorm();
+    shear -= along_n * n;
+    const double projected2 = shear.squaredNorm();
+    shear *= projected2 > 0.0 ? std::sqrt(magnitude2 / projected2) : 0.0;
   }
   const double vn = v_rel.dot(n);
   const Vec2 vt = v_rel - vn * n;

@@ -10,43 +10,60 @@ namespace geospar::core {
 
 void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, const ContactTable& table, double dt,
                               DiscPairs& pairs) {
+  // Raw pointers: the compiler cannot prove that the output arrays do not alias the
+  // inputs, and would otherwise reload every vector's data pointer each iteration.
+  const std::int32_t* __restrict pa = pairs.a.data();
+  const std::int32_t* __restrict pb = pairs.b.data();
+  const Vec2* __restrict dx = discs.x.data();
+  const double* __restrict dr = discs.radius.data();
+  const std::int32_t* __restrict dbody = discs.body.data();
+  const std::int32_t* __restrict dmat = discs.material.data();
+  const Vec2* __restrict bx = bodies.x.data();
+  const Vec2* __restrict bv = bodies.v.data();
+  const double* __restrict bw = bodies.omega.data();
+  const double* __restrict bm = bodies.mass.data();
+  ContactHistory* __restrict history = pairs.history.data();
+  std::uint8_t* __restrict touching = pairs.touching.data();
+  Vec2* __restrict force = pairs.force.data();
+  double* __restrict torque_a = pairs.torque_a.data();
+  double* __restrict torque_b = pairs.torque_b.data();
+  double* __restrict kn = pairs.kn.data();
   const auto np = static_cast<std::ptrdiff_t>(pairs.size());
 #pragma omp parallel for schedule(static) if (np >= min_parallel_items)
   for (std::ptrdiff_t p = 0; p < np; ++p) {
-    const auto up = static_cast<std::size_t>(p);
-    const auto i = static_cast<std::size_t>(pairs.a[up]);
-    const auto j = static_cast<std::size_t>(pairs.b[up]);
-    const Vec2 d = discs.x[j] - discs.x[i];
-    const double ri = discs.radius[i];
-    const double rsum = ri + discs.radius[j];
+    const std::int32_t i = pa[p];
+    const std::int32_t j = pb[p];
+    const Vec2 d = dx[j] - dx[i];
+    const double ri = dr[i];
+    const double rsum = ri + dr[j];
     const double dist2 = d.squaredNorm();
     if (dist2 >= rsum * rsum) {
-      pairs.touching[up] = 0;
-      pairs.history[up] = ContactHistory{};
-      pairs.force[up] = Vec2::Zero();
-      pairs.torque_a[up] = 0.0;
-      pairs.torque_b[up] = 0.0;
-      pairs.kn[up] = 0.0;
+      touching[p] = 0;
+      history[p] = ContactHistory{};
+      force[p] = Vec2::Zero();
+      torque_a[p] = 0.0;
+      torque_b[p] = 0.0;
+      kn[p] = 0.0;
       continue;
     }
-    const double dist = std::sqrt(dist2);
-    const Vec2 n = d / dist;
-    const double overlap = rsum - dist;
-    const Vec2 xc = discs.x[i] + (ri - 0.5 * overlap) * n;  // contact point: middle of the overlap
-    const auto bi = static_cast<std::size_t>(discs.body[i]);
-    const auto bj = static_cast<std::size_t>(discs.body[j]);
-    const Vec2 arm_i = xc - bodies.x[bi];
-    const Vec2 arm_j = xc - bodies.x[bj];
-    const Vec2 v_rel = (bodies.v[bj] + cross(bodies.omega[bj], arm_j)) - (bodies.v[bi] + cross(bodies.omega[bi], arm_i));
-    const double mi = bodies.mass[bi];
-    const double mj = bodies.mass[bj];
-    const ContactParams& params = table(discs.material[i], discs.material[j]);
-    const ContactForce f = linear_contact(params, n, overlap, v_rel, mi * mj / (mi + mj), dt, pairs.history[up].shear);
-    pairs.touching[up] = 1;
-    pairs.force[up] = f.force;
-    pairs.torque_a[up] = -cross(arm_i, f.force);
-    pairs.torque_b[up] = cross(arm_j, f.force);
-    pairs.kn[up] = params.kn;
+    const double inverse_dist = 1.0 / std::sqrt(dist2);
+    const Vec2 n = d * inverse_dist;
+    const double overlap = rsum - dist2 * inverse_dist;
+    const Vec2 xc = dx[i] + (ri - 0.5 * overlap) * n;  // contact point: middle of the overlap
+    const std::int32_t bi = dbody[i];
+    const std::int32_t bj = dbody[j];
+    const Vec2 arm_i = xc - bx[bi];
+    const Vec2 arm_j = xc - bx[bj];
+    const Vec2 v_rel = (bv[bj] + cross(bw[bj], arm_j)) - (bv[bi] + cross(bw[bi], arm_i));
+    const double mi = bm[bi];
+    const double mj = bm[bj];
+    const ContactParams& params = table(dmat[i], dmat[j]);
+    const ContactForce f = linear_contact(params, n, overlap, v_rel, mi * mj / (mi + mj), dt, history[p].shear);
+    touching[p] = 1;
+    force[p] = f.force;
+    torque_a[p] = -cross(arm_i, f.force);
+    torque_b[p] = cross(arm_j, f.force);
+    kn[p] = params.kn;
   }
 }
 
