@@ -16,6 +16,7 @@
 #include "core/bodies/lattice_fill.hpp"
 #include "core/system/dem_system.hpp"
 #include "drivers/commands.hpp"
+#include "parallel/domain/parallel_system.hpp"
 
 namespace geospar::drivers {
 
@@ -44,7 +45,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   add_wall(1, "left", {0.0, 0.0}, {1.0, 0.0});
   add_wall(2, "right", {width, 0.0}, {-1.0, 0.0});
   add_wall(3, "floor", {0.0, 0.0}, {0.0, 1.0});
-  if (mpi.rank() == 0) {  // bodies live on rank 0 until the domain decomposition (issue #3)
+  {  // every rank builds the whole bed; the decomposition keeps each rank's cells
     core::LatticeFill fill;
     fill.lower = {spacing, spacing};
     fill.upper = {width - 0.6, o.ny * spacing + 0.6};
@@ -61,16 +62,18 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   s.params.dt = 0.001;
 
   // ---- solver ----
-  s.prepare();
-  const double dt_critical = s.critical_time_step();
-  const std::size_t n = s.bodies.size();
+  parallel::ParallelSystem domain(mpi.world(), s, parallel::DecompositionParams{});
+  domain.prepare();
+  const double dt_critical = domain.critical_time_step();
+  const auto n = static_cast<std::size_t>(domain.total_bodies());
   if (mpi.rank() == 0)
-    std::printf("disc bed: %zu discs, %d × %d lattice, dt = %g (critical estimate %.4g), skin %g\n", n, o.nx - 1, o.ny,
-                s.params.dt, dt_critical, o.skin);
+    std::printf("disc bed: %zu discs, %d × %d lattice, dt = %g (critical estimate %.4g), skin %g, %d rank(s)\n", n,
+                o.nx - 1, o.ny, s.params.dt, dt_critical, o.skin, mpi.size());
 
   // ---- run: settle, then time ----
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < o.settle; ++k) s.step();
+  for (std::int64_t k = 0; k < o.settle; ++k) domain.step();
+  MPI_Barrier(mpi.world());
   const auto t1 = std::chrono::steady_clock::now();
   const std::int64_t builds_before = s.list_builds();
   // Ten equal segments: the spread shows how noisy the machine was.
@@ -79,17 +82,19 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   for (std::int64_t done = 0; done < o.steps;) {
     const std::int64_t count = std::min(segment, o.steps - done);
     const auto start = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < count; ++k) s.step();
+    for (std::int64_t k = 0; k < count; ++k) domain.step();
+    MPI_Barrier(mpi.world());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    segment_rates.push_back(static_cast<double>(s.bodies.size()) * static_cast<double>(count) / seconds);
+    segment_rates.push_back(static_cast<double>(n) * static_cast<double>(count) / seconds);
     done += count;
   }
   const auto t2 = std::chrono::steady_clock::now();
   std::sort(segment_rates.begin(), segment_rates.end());
 
   // ---- report ----
+  const core::Diagnostics d = domain.diagnostics();
+  const double imbalance = domain.imbalance();
   if (mpi.rank() != 0) return 0;
-  const core::Diagnostics d = s.diagnostics();
   const double settle_s = std::chrono::duration<double>(t1 - t0).count();
   const double timed_s = std::chrono::duration<double>(t2 - t1).count();
   const double rate = static_cast<double>(n) * static_cast<double>(o.steps) / timed_s;
@@ -99,9 +104,8 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   std::printf("segments of %lld steps: particle-steps/s min %.4g median %.4g max %.4g\n",
               static_cast<long long>(segment), segment_rates.front(), segment_rates[segment_rates.size() / 2],
               segment_rates.back());
-  std::printf("kinetic_energy_per_particle=%.4g candidate_pairs_per_particle=%.3f\n",
-              d.kinetic_energy / static_cast<double>(n),
-              static_cast<double>(s.disc_pairs().size()) / static_cast<double>(n));
+  std::printf("kinetic_energy_per_particle=%.4g load_imbalance=%.3f repartitions=%d\n",
+              d.kinetic_energy / static_cast<double>(n), imbalance, domain.repartitions());
   std::printf("particle_steps_per_s=%.4g contacts_per_particle=%.3f particles=%zu steps=%lld\n", rate,
               d.contacts_per_disc, n, static_cast<long long>(o.steps));
   return 0;

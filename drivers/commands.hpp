@@ -32,4 +32,15 @@ struct DiscBedOptions {
 
 int bench_disc_bed(const DiscBedOptions& options, const parallel::MpiSession& mpi);
 
+struct DiffOptions {
+  std::string a;     // first output file
+  std::string b;     // second output file
+  double tol = 0.0;  // largest accepted |a − b|; 0: bitwise equal
+};
+
+// Rank 0 compares the files (io/diff/h5_diff.hpp) and prints one line per compared item and a
+// summary; every rank returns rank 0's status: 0 within tol, 1 beyond, 2 unreadable or
+// structurally different files.
+int diff_files(const DiffOptions& options, const parallel::MpiSession& mpi);
+
 }  // namespace geospar::drivers

@@ -37,6 +37,13 @@ int main(int argc, char** argv) {
   bed_cmd->add_option("--steps", bed.steps, "Timed steps")->check(CLI::PositiveNumber);
   bed_cmd->add_option("--skin", bed.skin, "Verlet skin")->check(CLI::PositiveNumber);
 
+  geospar::drivers::DiffOptions diff;
+  auto* diff_cmd = app.add_subcommand("diff", "Compare two output files (snapshot rows by gid): exit 0 within --tol");
+  diff_cmd->add_option("a", diff.a, "First HDF5 output file")->required()->check(CLI::ExistingFile);
+  diff_cmd->add_option("b", diff.b, "Second HDF5 output file")->required()->check(CLI::ExistingFile);
+  diff_cmd->add_option("--tol", diff.tol, "Largest accepted |a - b| (default 0: bitwise equal)")
+      ->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,5 +54,6 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
   if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
+  if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
   return 2;
 }

@@ -1,9 +1,10 @@
 // geospar run DECK: read deck → materials and contact table → geometry → solver →
-// run → report. Until the domain decomposition (issue #3) lands, the bodies live on
-// rank 0; other ranks take part in the collective output with no rows.
+// run → report. Every rank reads the same deck and builds the same bodies; the
+// decomposition then keeps on each rank the bodies of its cells.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "core/system/dem_system.hpp"
 #include "drivers/commands.hpp"
@@ -13,6 +14,7 @@
 #include "io/log/progress.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
+#include "parallel/domain/parallel_system.hpp"
 #include "parallel/mpi/errors.hpp"
 
 #ifdef _OPENMP
@@ -44,6 +46,8 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   std::string resolved;
   std::string title;
   double dt_critical = 0.0;
+  parallel::DecompositionParams decomposition;
+  std::unique_ptr<parallel::ParallelSystem> domain;
   try {
     io::Deck deck = io::Deck::from_file(options.deck);
     for (const std::string& s : options.sets) deck.set(s);
@@ -53,10 +57,12 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
     control = io::read_run_control(root);
     // ---- materials and contact table, geometry ----
     io::read_system(root, system);
+    decomposition = io::read_decomposition(root);
     deck.check_all_keys_used();
-    // ---- solver: contacts of the initial state, then the time step ----
-    system.prepare();
-    dt_critical = system.critical_time_step();
+    // ---- solver: decomposition, contacts of the initial state, then the time step ----
+    domain = std::make_unique<parallel::ParallelSystem>(mpi.world(), system, decomposition);
+    domain->prepare();
+    dt_critical = domain->critical_time_step();
     if (control.dt && *control.dt > dt_critical) {
       char msg[256];
       std::snprintf(msg, sizeof msg, "run.dt = %.6g s is above the critical time step estimate %.6g s", *control.dt,
@@ -72,19 +78,16 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
     parallel::report_collective_error(mpi.world(), options.deck + ": " + e.what());
     return 2;
   }
-  if (mpi.rank() != 0) {  // bodies live on rank 0 until issue #3
-    system.bodies.resize(0);
-    system.discs.resize(0);
-    system.prepare();
-  }
   const std::int64_t last_step = options.steps ? *options.steps : control.steps;
   const bool talk = mpi.rank() == 0 && !options.quiet;
+  const std::int64_t bodies = domain->total_bodies();
   if (talk) {
     std::printf("geospar %s (%s), %d rank(s) × %d thread(s)\n", build_info::version, build_info::git_sha, mpi.size(),
                 thread_count());
     if (!title.empty()) std::printf("%s\n", title.c_str());
-    std::printf("%zu bodies, %zu walls; dt = %.4g s (critical estimate %.4g s); %lld steps\n", system.bodies.size(),
-                system.walls.size(), system.params.dt, dt_critical, static_cast<long long>(last_step));
+    std::printf("%lld bodies, %zu walls; dt = %.4g s (critical estimate %.4g s); %lld steps\n",
+                static_cast<long long>(bodies), system.walls.size(), system.params.dt, dt_critical,
+                static_cast<long long>(last_step));
   }
 
   // ---- output ----
@@ -110,7 +113,7 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   io::SystemSnapshot snapshot;
   std::vector<double> row;
   auto record_series = [&] {
-    io::series_row(system, row);
+    io::series_row(system, domain->diagnostics(), row);
     if (!std::isfinite(row[2])) parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
     out.append_timeseries(row);
   };
@@ -121,14 +124,15 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   io::Progress progress(last_step, talk);
   std::int64_t snapshots = 1;
   while (system.step_index() < last_step) {
-    system.step();
+    domain->step();
     const std::int64_t step = system.step_index();
     if (step % control.series_every == 0) record_series();
     if (control.snapshot_every > 0 && step % control.snapshot_every == 0 && step < last_step) {
       out.write_snapshot(step, system.time(), snapshot.discs(system));
       ++snapshots;
     }
-    if (progress.due(step)) progress.print(step, system.time(), "kinetic energy", system.diagnostics().kinetic_energy);
+    // The kinetic energy of the last time-series row: no collective call on rank 0 alone.
+    if (progress.due(step)) progress.print(step, system.time(), "kinetic energy", row[2]);
   }
   if (system.step_index() % control.series_every != 0) record_series();
   out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
@@ -136,7 +140,7 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   out.close();
 
   // ---- report ----
-  const core::Diagnostics d = system.diagnostics();
+  const core::Diagnostics d = domain->diagnostics();
   if (mpi.rank() == 0)
     std::printf("geospar run: steps=%lld time_s=%.6g kinetic_energy_J_per_m=%.6g contacts_per_disc=%.3f "
                 "snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",

@@ -8,4 +8,5 @@ target_link_libraries(geospar_io PUBLIC geospar::parallel tomlplusplus::tomlplus
 
 add_subdirectory(deck)
 add_subdirectory(output)
+add_subdirectory(diff)
 add_subdirectory(log)

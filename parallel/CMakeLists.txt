@@ -6,3 +6,6 @@ target_link_libraries(geospar_parallel PUBLIC geospar::core MPI::MPI_CXX PRIVATE
 
 add_subdirectory(mpi)
 add_subdirectory(reduce)
+add_subdirectory(decomposition)
+add_subdirectory(halo)
+add_subdirectory(domain)

@@ -9,7 +9,7 @@
 namespace geospar::core {
 
 void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, const ContactTable& table, double dt,
-                              DiscPairs& pairs) {
+                              DiscPairs& pairs, std::size_t first, std::size_t last) {
   // Raw pointers: the compiler cannot prove that the output arrays do not alias the
   // inputs, and would otherwise reload every vector's data pointer each iteration.
   const std::int32_t* __restrict pa = pairs.a.data();
@@ -28,9 +28,10 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
   double* __restrict torque_a = pairs.torque_a.data();
   double* __restrict torque_b = pairs.torque_b.data();
   double* __restrict kn = pairs.kn.data();
-  const auto np = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static) if (np >= min_parallel_items)
-  for (std::ptrdiff_t p = 0; p < np; ++p) {
+  const auto begin = static_cast<std::ptrdiff_t>(first);
+  const auto end = static_cast<std::ptrdiff_t>(last);
+#pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items)
+  for (std::ptrdiff_t p = begin; p < end; ++p) {
     const std::int32_t i = pa[p];
     const std::int32_t j = pb[p];
     const Vec2 d = dx[j] - dx[i];

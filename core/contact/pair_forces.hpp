@@ -9,8 +9,9 @@
 
 namespace geospar::core {
 
+// Pairs [first, last) of the list (the interior pairs, or those with a ghost).
 void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, const ContactTable& table, double dt,
-                              DiscPairs& pairs);
+                              DiscPairs& pairs, std::size_t first, std::size_t last);
 
 // Walls have infinite mass: m_eff is the body's mass; their velocity enters v_rel.
 void compute_wall_pair_forces(const BodyStore& bodies, const DiscStore& discs, const WallStore& walls,

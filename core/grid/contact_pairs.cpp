@@ -38,26 +38,32 @@ void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallSto
     return std::pair{discs.gid[static_cast<std::size_t>(wall_pairs.disc[p])],
                      -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid};
   }, old_);
-  std::sort(old_.begin(), old_.end(), [](const Keyed& l, const Keyed& r) {
-    return l.first != r.first ? l.first < r.first : l.second < r.second;
-  });
+  sort_remembered();
 }
 
-void ContactPairBuilder::build(const DiscStore& discs, const WallStore& walls, const CellGrid& grid, double skin,
-                               DiscPairs& pairs, WallPairs& wall_pairs) {
+void ContactPairBuilder::sort_remembered() {
+  std::sort(old_.begin(), old_.end());
+  old_.erase(std::unique(old_.begin(), old_.end(),
+                         [](const KeyedHistory& l, const KeyedHistory& r) { return l.first == r.first && l.second == r.second; }),
+             old_.end());
+}
+
+void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls,
+                               const CellGrid& grid, double skin, DiscPairs& pairs, WallPairs& wall_pairs) {
   // 1. History of a new pair: what remember_touching() saw for its gid pair, or zero.
   auto lookup = [&](std::int64_t first, std::int64_t second) {
-    const auto it = std::lower_bound(old_.begin(), old_.end(), std::pair{first, second},
-                                     [](const Keyed& k, const std::pair<std::int64_t, std::int64_t>& v) {
-                                       return k.first != v.first ? k.first < v.first : k.second < v.second;
-                                     });
+    const auto it = std::lower_bound(old_.begin(), old_.end(), KeyedHistory{first, second, {}});
     return (it != old_.end() && it->first == first && it->second == second) ? it->history : ContactHistory{};
   };
 
-  // 2. Disc pairs from the 3×3 cell stencil, each pair once (the lower index finds it).
+  // 2. Disc pairs from the 3×3 cell stencil, each pair once (the lower index finds it);
+  //    pairs of two owned discs first, then those with a ghost (computed once the
+  //    forward halo has arrived).
   const std::size_t n = discs.size();
   pairs.a.clear();
   pairs.b.clear();
+  ghost_a_.clear();
+  ghost_b_.clear();
   const int nx = grid.nx();
   const int ny = grid.ny();
   for (std::size_t i = 0; i < n; ++i) {
@@ -74,16 +80,20 @@ void ContactPairBuilder::build(const DiscStore& discs, const WallStore& walls, c
         if (x < 0 || x >= nx) continue;
         for (const std::int32_t j : grid.items_in(y * nx + x)) {
           const auto uj = static_cast<std::size_t>(j);
-          if (uj <= i || discs.body[uj] == discs.body[i]) continue;
+          if (uj <= i || discs.body[uj] == discs.body[i] || (i >= owned_discs && uj >= owned_discs)) continue;
           const double reach = ri + discs.radius[uj] + skin;
           if ((discs.x[uj] - xi).squaredNorm() >= reach * reach) continue;
           const bool i_first = discs.gid[i] < discs.gid[uj];
-          pairs.a.push_back(i_first ? static_cast<std::int32_t>(i) : j);
-          pairs.b.push_back(i_first ? j : static_cast<std::int32_t>(i));
+          const bool with_ghost = i >= owned_discs || uj >= owned_discs;
+          (with_ghost ? ghost_a_ : pairs.a).push_back(i_first ? static_cast<std::int32_t>(i) : j);
+          (with_ghost ? ghost_b_ : pairs.b).push_back(i_first ? j : static_cast<std::int32_t>(i));
         }
       }
     }
   }
+  pairs.interior = pairs.a.size();
+  pairs.a.insert(pairs.a.end(), ghost_a_.begin(), ghost_a_.end());
+  pairs.b.insert(pairs.b.end(), ghost_b_.begin(), ghost_b_.end());
   const std::size_t np = pairs.a.size();
   reset_results(pairs, np);
   pairs.torque_a.assign(np, 0.0);
@@ -122,6 +132,7 @@ void ContactPairBuilder::build(const DiscStore& discs, const WallStore& walls, c
   wall_pairs.begin.assign(n + 1, 0);
   for (std::size_t d = 0; d < n; ++d) {
     for (const std::int32_t w : wall_order_) {
+      if (d >= owned_discs) break;
       const Wall& wall = walls[static_cast<std::size_t>(w)];
       const Vec2& xd = discs.x[d];
       const double reach = discs.radius[d] + skin;

@@ -24,8 +24,18 @@ struct ContactHistory {
   Vec2 shear = Vec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
 };
 
+// A history with its key: the two disc gids (lower first), or for a wall contact the
+// disc gid and −1 − wall gid, so wall keys never meet disc keys.
+struct KeyedHistory {
+  std::int64_t first = 0;
+  std::int64_t second = 0;
+  ContactHistory history;
+  bool operator<(const KeyedHistory& o) const { return first != o.first ? first < o.first : second < o.second; }
+};
+
 struct DiscPairs {
-  std::vector<std::int32_t> a, b;          // disc indices, gid(a) < gid(b)
+  std::vector<std::int32_t> a, b;          // disc indices, gid(a) < gid(b); pairs of two owned discs first
+  std::size_t interior = 0;                // pairs [0, interior) involve no ghost disc
   std::vector<ContactHistory> history;     // last step's history in, this step's out
   std::vector<std::uint8_t> touching;      // 1 when in contact this step
   std::vector<Vec2> force;                 // on b this step (a receives −force), N/m
@@ -54,26 +64,30 @@ struct WallPairs {
 
 // Rebuilds both lists from a binned grid (cell side ≥ 2·r_max + skin), carrying over
 // by gid pair the history of every contact that was touching; new pairs start from
-// zero history. Discs of the same body never pair. O(N) plus a sort of the previous
-// contacts.
+// zero history. Discs of the same body never pair; two ghost discs never pair (no
+// rank needs that force); wall pairs are made for owned discs only. O(N) plus a
+// sort of the previous contacts.
 class ContactPairBuilder {
  public:
-  // Records the touching contacts of the current lists by gid pair. Call before the
-  // storage is reordered (pair entries hold indices).
+  // Records the touching contacts of the current lists by gid pair, sorted. Call
+  // before the storage is reordered (pair entries hold indices).
   void remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
                          const WallPairs& wall_pairs);
-  // Builds new lists; histories come from the last remember_touching().
-  void build(const DiscStore& discs, const WallStore& walls, const CellGrid& grid, double skin, DiscPairs& pairs,
-             WallPairs& wall_pairs);
+  // The remembered histories: migration takes out those of leaving bodies and adds
+  // those of arriving ones, then calls sort_remembered().
+  std::vector<KeyedHistory>& remembered() { return old_; }
+  void sort_remembered();  // sorts and drops duplicate keys (the same contact seen by two ranks)
+
+  // Builds new lists; discs [0, owned_discs) are owned, the rest ghosts. Histories
+  // come from the remembered list.
+  void build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls, const CellGrid& grid,
+             double skin, DiscPairs& pairs, WallPairs& wall_pairs);
 
  private:
-  struct Keyed {
-    std::int64_t first, second;
-    ContactHistory history;
-  };
-  std::vector<Keyed> old_;  // previous touching contacts, sorted by key (scratch)
+  std::vector<KeyedHistory> old_;  // previous touching contacts, sorted by key
   std::vector<std::int32_t> count_;
   std::vector<std::int32_t> wall_order_;
+  std::vector<std::int32_t> ghost_a_, ghost_b_;  // scratch: pairs that involve a ghost
 };
 
 }  // namespace geospar::core

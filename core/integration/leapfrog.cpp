@@ -70,11 +70,13 @@ void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies) {
   }
 }
 
-double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference) {
-  const auto n = static_cast<std::ptrdiff_t>(discs.size());
+double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference, std::size_t first,
+                   std::size_t last) {
+  const auto begin = static_cast<std::ptrdiff_t>(first);
+  const auto end = static_cast<std::ptrdiff_t>(last);
   double max_d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) if (n >= min_parallel_items)
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (end - begin >= min_parallel_items)
+  for (std::ptrdiff_t ii = begin; ii < end; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const auto k = static_cast<std::size_t>(discs.body[i]);
     const Vec2& o = discs.offset[i];
@@ -85,7 +87,7 @@ double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Ve
       const double s = std::sin(bodies.theta[k]);
       discs.x[i] = bodies.x[k] + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
     }
-    max_d2 = std::max(max_d2, (discs.x[i] - reference[i]).squaredNorm());
+    if (!reference.empty()) max_d2 = std::max(max_d2, (discs.x[i] - reference[i]).squaredNorm());
   }
   return max_d2;
 }

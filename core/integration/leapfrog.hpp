@@ -18,8 +18,10 @@ void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs&
 // Leap-frog step of the first `owned_bodies` bodies.
 void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies);
 
-// World positions of all discs from their bodies; returns the largest squared
-// distance of a disc from `reference` (its position at the last list build).
-double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference);
+// World positions of discs [first, last) from their bodies; returns the largest
+// squared distance of one of them from `reference` (its position at the last build;
+// an empty reference skips the measure).
+double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference, std::size_t first,
+                   std::size_t last);
 
 }  // namespace geospar::core

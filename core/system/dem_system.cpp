@@ -7,11 +7,39 @@
 #include <stdexcept>
 
 #include "core/contact/pair_forces.hpp"
-#include "core/diagnostics/exact_sum.hpp"
 #include "core/integration/leapfrog.hpp"
 #include "core/integration/time_step.hpp"
 
 namespace geospar::core {
+
+namespace {
+
+// Bounding box of the disc centres; throws when one is not finite.
+void disc_bounds(const DiscStore& discs, Vec2& lo, Vec2& hi) {
+  lo = hi = Vec2::Zero();
+  if (discs.x.empty()) return;
+  lo = hi = discs.x.front();
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const Vec2& x = discs.x[i];
+    if (!x.allFinite())
+      throw std::runtime_error("disc " + std::to_string(discs.gid[i]) + " has a non-finite position (the run diverged)");
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+}
+
+}  // namespace
+
+Diagnostics finish_diagnostics(const DiagnosticSums& sums) {
+  Diagnostics d;
+  d.kinetic_energy = sums.kinetic_energy.value();
+  d.elastic_energy = sums.elastic_energy.value();
+  d.disc_contacts = sums.disc_contacts;
+  d.wall_contacts = sums.wall_contacts;
+  d.discs = sums.discs;
+  d.contacts_per_disc = sums.discs ? 2.0 * static_cast<double>(sums.disc_contacts) / static_cast<double>(sums.discs) : 0.0;
+  return d;
+}
 
 double DemSystem::max_disc_radius() const {
   double r = 0.0;
@@ -22,13 +50,55 @@ double DemSystem::max_disc_radius() const {
 void DemSystem::prepare() {
   if (!(params.skin > 0.0)) throw std::invalid_argument("the Verlet skin must be > 0");
   table.check_complete();
-  rebuild();
-  compute_forces();
+  owned_bodies = bodies.size();
+  remember_contacts();
+  sort_owned_bodies();
+  build_lists();
+  compute_interior_forces();
+  compute_ghost_forces();
+  wall_partial_sums(wall_sums_);
+  set_wall_sums(wall_sums_);
 }
 
-void DemSystem::sort_bodies_by_cell() {
-  // Counting sort of bodies by the cell of their centroid: neighbours in space become
-  // neighbours in memory. Discs follow their bodies.
+void DemSystem::step() {
+  if (lists_stale(max_disc_move(), max_wall_move())) {
+    remember_contacts();
+    sort_owned_bodies();
+    build_lists();
+  }
+  compute_interior_forces();
+  compute_ghost_forces();
+  wall_partial_sums(wall_sums_);
+  set_wall_sums(wall_sums_);
+  integrate_owned();
+  move_walls();
+  advance_clock();
+}
+
+double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_); }
+
+double DemSystem::max_wall_move() const {
+  double move = 0.0;
+  for (std::size_t w = 0; w < walls.size() && w < wall_at_build_.size(); ++w)
+    move = std::max(move, (walls[w].a - wall_at_build_[w]).norm());
+  return move;
+}
+
+void DemSystem::remember_contacts() { builder_.remember_touching(discs, walls, pairs_, wall_pairs_); }
+
+void DemSystem::drop_ghosts() {
+  const std::size_t owned = owned_discs();
+  bodies.resize(owned_bodies);
+  discs.resize(owned);
+}
+
+void DemSystem::sort_owned_bodies() {
+  // Counting sort of owned bodies by the cell of their centroid: neighbours in space
+  // become neighbours in memory. Discs follow their bodies.
+  if (bodies.size() != owned_bodies) throw std::logic_error("sort_owned_bodies: drop the ghosts first");
+  Vec2 lo, hi;
+  disc_bounds(discs, lo, hi);
+  grid_.cover(lo, hi, 2.0 * max_disc_radius() + params.skin);
   const std::size_t nb = bodies.size();
   keys_.resize(nb);
   for (std::size_t k = 0; k < nb; ++k) keys_[k] = grid_.cell_of(bodies.x[k]);
@@ -51,25 +121,14 @@ void DemSystem::sort_bodies_by_cell() {
       discs.body[static_cast<std::size_t>(d)] = static_cast<std::int32_t>(k);
 }
 
-void DemSystem::rebuild() {
-  builder_.remember_touching(discs, walls, pairs_, wall_pairs_);
-  Vec2 lo = Vec2::Constant(0.0);
-  Vec2 hi = Vec2::Constant(0.0);
-  if (!discs.x.empty()) {
-    lo = discs.x.front();
-    hi = lo;
-    for (const Vec2& x : discs.x) {
-      if (!x.allFinite()) throw std::runtime_error("a disc position is not finite (the run diverged)");
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-  }
+void DemSystem::build_lists() {
+  Vec2 lo, hi;
+  disc_bounds(discs, lo, hi);
   grid_.cover(lo, hi, 2.0 * max_disc_radius() + params.skin);
-  sort_bodies_by_cell();
   keys_.resize(discs.size());
   for (std::size_t i = 0; i < discs.size(); ++i) keys_[i] = grid_.cell_of(discs.x[i]);
   grid_.bin(keys_);
-  builder_.build(discs, walls, grid_, params.skin, pairs_, wall_pairs_);
+  builder_.build(discs, owned_discs(), walls, grid_, params.skin, pairs_, wall_pairs_);
   disc_at_build_ = discs.x;
   wall_at_build_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_at_build_[w] = walls[w].a;
@@ -77,32 +136,45 @@ void DemSystem::rebuild() {
   ++builds_;
 }
 
-void DemSystem::compute_forces() {
-  compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_);
+void DemSystem::compute_interior_forces() {
+  compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, 0, pairs_.interior);
   compute_wall_pair_forces(bodies, discs, walls, table, params.dt, wall_pairs_);
-  // Wall resultants: exact sums, so the servo does not depend on summation order.
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    walls[w].force = Vec2::Zero();
-    walls[w].stiffness = 0.0;
-    walls[w].contacts = 0;
-  }
-  auto& sums = wall_sums_;
-  sums.assign(3 * walls.size(), ExactSum{});
+}
+
+void DemSystem::compute_ghost_forces() {
+  compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, pairs_.interior, pairs_.size());
+}
+
+void DemSystem::wall_partial_sums(std::vector<ExactSum>& sums) const {
+  sums.assign(wall_sum_count * walls.size(), ExactSum{});
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     if (!wall_pairs_.touching[p]) continue;
-    const auto w = static_cast<std::size_t>(wall_pairs_.wall[p]);
-    sums[3 * w].add(-wall_pairs_.force[p].x());
-    sums[3 * w + 1].add(-wall_pairs_.force[p].y());
-    sums[3 * w + 2].add(wall_pairs_.kn[p]);
-    ++walls[w].contacts;
-  }
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    walls[w].force = Vec2(sums[3 * w].value(), sums[3 * w + 1].value());
-    walls[w].stiffness = sums[3 * w + 2].value();
+    ExactSum* wall = &sums[wall_sum_count * static_cast<std::size_t>(wall_pairs_.wall[p])];
+    wall[0].add(-wall_pairs_.force[p].x());
+    wall[1].add(-wall_pairs_.force[p].y());
+    wall[2].add(wall_pairs_.kn[p]);
+    wall[3].add(1.0);
   }
 }
 
-void DemSystem::update_walls() {
+void DemSystem::set_wall_sums(std::span<const ExactSum> sums) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const ExactSum* wall = &sums[wall_sum_count * w];
+    walls[w].force = Vec2(wall[0].value(), wall[1].value());
+    walls[w].stiffness = wall[2].value();
+    walls[w].contacts = static_cast<int>(wall[3].value());
+  }
+}
+
+void DemSystem::integrate_owned() {
+  sum_body_forces(bodies, pairs_, wall_pairs_, params.gravity, params.local_damping, params.dt, owned_bodies);
+  integrate_bodies(bodies, params.dt, owned_bodies);
+  max_disc_move2_ = place_discs(bodies, discs, disc_at_build_, 0, owned_discs());
+}
+
+void DemSystem::place_ghost_discs() { place_discs(bodies, discs, {}, owned_discs(), discs.size()); }
+
+void DemSystem::move_walls() {
   for (Wall& wall : walls) {
     if (wall.motion == WallMotion::fixed) continue;
     if (wall.motion == WallMotion::servo) update_servo_velocity(wall, params.dt);
@@ -110,55 +182,42 @@ void DemSystem::update_walls() {
   }
 }
 
-void DemSystem::step() {
-  // Rebuild when two discs, or a disc and a wall, may have closed the skin.
-  double wall_move = 0.0;
-  for (std::size_t w = 0; w < walls.size(); ++w) wall_move = std::max(wall_move, (walls[w].a - wall_at_build_[w]).norm());
-  const double disc_move = std::sqrt(max_disc_move2_);
-  if (2.0 * disc_move >= params.skin || disc_move + wall_move >= params.skin) rebuild();
-
-  compute_forces();
-  sum_body_forces(bodies, pairs_, wall_pairs_, params.gravity, params.local_damping, params.dt, bodies.size());
-  integrate_bodies(bodies, params.dt, bodies.size());
-  max_disc_move2_ = place_discs(bodies, discs, disc_at_build_);
-  update_walls();
+void DemSystem::advance_clock() {
   ++step_;
   time_ += params.dt;
 }
 
 double DemSystem::critical_time_step() const {
-  return core::critical_time_step(bodies, discs, pairs_, wall_pairs_, table, bodies.size());
+  return core::critical_time_step(bodies, discs, pairs_, wall_pairs_, table, owned_bodies);
 }
 
-Diagnostics DemSystem::diagnostics() const {
-  Diagnostics d;
-  ExactSum energy;
-  for (std::size_t k = 0; k < bodies.size(); ++k) {
-    energy.add(0.5 * bodies.mass[k] * bodies.v[k].squaredNorm());
-    energy.add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
+DiagnosticSums DemSystem::diagnostic_sums() const {
+  DiagnosticSums d;
+  for (std::size_t k = 0; k < owned_bodies; ++k) {
+    d.kinetic_energy.add(0.5 * bodies.mass[k] * bodies.v[k].squaredNorm());
+    d.kinetic_energy.add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
   }
-  d.kinetic_energy = energy.value();
-  ExactSum elastic;
+  const std::size_t owned = owned_discs();
+  d.discs = static_cast<std::int64_t>(owned);
   auto add_elastic = [&](const ContactParams& c, double overlap, const Vec2& shear) {
-    if (overlap > 0.0) elastic.add(0.5 * c.kn * overlap * overlap);
-    if (c.ks > 0.0) elastic.add(0.5 * shear.squaredNorm() / c.ks);
+    if (overlap > 0.0) d.elastic_energy.add(0.5 * c.kn * overlap * overlap);
+    if (c.ks > 0.0) d.elastic_energy.add(0.5 * shear.squaredNorm() / c.ks);
   };
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const auto i = static_cast<std::size_t>(pairs_.a[p]);
+    const auto i = static_cast<std::size_t>(pairs_.a[p]);  // the lower gid: counted where it is owned
+    if (i >= owned) continue;
     const auto j = static_cast<std::size_t>(pairs_.b[p]);
+    d.disc_contacts += pairs_.touching[p];
     const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
     add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p].shear);
   }
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(wall_pairs_.disc[p]);
     const Wall& wall = walls[static_cast<std::size_t>(wall_pairs_.wall[p])];
+    d.wall_contacts += wall_pairs_.touching[p];
     const double overlap = wall_contact_geometry(wall, discs.x[i], discs.radius[i]).overlap;
     add_elastic(table(wall.material, discs.material[i]), overlap, wall_pairs_.history[p].shear);
   }
-  d.elastic_energy = elastic.value();
-  for (const auto t : pairs_.touching) d.disc_contacts += t;
-  for (const auto t : wall_pairs_.touching) d.wall_contacts += t;
-  d.contacts_per_disc = discs.size() ? 2.0 * static_cast<double>(d.disc_contacts) / static_cast<double>(discs.size()) : 0.0;
   return d;
 }
 

@@ -1,9 +1,11 @@
 // One rank's DEM state and its time step: bodies, discs, walls, the contact table
-// and the Verlet lists, advanced by the leap-frog scheme. Knows nothing of ranks;
-// the parallel layer wraps it with migrate / halo verbs.
+// and the Verlet lists, advanced by the leap-frog scheme. Knows nothing of ranks:
+// bodies [0, owned_bodies) are owned, the rest are ghosts that the parallel layer
+// appends and keeps up to date (forward). Serial runs own everything and call step().
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/contact/contact_table.hpp"
@@ -29,8 +31,21 @@ struct Diagnostics {
   double elastic_energy = 0.0;     // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
   std::int64_t disc_contacts = 0;  // touching disc–disc pairs
   std::int64_t wall_contacts = 0;  // touching disc–wall pairs
+  std::int64_t discs = 0;          // owned discs
   double contacts_per_disc = 0.0;  // 2·disc_contacts / discs (as LAMMPS contact/atom)
 };
+
+// One rank's share of the diagnostics: every body and contact counted on exactly one
+// rank (a disc pair on the rank owning its lower-gid disc), so the parallel layer
+// sums these over ranks (exactly) and calls finish_diagnostics.
+struct DiagnosticSums {
+  ExactSum kinetic_energy;
+  ExactSum elastic_energy;
+  std::int64_t disc_contacts = 0;
+  std::int64_t wall_contacts = 0;
+  std::int64_t discs = 0;
+};
+Diagnostics finish_diagnostics(const DiagnosticSums& sums);
 
 class DemSystem {
  public:
@@ -39,31 +54,63 @@ class DemSystem {
   WallStore walls;
   ContactTable table;
   SystemParams params;
+  std::size_t owned_bodies = 0;  // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
 
-  // Builds the first lists and evaluates the contacts of the initial state (no
-  // motion), so critical_time_step() sees them. Call once after set-up.
+  // ---- serial use ----
+  // Owns every body, builds the first lists and evaluates the contacts of the
+  // initial state (no motion), so critical_time_step() sees them.
   void prepare();
-
-  // One leap-frog step: rebuild lists when a disc (or wall) moved more than half
-  // the skin → contact forces → body forces → integrate → place discs → walls.
+  // One leap-frog step: rebuild lists when a disc (or wall) may have closed the skin
+  // → contact forces → body forces → integrate → place discs → walls.
   void step();
+  Diagnostics diagnostics() const { return finish_diagnostics(diagnostic_sums()); }
 
-  double critical_time_step() const;
-  Diagnostics diagnostics() const;
+  // ---- phases, in the order step() calls them (the parallel layer interleaves its verbs) ----
+  // Largest displacement of an owned disc, and of a wall, since the last build: the
+  // lists are stale when 2·disc ≥ skin or disc + wall ≥ skin.
+  double max_disc_move() const;
+  double max_wall_move() const;
+  bool lists_stale(double disc_move, double wall_move) const {
+    return 2.0 * disc_move >= params.skin || disc_move + wall_move >= params.skin;
+  }
+  // Rebuild, part 1: keep the histories of touching contacts by gid pair.
+  void remember_contacts();
+  ContactPairBuilder& pair_builder() { return builder_; }  // the remembered histories (migration)
+  // Rebuild, part 2: sort owned bodies by cell (ghosts must have been dropped).
+  void sort_owned_bodies();
+  // Rebuild, part 3: bin owned and ghost discs and build the lists.
+  void build_lists();
+  void drop_ghosts();  // forget every ghost (before migration)
+
+  // Contact forces of the interior pairs and of the wall pairs (no ghost needed), then
+  // of the pairs with a ghost (after the forward halo).
+  void compute_interior_forces();
+  void compute_ghost_forces();
+  // Wall resultants: this rank's exact partial sums (per wall: fx, fy, Σkn, contacts),
+  // then the global sums set on every wall.
+  static constexpr std::size_t wall_sum_count = 4;
+  void wall_partial_sums(std::vector<ExactSum>& sums) const;
+  void set_wall_sums(std::span<const ExactSum> sums);
+  // Σ forces in canonical order, local damping, leap-frog, owned discs placed.
+  void integrate_owned();
+  void place_ghost_discs();  // after a forward update of ghost bodies
+  void move_walls();         // kinematic and servo walls (servo uses the global wall sums)
+  void advance_clock();      // step counter and time
+
+  DiagnosticSums diagnostic_sums() const;
+  double critical_time_step() const;  // this rank's owned bodies
 
   std::int64_t step_index() const { return step_; }
   double time() const { return time_; }
   std::int64_t list_builds() const { return builds_; }
   const DiscPairs& disc_pairs() const { return pairs_; }
   const WallPairs& wall_pairs() const { return wall_pairs_; }
-  double max_disc_radius() const;
+  std::size_t owned_discs() const {
+    return owned_bodies < bodies.size() ? static_cast<std::size_t>(bodies.disc_begin[owned_bodies]) : discs.size();
+  }
+  double max_disc_radius() const;  // over the discs this rank holds
 
  private:
-  void rebuild();
-  void sort_bodies_by_cell();
-  void compute_forces();
-  void update_walls();
-
   CellGrid grid_;
   ContactPairBuilder builder_;
   DiscPairs pairs_;
@@ -74,8 +121,8 @@ class DemSystem {
   std::vector<std::int32_t> order_;   // scratch: permutation
   std::vector<std::int32_t> disc_order_;
   std::vector<char> scratch_;
-  std::vector<ExactSum> wall_sums_;  // scratch: x, y, Σkn per wall
-  double max_disc_move2_ = 0.0;       // largest squared disc displacement since the build
+  std::vector<ExactSum> wall_sums_;   // scratch: wall_sum_count per wall
+  double max_disc_move2_ = 0.0;       // largest squared owned-disc displacement since the build
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
   double time_ = 0.0;

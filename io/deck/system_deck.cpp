@@ -130,6 +130,17 @@ RunControl read_run_control(const DeckTable& root) {
   return c;
 }
 
+parallel::DecompositionParams read_decomposition(const DeckTable& root) {
+  parallel::DecompositionParams p;
+  const auto table = root.table_opt("parallel");
+  if (!table) return p;
+  p.rebalance_threshold = table->real_or("rebalance_threshold", p.rebalance_threshold, {1.0, 1e308, true, false},
+                                         "the max/mean load per rank above which cells are repartitioned, > 1");
+  p.min_cell_side = table->real_or("min_cell_side", 0.0, Range::non_negative(),
+                                   "the smallest decomposition cell side in m (at least 2·r_max + skin anyway)");
+  return p;
+}
+
 void read_system(const DeckTable& root, core::DemSystem& s) {
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");

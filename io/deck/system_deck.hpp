@@ -5,6 +5,7 @@
 //   [[contacts]]    pair = [a, b], kn, ks, friction, viscous damping (no mixing rule)
 //   [[walls]]       line or segment, material, motion fixed | kinematic | servo
 //   [[lattice]]     rectangles filled with single-disc bodies
+//   [parallel]      load balancing of the cell decomposition (optional)
 // Every key is documented in README.md ("Deck format").
 #pragma once
 
@@ -14,6 +15,7 @@
 
 #include "core/system/dem_system.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "parallel/domain/parallel_system.hpp"
 
 namespace geospar::io {
 
@@ -26,6 +28,9 @@ struct RunControl {
 };
 
 RunControl read_run_control(const DeckTable& root);
+
+// The optional [parallel] table.
+parallel::DecompositionParams read_decomposition(const DeckTable& root);
 
 // Fills materials, contact table, walls and bodies of `system`, and its params
 // except dt. Throws DeckError for any bad value, naming file, line and key.

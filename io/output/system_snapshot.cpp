@@ -4,7 +4,7 @@
 namespace geospar::io {
 
 const SnapshotTable& SystemSnapshot::discs(const core::DemSystem& s) {
-  const std::size_t n = s.discs.size();
+  const std::size_t n = s.owned_discs();
   gid_.resize(n);
   body_gid_.resize(n);
   material_.resize(n);
@@ -61,8 +61,7 @@ std::vector<std::string> series_units(const core::DemSystem& s) {
   return units;
 }
 
-void series_row(const core::DemSystem& s, std::vector<double>& row) {
-  const core::Diagnostics d = s.diagnostics();
+void series_row(const core::DemSystem& s, const core::Diagnostics& d, std::vector<double>& row) {
   row = {s.time(),
          static_cast<double>(s.step_index()),
          d.kinetic_energy,

@@ -12,8 +12,8 @@ namespace geospar::io {
 
 class SystemSnapshot {
  public:
-  // Disc rows: gid, body gid, position, velocity (of the disc centre), radius,
-  // material, force and torque of its body, coordination (touching contacts).
+  // Rows of the owned discs: gid, body gid, position, velocity (of the disc centre),
+  // radius, material, force and torque of its body, coordination (touching contacts).
   const SnapshotTable& discs(const core::DemSystem& system);
 
  private:
@@ -22,9 +22,10 @@ class SystemSnapshot {
   std::vector<double> position_, velocity_, radius_, force_, torque_;
 };
 
-// Time-series columns of a system: names, units, and one row of values.
+// Time-series columns of a system: names, units, and one row of values from the
+// global diagnostics (walls are the same on every rank).
 std::vector<std::string> series_names(const core::DemSystem& system);
 std::vector<std::string> series_units(const core::DemSystem& system);
-void series_row(const core::DemSystem& system, std::vector<double>& row);
+void series_row(const core::DemSystem& system, const core::Diagnostics& global, std::vector<double>& row);
 
 }  // namespace geospar::io

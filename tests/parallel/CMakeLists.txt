@@ -1,2 +1,6 @@
 geospar_add_mpi_test(test_exact_allreduce SOURCES reduce/test_exact_allreduce.cpp LIBS geospar::parallel
                      RANKS 1 2 3 THREADS 1)
+geospar_add_mpi_test(test_cell_partition SOURCES decomposition/test_cell_partition.cpp LIBS geospar::parallel
+                     RANKS 1 2 4 THREADS 1)
+geospar_add_mpi_test(test_halo_exchange SOURCES halo/test_halo_exchange.cpp LIBS geospar::parallel
+                     RANKS 1 2 4 THREADS 1)

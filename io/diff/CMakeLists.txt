@@ -1,0 +1,1 @@
+target_sources(geospar_io PRIVATE h5_diff.cpp)

@@ -1,0 +1,1 @@
+target_sources(geospar_parallel PRIVATE cell_partition.cpp)

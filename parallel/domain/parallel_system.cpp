@@ -1,0 +1,142 @@
+// The decomposed step: verbs in a fixed order around the physics phases of DemSystem.
+#include "parallel/domain/parallel_system.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "parallel/mpi/errors.hpp"
+#include "parallel/mpi/mpi_check.hpp"
+#include "parallel/reduce/exact_allreduce.hpp"
+
+namespace geospar::parallel {
+
+ParallelSystem::ParallelSystem(MPI_Comm comm, core::DemSystem& system, const DecompositionParams& params)
+    : comm_(comm), system_(system), params_(params) {
+  GEOSPAR_MPI(MPI_Comm_rank(comm_, &rank_));
+  GEOSPAR_MPI(MPI_Comm_size(comm_, &size_));
+}
+
+std::vector<std::int64_t> ParallelSystem::cell_loads() const {
+  std::vector<std::int32_t> cells(system_.owned_bodies);
+  for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = grid_.cell_of(system_.bodies.x[k]);
+  return global_cell_loads(comm_, grid_, cells);
+}
+
+void ParallelSystem::prepare() {
+  core::DemSystem& s = system_;
+  if (!(s.params.skin > 0.0)) throw std::invalid_argument("the Verlet skin must be > 0");
+  s.table.check_complete();
+  s.owned_bodies = s.bodies.size();
+  // Every rank holds the same bodies here: the grid and the loads are the same everywhere.
+  core::Vec2 lo = core::Vec2::Zero();
+  core::Vec2 hi = core::Vec2::Zero();
+  if (s.bodies.size() > 0) {
+    lo = hi = s.bodies.x.front();
+    for (const core::Vec2& x : s.bodies.x) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  }
+  double r_max = s.max_disc_radius();
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &r_max, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  const double side = std::max(params_.min_cell_side, 2.0 * r_max + s.params.skin);
+  grid_ = make_decomposition_grid(lo - core::Vec2::Constant(side), hi + core::Vec2::Constant(side), side);
+  std::vector<std::int64_t> loads(static_cast<std::size_t>(grid_.cells()), 0);
+  for (const core::Vec2& x : s.bodies.x) ++loads[static_cast<std::size_t>(grid_.cell_of(x))];
+  partition_ = std::make_unique<CellPartition>(CellPartition::compute(comm_, grid_, loads));
+  halo_ = std::make_unique<HaloExchange>(comm_, grid_, *partition_);
+  halo_->keep_owned(s);
+  s.remember_contacts();
+  s.sort_owned_bodies();
+  halo_->build_halo(s);
+  s.build_lists();
+  s.compute_interior_forces();
+  s.compute_ghost_forces();
+  s.wall_partial_sums(wall_sums_);
+  exact_allreduce(comm_, wall_sums_);
+  s.set_wall_sums(wall_sums_);
+}
+
+void ParallelSystem::rebuild() {
+  core::DemSystem& s = system_;
+  s.remember_contacts();
+  s.drop_ghosts();
+  const std::vector<std::int64_t> loads = cell_loads();
+  if (size_ > 1 && partition_->imbalance(loads) > params_.rebalance_threshold) {
+    *partition_ = CellPartition::compute(comm_, grid_, loads);
+    halo_->set_partition(*partition_);
+    ++repartitions_;
+  }
+  halo_->migrate(s);
+  s.sort_owned_bodies();
+  halo_->build_halo(s);
+  s.build_lists();
+}
+
+void ParallelSystem::step() {
+  core::DemSystem& s = system_;
+  // A disc that moved a whole skin since the build may have missed a partner: local error.
+  const double local_move = s.max_disc_move();
+  if (local_move >= s.params.skin) {
+    std::int64_t gid = -1;
+    for (std::size_t k = 0; k < s.owned_bodies && gid < 0; ++k)
+      if (!s.bodies.x[k].allFinite()) gid = s.bodies.gid[k];
+    local_fatal(gid >= 0 ? "body position is not finite (the run diverged)"
+                         : "a disc moved more than the Verlet skin between list builds (time step too large?)",
+                s.step_index(), gid);
+  }
+  double disc_move = local_move;
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &disc_move, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  if (s.lists_stale(disc_move, s.max_wall_move())) {
+    rebuild();
+    s.compute_interior_forces();
+    s.compute_ghost_forces();
+  } else {
+    halo_->start_update(s);
+    s.compute_interior_forces();
+    halo_->finish_update(s);
+    s.compute_ghost_forces();
+  }
+  s.wall_partial_sums(wall_sums_);
+  exact_allreduce(comm_, wall_sums_);
+  s.set_wall_sums(wall_sums_);
+  s.integrate_owned();
+  s.move_walls();
+  s.advance_clock();
+}
+
+core::Diagnostics ParallelSystem::diagnostics() const {
+  core::DiagnosticSums sums = system_.diagnostic_sums();
+  core::ExactSum energies[2] = {sums.kinetic_energy, sums.elastic_energy};
+  exact_allreduce(comm_, energies);
+  sums.kinetic_energy = energies[0];
+  sums.elastic_energy = energies[1];
+  std::int64_t counts[3] = {sums.disc_contacts, sums.wall_contacts, sums.discs};
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, counts, 3, MPI_INT64_T, MPI_SUM, comm_));
+  sums.disc_contacts = counts[0];
+  sums.wall_contacts = counts[1];
+  sums.discs = counts[2];
+  return core::finish_diagnostics(sums);
+}
+
+double ParallelSystem::critical_time_step() const {
+  double dt = system_.owned_bodies > 0 ? system_.critical_time_step() : std::numeric_limits<double>::infinity();
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, comm_));
+  return dt;
+}
+
+std::int64_t ParallelSystem::total_bodies() const {
+  auto n = static_cast<std::int64_t>(system_.owned_bodies);
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_INT64_T, MPI_SUM, comm_));
+  return n;
+}
+
+double ParallelSystem::imbalance() const {
+  auto n = static_cast<std::int64_t>(system_.owned_bodies);
+  std::int64_t max_n = n;
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &max_n, 1, MPI_INT64_T, MPI_MAX, comm_));
+  const std::int64_t total = total_bodies();
+  return total > 0 ? static_cast<double>(max_n) * size_ / static_cast<double>(total) : 1.0;
+}
+
+}  // namespace geospar::parallel

@@ -1,0 +1,65 @@
+// A DemSystem spread over the ranks of a communicator: square cells assigned by
+// METIS, bodies owned by the rank of their centroid's cell, ghosts within one cell
+// of another rank's cells, and the step as one fixed sequence of verbs (below).
+// Results do not depend on the number of ranks or threads (DESIGN §4).
+#pragma once
+
+#include <mpi.h>
+
+#include <memory>
+
+#include "core/system/dem_system.hpp"
+#include "parallel/decomposition/cell_partition.hpp"
+#include "parallel/halo/halo_exchange.hpp"
+
+namespace geospar::parallel {
+
+struct DecompositionParams {
+  double rebalance_threshold = 1.2;  // repartition when max/mean load exceeds this (at a list rebuild)
+  double min_cell_side = 0.0;        // m; the cells are at least 2·r_max + skin anyway
+};
+
+class ParallelSystem {
+ public:
+  // `system` holds the same complete set of bodies and walls on every rank (read from
+  // the deck); prepare() keeps on each rank the bodies of its cells.
+  ParallelSystem(MPI_Comm comm, core::DemSystem& system, const DecompositionParams& params);
+
+  // Collective: decompose, distribute, build halos and lists, evaluate the initial contacts.
+  void prepare();
+
+  // One step. The verbs, in this order:
+  //   1. rebuild check: global max displacement since the last build (allreduce MAX);
+  //      stale → remember contacts, drop ghosts, [repartition], migrate, sort owned,
+  //              build_halo, build lists, then all contact forces;
+  //      else  → update_halo started; interior forces (owned–owned, walls) while the
+  //              forward messages fly; update finished; forces of pairs with a ghost.
+  //   2. reverse_halo: not needed for disc contacts (each pair with an owned disc is
+  //      computed on every rank that holds it, in canonical orientation).
+  //   3. wall resultants: exact sums over ranks; integrate owned bodies; walls move.
+  void step();
+
+  core::Diagnostics diagnostics() const;  // global, exact
+  double critical_time_step() const;      // global minimum
+  double imbalance() const;               // max/mean owned bodies per rank
+  int repartitions() const { return repartitions_; }
+  std::int64_t total_bodies() const;
+  core::DemSystem& system() { return system_; }
+  const HaloExchange& halo() const { return *halo_; }
+
+ private:
+  void rebuild();
+  std::vector<std::int64_t> cell_loads() const;
+  MPI_Comm comm_;
+  int rank_ = 0;
+  int size_ = 1;
+  core::DemSystem& system_;
+  DecompositionParams params_;
+  DecompositionGrid grid_;
+  std::unique_ptr<CellPartition> partition_;
+  std::unique_ptr<HaloExchange> halo_;
+  std::vector<core::ExactSum> wall_sums_;
+  int repartitions_ = 0;
+};
+
+}  // namespace geospar::parallel

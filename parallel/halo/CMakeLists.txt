@@ -1,0 +1,1 @@
+target_sources(geospar_parallel PRIVATE halo_exchange.cpp)

@@ -1,0 +1,71 @@
+// The four verbs of the domain decomposition (DESIGN §4, STYLE "Parallel"):
+//   migrate      owned bodies whose centroid cell belongs to another rank move there,
+//                with their discs and the histories of their contacts;
+//   build_halo   every owned body in a cell 8-adjacent to another rank's cell is sent
+//                there as a ghost; ghosts are appended after the owned entries,
+//                grouped by source rank (ascending), in the sender's order;
+//   update_halo  forward: the on_forward fields of every ghost from its owner;
+//   reverse_halo the on_reverse fields of every ghost added into its owner (in
+//                source-rank order).
+// Ownership rules:
+//   who          owns / computes
+//   body         the rank owning the decomposition cell of its centroid integrates it
+//   disc pair    every rank holding an owned disc of the pair computes it (canonical
+//                orientation, so both get the same bits); two ghosts never pair
+//   wall pair    the rank owning the disc
+// Cell side ≥ 2·r_max + skin, and lists are rebuilt (with migrate + build_halo) before
+// any disc moved half the skin, so every partner of an owned disc is owned or a ghost.
+// Halo messages use non-blocking point-to-point MPI between neighbour ranks;
+// migration uses all-to-all counts, so a repartition may send a body anywhere.
+#pragma once
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/system/dem_system.hpp"
+#include "parallel/decomposition/cell_partition.hpp"
+
+namespace geospar::parallel {
+
+class HaloExchange {
+ public:
+  HaloExchange(MPI_Comm comm, const DecompositionGrid& grid, const CellPartition& partition);
+  void set_partition(const CellPartition& partition);  // after a repartition
+
+  // Local. Drops every body this rank does not own: the initial distribution, when
+  // every rank built the same complete set of bodies from the deck.
+  void keep_owned(core::DemSystem& s);
+  // Collective. Ghosts must have been dropped and contacts remembered.
+  void migrate(core::DemSystem& s);
+  // Collective over neighbours. Owned bodies must be final (sorted) for this build.
+  void build_halo(core::DemSystem& s);
+  // Forward in two halves so interior work overlaps the messages.
+  void start_update(core::DemSystem& s);
+  void finish_update(core::DemSystem& s);
+  void update_halo(core::DemSystem& s) {
+    start_update(s);
+    finish_update(s);
+  }
+  void reverse_halo(core::DemSystem& s);
+
+  int owner_of(const core::Vec2& x) const { return partition_.owner(grid_.cell_of(x)); }
+  const std::vector<int>& neighbours() const { return neighbours_; }
+  std::size_t ghost_count(int source) const;  // ghosts received from `source` at the last build
+
+ private:
+  void exchange(std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& receive, int tag);
+  MPI_Comm comm_;
+  int rank_ = 0;
+  int size_ = 1;
+  DecompositionGrid grid_;
+  CellPartition partition_;
+  std::vector<int> neighbours_;                       // sorted ranks sharing a cell edge or corner
+  std::vector<std::vector<std::int32_t>> send_list_;  // per neighbour: owned body indices sent as ghosts
+  std::vector<std::size_t> recv_first_, recv_count_;  // per neighbour: range of its ghosts
+  std::vector<std::vector<char>> send_buffers_, recv_buffers_;
+  std::vector<MPI_Request> requests_;
+};
+
+}  // namespace geospar::parallel

@@ -1,0 +1,101 @@
+// `geospar diff` as a user meets it: two runs of the demo deck compare bitwise equal, on
+// one rank and on two; a changed deck is a difference (status 1) or, with another snapshot
+// count, a structural one (status 2, with the sentence).
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string text;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
+}
+
+Result geospar(const std::string& args) { return shell(std::string(GEOSPAR_EXE) + " " + args); }
+
+Result mpirun2(const std::string& args) {
+  return shell(std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " + GEOSPAR_EXE + " " + args);
+}
+
+// `geospar run` of the demo deck for 50 steps into dir/name.h5; returns the path.
+std::string run_demo(const fs::path& dir, const std::string& name, const std::string& extra = "", bool two_ranks = false) {
+  const std::string out = (dir / (name + ".h5")).string();
+  const std::string args =
+      "run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + out + " --steps 50 --quiet " + extra;
+  const Result r = two_ranks ? mpirun2(args) : geospar(args);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  return out;
+}
+
+fs::path fresh_dir() {
+  const fs::path dir = fs::temp_directory_path() / "geospar-test-diff";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal", "[drivers][diff]") {
+  const fs::path dir = fresh_dir();
+  const std::string first = run_demo(dir, "first");
+  const std::string second = run_demo(dir, "second");
+  const std::string two_ranks = run_demo(dir, "two_ranks", "", true);
+
+  const Result same = geospar("diff " + first + " " + second);
+  INFO(same.output);
+  CHECK(same.status == 0);
+  CHECK_THAT(same.output, Catch::Matchers::Contains("/snapshots/discs/000001/position max_abs_diff=0 gid=- beyond_tol=0/"));
+  CHECK_THAT(same.output, Catch::Matchers::Contains(" max_abs_diff=0 within_tol=yes"));
+
+  const Result ranks = geospar("diff " + first + " " + two_ranks);
+  INFO(ranks.output);
+  CHECK(ranks.status == 0);
+  CHECK_THAT(ranks.output, Catch::Matchers::Contains("within_tol=yes"));
+
+  const Result under_mpirun = mpirun2("diff " + two_ranks + " " + first + " --tol 0");
+  INFO(under_mpirun.output);
+  CHECK(under_mpirun.status == 0);
+  CHECK_THAT(under_mpirun.output, Catch::Matchers::Contains("within_tol=yes"));
+}
+
+TEST_CASE("a changed deck is a difference, another snapshot count a structural one", "[drivers][diff]") {
+  const fs::path dir = fresh_dir();
+  const std::string base = run_demo(dir, "base");
+
+  const std::string gravity = run_demo(dir, "gravity", "--set 'physics.gravity=[0.0, -9.0]'");
+  const Result changed = geospar("diff " + base + " " + gravity);
+  INFO(changed.output);
+  CHECK(changed.status == 1);
+  CHECK_THAT(changed.output, Catch::Matchers::Contains("within_tol=no"));
+  CHECK(geospar("diff " + base + " " + gravity + " --tol 1e3").status == 0);
+
+  const std::string more = run_demo(dir, "more_snapshots", "--set run.snapshot_every=25");
+  const Result structural = mpirun2("diff " + base + " " + more);
+  INFO(structural.output);
+  CHECK(structural.status == 2);
+  CHECK_THAT(structural.output, Catch::Matchers::Contains("/snapshots/discs holds 2 snapshots in " + base));
+
+  const Result missing = geospar("diff " + base + " " + (dir / "nothing.h5").string());
+  CHECK(missing.status == 2);
+  const Result negative = geospar("diff " + base + " " + base + " --tol -1");
+  CHECK(negative.status == 2);
+}
