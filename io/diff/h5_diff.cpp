@@ -70,8 +70,7 @@ std::vector<std::string> link_names(hid_t group) {
   std::vector<std::string> names;
   names.reserve(info.nlinks);
   for (hsize_t k = 0; k < info.nlinks; ++k) {
-    const ssize_t length =
-        GEOSPAR_H5(H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT));
+    const ssize_t length = GEOSPAR_H5(H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT));
     std::vector<char> name(static_cast<std::size_t>(length) + 1, '\0');
     GEOSPAR_H5(H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT));
     names.emplace_back(name.data());
@@ -272,8 +271,8 @@ class Comparison {
       });
       return names;
     };
-    for (const std::string& name : same_names(compared(attribute_names(root_a)), compared(attribute_names(root_b)),
-                                              "root attribute ")) {
+    for (const std::string& name :
+         same_names(compared(attribute_names(root_a)), compared(attribute_names(root_b)), "root attribute ")) {
       const std::string text_a = attribute_text(root_a, name, name_[0]);
       const std::string text_b = attribute_text(root_b, name, name_[1]);
       if (text_a != text_b) {
@@ -286,7 +285,8 @@ class Comparison {
   void compare_timeseries() {
     H5Id group_a = open_group(file_[0].get(), "/timeseries");
     H5Id group_b = open_group(file_[1].get(), "/timeseries");
-    for (const std::string& name : same_names(link_names(group_a.get()), link_names(group_b.get()), "dataset /timeseries/")) {
+    for (const std::string& name :
+         same_names(link_names(group_a.get()), link_names(group_b.get()), "dataset /timeseries/")) {
       const std::string path = "/timeseries/" + name;
       const Column a = read_column(group_a.get(), name, path + " in " + name_[0]);
       const Column b = read_column(group_b.get(), name, path + " in " + name_[1]);
@@ -445,9 +445,8 @@ std::string number(double value) {
 }  // namespace
 
 std::size_t DiffReport::datasets() const {
-  return static_cast<std::size_t>(std::count_if(entries.begin(), entries.end(), [](const DiffEntry& entry) {
-    return entry.item != DiffItem::attribute;
-  }));
+  return static_cast<std::size_t>(std::count_if(
+      entries.begin(), entries.end(), [](const DiffEntry& entry) { return entry.item != DiffItem::attribute; }));
 }
 
 double DiffReport::max_abs_diff() const {

@@ -19,14 +19,14 @@ enum class DiffItem {
 
 // One compared item and how much it differs.
 struct DiffEntry {
-  std::string path;                 // "/timeseries/kinetic_energy", "/snapshots/discs/000001/position",
-                                    // "/snapshots/discs/000001@time"
+  std::string path;  // "/timeseries/kinetic_energy", "/snapshots/discs/000001/position",
+                     // "/snapshots/discs/000001@time"
   DiffItem item = DiffItem::snapshot_column;
-  std::size_t values = 0;           // values compared
-  std::size_t beyond_tol = 0;       // values whose difference exceeds tol (see diff_outputs)
-  double max_abs_diff = 0.0;        // largest |a − b| over the values; +inf where a NaN meets another value
-  std::optional<std::int64_t> at;   // gid or row of the largest difference (the first differing value
-                                    // when all differences are 0, as for +0 and −0); empty when none differs
+  std::size_t values = 0;          // values compared
+  std::size_t beyond_tol = 0;      // values whose difference exceeds tol (see diff_outputs)
+  double max_abs_diff = 0.0;       // largest |a − b| over the values; +inf where a NaN meets another value
+  std::optional<std::int64_t> at;  // gid or row of the largest difference (the first differing value
+                                   // when all differences are 0, as for +0 and −0); empty when none differs
   bool within_tol() const { return beyond_tol == 0; }
 };
 

@@ -18,6 +18,8 @@ namespace {
 
 constexpr idx_t kSeed = 1;                // METIS_OPTION_SEED: fixed, so the partition is reproducible
 constexpr idx_t kUfactor = 30;            // METIS_OPTION_UFACTOR: allowed weight imbalance, per mille
+// Vertex weight = kLoadWeight·load + kCellWeight. With load + 1 instead, the empty cells'
+// weight skews the real load: the 40×40 trench test measures 1.078 on 4 ranks, 1.022 with 16.
 constexpr std::int64_t kLoadWeight = 16;  // vertex weight per unit of load (one entry)
 constexpr std::int64_t kCellWeight = 1;   // vertex weight of the cell itself, what an empty cell costs
 // METIS sums vertex weights and stores 8 edges per vertex in idx_t: keep both well inside its range.
@@ -89,6 +91,15 @@ int partition_with_metis(const DecompositionGrid& grid, std::span<const std::int
                                          &nparts, nullptr, nullptr, options, &edgecut, part.data());
   std::copy(part.begin(), part.end(), owners.begin());
   return status;
+}
+
+// True when every part in [0, parts) owns at least one cell (METIS may leave parts
+// empty on graphs of a few cells per part); owners outside the range count as none.
+bool every_part_used(std::span<const int> owners, int parts) {
+  std::vector<char> used(static_cast<std::size_t>(parts), 0);
+  for (const int p : owners)
+    if (p >= 0 && p < parts) used[static_cast<std::size_t>(p)] = 1;
+  return std::all_of(used.begin(), used.end(), [](char u) { return u != 0; });
 }
 
 }  // namespace
@@ -163,9 +174,8 @@ CellPartition CellPartition::compute(MPI_Comm comm, const DecompositionGrid& gri
   if (rank == 0) {
     const auto weights = vertex_weights(loads);
     const std::span<int> owners(message.data() + 1, static_cast<std::size_t>(cells));
-    if (use_metis) {
-      message[0] = partition_with_metis(grid, weights, size, owners);
-    } else {
+    if (use_metis) message[0] = partition_with_metis(grid, weights, size, owners);
+    if (!use_metis || (message[0] == METIS_OK && !every_part_used(owners, size))) {
       const auto split = split_row_major(weights, size);
       std::copy(split.begin(), split.end(), owners.begin());
     }

@@ -2,12 +2,13 @@
 // over the ranks by METIS on rank 0 and broadcast, so a rank owns an arbitrary set of cells.
 //
 // Ownership rule:
-//   | what                          | owner                                        |
-//   |-------------------------------|----------------------------------------------|
-//   | decomposition cell c          | owner(c), the same on every rank             |
-//   | entry (body, node) at point p | owner(grid.cell_of(p)) — the cell of its centre |
-//   | point outside the grid        | the owner of the nearest border cell (clamped) |
-// A rank may own no cell (fewer cells than ranks, see split_row_major).
+//   | what                          | owner                                           |
+//   |-------------------------------|-------------------------------------------------|
+//   | decomposition cell c          | owner(c), the same on every rank                |
+//   | entry (body, node) at point p | owner(grid.cell_of(p)): the cell of its centre  |
+//   | point outside the grid        | the owner of the nearest border cell (clamped)  |
+// Every rank owns at least one cell when cells ≥ ranks; with fewer cells than ranks,
+// ranks cells..size-1 own none (see split_row_major).
 #pragma once
 
 #include <mpi.h>
@@ -29,7 +30,8 @@ std::vector<std::int64_t> global_cell_loads(MPI_Comm comm, const DecompositionGr
                                             std::span<const std::int32_t> local_cells);
 
 // Fallback split, used by CellPartition::compute when there are fewer cells than
-// parts (METIS k-way cannot partition nvtxs < nparts): walks the cells in row-major
+// parts (METIS k-way cannot partition nvtxs < nparts) or when METIS leaves a part
+// without a cell (it does on graphs of a few cells per part): walks the cells in row-major
 // order and cuts the sequence into `parts` consecutive runs of roughly equal summed
 // weight (a cell goes to the part containing the midpoint of its weight interval),
 // every run non-empty when cells ≥ parts; with cells < parts, cell i goes to part i
@@ -46,7 +48,8 @@ class CellPartition {
   // vertex weight = 16·load + 1 so an empty cell still counts as 1/16 of an entry,
   // scaled down to fit METIS' 32-bit weights) into size(comm) parts with
   // METIS_PartGraphKway (fixed seed, contiguous parts, 3% weight imbalance
-  // tolerance), or with split_row_major when cells < size(comm); then broadcasts the
+  // tolerance), or with split_row_major when cells < size(comm) or METIS left a
+  // part empty; then broadcasts the
   // owner of every cell. Same input, same result on every rank and every call.
   // Throws std::invalid_argument (bad loads) or std::runtime_error naming the METIS
   // status on every rank alike.

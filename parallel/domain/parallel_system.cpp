@@ -52,9 +52,9 @@ void ParallelSystem::prepare() {
   s.build_lists();
   s.compute_interior_forces();
   s.compute_ghost_forces();
-  s.wall_partial_sums(wall_sums_);
-  exact_allreduce(comm_, wall_sums_);
-  s.set_wall_sums(wall_sums_);
+  has_servo_ = std::any_of(s.walls.begin(), s.walls.end(),
+                           [](const core::Wall& w) { return w.motion == core::WallMotion::servo; });
+  refresh_walls();
 }
 
 void ParallelSystem::rebuild() {
@@ -97,15 +97,23 @@ void ParallelSystem::step() {
     halo_->finish_update(s);
     s.compute_ghost_forces();
   }
-  s.wall_partial_sums(wall_sums_);
-  exact_allreduce(comm_, wall_sums_);
-  s.set_wall_sums(wall_sums_);
+  // Servo walls need this step's global resultants; otherwise they are summed only
+  // when someone looks (diagnostics, outputs).
+  if (has_servo_) refresh_walls();
   s.integrate_owned();
   s.move_walls();
   s.advance_clock();
 }
 
-core::Diagnostics ParallelSystem::diagnostics() const {
+void ParallelSystem::refresh_walls() {
+  system_.wall_partial_sums(wall_sums_);
+  exact_allreduce(comm_, wall_sums_);
+  system_.set_wall_sums(wall_sums_);
+}
+
+core::Diagnostics ParallelSystem::diagnostics() {
+  halo_->update_halo(system_);
+  refresh_walls();
   core::DiagnosticSums sums = system_.diagnostic_sums();
   core::ExactSum energies[2] = {sums.kinetic_energy, sums.elastic_energy};
   exact_allreduce(comm_, energies);

@@ -36,10 +36,14 @@ class ParallelSystem {
   //              forward messages fly; update finished; forces of pairs with a ghost.
   //   2. reverse_halo: not needed for disc contacts (each pair with an owned disc is
   //      computed on every rank that holds it, in canonical orientation).
-  //   3. wall resultants: exact sums over ranks; integrate owned bodies; walls move.
+  //   3. wall resultants: exact sums over ranks (each step only when a servo needs
+  //      them); integrate owned bodies; walls move.
   void step();
 
-  core::Diagnostics diagnostics() const;  // global, exact
+  // Global, exact. Refreshes the ghosts first (forward), since the elastic energy of a
+  // pair with a ghost needs the ghost's current position, and the wall resultants
+  // (the last evaluated contact forces). Collective.
+  core::Diagnostics diagnostics();
   double critical_time_step() const;      // global minimum
   double imbalance() const;               // max/mean owned bodies per rank
   int repartitions() const { return repartitions_; }
@@ -49,6 +53,7 @@ class ParallelSystem {
 
  private:
   void rebuild();
+  void refresh_walls();  // wall resultants summed exactly over ranks
   std::vector<std::int64_t> cell_loads() const;
   MPI_Comm comm_;
   int rank_ = 0;
@@ -60,6 +65,7 @@ class ParallelSystem {
   std::unique_ptr<HaloExchange> halo_;
   std::vector<core::ExactSum> wall_sums_;
   int repartitions_ = 0;
+  bool has_servo_ = false;
 };
 
 }  // namespace geospar::parallel

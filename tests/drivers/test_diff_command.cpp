@@ -35,7 +35,8 @@ Result mpirun2(const std::string& args) {
 }
 
 // `geospar run` of the demo deck for 50 steps into dir/name.h5; returns the path.
-std::string run_demo(const fs::path& dir, const std::string& name, const std::string& extra = "", bool two_ranks = false) {
+std::string run_demo(const fs::path& dir, const std::string& name, const std::string& extra = "",
+                     bool two_ranks = false) {
   const std::string out = (dir / (name + ".h5")).string();
   const std::string args =
       "run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + out + " --steps 50 --quiet " + extra;
@@ -63,7 +64,8 @@ TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal"
   const Result same = geospar("diff " + first + " " + second);
   INFO(same.output);
   CHECK(same.status == 0);
-  CHECK_THAT(same.output, Catch::Matchers::Contains("/snapshots/discs/000001/position max_abs_diff=0 gid=- beyond_tol=0/"));
+  CHECK_THAT(same.output,
+             Catch::Matchers::Contains("/snapshots/discs/000001/position max_abs_diff=0 gid=- beyond_tol=0/"));
   CHECK_THAT(same.output, Catch::Matchers::Contains(" max_abs_diff=0 within_tol=yes"));
 
   const Result ranks = geospar("diff " + first + " " + two_ranks);

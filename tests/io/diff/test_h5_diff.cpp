@@ -117,7 +117,8 @@ std::string write(TempFiles& files, const std::string& tag, const Run& run) {
   geospar::io::OutputFile out(MPI_COMM_SELF, files.path(tag), run.meta);
   out.define_timeseries(run.series, std::vector<std::string>(run.series.size(), ""));
   for (const std::vector<double>& row : run.series_rows) out.append_timeseries(row);
-  for (const Snapshot& snapshot : run.snapshots) out.write_snapshot(snapshot.step, snapshot.time, table_of(run, snapshot.rows));
+  for (const Snapshot& snapshot : run.snapshots)
+    out.write_snapshot(snapshot.step, snapshot.time, table_of(run, snapshot.rows));
   out.close();
   return out.path();
 }
@@ -126,8 +127,8 @@ const std::vector<std::int64_t> sorted_gids = {10, 11, 12, 13};
 const std::vector<std::int64_t> shuffled_gids = {12, 10, 13, 11};
 
 const DiffEntry& entry(const DiffReport& report, const std::string& path) {
-  const auto found = std::find_if(report.entries.begin(), report.entries.end(),
-                                  [&](const DiffEntry& e) { return e.path == path; });
+  const auto found =
+      std::find_if(report.entries.begin(), report.entries.end(), [&](const DiffEntry& e) { return e.path == path; });
   REQUIRE(found != report.entries.end());
   return *found;
 }
@@ -144,8 +145,8 @@ void only_differs_at(const DiffReport& report, const std::string& path) {
 }
 
 void check_structural(const std::string& a, const std::string& b, const std::string& sentence) {
-  CHECK_THROWS_WITH(diff_outputs(a, b, 0.0), Catch::Matchers::Contains("differ in structure") &&
-                                                 Catch::Matchers::Contains(sentence));
+  CHECK_THROWS_WITH(diff_outputs(a, b, 0.0),
+                    Catch::Matchers::Contains("differ in structure") && Catch::Matchers::Contains(sentence));
 }
 
 }  // namespace
@@ -275,7 +276,8 @@ TEST_CASE("structural differences throw with a sentence saying what differs", "[
 
   Run repeated = make_run(sorted_gids);
   repeated.snapshots[0].rows.gid[3] = 12;
-  check_structural(write(files, "repeated_gid", repeated), a, "gid 12 appears twice in snapshot /snapshots/discs/000000");
+  check_structural(write(files, "repeated_gid", repeated), a,
+                   "gid 12 appears twice in snapshot /snapshots/discs/000000");
 
   Run fewer = make_run(sorted_gids);
   fewer.snapshots.pop_back();

@@ -215,23 +215,25 @@ TEST_CASE("METIS balances a trench-like load over the ranks", "[parallel][decomp
   const auto partition = CellPartition::compute(MPI_COMM_WORLD, grid, loads);
   REQUIRE(partition.parts() == size);
   REQUIRE(partition.owners().size() == static_cast<std::size_t>(grid.cells()));
-  const double imbalance = partition.imbalance(loads);
-  if (rank == 0) std::printf("trench 40x40 on %d ranks: imbalance %.4f\n", size, imbalance);
-  if (size == 1)
-    CHECK(imbalance == 1.0);
-  else
-    CHECK(imbalance <= 1.1);
+  SECTION("the summed load per rank is within 10% of the mean, and every rank owns loaded cells") {
+    const double imbalance = partition.imbalance(loads);
+    if (rank == 0) std::printf("trench 40x40 on %d ranks: imbalance %.4f\n", size, imbalance);
+    if (size == 1)
+      CHECK(imbalance == 1.0);
+    else
+      CHECK(imbalance <= 1.1);
 
-  std::vector<int> loaded_cells(static_cast<std::size_t>(size), 0);
-  for (int c = 0; c < grid.cells(); ++c) {
-    const int owner = partition.owner(c);
-    REQUIRE(owner >= 0);
-    REQUIRE(owner < size);
-    if (loads[static_cast<std::size_t>(c)] > 0) ++loaded_cells[static_cast<std::size_t>(owner)];
-  }
-  for (int r = 0; r < size; ++r) {
-    INFO("rank " << r);
-    CHECK(loaded_cells[static_cast<std::size_t>(r)] > 0);
+    std::vector<int> loaded_cells(static_cast<std::size_t>(size), 0);
+    for (int c = 0; c < grid.cells(); ++c) {
+      const int owner = partition.owner(c);
+      REQUIRE(owner >= 0);
+      REQUIRE(owner < size);
+      if (loads[static_cast<std::size_t>(c)] > 0) ++loaded_cells[static_cast<std::size_t>(owner)];
+    }
+    for (int r = 0; r < size; ++r) {
+      INFO("rank " << r);
+      CHECK(loaded_cells[static_cast<std::size_t>(r)] > 0);
+    }
   }
 
   SECTION("every rank holds the same owners, and a second call gives them again") {
@@ -273,9 +275,14 @@ TEST_CASE("tiny grids, down to fewer cells than ranks, give every cell an owner"
     }
     CHECK(owners_agree(partition.owners()));
     check_neighbour_ranks(partition);
-    if (grid.cells() <= size) {
-      // Fallback split: one cell per rank, in row-major order.
+    if (grid.cells() < size) {
+      // Fallback split: one cell per rank, in row-major order; the last ranks own none.
       for (int c = 0; c < grid.cells(); ++c) CHECK(partition.owner(c) == c);
+    } else {
+      std::vector<int> owned(static_cast<std::size_t>(size), 0);
+      for (const int owner : partition.owners())
+        if (owner >= 0 && owner < size) ++owned[static_cast<std::size_t>(owner)];
+      CHECK(std::count(owned.begin(), owned.end(), 0) == 0);
     }
   }
 }
