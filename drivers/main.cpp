@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "drivers/commands.hpp"
+#include "parallel/mpi/errors.hpp"
 #include "parallel/mpi/thread_count.hpp"
 #include "geospar/build_info.hpp"
 
@@ -41,8 +42,8 @@ int main(int argc, char** argv) {
   auto* diff_cmd = app.add_subcommand("diff", "Compare two output files (snapshot rows by gid): exit 0 within --tol");
   diff_cmd->add_option("a", diff.a, "First HDF5 output file")->required()->check(CLI::ExistingFile);
   diff_cmd->add_option("b", diff.b, "Second HDF5 output file")->required()->check(CLI::ExistingFile);
-  diff_cmd->add_option("--tol", diff.tol, "Largest accepted |a - b| (default 0: bitwise equal)")
-      ->check(CLI::NonNegativeNumber);
+  // A negative --tol is refused by diff_files, with a sentence (status 2).
+  diff_cmd->add_option("--tol", diff.tol, "Largest accepted |a - b| (default 0: bitwise equal)");
 
   try {
     app.parse(argc, argv);
@@ -52,8 +53,14 @@ int main(int argc, char** argv) {
     const int status = mpi.rank() == 0 ? app.exit(e) : app.exit(e, sink, sink);
     return status == 0 ? 0 : 2;
   }
-  if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
-  if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
-  if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
+  // An exception that escapes a driver was raised on some ranks only (collective
+  // errors are handled inside the drivers): abort them all rather than hang.
+  try {
+    if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
+    if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
+    if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
+  } catch (const std::exception& e) {
+    geospar::parallel::local_fatal(e.what());
+  }
   return 2;
 }

@@ -77,6 +77,19 @@ void DemSystem::step() {
 
 double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_); }
 
+std::int64_t DemSystem::farthest_moved_disc() const {
+  std::int64_t gid = -1;
+  double farthest = -1.0;
+  for (std::size_t i = 0; i < owned_discs() && i < disc_at_build_.size(); ++i) {
+    const double d2 = (discs.x[i] - disc_at_build_[i]).squaredNorm();
+    if (!(d2 <= farthest)) {  // also picks a NaN
+      farthest = d2;
+      gid = discs.gid[i];
+    }
+  }
+  return gid;
+}
+
 double DemSystem::max_wall_move() const {
   double move = 0.0;
   for (std::size_t w = 0; w < walls.size() && w < wall_at_build_.size(); ++w)

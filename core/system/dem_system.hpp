@@ -70,6 +70,7 @@ class DemSystem {
   // lists are stale when 2·disc ≥ skin or disc + wall ≥ skin.
   double max_disc_move() const;
   double max_wall_move() const;
+  std::int64_t farthest_moved_disc() const;  // gid of the owned disc that moved most since the build
   bool lists_stale(double disc_move, double wall_move) const {
     return 2.0 * disc_move >= params.skin || disc_move + wall_move >= params.skin;
   }

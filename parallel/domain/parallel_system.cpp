@@ -2,6 +2,7 @@
 #include "parallel/domain/parallel_system.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "parallel/mpi/errors.hpp"
@@ -75,16 +76,14 @@ void ParallelSystem::rebuild() {
 
 void ParallelSystem::step() {
   core::DemSystem& s = system_;
-  // A disc that moved a whole skin since the build may have missed a partner: local error.
+  // A disc that moved a whole skin since the build may have missed a partner, and a
+  // NaN compares false: both are local errors naming the disc.
   const double local_move = s.max_disc_move();
-  if (local_move >= s.params.skin) {
-    std::int64_t gid = -1;
-    for (std::size_t k = 0; k < s.owned_bodies && gid < 0; ++k)
-      if (!s.bodies.x[k].allFinite()) gid = s.bodies.gid[k];
-    local_fatal(gid >= 0 ? "body position is not finite (the run diverged)"
-                         : "a disc moved more than the Verlet skin between list builds (time step too large?)",
-                s.step_index(), gid);
-  }
+  if (!(local_move < s.params.skin))
+    local_fatal(std::isfinite(local_move)
+                    ? "a disc moved more than the Verlet skin between list builds (time step too large or skin too small)"
+                    : "a disc position is not finite (the run diverged)",
+                s.step_index(), s.farthest_moved_disc());
   double disc_move = local_move;
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &disc_move, 1, MPI_DOUBLE, MPI_MAX, comm_));
   if (s.lists_stale(disc_move, s.max_wall_move())) {

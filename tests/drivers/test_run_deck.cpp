@@ -130,3 +130,20 @@ TEST_CASE("the demo deck writes HDF5, XDMF and CSV", "[drivers]") {
   const std::string xdmf = read_file(dir / "demo.xdmf");
   CHECK_THAT(xdmf, Catch::Matchers::Contains("demo.h5:/snapshots/discs/000002/position"));
 }
+
+TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid, never a hang", "[drivers]") {
+  const fs::path dir = fs::temp_directory_path() / "geospar-test-local-error";
+  fs::remove_all(dir);
+  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + (dir / "out.h5").string() +
+                       " --quiet --set physics.skin=2e-6");
+  INFO(r.output);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("a disc moved more than the Verlet skin"));
+  const auto at = r.output.find("geospar: rank 0, step ");
+  REQUIRE(at != std::string::npos);
+  long long step = -1;
+  long long gid = -1;
+  CHECK(std::sscanf(r.output.c_str() + at, "geospar: rank 0, step %lld, gid %lld:", &step, &gid) == 2);
+  CHECK(step > 0);
+  CHECK(gid > 0);
+}
