@@ -20,8 +20,11 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
-  const std::string command = std::string(GEOSPAR_EXE) + " " + args + " 2>&1";
+Result run(const std::string& args, int ranks = 0) {
+  const std::string launcher =
+      ranks > 0 ? std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " "
+                : std::string();
+  const std::string command = launcher + GEOSPAR_EXE + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string text;
@@ -135,15 +138,17 @@ TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid
   const fs::path dir = fs::temp_directory_path() / "geospar-test-local-error";
   fs::remove_all(dir);
   const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + (dir / "out.h5").string() +
-                       " --quiet --set physics.skin=2e-6");
+                       " --quiet --set physics.skin=2e-6", 2);
   INFO(r.output);
-  CHECK(r.status != 0);
+  CHECK(r.status != 0);  // MPI_Abort ended both ranks
   CHECK_THAT(r.output, Catch::Matchers::Contains("a disc moved more than the Verlet skin"));
-  const auto at = r.output.find("geospar: rank 0, step ");
+  const auto at = r.output.find("geospar: rank ");
   REQUIRE(at != std::string::npos);
+  int rank = -1;
   long long step = -1;
   long long gid = -1;
-  CHECK(std::sscanf(r.output.c_str() + at, "geospar: rank 0, step %lld, gid %lld:", &step, &gid) == 2);
+  CHECK(std::sscanf(r.output.c_str() + at, "geospar: rank %d, step %lld, gid %lld:", &rank, &step, &gid) == 3);
+  CHECK((rank == 0 || rank == 1));
   CHECK(step > 0);
   CHECK(gid > 0);
 }
