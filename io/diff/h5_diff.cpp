@@ -224,6 +224,13 @@ void tally_rows(const std::vector<T>& a, const std::vector<T>& b, std::size_t co
 
 // ---- the comparison ------------------------------------------------------------------
 
+std::string child(const std::string& parent, const std::string& name) {
+  std::string path = parent;
+  path += '/';
+  path += name;
+  return path;
+}
+
 // Both files open, their names for messages, and the report being filled.
 class Comparison {
  public:
@@ -275,11 +282,13 @@ class Comparison {
          same_names(compared(attribute_names(root_a)), compared(attribute_names(root_b)), "root attribute ")) {
       const std::string text_a = attribute_text(root_a, name, name_[0]);
       const std::string text_b = attribute_text(root_b, name, name_[1]);
-      if (text_a != text_b) {
-        differ("root attribute " + name + " is '" + text_a + "' in " + name_[0] + " and '" + text_b + "' in " +
-               name_[1]);
-      }
+      if (text_a != text_b) attribute_differs(name, text_a, text_b);
     }
+  }
+
+  [[noreturn]] void attribute_differs(const std::string& name, const std::string& text_a,
+                                      const std::string& text_b) const {
+    differ("root attribute " + name + " is '" + text_a + "' in " + name_[0] + " and '" + text_b + "' in " + name_[1]);
   }
 
   void compare_timeseries() {
@@ -317,7 +326,7 @@ class Comparison {
       }
       index_a = same_names(std::move(index_a), index_b, "snapshot " + path + "/");
       std::sort(index_a.begin(), index_a.end());  // zero-padded indices: time order
-      for (const std::string& index : index_a) compare_snapshot(path + "/" + index);
+      for (const std::string& index : index_a) compare_snapshot(child(path, index));
     }
   }
 
@@ -334,7 +343,7 @@ class Comparison {
     const Column gid_b = read_column(group_b.get(), "gid", path + "/gid in " + name_[1]);
     const std::vector<std::size_t> b_row = match_gids(gid_a, gid_b, path);
     for (const std::string& name : columns) {
-      const std::string column_path = path + "/" + name;
+      const std::string column_path = child(path, name);
       const Column a = read_column(group_a.get(), name, column_path + " in " + name_[0]);
       const Column b = read_column(group_b.get(), name, column_path + " in " + name_[1]);
       same_shape(a, b, column_path);

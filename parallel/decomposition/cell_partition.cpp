@@ -16,15 +16,15 @@
 namespace geospar::parallel {
 namespace {
 
-constexpr idx_t kSeed = 1;                // METIS_OPTION_SEED: fixed, so the partition is reproducible
-constexpr idx_t kUfactor = 30;            // METIS_OPTION_UFACTOR: allowed weight imbalance, per mille
-// Vertex weight = kLoadWeight·load + kCellWeight. With load + 1 instead, the empty cells'
+constexpr idx_t metis_seed = 1;      // METIS_OPTION_SEED: fixed, so the partition is reproducible
+constexpr idx_t metis_ufactor = 30;  // METIS_OPTION_UFACTOR: allowed weight imbalance, per mille
+// Vertex weight = load_weight·load + cell_weight. With load + 1 instead, the empty cells'
 // weight skews the real load: the 40×40 trench test measures 1.078 on 4 ranks, 1.022 with 16.
-constexpr std::int64_t kLoadWeight = 16;  // vertex weight per unit of load (one entry)
-constexpr std::int64_t kCellWeight = 1;   // vertex weight of the cell itself, what an empty cell costs
+constexpr std::int64_t load_weight = 16;  // vertex weight per unit of load (one entry)
+constexpr std::int64_t cell_weight = 1;   // vertex weight of the cell itself, what an empty cell costs
 // METIS sums vertex weights and stores 8 edges per vertex in idx_t: keep both well inside its range.
-constexpr std::int64_t kMaxTotalWeight = std::numeric_limits<idx_t>::max() / 4;
-constexpr std::int64_t kMaxMetisCells = std::numeric_limits<idx_t>::max() / 16;
+constexpr std::int64_t max_total_weight = std::numeric_limits<idx_t>::max() / 4;
+constexpr std::int64_t max_metis_cells = std::numeric_limits<idx_t>::max() / 16;
 
 void check_loads(const DecompositionGrid& grid, std::span<const std::int64_t> loads, const char* who) {
   if (loads.size() != static_cast<std::size_t>(grid.cells()))
@@ -38,27 +38,33 @@ void check_loads(const DecompositionGrid& grid, std::span<const std::int64_t> lo
 
 const char* metis_status_name(int status) {
   switch (status) {
-    case METIS_OK: return "METIS_OK";
-    case METIS_ERROR_INPUT: return "METIS_ERROR_INPUT";
-    case METIS_ERROR_MEMORY: return "METIS_ERROR_MEMORY";
-    case METIS_ERROR: return "METIS_ERROR";
-    default: return "an unknown METIS status";
+    case METIS_OK:
+      return "METIS_OK";
+    case METIS_ERROR_INPUT:
+      return "METIS_ERROR_INPUT";
+    case METIS_ERROR_MEMORY:
+      return "METIS_ERROR_MEMORY";
+    case METIS_ERROR:
+      return "METIS_ERROR";
+    default:
+      return "an unknown METIS status";
   }
 }
 
-// kLoadWeight·load + kCellWeight per cell; the load term is scaled down (floored) when
-// the total would exceed kMaxTotalWeight. Requires cells·kCellWeight < kMaxTotalWeight.
+// load_weight·load + cell_weight per cell; the load term is scaled down (floored) when
+// the total would exceed max_total_weight. Requires cells·cell_weight < max_total_weight.
 std::vector<std::int64_t> vertex_weights(std::span<const std::int64_t> loads) {
   long double total = 0.0L;
   for (const auto load : loads) total += static_cast<long double>(load);
-  const auto budget = static_cast<long double>(kMaxTotalWeight - static_cast<std::int64_t>(loads.size()) * kCellWeight);
+  const auto budget =
+      static_cast<long double>(max_total_weight - static_cast<std::int64_t>(loads.size()) * cell_weight);
   std::vector<std::int64_t> weights(loads.size());
-  if (total * kLoadWeight <= budget) {
-    for (std::size_t c = 0; c < loads.size(); ++c) weights[c] = kLoadWeight * loads[c] + kCellWeight;
+  if (total * load_weight <= budget) {
+    for (std::size_t c = 0; c < loads.size(); ++c) weights[c] = load_weight * loads[c] + cell_weight;
   } else {
     const long double scale = budget / total;
     for (std::size_t c = 0; c < loads.size(); ++c)
-      weights[c] = static_cast<std::int64_t>(std::floor(static_cast<long double>(loads[c]) * scale)) + kCellWeight;
+      weights[c] = static_cast<std::int64_t>(std::floor(static_cast<long double>(loads[c]) * scale)) + cell_weight;
   }
   return weights;
 }
@@ -78,9 +84,9 @@ int partition_with_metis(const DecompositionGrid& grid, std::span<const std::int
   std::vector<idx_t> vwgt(weights.begin(), weights.end());
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
-  options[METIS_OPTION_SEED] = kSeed;
+  options[METIS_OPTION_SEED] = metis_seed;
   options[METIS_OPTION_CONTIG] = 1;  // the full grid graph is connected, so METIS can honour this
-  options[METIS_OPTION_UFACTOR] = kUfactor;
+  options[METIS_OPTION_UFACTOR] = metis_ufactor;
   options[METIS_OPTION_NUMBERING] = 0;
   idx_t nvtxs = cells;
   idx_t ncon = 1;
@@ -117,8 +123,8 @@ std::vector<std::int64_t> global_cell_loads(MPI_Comm comm, const DecompositionGr
   }
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, buffer.data(), static_cast<int>(buffer.size()), MPI_INT64_T, MPI_SUM, comm));
   if (buffer[cells] != 0)
-    throw std::invalid_argument("global_cell_loads: " + std::to_string(buffer[cells]) +
-                                " cell indices outside [0, " + std::to_string(cells) + ") over all ranks");
+    throw std::invalid_argument("global_cell_loads: " + std::to_string(buffer[cells]) + " cell indices outside [0, " +
+                                std::to_string(cells) + ") over all ranks");
   buffer.pop_back();
   return buffer;
 }
@@ -164,9 +170,9 @@ CellPartition CellPartition::compute(MPI_Comm comm, const DecompositionGrid& gri
   const int cells = grid.cells();
   if (size == 1) return CellPartition(grid, std::vector<int>(static_cast<std::size_t>(cells), 0), 1);
   const bool use_metis = cells >= size;
-  if (use_metis && cells > kMaxMetisCells)
+  if (use_metis && cells > max_metis_cells)
     throw std::invalid_argument("CellPartition::compute: " + std::to_string(cells) + " cells exceed the " +
-                                std::to_string(kMaxMetisCells) + " METIS can take; use larger cells");
+                                std::to_string(max_metis_cells) + " METIS can take; use larger cells");
 
   // message[0]: METIS status; message[1 + c]: owner of cell c. Broadcast whole, so a
   // METIS failure is raised on every rank alike.

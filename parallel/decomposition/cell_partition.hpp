@@ -74,9 +74,9 @@ class CellPartition {
 
  private:
   DecompositionGrid grid_;
-  std::vector<int> owners_;                     // owner rank of every cell
-  int parts_ = 1;                               // number of ranks partitioned over
-  std::vector<std::vector<int>> neighbours_;    // neighbour_ranks of every part
+  std::vector<int> owners_;                   // owner rank of every cell
+  int parts_ = 1;                             // number of ranks partitioned over
+  std::vector<std::vector<int>> neighbours_;  // neighbour_ranks of every part
 };
 
 }  // namespace geospar::parallel

@@ -86,8 +86,8 @@ void check_neighbour_ranks(const CellPartition& partition) {
   for (int r = 0; r < partition.parts(); ++r) {
     const auto got = partition.neighbour_ranks(r);
     CHECK(std::is_sorted(got.begin(), got.end()));
-    CHECK(std::vector<int>(expected[static_cast<std::size_t>(r)].begin(), expected[static_cast<std::size_t>(r)].end()) ==
-          got);
+    CHECK(std::vector<int>(expected[static_cast<std::size_t>(r)].begin(),
+                           expected[static_cast<std::size_t>(r)].end()) == got);
     for (const int q : got) {
       CHECK(q != r);
       const auto back = partition.neighbour_ranks(q);
@@ -239,8 +239,8 @@ TEST_CASE("METIS balances a trench-like load over the ranks", "[parallel][decomp
   SECTION("every rank holds the same owners, and a second call gives them again") {
     CHECK(owners_agree(partition.owners()));
     const auto again = CellPartition::compute(MPI_COMM_WORLD, grid, loads);
-    CHECK(std::equal(again.owners().begin(), again.owners().end(), partition.owners().begin(),
-                     partition.owners().end()));
+    CHECK(
+        std::equal(again.owners().begin(), again.owners().end(), partition.owners().begin(), partition.owners().end()));
   }
 
   SECTION("neighbour ranks are symmetric and match a brute-force search") {
@@ -320,7 +320,8 @@ TEST_CASE("split_row_major cuts the row-major order into runs of equal weight", 
 TEST_CASE("a partition from known owners checks them and measures its imbalance", "[parallel][decomposition]") {
   const auto grid = unit_grid(7, 5);
   std::vector<int> owners(static_cast<std::size_t>(grid.cells()));
-  for (int c = 0; c < grid.cells(); ++c) owners[static_cast<std::size_t>(c)] = (grid.ix(c) / 3 + 2 * (grid.iy(c) / 2)) % 5;
+  for (int c = 0; c < grid.cells(); ++c)
+    owners[static_cast<std::size_t>(c)] = (grid.ix(c) / 3 + 2 * (grid.iy(c) / 2)) % 5;
   const CellPartition partition(grid, owners, 5);
   check_neighbour_ranks(partition);
 
