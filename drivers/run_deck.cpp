@@ -143,10 +143,10 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   const core::Diagnostics d = domain->diagnostics();
   if (mpi.rank() == 0)
     std::printf("geospar run: steps=%lld time_s=%.6g kinetic_energy_J_per_m=%.6g contacts_per_disc=%.3f "
-                "snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+                "list_builds=%lld repartitions=%d snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
                 static_cast<long long>(system.step_index()), system.time(), d.kinetic_energy, d.contacts_per_disc,
-                static_cast<long long>(snapshots), progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(),
-                out.csv_path().c_str());
+                static_cast<long long>(system.list_builds()), domain->repartitions(), static_cast<long long>(snapshots),
+                progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
   return 0;
 }
 
