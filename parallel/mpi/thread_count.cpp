@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include <sched.h>
+
 #include "parallel/mpi/mpi_check.hpp"
 
 #ifdef _OPENMP
@@ -21,8 +23,15 @@ int configure_threads(MPI_Comm comm) {
   GEOSPAR_MPI(MPI_Comm_free(&node));
 #ifdef _OPENMP
   if (std::getenv("OMP_NUM_THREADS") == nullptr) {
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    omp_set_num_threads(std::max(1, cores / ranks_on_node));
+    // A launcher that bound this rank to some cores (mpirun binds to a core by
+    // default for small runs) decides: one thread per core of the binding. Unbound
+    // ranks share the node's cores evenly.
+    const int node_cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    cpu_set_t mask;
+    CPU_ZERO(&mask);
+    const int bound_cores = sched_getaffinity(0, sizeof mask, &mask) == 0 ? CPU_COUNT(&mask) : node_cores;
+    const int threads = bound_cores < node_cores ? bound_cores : node_cores / ranks_on_node;
+    omp_set_num_threads(std::max(1, threads));
   }
   return omp_get_max_threads();
 #else

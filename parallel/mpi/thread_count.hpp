@@ -1,6 +1,7 @@
-// OpenMP threads per rank with no manual tuning: when OMP_NUM_THREADS is not set,
-// the cores of a node are shared evenly between the ranks on it (so two ranks on a
-// two-core machine run one thread each instead of oversubscribing).
+// OpenMP threads per rank with no manual tuning: when OMP_NUM_THREADS is not set, a
+// rank bound to cores by its launcher runs one thread per bound core, and unbound
+// ranks share the node's cores evenly (two ranks on a two-core machine run one
+// thread each instead of oversubscribing).
 #pragma once
 
 #include <mpi.h>
