@@ -38,9 +38,13 @@ void ParallelSystem::prepare() {
       hi = hi.cwiseMax(x);
     }
   }
-  double r_max = s.max_disc_radius();
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &r_max, 1, MPI_DOUBLE, MPI_MAX, comm_));
-  const double side = std::max(params_.min_cell_side, 2.0 * r_max + s.params.skin);
+  // Reach of a body: the farthest point of its discs from its centroid. Two bodies can
+  // touch within a skin only when their centroids are closer than 2·reach + skin, so
+  // cells of that side make the 8 neighbour cells hold every possible partner.
+  double reach = 0.0;
+  for (std::size_t d = 0; d < s.discs.size(); ++d) reach = std::max(reach, s.discs.offset[d].norm() + s.discs.radius[d]);
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &reach, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  const double side = std::max(params_.min_cell_side, 2.0 * reach + s.params.skin);
   grid_ = make_decomposition_grid(lo - core::Vec2::Constant(side), hi + core::Vec2::Constant(side), side);
   std::vector<std::int64_t> loads(static_cast<std::size_t>(grid_.cells()), 0);
   for (const core::Vec2& x : s.bodies.x) ++loads[static_cast<std::size_t>(grid_.cell_of(x))];

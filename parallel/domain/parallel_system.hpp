@@ -16,7 +16,7 @@ namespace geospar::parallel {
 
 struct DecompositionParams {
   double rebalance_threshold = 1.2;  // repartition when max/mean load exceeds this (at a list rebuild)
-  double min_cell_side = 0.0;        // m; the cells are at least 2·r_max + skin anyway
+  double min_cell_side = 0.0;        // m; the cells are at least 2·(body reach) + skin anyway
 };
 
 class ParallelSystem {

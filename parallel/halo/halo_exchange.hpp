@@ -13,7 +13,8 @@
 //   disc pair    every rank holding an owned disc of the pair computes it (canonical
 //                orientation, so both get the same bits); two ghosts never pair
 //   wall pair    the rank owning the disc
-// Cell side ≥ 2·r_max + skin, and lists are rebuilt (with migrate + build_halo) before
+// Cell side ≥ 2·(body reach) + skin (reach: farthest disc point from the centroid), and
+// lists are rebuilt (with migrate + build_halo) before
 // any disc moved half the skin, so every partner of an owned disc is owned or a ghost.
 // Halo messages use non-blocking point-to-point MPI between neighbour ranks;
 // migration uses all-to-all counts, so a repartition may send a body anywhere.

@@ -80,6 +80,18 @@ TEST_CASE("an unknown key names file, line and key and suggests the right one", 
   check_rejected(deck, "did you mean 'series_every'?");
 }
 
+TEST_CASE("on two ranks a bad deck is reported once and both ranks exit with status 2", "[drivers]") {
+  const fs::path deck = edited_demo("collective", "series_every = 200", "series_evry = 200");
+  const Result r = run("run " + deck.string() + " -o " + (deck.parent_path() / "out.h5").string() + " --quiet", 2);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  std::size_t reports = 0;
+  for (auto at = r.output.find("geospar: error:"); at != std::string::npos; at = r.output.find("geospar: error:", at + 1))
+    ++reports;
+  CHECK(reports == 1);
+  CHECK_FALSE(fs::exists(deck.parent_path() / "out.h5"));
+}
+
 TEST_CASE("a value of the wrong type is refused", "[drivers]") {
   const fs::path deck = edited_demo("type", "skin = 0.0015", "skin = \"thin\"");
   check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "skin =")) + ": key 'physics.skin': expected");
