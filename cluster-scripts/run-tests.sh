@@ -2,7 +2,7 @@
 # Quick start, tests: install what is missing, then build and run the whole test
 # suite through ctest twice: an optimised build with warnings as errors, and a build
 # with -fsanitize=address,undefined (leak checking off: Open MPI's own allocations
-# are reported as leaks). Arguments are passed to both ctest runs.
+# are reported as leaks). CTEST_ARGS (environment) is passed to both ctest runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
