@@ -5,9 +5,9 @@
 #       registers NAME.r<ranks>.t<threads> for every pair, run by mpirun
 #       (--oversubscribe when ranks exceed the cores).
 
-add_library(geospar_catch_main OBJECT main_serial.cpp)
+add_library(geospar_catch_main OBJECT serial_main.cpp)
 target_link_libraries(geospar_catch_main PUBLIC Catch2::Catch2)
-add_library(geospar_catch_mpi_main OBJECT main_mpi.cpp)
+add_library(geospar_catch_mpi_main OBJECT mpi_main.cpp)
 target_link_libraries(geospar_catch_mpi_main PUBLIC Catch2::Catch2 MPI::MPI_CXX)
 
 set(GEOSPAR_TEST_TIMEOUT 600 CACHE STRING "Per-test timeout in seconds")

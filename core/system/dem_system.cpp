@@ -51,28 +51,29 @@ void DemSystem::prepare() {
   if (!(params.skin > 0.0)) throw std::invalid_argument("the Verlet skin must be > 0");
   table.check_complete();
   owned_bodies = bodies.size();
-  remember_contacts();
-  sort_owned_bodies();
-  build_lists();
-  compute_interior_forces();
-  compute_ghost_forces();
-  wall_partial_sums(wall_sums_);
-  set_wall_sums(wall_sums_);
+  rebuild_lists();
+  evaluate_contacts();
 }
 
 void DemSystem::step() {
-  if (lists_stale(max_disc_move(), max_wall_move())) {
-    remember_contacts();
-    sort_owned_bodies();
-    build_lists();
-  }
+  if (lists_stale(max_disc_move(), max_wall_move())) rebuild_lists();
+  evaluate_contacts();
+  integrate_owned();
+  move_walls();
+  advance_clock();
+}
+
+void DemSystem::rebuild_lists() {
+  remember_contacts();
+  sort_owned_bodies();
+  build_lists();
+}
+
+void DemSystem::evaluate_contacts() {
   compute_interior_forces();
   compute_ghost_forces();
   wall_partial_sums(wall_sums_);
   set_wall_sums(wall_sums_);
-  integrate_owned();
-  move_walls();
-  advance_clock();
 }
 
 double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_); }

@@ -112,6 +112,8 @@ class DemSystem {
   double max_disc_radius() const;  // over the discs this rank holds
 
  private:
+  void rebuild_lists();      // serial: remember, sort, build
+  void evaluate_contacts();  // serial: all contact forces and the wall resultants
   CellGrid grid_;
   ContactPairBuilder builder_;
   DiscPairs pairs_;
