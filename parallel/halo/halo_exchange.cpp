@@ -17,6 +17,7 @@ constexpr int tag_size = 101;
 constexpr int tag_halo = 102;
 constexpr int tag_forward = 103;
 constexpr int tag_reverse = 104;
+constexpr int tag_migrate = 105;
 
 template <class T>
 void put(std::vector<char>& buffer, const T& value) {
@@ -183,24 +184,36 @@ void HaloExchange::migrate(core::DemSystem& s) {
       ++history_count[static_cast<std::size_t>(d)];
     }
   }
-  std::vector<char> send;
-  std::vector<int> send_counts(bodies_out.size()), send_displs(bodies_out.size());
+  // Byte counts by all-to-all, then the payloads by non-blocking point-to-point
+  // messages between the ranks that have something to say.
+  std::vector<std::vector<char>> outgoing(bodies_out.size());
+  std::vector<std::uint64_t> send_bytes(bodies_out.size(), 0), recv_bytes(bodies_out.size(), 0);
   for (std::size_t r = 0; r < bodies_out.size(); ++r) {
-    send_displs[r] = static_cast<int>(send.size());
-    if (static_cast<int>(r) != rank_) {
-      put(send, body_count[r]);
-      send.insert(send.end(), bodies_out[r].begin(), bodies_out[r].end());
-      put(send, history_count[r]);
-      send.insert(send.end(), histories_out[r].begin(), histories_out[r].end());
-    }
-    send_counts[r] = static_cast<int>(send.size()) - send_displs[r];
+    if (static_cast<int>(r) == rank_ || body_count[r] + history_count[r] == 0) continue;
+    put(outgoing[r], body_count[r]);
+    outgoing[r].insert(outgoing[r].end(), bodies_out[r].begin(), bodies_out[r].end());
+    put(outgoing[r], history_count[r]);
+    outgoing[r].insert(outgoing[r].end(), histories_out[r].begin(), histories_out[r].end());
+    send_bytes[r] = outgoing[r].size();
   }
-  std::vector<int> recv_counts(bodies_out.size()), recv_displs(bodies_out.size());
-  GEOSPAR_MPI(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm_));
-  std::exclusive_scan(recv_counts.begin(), recv_counts.end(), recv_displs.begin(), 0);
-  std::vector<char> received(static_cast<std::size_t>(recv_displs.back() + recv_counts.back()));
-  GEOSPAR_MPI(MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_CHAR, received.data(),
-                            recv_counts.data(), recv_displs.data(), MPI_CHAR, comm_));
+  GEOSPAR_MPI(MPI_Alltoall(send_bytes.data(), 1, MPI_UINT64_T, recv_bytes.data(), 1, MPI_UINT64_T, comm_));
+  std::vector<std::vector<char>> incoming(bodies_out.size());
+  requests_.clear();
+  requests_.reserve(2 * bodies_out.size());
+  for (std::size_t r = 0; r < bodies_out.size(); ++r) {
+    if (recv_bytes[r] > 0) {
+      incoming[r].resize(recv_bytes[r]);
+      requests_.push_back(MPI_REQUEST_NULL);
+      GEOSPAR_MPI(MPI_Irecv(incoming[r].data(), static_cast<int>(recv_bytes[r]), MPI_CHAR, static_cast<int>(r),
+                            tag_migrate, comm_, &requests_.back()));
+    }
+    if (send_bytes[r] > 0) {
+      requests_.push_back(MPI_REQUEST_NULL);
+      GEOSPAR_MPI(MPI_Isend(outgoing[r].data(), static_cast<int>(send_bytes[r]), MPI_CHAR, static_cast<int>(r),
+                            tag_migrate, comm_, &requests_.back()));
+    }
+  }
+  GEOSPAR_MPI(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE));
 
   // Keep the bodies that stay, then append the arrivals in source-rank order.
   std::vector<char> keep(n);
@@ -209,9 +222,9 @@ void HaloExchange::migrate(core::DemSystem& s) {
   std::vector<char> scratch;
   compact(s, keep, order, disc_order, scratch);
   auto& remembered = s.pair_builder().remembered();
-  for (int r = 0; r < size_; ++r) {
-    if (recv_counts[static_cast<std::size_t>(r)] == 0) continue;
-    const char* cursor = received.data() + recv_displs[static_cast<std::size_t>(r)];
+  for (std::size_t r = 0; r < incoming.size(); ++r) {
+    if (incoming[r].empty()) continue;
+    const char* cursor = incoming[r].data();
     const auto bodies = take<std::int64_t>(cursor);
     for (std::int64_t b = 0; b < bodies; ++b) cursor = unpack_body(s, on_migrate, cursor);
     const auto histories = take<std::int64_t>(cursor);

@@ -16,8 +16,9 @@
 // Cell side ≥ 2·(body reach) + skin (reach: farthest disc point from the centroid), and
 // lists are rebuilt (with migrate + build_halo) before
 // any disc moved half the skin, so every partner of an owned disc is owned or a ghost.
-// Halo messages use non-blocking point-to-point MPI between neighbour ranks;
-// migration uses all-to-all counts, so a repartition may send a body anywhere.
+// Every payload travels by non-blocking point-to-point MPI: halos between neighbour
+// ranks; migration after an all-to-all of byte counts, so a repartition may send a
+// body to any rank.
 #pragma once
 
 #include <mpi.h>
