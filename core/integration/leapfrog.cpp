@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/storage/rigid_layout.hpp"
 #include "core/storage/threading.hpp"
 
 namespace geospar::core {
@@ -78,15 +79,7 @@ double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Ve
 #pragma omp parallel for schedule(static) reduction(max : max_d2) if (end - begin >= min_parallel_items)
   for (std::ptrdiff_t ii = begin; ii < end; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    const auto k = static_cast<std::size_t>(discs.body[i]);
-    const Vec2& o = discs.offset[i];
-    if (o.x() == 0.0 && o.y() == 0.0) {
-      discs.x[i] = bodies.x[k];
-    } else {
-      const double c = std::cos(bodies.theta[k]);
-      const double s = std::sin(bodies.theta[k]);
-      discs.x[i] = bodies.x[k] + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
-    }
+    discs.x[i] = disc_world_position(bodies, discs, i);
     if (!reference.empty()) max_d2 = std::max(max_d2, (discs.x[i] - reference[i]).squaredNorm());
   }
   return max_d2;

@@ -1,1 +1,1 @@
-target_sources(geospar_core PRIVATE body_store.cpp disc_store.cpp)
+target_sources(geospar_core PRIVATE body_store.cpp disc_store.cpp rigid_layout.cpp)

@@ -9,6 +9,7 @@
 #include "core/contact/pair_forces.hpp"
 #include "core/integration/leapfrog.hpp"
 #include "core/integration/time_step.hpp"
+#include "core/storage/rigid_layout.hpp"
 
 namespace geospar::core {
 
@@ -122,17 +123,7 @@ void DemSystem::sort_owned_bodies() {
   bool identity = true;
   for (std::size_t k = 0; k < nb && identity; ++k) identity = order_[k] == static_cast<std::int32_t>(k);
   if (identity) return;
-  bodies.permute(order_, scratch_);
-  disc_order_.clear();
-  for (std::size_t k = 0; k < nb; ++k) {
-    const std::int32_t first = bodies.disc_begin[k];
-    bodies.disc_begin[k] = static_cast<std::int32_t>(disc_order_.size());
-    for (std::int32_t d = first; d < first + bodies.disc_count[k]; ++d) disc_order_.push_back(d);
-  }
-  discs.permute(disc_order_, scratch_);
-  for (std::size_t k = 0; k < nb; ++k)
-    for (std::int32_t d = bodies.disc_begin[k]; d < bodies.disc_begin[k] + bodies.disc_count[k]; ++d)
-      discs.body[static_cast<std::size_t>(d)] = static_cast<std::int32_t>(k);
+  reorder_bodies(bodies, discs, order_, disc_order_, scratch_);
 }
 
 void DemSystem::build_lists() {

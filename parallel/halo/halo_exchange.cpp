@@ -2,10 +2,10 @@
 #include "parallel/halo/halo_exchange.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <numeric>
 
+#include "core/storage/rigid_layout.hpp"
 #include "parallel/halo/field_policy.hpp"
 #include "parallel/mpi/mpi_check.hpp"
 
@@ -51,17 +51,6 @@ core::KeyedHistory take_history(const char*& cursor) {
   return h;
 }
 
-// World position of disc d from its body.
-void place(core::DemSystem& s, std::size_t d) {
-  const auto k = static_cast<std::size_t>(s.discs.body[d]);
-  const core::Vec2& o = s.discs.offset[d];
-  const double c = std::cos(s.bodies.theta[k]);
-  const double sn = std::sin(s.bodies.theta[k]);
-  s.discs.x[d] = (o.x() == 0.0 && o.y() == 0.0) ? s.bodies.x[k]
-                                                : core::Vec2(s.bodies.x[k] + core::Vec2(c * o.x() - sn * o.y(),
-                                                                                         sn * o.x() + c * o.y()));
-}
-
 // Packs body k and its discs with the fields of `mode`.
 void pack_body(core::DemSystem& s, std::size_t k, Sync mode, std::vector<char>& buffer) {
   pack(body_fields, mode, s.bodies, k, buffer);
@@ -83,7 +72,7 @@ const char* unpack_body(core::DemSystem& s, Sync mode, const char* cursor) {
   for (std::size_t d = first; d < s.discs.size(); ++d) {
     cursor = unpack(disc_fields, mode, s.discs, d, cursor);
     s.discs.body[d] = static_cast<std::int32_t>(k);
-    place(s, d);
+    s.discs.x[d] = core::disc_world_position(s.bodies, s.discs, d);
   }
   return cursor;
 }
@@ -98,21 +87,10 @@ void compact(core::DemSystem& s, const std::vector<char>& keep, std::vector<std:
   const std::size_t kept = order.size();
   for (std::size_t k = 0; k < n; ++k)
     if (!keep[k]) order.push_back(static_cast<std::int32_t>(k));
-  s.bodies.permute(order, scratch);
-  disc_order.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::int32_t first = s.bodies.disc_begin[k];
-    s.bodies.disc_begin[k] = static_cast<std::int32_t>(disc_order.size());
-    for (std::int32_t d = first; d < first + s.bodies.disc_count[k]; ++d) disc_order.push_back(d);
-  }
-  s.discs.permute(disc_order, scratch);
-  const auto kept_discs =
-      kept < n ? static_cast<std::size_t>(s.bodies.disc_begin[kept]) : s.discs.size();
+  core::reorder_bodies(s.bodies, s.discs, order, disc_order, scratch);
+  const auto kept_discs = kept < n ? static_cast<std::size_t>(s.bodies.disc_begin[kept]) : s.discs.size();
   s.bodies.resize(kept);
   s.discs.resize(kept_discs);
-  for (std::size_t k = 0; k < kept; ++k)
-    for (std::int32_t d = s.bodies.disc_begin[k]; d < s.bodies.disc_begin[k] + s.bodies.disc_count[k]; ++d)
-      s.discs.body[static_cast<std::size_t>(d)] = static_cast<std::int32_t>(k);
 }
 
 }  // namespace

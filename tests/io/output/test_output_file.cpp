@@ -3,6 +3,8 @@
 #include <mpi.h>
 #include <catch2/catch.hpp>
 
+#include "tests/mpi_world.hpp"
+
 #include "io/output/h5_check.hpp"
 #include "io/output/output_file.hpp"
 
@@ -26,17 +28,8 @@ using geospar::io::SnapshotTable;
 
 namespace {
 
-int comm_rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
-
-int comm_size() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
-}
+using geospar::test::comm_rank;
+using geospar::test::comm_size;
 
 // Same path on every rank: rank 0's temporary directory (or $GEOSPAR_TEST_OUTPUT_DIR, whose
 // files are kept), named after the test, the rank count and rank 0's pid.

@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/mpi_world.hpp"
+
 #include "parallel/decomposition/cell_partition.hpp"
 #include "parallel/decomposition/decomposition_grid.hpp"
 
@@ -23,17 +25,8 @@ using geospar::parallel::DecompositionGrid;
 
 namespace {
 
-int comm_rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
-
-int comm_size() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
-}
+using geospar::test::comm_rank;
+using geospar::test::comm_size;
 
 DecompositionGrid unit_grid(int nx, int ny) {
   DecompositionGrid grid;

@@ -7,17 +7,12 @@
 
 #include "core/bodies/add_body.hpp"
 #include "parallel/halo/halo_exchange.hpp"
+#include "tests/mpi_world.hpp"
 
 using namespace geospar;
 using core::Vec2;
 
 namespace {
-
-int rank_of_world() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
 
 core::DemSystem make_system() {
   core::DemSystem s;
@@ -63,7 +58,7 @@ Decomposition uniform_decomposition() {
 }  // namespace
 
 TEST_CASE("a body walked across the decomposition has exactly the expected copies", "[parallel][halo]") {
-  const int rank = rank_of_world();
+  const int rank = test::comm_rank();
   auto [grid, partition] = uniform_decomposition();
   parallel::HaloExchange halo(MPI_COMM_WORLD, grid, partition);
   core::DemSystem s = make_system();
@@ -104,14 +99,12 @@ TEST_CASE("a body walked across the decomposition has exactly the expected copie
     }
     ++visited_owners;
   }
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  CHECK(static_cast<int>(owners.size()) == size);  // the walk crossed every rank
+  CHECK(static_cast<int>(owners.size()) == test::comm_size());  // the walk crossed every rank
   CHECK(visited_owners == static_cast<int>(path.size()));
 }
 
 TEST_CASE("halo values tagged by rank arrive forward and sum back in reverse", "[parallel][halo]") {
-  const int rank = rank_of_world();
+  const int rank = test::comm_rank();
   auto [grid, partition] = uniform_decomposition();
   parallel::HaloExchange halo(MPI_COMM_WORLD, grid, partition);
   core::DemSystem s = make_system();

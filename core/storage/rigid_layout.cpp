@@ -1,0 +1,21 @@
+// Reordering bodies together with their discs.
+#include "core/storage/rigid_layout.hpp"
+
+namespace geospar::core {
+
+void reorder_bodies(BodyStore& bodies, DiscStore& discs, std::span<const std::int32_t> order,
+                    std::vector<std::int32_t>& disc_order, std::vector<char>& scratch) {
+  bodies.permute(order, scratch);
+  disc_order.clear();
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const std::int32_t first = bodies.disc_begin[k];
+    bodies.disc_begin[k] = static_cast<std::int32_t>(disc_order.size());
+    for (std::int32_t d = first; d < first + bodies.disc_count[k]; ++d) disc_order.push_back(d);
+  }
+  discs.permute(disc_order, scratch);
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    for (std::int32_t d = bodies.disc_begin[k]; d < bodies.disc_begin[k] + bodies.disc_count[k]; ++d)
+      discs.body[static_cast<std::size_t>(d)] = static_cast<std::int32_t>(k);
+}
+
+}  // namespace geospar::core

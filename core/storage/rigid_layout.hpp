@@ -1,0 +1,30 @@
+// How discs hang off their bodies: the world position of a disc from its body's
+// centroid and rotation, and reordering bodies with their discs kept contiguous.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/storage/body_store.hpp"
+#include "core/storage/disc_store.hpp"
+
+namespace geospar::core {
+
+// x_disc = x_body + R(θ)·offset; a disc at the centroid skips the trigonometry.
+inline Vec2 disc_world_position(const BodyStore& bodies, const DiscStore& discs, std::size_t d) {
+  const auto k = static_cast<std::size_t>(discs.body[d]);
+  const Vec2& o = discs.offset[d];
+  if (o.x() == 0.0 && o.y() == 0.0) return bodies.x[k];
+  const double c = std::cos(bodies.theta[k]);
+  const double s = std::sin(bodies.theta[k]);
+  return bodies.x[k] + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+}
+
+// New body k is old body order[k] (a full permutation); discs follow their bodies,
+// disc_begin and disc.body are rewritten. `disc_order` and `scratch` are reused buffers.
+void reorder_bodies(BodyStore& bodies, DiscStore& discs, std::span<const std::int32_t> order,
+                    std::vector<std::int32_t>& disc_order, std::vector<char>& scratch);
+
+}  // namespace geospar::core
