@@ -38,7 +38,7 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
     const double ri = dr[i];
     const double rsum = ri + dr[j];
     const double dist2 = d.squaredNorm();
-    if (dist2 >= rsum * rsum) {
+    if (dist2 >= rsum * rsum && history[p].bond != BondState::intact) {
       touching[p] = 0;
       history[p] = ContactHistory{};
       force[p] = Vec2::Zero();
@@ -59,8 +59,12 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
     const double mi = bm[bi];
     const double mj = bm[bj];
     const ContactParams& params = table(dmat[i], dmat[j]);
-    const ContactForce f = linear_contact(params, n, overlap, v_rel, mi * mj / (mi + mj), dt, history[p].shear);
-    touching[p] = 1;
+    const double rj = dr[j];
+    const ContactForce f =
+        linear_contact(params, n, overlap, v_rel, mi * mj / (mi + mj), dt, 2.0 * (ri < rj ? ri : rj), history[p]);
+    // A bond broken while apart leaves a separated pair: it forgets its history.
+    if (!(overlap > 0.0) && history[p].bond != BondState::intact) history[p] = ContactHistory{};
+    touching[p] = overlap > 0.0 || history[p].bond == BondState::intact;
     force[p] = f.force;
     torque_a[p] = -cross(arm_i, f.force);
     torque_b[p] = cross(arm_j, f.force);
@@ -92,7 +96,8 @@ void compute_wall_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
     const Vec2 arm = xc - bodies.x[bi];
     const Vec2 v_rel = bodies.v[bi] + cross(bodies.omega[bi], arm) - wall.velocity;
     const ContactParams& params = table(wall.material, discs.material[i]);
-    const ContactForce f = linear_contact(params, n, overlap, v_rel, bodies.mass[bi], dt, pairs.history[up].shear);
+    // Walls are not bodies: they never carry a bond (bond_size unused).
+    const ContactForce f = linear_contact(params, n, overlap, v_rel, bodies.mass[bi], dt, 0.0, pairs.history[up]);
     pairs.touching[up] = 1;
     pairs.force[up] = f.force;
     pairs.torque[up] = cross(arm, f.force);

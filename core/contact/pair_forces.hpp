@@ -1,7 +1,7 @@
 // Evaluates the contact law on every candidate pair of the Verlet lists, writing
 // each pair's force and torques into the pair arrays (owner-writes: no two threads
 // write the same entry, so any thread count gives the same bits). Separated pairs
-// get zero force and lose their history.
+// without an intact bond get zero force and lose their history.
 #pragma once
 
 #include "core/contact/contact_table.hpp"

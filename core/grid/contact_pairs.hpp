@@ -12,17 +12,13 @@
 #include <span>
 #include <vector>
 
+#include "core/contact/contact_history.hpp"
 #include "core/grid/cell_grid.hpp"
 #include "core/storage/body_store.hpp"
 #include "core/storage/disc_store.hpp"
 #include "core/walls/wall_store.hpp"
 
 namespace geospar::core {
-
-// History of one contact, carried across list rebuilds by gid pair.
-struct ContactHistory {
-  Vec2 shear = Vec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
-};
 
 // A history with its key: the two disc gids (lower first), or for a wall contact the
 // disc gid and −1 − wall gid, so wall keys never meet disc keys.
@@ -37,7 +33,7 @@ struct DiscPairs {
   std::vector<std::int32_t> a, b;          // disc indices, gid(a) < gid(b); pairs of two owned discs first
   std::size_t interior = 0;                // pairs [0, interior) involve no ghost disc
   std::vector<ContactHistory> history;     // last step's history in, this step's out
-  std::vector<std::uint8_t> touching;      // 1 when in contact this step
+  std::vector<std::uint8_t> touching;      // 1 when in contact (overlapping or bonded) this step
   std::vector<Vec2> force;                 // on b this step (a receives −force), N/m
   std::vector<double> torque_a, torque_b;  // about each body's centroid, N·m/m
   std::vector<double> kn;                  // normal stiffness when touching, else 0 (time step, servo)

@@ -25,27 +25,9 @@ void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs&
 #pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
-    Vec2 f = Vec2::Zero();
-    double t = 0.0;
-    const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
-    const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
-    for (std::size_t d = first; d < last; ++d) {
-      for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
-        const std::int32_t entry = pairs.incidence[static_cast<std::size_t>(e)];
-        const auto p = static_cast<std::size_t>(entry >> 1);
-        if (entry & 1) {
-          f += pairs.force[p];
-          t += pairs.torque_b[p];
-        } else {
-          f -= pairs.force[p];
-          t += pairs.torque_a[p];
-        }
-      }
-      for (auto w = wall_pairs.begin[d]; w < wall_pairs.begin[d + 1]; ++w) {
-        f += wall_pairs.force[static_cast<std::size_t>(w)];
-        t += wall_pairs.torque[static_cast<std::size_t>(w)];
-      }
-    }
+    Vec2 f;
+    double t;
+    body_contact_resultant(bodies, pairs, wall_pairs, k, f, t);
     const double m = bodies.mass[k];
     f += m * gravity;
     if (local_damping > 0.0) {

@@ -8,6 +8,33 @@
 
 namespace geospar::core {
 
+// Σ of the contact forces and torques on body k: each disc's disc partners in gid
+// order, then its walls in gid order, discs in body order (the canonical order).
+inline void body_contact_resultant(const BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
+                                   std::size_t k, Vec2& f, double& t) {
+  f = Vec2::Zero();
+  t = 0.0;
+  const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
+  const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
+  for (std::size_t d = first; d < last; ++d) {
+    for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
+      const std::int32_t entry = pairs.incidence[static_cast<std::size_t>(e)];
+      const auto p = static_cast<std::size_t>(entry >> 1);
+      if (entry & 1) {
+        f += pairs.force[p];
+        t += pairs.torque_b[p];
+      } else {
+        f -= pairs.force[p];
+        t += pairs.torque_a[p];
+      }
+    }
+    for (auto w = wall_pairs.begin[d]; w < wall_pairs.begin[d + 1]; ++w) {
+      f += wall_pairs.force[static_cast<std::size_t>(w)];
+      t += wall_pairs.torque[static_cast<std::size_t>(w)];
+    }
+  }
+}
+
 // F = Σ contact forces (each disc's disc partners in gid order, then its walls in
 // gid order, discs in body order) + m·g, then Cundall's local non-viscous damping
 // per component, F_k ← F_k − α·|F_k|·sign(F_k·v̂_k) with v̂ = v + F·dt/(2m) the

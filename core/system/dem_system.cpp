@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "core/contact/pair_forces.hpp"
@@ -31,15 +33,35 @@ void disc_bounds(const DiscStore& discs, Vec2& lo, Vec2& hi) {
 
 }  // namespace
 
-Diagnostics finish_diagnostics(const DiagnosticSums& sums) {
+Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_created) {
   Diagnostics d;
   d.kinetic_energy = sums.kinetic_energy.value();
   d.elastic_energy = sums.elastic_energy.value();
   d.disc_contacts = sums.disc_contacts;
   d.wall_contacts = sums.wall_contacts;
   d.discs = sums.discs;
-  d.contacts_per_disc = sums.discs ? 2.0 * static_cast<double>(sums.disc_contacts) / static_cast<double>(sums.discs) : 0.0;
+  d.bodies = sums.bodies;
+  const auto contacts = static_cast<double>(2 * sums.disc_contacts);
+  d.contacts_per_disc = sums.discs ? contacts / static_cast<double>(sums.discs) : 0.0;
+  d.coordination = sums.bodies ? contacts / static_cast<double>(sums.bodies) : 0.0;
+  const std::int64_t touching = sums.disc_contacts + sums.wall_contacts;
+  const double mean_contact_force = touching ? sums.contact_force.value() / static_cast<double>(touching) : 0.0;
+  const double mean_unbalance = sums.bodies ? sums.body_unbalance.value() / static_cast<double>(sums.bodies) : 0.0;
+  d.unbalanced_force = mean_contact_force > 0.0 ? mean_unbalance / mean_contact_force
+                                                : std::numeric_limits<double>::infinity();
+  d.bonds_intact = sums.bonds_intact;
+  d.bonds_broken = bonds_created - sums.bonds_intact;
   return d;
+}
+
+void check_bond_gap(double max_break_gap, double skin) {
+  if (max_break_gap < 0.5 * skin) return;
+  char msg[256];
+  std::snprintf(msg, sizeof msg,
+                "a bond can stretch to %.4g m before it breaks (Rn/kn), which is not below half the Verlet skin "
+                "(%.4g m): raise physics.skin above %.4g m",
+                max_break_gap, skin, 2.0 * max_break_gap);
+  throw std::invalid_argument(msg);
 }
 
 double DemSystem::max_disc_radius() const {
@@ -77,7 +99,7 @@ void DemSystem::evaluate_contacts() {
   set_wall_sums(wall_sums_);
 }
 
-double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_); }
+double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_) + growth_move_; }
 
 std::int64_t DemSystem::farthest_moved_disc() const {
   std::int64_t gid = -1;
@@ -138,6 +160,7 @@ void DemSystem::build_lists() {
   wall_at_build_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_at_build_[w] = walls[w].a;
   max_disc_move2_ = 0.0;
+  growth_move_ = 0.0;
   ++builds_;
 }
 
@@ -201,29 +224,92 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
   for (std::size_t k = 0; k < owned_bodies; ++k) {
     d.kinetic_energy.add(0.5 * bodies.mass[k] * bodies.v[k].squaredNorm());
     d.kinetic_energy.add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
+    Vec2 f;
+    double t;
+    body_contact_resultant(bodies, pairs_, wall_pairs_, k, f, t);
+    d.body_unbalance.add((f + bodies.mass[k] * params.gravity).norm());
   }
   const std::size_t owned = owned_discs();
   d.discs = static_cast<std::int64_t>(owned);
-  auto add_elastic = [&](const ContactParams& c, double overlap, const Vec2& shear) {
-    if (overlap > 0.0) d.elastic_energy.add(0.5 * c.kn * overlap * overlap);
-    if (c.ks > 0.0) d.elastic_energy.add(0.5 * shear.squaredNorm() / c.ks);
+  d.bodies = static_cast<std::int64_t>(owned_bodies);
+  // A bonded pair apart stores ½kn·δ² too (δ < 0: tension).
+  auto add_elastic = [&](const ContactParams& c, double overlap, const ContactHistory& h) {
+    if (overlap > 0.0 || h.bond == BondState::intact) d.elastic_energy.add(0.5 * c.kn * overlap * overlap);
+    if (c.ks > 0.0) d.elastic_energy.add(0.5 * h.shear.squaredNorm() / c.ks);
   };
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(pairs_.a[p]);  // the lower gid: counted where it is owned
     if (i >= owned) continue;
     const auto j = static_cast<std::size_t>(pairs_.b[p]);
     d.disc_contacts += pairs_.touching[p];
+    d.bonds_intact += pairs_.history[p].bond == BondState::intact;
+    if (pairs_.touching[p]) d.contact_force.add(pairs_.force[p].norm());
     const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
-    add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p].shear);
+    add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p]);
   }
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(wall_pairs_.disc[p]);
     const Wall& wall = walls[static_cast<std::size_t>(wall_pairs_.wall[p])];
     d.wall_contacts += wall_pairs_.touching[p];
+    if (wall_pairs_.touching[p]) d.contact_force.add(wall_pairs_.force[p].norm());
     const double overlap = wall_contact_geometry(wall, discs.x[i], discs.radius[i]).overlap;
-    add_elastic(table(wall.material, discs.material[i]), overlap, wall_pairs_.history[p].shear);
+    add_elastic(table(wall.material, discs.material[i]), overlap, wall_pairs_.history[p]);
   }
   return d;
+}
+
+BondActivation DemSystem::mark_bonds() {
+  // Every rank holding a pair marks it (owned–ghost pairs on both sides, identically);
+  // the count is this rank's share: pairs whose lower-gid disc is owned.
+  BondActivation made;
+  const std::size_t owned = owned_discs();
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    if (!pairs_.touching[p] || pairs_.history[p].bond != BondState::none) continue;
+    const auto i = static_cast<std::size_t>(pairs_.a[p]);
+    const auto j = static_cast<std::size_t>(pairs_.b[p]);
+    const ContactParams& c = table(discs.material[i], discs.material[j]);
+    if (!c.cohesive()) continue;
+    pairs_.history[p].bond = BondState::intact;
+    if (i >= owned) continue;
+    ++made.bonds;
+    const double bond_size = 2.0 * std::min(discs.radius[i], discs.radius[j]);
+    made.max_break_gap = std::max(made.max_break_gap, c.cohesion_n * bond_size / c.kn);
+  }
+  return made;
+}
+
+void DemSystem::activate_cohesion() {
+  const BondActivation made = mark_bonds();
+  check_bond_gap(made.max_break_gap, params.skin);
+  bonds_created += made.bonds;
+}
+
+void DemSystem::scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last) {
+  if (!(factor > 0.0)) throw std::invalid_argument("scale_bodies: the factor must be > 0");
+  double growth = 0.0;
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies.gid[k] < gid_first || bodies.gid[k] >= gid_last) continue;
+    bodies.mass[k] *= factor * factor;
+    bodies.inertia[k] *= factor * factor * factor * factor;
+    const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
+    const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
+    for (std::size_t d = first; d < last; ++d) {
+      discs.offset[d] *= factor;
+      discs.radius[d] *= factor;
+      discs.x[d] = disc_world_position(bodies, discs, d);
+      growth = std::max(growth, std::abs(factor - 1.0) / factor * (discs.offset[d].norm() + discs.radius[d]));
+    }
+  }
+  growth_move_ += growth;
+}
+
+void DemSystem::scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last) {
+  if (!(factor > 0.0)) throw std::invalid_argument("scale_density: the factor must be > 0");
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies.gid[k] < gid_first || bodies.gid[k] >= gid_last) continue;
+    bodies.mass[k] *= factor;
+    bodies.inertia[k] *= factor;
+  }
 }
 
 }  // namespace geospar::core

@@ -29,10 +29,18 @@ struct SystemParams {
 struct Diagnostics {
   double kinetic_energy = 0.0;     // translational + rotational, J/m
   double elastic_energy = 0.0;     // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
-  std::int64_t disc_contacts = 0;  // touching disc–disc pairs
+  std::int64_t disc_contacts = 0;  // touching disc–disc pairs (bonded pairs apart included)
   std::int64_t wall_contacts = 0;  // touching disc–wall pairs
-  std::int64_t discs = 0;          // owned discs
+  std::int64_t discs = 0;
+  std::int64_t bodies = 0;
   double contacts_per_disc = 0.0;  // 2·disc_contacts / discs (as LAMMPS contact/atom)
+  double coordination = 0.0;       // mean contacts per body, 2·disc_contacts / bodies
+  // Unbalanced-force ratio (as Yade's unbalancedForce): mean over bodies of
+  // |Σ contact forces + m·g| (undamped) over the mean contact force magnitude;
+  // → 0 at static equilibrium; +∞ when there is no contact.
+  double unbalanced_force = 0.0;
+  std::int64_t bonds_intact = 0;
+  std::int64_t bonds_broken = 0;   // bonds made at activation that are no longer intact
 };
 
 // One rank's share of the diagnostics: every body and contact counted on exactly one
@@ -41,11 +49,27 @@ struct Diagnostics {
 struct DiagnosticSums {
   ExactSum kinetic_energy;
   ExactSum elastic_energy;
+  ExactSum body_unbalance;  // Σ |contact resultant + m·g| over bodies
+  ExactSum contact_force;   // Σ |f| over touching contacts
   std::int64_t disc_contacts = 0;
   std::int64_t wall_contacts = 0;
   std::int64_t discs = 0;
+  std::int64_t bodies = 0;
+  std::int64_t bonds_intact = 0;
 };
-Diagnostics finish_diagnostics(const DiagnosticSums& sums);
+// bonds_created: the global number of bonds made at activation.
+Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_created);
+
+// This rank's share of a cohesion activation: bonds made on pairs whose lower-gid
+// disc is owned, and the largest gap Rn/kn at which one of them breaks in tension.
+struct BondActivation {
+  std::int64_t bonds = 0;
+  double max_break_gap = 0.0;  // m
+};
+
+// Throws std::invalid_argument when a bond could stretch beyond half the skin before
+// breaking: the Verlet lists would then lose an intact bond.
+void check_bond_gap(double max_break_gap, double skin);
 
 class DemSystem {
  public:
@@ -55,6 +79,7 @@ class DemSystem {
   ContactTable table;
   SystemParams params;
   std::size_t owned_bodies = 0;  // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
+  std::int64_t bonds_created = 0;  // global number of bonds made by cohesion activations
 
   // ---- serial use ----
   // Owns every body, builds the first lists and evaluates the contacts of the
@@ -63,7 +88,18 @@ class DemSystem {
   // One leap-frog step: rebuild lists when a disc (or wall) may have closed the skin
   // → contact forces → body forces → integrate → place discs → walls.
   void step();
-  Diagnostics diagnostics() const { return finish_diagnostics(diagnostic_sums()); }
+  Diagnostics diagnostics() const { return finish_diagnostics(diagnostic_sums(), bonds_created); }
+  // Local cohesion (DESIGN §2.3): a bond on every touching disc pair of cohesive
+  // materials (contact table Cn or Cs > 0); later contacts are purely frictional.
+  void activate_cohesion();
+
+  // ---- changes of state between steps (sample preparation); owned and ghost bodies alike ----
+  // Bodies with gid in [gid_first, gid_last) grow by `factor` in every length about
+  // their centroid: radii and offsets × f, mass × f², inertia × f⁴. The growth of
+  // the farthest disc surface counts as motion for the list rebuild check.
+  void scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last);
+  // Mass and inertia × factor (a new solid density) for gids in [gid_first, gid_last).
+  void scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last);
 
   // ---- phases, in the order step() calls them (the parallel layer interleaves its verbs) ----
   // Largest displacement of an owned disc, and of a wall, since the last build: the
@@ -99,6 +135,7 @@ class DemSystem {
   void advance_clock();      // step counter and time
 
   DiagnosticSums diagnostic_sums() const;
+  BondActivation mark_bonds();  // the activation's phase: bonds made here, not yet counted
   double critical_time_step() const;  // this rank's owned bodies
 
   std::int64_t step_index() const { return step_; }
@@ -126,6 +163,7 @@ class DemSystem {
   std::vector<char> scratch_;
   std::vector<ExactSum> wall_sums_;   // scratch: wall_sum_count per wall
   double max_disc_move2_ = 0.0;       // largest squared owned-disc displacement since the build
+  double growth_move_ = 0.0;          // largest disc surface displacement by growth since the build, m
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
   double time_ = 0.0;

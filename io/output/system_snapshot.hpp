@@ -13,12 +13,13 @@ namespace geospar::io {
 class SystemSnapshot {
  public:
   // Rows of the owned discs: gid, body gid, position, velocity (of the disc centre),
-  // radius, material, force and torque of its body, coordination (touching contacts).
+  // radius, material, force and torque of its body, coordination (touching contacts),
+  // and its contacts whose bond is intact and broken (a broken one while it still touches).
   const SnapshotTable& discs(const core::DemSystem& system);
 
  private:
   SnapshotTable table_;
-  std::vector<std::int64_t> gid_, body_gid_, material_, contacts_;
+  std::vector<std::int64_t> gid_, body_gid_, material_, contacts_, bonds_intact_, bonds_broken_;
   std::vector<double> position_, velocity_, radius_, force_, torque_;
 };
 

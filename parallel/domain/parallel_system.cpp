@@ -11,6 +11,17 @@
 
 namespace geospar::parallel {
 
+namespace {
+
+// Reach of a body: the farthest point of its discs from its centroid (the largest here).
+double body_reach(const core::DemSystem& s) {
+  double reach = 0.0;
+  for (std::size_t d = 0; d < s.discs.size(); ++d) reach = std::max(reach, s.discs.offset[d].norm() + s.discs.radius[d]);
+  return reach;
+}
+
+}  // namespace
+
 ParallelSystem::ParallelSystem(MPI_Comm comm, core::DemSystem& system, const DecompositionParams& params)
     : comm_(comm), system_(system), params_(params) {
   GEOSPAR_MPI(MPI_Comm_rank(comm_, &rank_));
@@ -29,20 +40,17 @@ void ParallelSystem::prepare() {
   s.table.check_complete();
   s.owned_bodies = s.bodies.size();
   // Every rank holds the same bodies here: the grid and the loads are the same everywhere.
-  core::Vec2 lo = core::Vec2::Zero();
-  core::Vec2 hi = core::Vec2::Zero();
-  if (s.bodies.size() > 0) {
-    lo = hi = s.bodies.x.front();
-    for (const core::Vec2& x : s.bodies.x) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
+  core::Vec2 lo = params_.cover_lower;
+  core::Vec2 hi = params_.cover_upper;
+  for (const core::Vec2& x : s.bodies.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
   }
-  // Reach of a body: the farthest point of its discs from its centroid. Two bodies can
-  // touch within a skin only when their centroids are closer than 2·reach + skin, so
-  // cells of that side make the 8 neighbour cells hold every possible partner.
-  double reach = 0.0;
-  for (std::size_t d = 0; d < s.discs.size(); ++d) reach = std::max(reach, s.discs.offset[d].norm() + s.discs.radius[d]);
+  if (!(lo.x() <= hi.x() && lo.y() <= hi.y())) lo = hi = core::Vec2::Zero();  // no body, no cover box
+  // Two bodies can touch within a skin only when their centroids are closer than
+  // 2·reach + skin, so cells of that side make the 8 neighbour cells hold every
+  // possible partner.
+  double reach = body_reach(s);
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &reach, 1, MPI_DOUBLE, MPI_MAX, comm_));
   const double side = std::max(params_.min_cell_side, 2.0 * reach + s.params.skin);
   grid_ = make_decomposition_grid(lo - core::Vec2::Constant(side), hi + core::Vec2::Constant(side), side);
@@ -118,16 +126,57 @@ core::Diagnostics ParallelSystem::diagnostics() {
   halo_->update_halo(system_);
   refresh_walls();
   core::DiagnosticSums sums = system_.diagnostic_sums();
-  core::ExactSum energies[2] = {sums.kinetic_energy, sums.elastic_energy};
-  exact_allreduce(comm_, energies);
-  sums.kinetic_energy = energies[0];
-  sums.elastic_energy = energies[1];
-  std::int64_t counts[3] = {sums.disc_contacts, sums.wall_contacts, sums.discs};
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, counts, 3, MPI_INT64_T, MPI_SUM, comm_));
+  core::ExactSum exact[4] = {sums.kinetic_energy, sums.elastic_energy, sums.body_unbalance, sums.contact_force};
+  exact_allreduce(comm_, exact);
+  sums.kinetic_energy = exact[0];
+  sums.elastic_energy = exact[1];
+  sums.body_unbalance = exact[2];
+  sums.contact_force = exact[3];
+  std::int64_t counts[5] = {sums.disc_contacts, sums.wall_contacts, sums.discs, sums.bodies, sums.bonds_intact};
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, counts, 5, MPI_INT64_T, MPI_SUM, comm_));
   sums.disc_contacts = counts[0];
   sums.wall_contacts = counts[1];
   sums.discs = counts[2];
-  return core::finish_diagnostics(sums);
+  sums.bodies = counts[3];
+  sums.bonds_intact = counts[4];
+  return core::finish_diagnostics(sums, system_.bonds_created);
+}
+
+void ParallelSystem::activate_cohesion() {
+  core::BondActivation made = system_.mark_bonds();
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &made.bonds, 1, MPI_INT64_T, MPI_SUM, comm_));
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &made.max_break_gap, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  core::check_bond_gap(made.max_break_gap, system_.params.skin);
+  system_.bonds_created += made.bonds;
+}
+
+void ParallelSystem::add_bodies(core::DemSystem& incoming) {
+  core::DemSystem& s = system_;
+  if (2.0 * body_reach(incoming) + s.params.skin > grid_.side)
+    throw std::invalid_argument("new bodies are larger than the decomposition cells allow: set parallel.min_cell_side "
+                                "to at least 2·(body reach) + skin");
+  s.remember_contacts();
+  s.drop_ghosts();
+  halo_->insert_owned(s, incoming);
+  s.sort_owned_bodies();
+  halo_->build_halo(s);
+  s.build_lists();
+  s.compute_interior_forces();
+  s.compute_ghost_forces();
+  refresh_walls();
+}
+
+double ParallelSystem::top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const {
+  const core::DemSystem& s = system_;
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < s.owned_bodies; ++k) {
+    if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
+    const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
+    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
+      top = std::max(top, s.discs.x[d].y() + s.discs.radius[d]);
+  }
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  return top;
 }
 
 double ParallelSystem::critical_time_step() const {

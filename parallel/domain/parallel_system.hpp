@@ -6,6 +6,7 @@
 
 #include <mpi.h>
 
+#include <limits>
 #include <memory>
 
 #include "core/system/dem_system.hpp"
@@ -17,6 +18,10 @@ namespace geospar::parallel {
 struct DecompositionParams {
   double rebalance_threshold = 1.2;  // repartition when max/mean load exceeds this (at a list rebuild)
   double min_cell_side = 0.0;        // m; the cells are at least 2·(body reach) + skin anyway
+  // A box the decomposition grid covers besides the initial bodies (where bodies will
+  // be inserted or grow later); empty by default.
+  core::Vec2 cover_lower = core::Vec2::Constant(std::numeric_limits<double>::infinity());
+  core::Vec2 cover_upper = core::Vec2::Constant(-std::numeric_limits<double>::infinity());
 };
 
 class ParallelSystem {
@@ -44,6 +49,15 @@ class ParallelSystem {
   // pair with a ghost needs the ghost's current position, and the wall resultants
   // (the last evaluated contact forces). Collective.
   core::Diagnostics diagnostics();
+  // Collective. Local cohesion on every touching cohesive pair (DESIGN §2.3); the
+  // bond count is summed over ranks. A bond that could outstretch half the skin is a
+  // collective error (std::invalid_argument on every rank).
+  void activate_cohesion();
+  // Collective. Adds the bodies of `incoming` (the same set on every rank, gids new)
+  // and rebuilds the lists; each rank keeps those of its cells.
+  void add_bodies(core::DemSystem& incoming);
+  // Collective: the largest y of a disc surface of the bodies with gid in [first, last) (−∞ if none).
+  double top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const;
   double critical_time_step() const;      // global minimum
   double imbalance() const;               // max/mean owned bodies per rank
   int repartitions() const { return repartitions_; }

@@ -33,12 +33,13 @@ T take(const char*& cursor) {
   return value;
 }
 
-// A contact history travels as its key and its shear force.
+// A contact history travels as its key, its shear force and its bond state.
 void put_history(std::vector<char>& buffer, const core::KeyedHistory& h) {
   put(buffer, h.first);
   put(buffer, h.second);
   put(buffer, h.history.shear.x());
   put(buffer, h.history.shear.y());
+  put(buffer, static_cast<std::uint8_t>(h.history.bond));
 }
 
 core::KeyedHistory take_history(const char*& cursor) {
@@ -48,6 +49,7 @@ core::KeyedHistory take_history(const char*& cursor) {
   const double sx = take<double>(cursor);
   const double sy = take<double>(cursor);
   h.history.shear = core::Vec2(sx, sy);
+  h.history.bond = static_cast<core::BondState>(take<std::uint8_t>(cursor));
   return h;
 }
 
@@ -123,6 +125,18 @@ void HaloExchange::keep_owned(core::DemSystem& s) {
   std::vector<std::int32_t> order, disc_order;
   std::vector<char> scratch;
   compact(s, keep, order, disc_order, scratch);
+  s.owned_bodies = s.bodies.size();
+}
+
+void HaloExchange::insert_owned(core::DemSystem& s, core::DemSystem& incoming) {
+  if (s.bodies.size() != s.owned_bodies) throw std::logic_error("insert_owned: drop the ghosts first");
+  std::vector<char> buffer;
+  for (std::size_t k = 0; k < incoming.bodies.size(); ++k) {
+    if (owner_of(incoming.bodies.x[k]) != rank_) continue;
+    buffer.clear();
+    pack_body(incoming, k, on_migrate, buffer);
+    unpack_body(s, on_migrate, buffer.data());
+  }
   s.owned_bodies = s.bodies.size();
 }
 

@@ -39,6 +39,10 @@ class HaloExchange {
   // Local. Drops every body this rank does not own: the initial distribution, when
   // every rank built the same complete set of bodies from the deck.
   void keep_owned(core::DemSystem& s);
+  // Local. Appends to the owned bodies of `s` those bodies of `incoming` (the same set
+  // on every rank, e.g. a new deposition layer) whose cell this rank owns. Ghosts
+  // must have been dropped.
+  void insert_owned(core::DemSystem& s, core::DemSystem& incoming);
   // Collective. Ghosts must have been dropped and contacts remembered.
   void migrate(core::DemSystem& s);
   // Collective over neighbours. Owned bodies must be final (sorted) for this build.
