@@ -22,6 +22,12 @@ int ContactTable::add_material(const std::string& name, double density) {
   return old_count;
 }
 
+void ContactTable::set_density(int m, double density) {
+  if (!(density > 0.0) || density_[static_cast<std::size_t>(m)] == 0.0)
+    throw std::invalid_argument("material '" + name(m) + "': only a disc material gets a new density, and it must be > 0");
+  density_[static_cast<std::size_t>(m)] = density;
+}
+
 int ContactTable::find(const std::string& name) const {
   const auto it = std::find(names_.begin(), names_.end(), name);
   return it == names_.end() ? -1 : static_cast<int>(it - names_.begin());

@@ -687,6 +687,20 @@ std::vector<double> DeckTable::reals(const std::string& key, const std::string& 
   return out;
 }
 
+std::vector<Eigen::Vector2d> DeckTable::points(const std::string& key, const std::string& what) const {
+  const toml::table& t = as_table(node_);
+  deck_->mark(dotted_, key);
+  const toml::node* n = t.get(key);
+  if (!n) throw deck_->missing(dotted_, t, key, what);
+  const auto* arr = n->as_array();
+  if (!arr) throw deck_->wrong_type(dotted_, t, key, "an array of points [[x, y], …]", what, *n);
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(arr->size());
+  for (std::size_t i = 0; i < arr->size(); ++i)
+    out.push_back(deck_->vec2(dotted_, t, indexed(key, i), (*arr)[i], what));
+  return out;
+}
+
 std::vector<std::string> DeckTable::strings(const std::string& key, const std::string& what) const {
   const toml::table& t = as_table(node_);
   deck_->mark(dotted_, key);

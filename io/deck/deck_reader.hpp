@@ -99,6 +99,8 @@ class DeckTable {
   Eigen::Vector2d vec2(const std::string& key, const std::string& what) const;
   Eigen::Vector2d vec2_or(const std::string& key, const Eigen::Vector2d& fallback, const std::string& what) const;
   std::vector<double> reals(const std::string& key, const std::string& what) const;
+  // [[x0, y0], [x1, y1], …]: a list of points (polygon vertices).
+  std::vector<Eigen::Vector2d> points(const std::string& key, const std::string& what) const;
   std::vector<std::string> strings(const std::string& key, const std::string& what) const;
 
   bool has(const std::string& key) const;  // does not mark the key as used

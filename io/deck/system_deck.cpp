@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/bodies/lattice_fill.hpp"
+#include "core/contact/bond_models.hpp"
 
 namespace geospar::io {
 
@@ -33,6 +34,12 @@ int material_of(const DeckTable& t, const std::string& key, const core::DemSyste
 }
 
 void read_contacts(const DeckTable& root, core::DemSystem& s) {
+  core::BondCriterion model = core::bond_holds_strength;
+  if (const auto cohesion = root.table_opt("cohesion")) {
+    std::vector<std::string> names;
+    for (const core::BondModel& m : core::bond_models()) names.emplace_back(m.keyword);
+    model = core::find_bond_model(cohesion->choice("model", names, "strength", "the breakage criterion of bonds"));
+  }
   for (const DeckTable& c : root.array_of_tables("contacts")) {
     const auto pair = c.strings("pair", "the two material names [a, b]");
     if (pair.size() != 2) throw c.error("pair", "expected two material names [a, b]");
@@ -50,6 +57,13 @@ void read_contacts(const DeckTable& root, core::DemSystem& s) {
     p.gamma_n = c.real_or("damping_normal", 0.0, Range::non_negative(), "the normal viscous damping rate γn in 1/s");
     p.gamma_t = c.real_or("damping_tangential", 0.0, Range::non_negative(),
                           "the tangential viscous damping rate γt in 1/s");
+    p.cohesion_n = c.real_unit_opt("cohesion_normal", "kPa", kPa, Range::non_negative(),
+                                   "the local normal cohesion Cn in Pa (bond tensile strength Cn·min(di, dj))")
+                       .value_or(0.0);
+    p.cohesion_s = c.real_unit_opt("cohesion_shear", "kPa", kPa, Range::non_negative(),
+                                   "the local shear cohesion Cs in Pa (bond shear strength Cs·min(di, dj))")
+                       .value_or(0.0);
+    p.bond_holds = model;
     try {
       s.table.set_pair(ids[0], ids[1], p);
     } catch (const std::invalid_argument& e) {
@@ -127,6 +141,9 @@ RunControl read_run_control(const DeckTable& root) {
   c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");
   c.series_every = run.integer_or("series_every", 100, 1, INT64_MAX, "steps between time-series rows");
+  if (const auto until = run.table_opt("until"))
+    c.until_unbalanced_force = until->real_opt("unbalanced_force", Range::positive(),
+                                               "the unbalanced-force ratio below which the run stops");
   return c;
 }
 
@@ -141,7 +158,7 @@ parallel::DecompositionParams read_decomposition(const DeckTable& root) {
   return p;
 }
 
-void read_system(const DeckTable& root, core::DemSystem& s) {
+void read_system(const DeckTable& root, core::DemSystem& s, std::vector<SampleSpec>& samples) {
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
   s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),
@@ -151,8 +168,11 @@ void read_system(const DeckTable& root, core::DemSystem& s) {
   read_contacts(root, s);
   std::int64_t next_gid = 1;  // walls first, then bodies: one gid space
   read_walls(root, s, next_gid);
+  samples = read_samples(root, s, next_gid);
   read_lattices(root, s, next_gid);
-  if (s.bodies.size() == 0) throw root.error("lattice", "the deck creates no discs (add a [[lattice]] table)");
+  place_samples(root, samples, s, next_gid);
+  if (s.bodies.size() == 0)
+    throw root.error("lattice", "the deck creates no discs (add a [[lattice]] or a [[sample]] table)");
   try {
     s.table.check_complete();
   } catch (const std::invalid_argument& e) {

@@ -5,6 +5,8 @@
 //   [[contacts]]    pair = [a, b], kn, ks, friction, viscous damping (no mixing rule)
 //   [[walls]]       line or segment, material, motion fixed | kinematic | servo
 //   [[lattice]]     rectangles filled with single-disc bodies
+//   [[sample]]      soil samples of two-disc clusters in polygons (sample_deck.hpp)
+//   [cohesion]      the bond model of local cohesion (strength | mohr-coulomb)
 //   [parallel]      load balancing of the cell decomposition (optional)
 // Every key is documented in README.md ("Deck format").
 #pragma once
@@ -15,6 +17,7 @@
 
 #include "core/system/dem_system.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/deck/sample_deck.hpp"
 #include "parallel/domain/parallel_system.hpp"
 
 namespace geospar::io {
@@ -25,6 +28,9 @@ struct RunControl {
   double safety = 0.3;             // fraction of the critical time step
   std::int64_t snapshot_every = 0; // steps between snapshots (0: first and last only)
   std::int64_t series_every = 100; // steps between time-series rows
+  // [run.until]: the run also stops at a time-series row where the unbalanced-force
+  // ratio is below this ("settle until").
+  std::optional<double> until_unbalanced_force;
 };
 
 RunControl read_run_control(const DeckTable& root);
@@ -33,7 +39,9 @@ RunControl read_run_control(const DeckTable& root);
 parallel::DecompositionParams read_decomposition(const DeckTable& root);
 
 // Fills materials, contact table, walls and bodies of `system`, and its params
-// except dt. Throws DeckError for any bad value, naming file, line and key.
-void read_system(const DeckTable& root, core::DemSystem& system);
+// except dt; the samples' first clusters are placed (their preparation is the
+// driver's). Gids: walls (the deck's, then the samples' edges), lattices, samples.
+// Throws DeckError for any bad value, naming file, line and key.
+void read_system(const DeckTable& root, core::DemSystem& system, std::vector<SampleSpec>& samples);
 
 }  // namespace geospar::io

@@ -11,7 +11,8 @@ namespace geospar::io {
 
 class Progress {
  public:
-  Progress(std::int64_t total_steps, bool enabled, double interval_s = 5.0);
+  // Steps first_step … total_steps (the ETA counts from first_step).
+  Progress(std::int64_t first_step, std::int64_t total_steps, bool enabled, double interval_s = 5.0);
 
   // Call every step; true when a line is due (reads the clock every 64 steps only).
   bool due(std::int64_t step);
@@ -19,6 +20,7 @@ class Progress {
   double elapsed_s() const;
 
  private:
+  std::int64_t first_;
   std::int64_t total_;
   bool enabled_;
   double interval_s_;

@@ -166,6 +166,17 @@ void ParallelSystem::add_bodies(core::DemSystem& incoming) {
   refresh_walls();
 }
 
+double ParallelSystem::global_sum(const core::ExactSum& local) const {
+  core::ExactSum sum = local;
+  exact_allreduce(comm_, std::span(&sum, 1));
+  return sum.value();
+}
+
+double ParallelSystem::global_max(double local) const {
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &local, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  return local;
+}
+
 double ParallelSystem::top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const {
   const core::DemSystem& s = system_;
   double top = -std::numeric_limits<double>::infinity();
@@ -175,8 +186,7 @@ double ParallelSystem::top_of_bodies(std::int64_t gid_first, std::int64_t gid_la
     for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
       top = std::max(top, s.discs.x[d].y() + s.discs.radius[d]);
   }
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_DOUBLE, MPI_MAX, comm_));
-  return top;
+  return global_max(top);
 }
 
 double ParallelSystem::critical_time_step() const {

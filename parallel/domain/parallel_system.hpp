@@ -56,6 +56,10 @@ class ParallelSystem {
   // Collective. Adds the bodies of `incoming` (the same set on every rank, gids new)
   // and rebuilds the lists; each rank keeps those of its cells.
   void add_bodies(core::DemSystem& incoming);
+  // Collective reductions for drivers (which never call MPI): an exact sum, a max, a min.
+  double global_sum(const core::ExactSum& local) const;
+  double global_max(double local) const;
+  double global_min(double local) const { return -global_max(-local); }
   // Collective: the largest y of a disc surface of the bodies with gid in [first, last) (−∞ if none).
   double top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const;
   double critical_time_step() const;      // global minimum

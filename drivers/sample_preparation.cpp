@@ -1,0 +1,201 @@
+// The preparation procedures of soil samples and the measures that report them.
+#include "drivers/sample_preparation.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+
+namespace geospar::drivers {
+
+namespace {
+
+constexpr double standard_gravity = 9.81;  // m/s², for a unit weight when the deck has no gravity
+
+bool in_sample(const io::SampleSpec& sample, std::int64_t gid) { return gid >= sample.gid_first && gid < sample.gid_last; }
+
+// Area of body k (union of its discs) from its mass and its material's density, m².
+double body_area(const core::DemSystem& s, std::size_t k) {
+  const auto d = static_cast<std::size_t>(s.bodies.disc_begin[k]);
+  return s.bodies.mass[k] / s.table.density(s.discs.material[d]);
+}
+
+struct Settled {
+  std::int64_t steps = 0;
+  double unbalanced_force = 0.0;
+  bool settled = false;
+};
+
+// Steps until the unbalanced-force ratio is below the criterion (checked every
+// check_every steps) or max_steps.
+Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c) {
+  Settled r;
+  r.unbalanced_force = domain.diagnostics().unbalanced_force;
+  while (!(r.unbalanced_force < c.unbalanced_force) && r.steps < c.max_steps) {
+    for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) domain.step();
+    r.unbalanced_force = domain.diagnostics().unbalanced_force;
+  }
+  r.settled = r.unbalanced_force < c.unbalanced_force;
+  return r;
+}
+
+// Global solid area of the sample's bodies whose centroid is at or below `level`, m².
+double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample,
+                  double level = std::numeric_limits<double>::infinity()) {
+  const core::DemSystem& s = domain.system();
+  core::ExactSum area;
+  for (std::size_t k = 0; k < s.owned_bodies; ++k)
+    if (in_sample(sample, s.bodies.gid[k]) && s.bodies.x[k].y() <= level) area.add(body_area(s, k));
+  return domain.global_sum(area);
+}
+
+// ---- procedures ----
+
+std::int64_t grow(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
+  // The factor F on every length that brings the placed solid area A to (1 − n)·region:
+  // A·F² = (1 − n)·A_region; f = F^(1/N) per step, the last step taking the remainder.
+  const double area = solid_area(domain, sample);
+  const double total = std::sqrt((1.0 - sample.porosity) * core::polygon_area(sample.fill.region) / area);
+  const double per_step = std::pow(total, 1.0 / static_cast<double>(sample.growth_steps));
+  double grown = 1.0;
+  for (std::int64_t k = 0; k < sample.growth_steps; ++k) {
+    const double f = k + 1 < sample.growth_steps ? per_step : total / grown;
+    domain.system().scale_bodies(f, sample.gid_first, sample.gid_last);
+    grown *= f;
+    domain.step();
+  }
+  return sample.growth_steps;
+}
+
+std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
+  // Layer 0 was placed with the deck; each further layer goes into a band starting a
+  // quarter of the small radius above the deposit's top, once the deposit has settled.
+  std::int64_t steps = 0;
+  std::int64_t placed = io::layer_count(sample, 0);
+  for (int layer = 1; layer < sample.layers; ++layer) {
+    steps += settle(domain, sample.settle).steps;
+    core::ClusterFill f = sample.fill;
+    f.first_index = placed;
+    f.count = io::layer_count(sample, layer);
+    f.seed = sample.fill.seed + static_cast<std::uint64_t>(layer) * 0x9E3779B97F4A7C15ull;
+    const double top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
+    io::insertion_band(sample, top + 0.25 * f.mix.radius * f.scale, f.first_index, f.count, f.y_min, f.y_max);
+    core::DemSystem incoming;
+    incoming.table = domain.system().table;
+    const core::ClusterFillResult r =
+        core::cluster_fill(f, sample.gid_first + 2 * f.first_index, incoming.table, incoming.bodies, incoming.discs);
+    if (r.placed < f.count) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "%s: deposition layer %d: only %lld of %lld clusters found room above the deposit (top at %.4g m): "
+                    "extend the region upward, or lower the count or the fill_height",
+                    sample.path.c_str(), layer, static_cast<long long>(r.placed), static_cast<long long>(f.count), top);
+      throw std::invalid_argument(msg);
+    }
+    domain.add_bodies(incoming);
+    placed += f.count;
+  }
+  return steps;
+}
+
+std::int64_t no_densification(parallel::ParallelSystem&, io::SampleSpec&) { return 0; }
+
+struct Procedure {
+  std::string_view keyword;
+  std::int64_t (*densify)(parallel::ParallelSystem&, io::SampleSpec&);  // returns the steps it took
+};
+
+constexpr std::array<Procedure, 4> procedures = {{{"radius-growth", grow},
+                                                  {"deposition", deposit},
+                                                  {"compaction", no_densification},
+                                                  {"none", no_densification}}};
+
+const Procedure& procedure(const std::string& keyword) {
+  for (const Procedure& p : procedures)
+    if (p.keyword == keyword) return p;
+  throw std::logic_error("unknown preparation method '" + keyword + "'");
+}
+
+}  // namespace
+
+core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction) {
+  core::ContactTable changed = table;
+  for (int other = 0; other < table.count(); ++other) {
+    if (!table.has_pair(material, other)) continue;
+    core::ContactParams p = table(material, other);
+    p.tan_friction = tan_friction;
+    changed.set_pair(material, other, p);
+  }
+  return changed;
+}
+
+double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area) {
+  const core::DemSystem& s = domain.system();
+  double window = 0.0;
+  double solid = 0.0;
+  if (sample.method == "deposition") {
+    const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
+    const double level = domain.top_of_bodies(sample.gid_first, sample.gid_last) - 4.0 * large.r1;
+    window = core::polygon_area_below(sample.fill.region, level);
+    solid = solid_area(domain, sample, level);
+  } else if (sample.method == "compaction") {
+    core::Vec2 lo = core::Vec2::Constant(std::numeric_limits<double>::infinity());
+    core::Vec2 hi = -lo;
+    for (std::size_t d = 0; d < s.owned_discs(); ++d) {
+      if (!in_sample(sample, s.bodies.gid[static_cast<std::size_t>(s.discs.body[d])])) continue;
+      lo = lo.cwiseMin(s.discs.x[d] - core::Vec2::Constant(s.discs.radius[d]));
+      hi = hi.cwiseMax(s.discs.x[d] + core::Vec2::Constant(s.discs.radius[d]));
+    }
+    window = (domain.global_max(hi.x()) - domain.global_min(lo.x())) * (domain.global_max(hi.y()) - domain.global_min(lo.y()));
+    solid = solid_area(domain, sample);
+  } else {
+    window = core::polygon_area(sample.fill.region);
+    solid = solid_area(domain, sample);
+  }
+  if (window_area) *window_area = window;
+  return window > 0.0 ? 1.0 - solid / window : 1.0;
+}
+
+std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
+                                               bool talk) {
+  std::vector<PreparationReport> reports;
+  core::DemSystem& s = domain.system();
+  const double g = s.params.gravity.norm() > 0.0 ? s.params.gravity.norm() : standard_gravity;
+  for (io::SampleSpec& sample : samples) {
+    PreparationReport r;
+    r.name = sample.name;
+    r.method = sample.method;
+    r.clusters = sample.count;
+    const int material = sample.fill.material;
+    const core::ContactTable table = s.table;
+    if (sample.tan_friction) s.table = with_friction(table, material, *sample.tan_friction);
+    r.steps = procedure(sample.method).densify(domain, sample);
+    const Settled settled = settle(domain, sample.settle);
+    s.table = table;
+    r.steps += settled.steps;
+    r.unbalanced_force = settled.unbalanced_force;
+    r.settled = settled.settled;
+    r.porosity = measure_porosity(domain, sample, &r.window_area);
+    // ρs = γ / (g·(1 − n)) (DESIGN §2.1): masses follow, the geometry does not.
+    r.density = s.table.density(material);
+    if (sample.unit_weight) {
+      const double density = *sample.unit_weight / (g * (1.0 - r.porosity));
+      s.scale_density(density / r.density, sample.gid_first, sample.gid_last);
+      s.table.set_density(material, density);
+      r.density = density;
+    }
+    r.unit_weight = r.density * g * (1.0 - r.porosity);
+    if (talk)
+      std::printf("geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f unit_weight_kN_per_m3=%.3f "
+                  "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
+                  r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity,
+                  r.unit_weight * 1e-3, r.density, static_cast<long long>(r.steps), r.unbalanced_force,
+                  r.settled ? "yes" : "no");
+    reports.push_back(r);
+  }
+  return reports;
+}
+
+}  // namespace geospar::drivers

@@ -1,0 +1,50 @@
+// Sample preparation (DESIGN §2.1, §3): after the deck placed each sample's first
+// clusters, its procedure densifies it, it settles, its porosity is measured and
+// its solid density set from the target unit weight. Procedures, by keyword:
+//   radius-growth  every length of the sample's clusters × f per step for growth_steps
+//                  steps, f chosen so that the solid area reaches (1 − n)·region area
+//                  exactly; then settle (the region's edge walls hold it)
+//   deposition     settle under gravity; each further layer is inserted in a band just
+//                  above the deposit and settles in turn, as a trench is backfilled
+//   compaction     settle with the deck's (servo) walls closing on the loose sample
+//   none           settle
+// During its preparation a sample's contacts use the preparation friction. All of it
+// is collective: every rank calls it with the same samples.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/deck/sample_deck.hpp"
+#include "parallel/domain/parallel_system.hpp"
+
+namespace geospar::drivers {
+
+struct PreparationReport {
+  std::string name;
+  std::string method;
+  std::int64_t clusters = 0;
+  double porosity = 0.0;        // 2D, in the sample's measuring window
+  double window_area = 0.0;     // m²
+  double density = 0.0;         // solid density at the end, kg/m³
+  double unit_weight = 0.0;     // ρs·g·(1 − n), N/m³
+  std::int64_t steps = 0;       // preparation steps of this sample
+  double unbalanced_force = 0.0;
+  bool settled = false;         // the settle criterion was met
+};
+
+// Prepares the samples in deck order. `talk`: print one line per sample.
+std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
+                                               bool talk);
+
+// Porosity of a sample now: its bodies in the measuring window (the region for
+// radius-growth and none; below the deposit's top minus two large-cluster diameters
+// for deposition; the bounding box of its discs for compaction), by body centroid.
+// Collective.
+double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area = nullptr);
+
+// The contact table entries of `material` with tan μ replaced (preparation friction);
+// returns the previous table to restore.
+core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction);
+
+}  // namespace geospar::drivers

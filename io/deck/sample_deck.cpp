@@ -1,0 +1,199 @@
+// Reading [[sample]] tables, their edge walls, and placing their first clusters.
+#include "io/deck/sample_deck.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace geospar::io {
+
+namespace {
+
+constexpr double degree = std::numbers::pi / 180.0;
+
+// Mean area of one cluster of the mix at scale 1 (over a long run of the size pattern), m².
+double mean_cluster_area(const core::ClusterMix& mix) {
+  constexpr std::int64_t run = 100000;
+  return core::expected_solid_area(mix, 0, run) / static_cast<double>(run);
+}
+
+core::ClusterMix read_mix(const DeckTable& c) {
+  core::ClusterMix m;
+  m.radius = c.real("radius", Range::positive(), "the radius of the larger disc of a small cluster in m");
+  m.disc_ratio = c.real_or("disc_ratio", m.disc_ratio, {0.0, 1.0, true, false},
+                           "the smaller / larger disc radius of a cluster, in (0, 1]");
+  m.overlap = c.real_or("overlap", m.overlap, Range::half_open(0.0, 1.0),
+                        "the relative overlap of a cluster's discs: centre distance (1 − overlap)·(r1 + r2)");
+  m.size_ratio = c.real_or("size_ratio", m.size_ratio, {1.0, 1e308, false, false},
+                           "the size of a large cluster over a small one, ≥ 1");
+  m.number_ratio = c.real_or("number_ratio", m.number_ratio, Range::non_negative(),
+                             "the number of small clusters per large one");
+  m.spread = c.real_or("spread", m.spread, Range::half_open(0.0, 1.0),
+                       "the relative size spread of each cluster, in [0, 1)");
+  return m;
+}
+
+void add_edge_walls(const DeckTable& t, const SampleSpec& sample, core::DemSystem& s, std::int64_t& next_gid) {
+  const std::string name = t.string("wall_material", "the material of the walls along the region's edges");
+  const int material = s.table.find(name);
+  if (material < 0) throw t.error("wall_material", "unknown material '" + name + "'");
+  if (s.table.density(material) != 0.0) throw t.error("wall_material", "needs a wall material (wall = true)");
+  const auto& v = sample.fill.region.vertices;
+  for (std::size_t e = 0; e < v.size(); ++e) {
+    core::Wall w;
+    w.gid = next_gid++;
+    w.name = sample.name + ".edge" + std::to_string(e);
+    w.shape = core::WallShape::segment;
+    w.a = v[e];
+    w.b = v[(e + 1) % v.size()];
+    w.material = material;
+    w.length = (w.b - w.a).norm();
+    // Normal towards the inside: left of the edge for a counter-clockwise polygon.
+    const core::Vec2 d = (w.b - w.a) / w.length;
+    core::Vec2 left(-d.y(), d.x());
+    const core::Vec2 middle = 0.5 * (w.a + w.b);
+    if (!core::polygon_contains(sample.fill.region, middle + 1e-6 * w.length * left)) left = -left;
+    w.normal = left;
+    s.walls.push_back(w);
+  }
+}
+
+SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s) {
+  SampleSpec sample;
+  sample.path = t.path();
+  sample.name = t.string_or("name", "sample" + std::to_string(index), "the sample's name in outputs");
+  const std::string material = t.string("material", "the material of the sample's discs");
+  sample.fill.material = s.table.find(material);
+  if (sample.fill.material < 0) throw t.error("material", "unknown material '" + material + "'");
+  if (s.table.density(sample.fill.material) == 0.0) throw t.error("material", "discs need a material with a density");
+  for (const Eigen::Vector2d& p : t.points("region", "the polygon the sample fills, vertices [[x, y], …] in m"))
+    sample.fill.region.vertices.push_back(p);
+  if (const std::string problem = core::polygon_problem(sample.fill.region); !problem.empty())
+    throw t.error("region", problem);
+
+  const DeckTable c = t.table("clusters", "the sample's clusters (the paper's two-disc grains)");
+  sample.fill.mix = read_mix(c);
+  sample.fill.seed = static_cast<std::uint64_t>(c.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
+
+  const DeckTable p = t.table("preparation", "how the sample is made");
+  sample.method = p.choice("method", {"radius-growth", "deposition", "compaction", "none"}, "",
+                           "how the sample is densified");
+  const bool deposition = sample.method == "deposition";
+  sample.insertion_solid_fraction =
+      p.real_or("insertion_solid_fraction", sample.insertion_solid_fraction, {0.05, 0.5, false, false},
+                "the solid fraction of the random insertion, in [0.05, 0.5]");
+  sample.porosity = p.real_or("porosity", 0.2, {0.05, 0.95, false, false},
+                              sample.method == "radius-growth" ? "the porosity the radius growth reaches"
+                                                               : "the expected porosity (it sizes the count)");
+  if (const auto friction = p.real_unit_opt("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
+                                            "the contact friction angle during preparation"))
+    sample.tan_friction = std::tan(*friction);
+  sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
+                                       "the unit weight γ the solid density is set to give, in N/m³");
+  sample.growth_steps = p.integer_or("growth_steps", 20000, 1, INT64_MAX, "the steps of the radius growth");
+  sample.layers = static_cast<int>(p.integer_or("layers", 5, 1, 10000, "the number of deposition layers"));
+  core::Vec2 lo, hi;
+  core::polygon_bounds(sample.fill.region, lo, hi);
+  sample.fill_height = deposition ? p.real_or("fill_height", hi.y(), Range::closed(lo.y(), hi.y()),
+                                              "the level in m the deposited sample fills the region to")
+                                  : hi.y();
+  if (const auto settle = p.table_opt("settle")) {
+    sample.settle.unbalanced_force = settle->real_or("unbalanced_force", sample.settle.unbalanced_force,
+                                                     Range::positive(), "the unbalanced-force ratio that ends settling");
+    sample.settle.max_steps = settle->integer_or("max_steps", sample.settle.max_steps, 0, INT64_MAX,
+                                                 "the most steps of settling");
+    sample.settle.check_every = settle->integer_or("check_every", sample.settle.check_every, 1, INT64_MAX,
+                                                   "steps between two checks of the unbalanced force");
+  }
+
+  // Count: given, or what fills the region (below fill_height) at the porosity; for
+  // compaction, what fills the region at the insertion solid fraction.
+  const double fill_area = core::polygon_area_below(sample.fill.region, sample.fill_height);
+  const double solid = sample.method == "compaction" || sample.method == "none" ? sample.insertion_solid_fraction
+                                                                                  : 1.0 - sample.porosity;
+  const double derived = std::round(solid * fill_area / mean_cluster_area(sample.fill.mix));
+  sample.count = c.integer_or("count", static_cast<std::int64_t>(derived), 1, INT64_MAX,
+                              "the number of clusters (default: what fills the region at the porosity)");
+  return sample;
+}
+
+}  // namespace
+
+std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
+  std::vector<SampleSpec> samples;
+  const auto tables = root.array_of_tables("sample");
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    samples.push_back(read_sample(tables[i], i, s));
+    const bool walls_by_default = samples.back().method != "compaction";
+    if (tables[i].boolean_or("edge_walls", walls_by_default, "segment walls along the region's edges"))
+      add_edge_walls(tables[i], samples.back(), s, next_gid);
+  }
+  return samples;
+}
+
+std::int64_t layer_count(const SampleSpec& sample, int layer) {
+  const std::int64_t base = sample.count / sample.layers;
+  return base + (layer < sample.count % sample.layers ? 1 : 0);
+}
+
+void insertion_band(const SampleSpec& sample, double bottom, std::int64_t first_index, std::int64_t clusters,
+                    double& y_min, double& y_max) {
+  // Band area needed at scale s: Σ areas · s² / solid fraction; bisection on the top.
+  const core::ClusterFill& f = sample.fill;
+  const double needed = core::expected_solid_area(f.mix, first_index, clusters) * f.scale * f.scale /
+                        sample.insertion_solid_fraction;
+  core::Vec2 lo, hi;
+  core::polygon_bounds(f.region, lo, hi);
+  y_min = std::max(bottom, lo.y());
+  double below = y_min;
+  double above = hi.y();
+  if (core::band_area(f.region, y_min, above) <= needed) {
+    y_max = above;
+    return;
+  }
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (below + above);
+    (core::band_area(f.region, y_min, mid) < needed ? below : above) = mid;
+  }
+  y_max = above;
+}
+
+void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& s, std::int64_t& next_gid) {
+  const auto tables = root.array_of_tables("sample");
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    SampleSpec& sample = samples[i];
+    core::ClusterFill& f = sample.fill;
+    sample.gid_first = next_gid;
+    sample.gid_last = next_gid + 2 * sample.count;
+    next_gid = sample.gid_last;
+    const double region_area = core::polygon_area(f.region);
+    const double solid_area = core::expected_solid_area(f.mix, 0, sample.count);
+    double final_scale = 1.0;
+    f.first_index = 0;
+    f.count = sample.count;
+    if (sample.method == "radius-growth") {
+      // Inserted loose, then grown to the porosity (the exact factor follows from the
+      // placed area when the growth starts).
+      final_scale = std::sqrt((1.0 - sample.porosity) * region_area / solid_area);
+      f.scale = final_scale * std::sqrt(sample.insertion_solid_fraction / (1.0 - sample.porosity));
+    } else if (sample.method == "deposition") {
+      f.count = layer_count(sample, 0);
+      core::Vec2 lo, hi;
+      core::polygon_bounds(f.region, lo, hi);
+      insertion_band(sample, lo.y(), 0, f.count, f.y_min, f.y_max);
+    }
+    const core::ClusterShape largest = core::cluster_shape(f.mix, true, final_scale * (1.0 + f.mix.spread));
+    sample.largest_reach = largest.distance + largest.r1;  // the centroid lies between the centres
+    const core::ClusterFillResult placed = core::cluster_fill(f, sample.gid_first, s.table, s.bodies, s.discs);
+    if (placed.placed < f.count) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "only %lld of %lld clusters found room in the region at solid fraction %.2f (%lld attempts): "
+                    "lower preparation.insertion_solid_fraction, the count or the cluster radius, or enlarge the region",
+                    static_cast<long long>(placed.placed), static_cast<long long>(f.count),
+                    sample.insertion_solid_fraction, static_cast<long long>(placed.attempts));
+      throw tables[i].error("region", msg);
+    }
+  }
+}
+
+}  // namespace geospar::io

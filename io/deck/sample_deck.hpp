@@ -1,0 +1,67 @@
+// The [[sample]] tables: soil samples of the paper's two-disc clusters inside a
+// polygon (a box, a trench, a cover layer), how they are prepared, and the first
+// bodies they place. Every key is documented in README.md ("Soil samples").
+//
+//   [[sample]]                name, material, region (polygon), edge_walls, wall_material
+//   [sample.clusters]         radius, disc_ratio, overlap, size_ratio, number_ratio, spread, seed, count
+//   [sample.preparation]      method (radius-growth | deposition | compaction | none), porosity,
+//                             insertion_solid_fraction, friction, growth_steps, layers, fill_height,
+//                             unit_weight_kN_m3
+//   [sample.preparation.settle] unbalanced_force, max_steps, check_every
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/bodies/cluster_fill.hpp"
+#include "core/system/dem_system.hpp"
+#include "io/deck/deck_reader.hpp"
+
+namespace geospar::io {
+
+// Steps until the unbalanced-force ratio falls below a threshold (checked every
+// check_every steps), at most max_steps.
+struct SettleCriterion {
+  double unbalanced_force = 0.01;
+  std::int64_t max_steps = 200000;
+  std::int64_t check_every = 200;
+};
+
+struct SampleSpec {
+  std::string name;
+  std::string path;            // "sample[0]": where its deck errors point
+  core::ClusterFill fill;      // region, mix, seed, material; scale and count of the first insertion
+  std::string method;          // preparation keyword
+  double porosity = 0.0;       // radius-growth: the target; deposition: the estimate that sizes the count
+  double insertion_solid_fraction = 0.35;  // solid area / area where clusters are inserted at random
+  std::int64_t count = 0;      // clusters of the whole sample
+  std::int64_t growth_steps = 0;
+  int layers = 1;
+  double fill_height = 0.0;    // deposition: the level the sample fills to, m
+  std::optional<double> tan_friction;  // contact friction during preparation (default: the contact table's)
+  std::optional<double> unit_weight;   // N/m³: sets the solid density after preparation
+  SettleCriterion settle;
+  std::int64_t gid_first = 0;  // the sample's bodies have gids in [gid_first, gid_last)
+  std::int64_t gid_last = 0;
+  double largest_reach = 0.0;  // of any of its bodies at the end of preparation, m
+};
+
+// Reads every [[sample]]; creates their edge walls (segments along the region's
+// edges) in `system`, gids from next_gid.
+std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& system, std::int64_t& next_gid);
+
+// Reserves the samples' gids from next_gid and inserts their first clusters (all of
+// them, or the first layer of a deposition). Throws DeckError when they do not fit.
+void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& system,
+                   std::int64_t& next_gid);
+
+// Clusters of deposition layer `layer` (of samples.layers): an even split of count.
+std::int64_t layer_count(const SampleSpec& sample, int layer);
+// The band [y_min, y_max] of the region, from `bottom` up, whose area holds `clusters`
+// clusters (from cluster index first_index) at the insertion solid fraction.
+void insertion_band(const SampleSpec& sample, double bottom, std::int64_t first_index, std::int64_t clusters,
+                    double& y_min, double& y_max);
+
+}  // namespace geospar::io
