@@ -1,6 +1,7 @@
 // geospar run DECK: read deck → materials and contact table → geometry → solver →
 // run → report. Every rank reads the same deck and builds the same bodies; the
 // decomposition then keeps on each rank the bodies of its cells.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -102,6 +103,8 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
     system.params.dt = time_step(control, domain->critical_time_step(), root, "(initial state)");
     // ---- sample preparation, then local cohesion and the time step of the run ----
     prepared = prepare_samples(*domain, samples, mpi.rank() == 0 && !options.quiet);
+    if (std::any_of(system.walls.begin(), system.walls.end(), [](const core::Wall& w) { return w.formwork; }))
+      domain->remove_formwork();
     if (cohesive_pair(system.table)) domain->activate_cohesion();
     dt_critical = domain->critical_time_step();
     system.params.dt = time_step(control, dt_critical, root, "(after preparation)");

@@ -76,26 +76,22 @@ std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
   std::int64_t placed = io::layer_count(sample, 0);
   for (int layer = 1; layer < sample.layers; ++layer) {
     steps += settle(domain, sample.settle).steps;
-    core::ClusterFill f = sample.fill;
-    f.first_index = placed;
-    f.count = io::layer_count(sample, layer);
-    f.seed = sample.fill.seed + static_cast<std::uint64_t>(layer) * 0x9E3779B97F4A7C15ull;
     const double top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
-    io::insertion_band(sample, top + 0.25 * f.mix.radius * f.scale, f.first_index, f.count, f.y_min, f.y_max);
     core::DemSystem incoming;
     incoming.table = domain.system().table;
-    const core::ClusterFillResult r =
-        core::cluster_fill(f, sample.gid_first + 2 * f.first_index, incoming.table, incoming.bodies, incoming.discs);
-    if (r.placed < f.count) {
+    const std::int64_t wanted = io::layer_count(sample, layer);
+    const std::int64_t got = io::fill_layer(sample, layer, top + 0.25 * sample.fill.mix.radius * sample.fill.scale,
+                                            placed, incoming.table, incoming.bodies, incoming.discs);
+    if (got < wanted) {
       char msg[320];
       std::snprintf(msg, sizeof msg,
                     "%s: deposition layer %d: only %lld of %lld clusters found room above the deposit (top at %.4g m): "
                     "extend the region upward, or lower the count or the fill_height",
-                    sample.path.c_str(), layer, static_cast<long long>(r.placed), static_cast<long long>(f.count), top);
+                    sample.path.c_str(), layer, static_cast<long long>(got), static_cast<long long>(wanted), top);
       throw std::invalid_argument(msg);
     }
     domain.add_bodies(incoming);
-    placed += f.count;
+    placed += wanted;
   }
   return steps;
 }

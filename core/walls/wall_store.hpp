@@ -36,6 +36,7 @@ struct Wall {
   WallMotion motion = WallMotion::fixed;
   Vec2 velocity = Vec2::Zero();  // m/s (kinematic: prescribed; servo: set by the servo)
   ServoParams servo;
+  bool formwork = false;       // removed when sample preparation ends (a support taken away)
 
   // Outputs, refreshed every step.
   Vec2 force = Vec2::Zero();  // force the discs exert on the wall, N/m

@@ -2,6 +2,7 @@
 #include "io/deck/sample_deck.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace geospar::io {
@@ -135,26 +136,46 @@ std::int64_t layer_count(const SampleSpec& sample, int layer) {
   return base + (layer < sample.count % sample.layers ? 1 : 0);
 }
 
-void insertion_band(const SampleSpec& sample, double bottom, std::int64_t first_index, std::int64_t clusters,
-                    double& y_min, double& y_max) {
-  // Band area needed at scale s: Σ areas · s² / solid fraction; bisection on the top.
-  const core::ClusterFill& f = sample.fill;
-  const double needed = core::expected_solid_area(f.mix, first_index, clusters) * f.scale * f.scale /
-                        sample.insertion_solid_fraction;
+namespace {
+
+// The band [y_min, y_max] of the region from `bottom` up whose area is `needed` (or up
+// to the region's top).
+void band_of_area(const core::Polygon& region, double bottom, double needed, double& y_min, double& y_max) {
   core::Vec2 lo, hi;
-  core::polygon_bounds(f.region, lo, hi);
+  core::polygon_bounds(region, lo, hi);
   y_min = std::max(bottom, lo.y());
   double below = y_min;
   double above = hi.y();
-  if (core::band_area(f.region, y_min, above) <= needed) {
-    y_max = above;
-    return;
-  }
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (below + above);
-    (core::band_area(f.region, y_min, mid) < needed ? below : above) = mid;
-  }
+  if (core::band_area(region, y_min, above) > needed)
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (below + above);
+      (core::band_area(region, y_min, mid) < needed ? below : above) = mid;
+    }
   y_max = above;
+}
+
+}  // namespace
+
+std::int64_t fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
+                        const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs) {
+  core::ClusterFill f = sample.fill;
+  f.first_index = first_index;
+  f.count = layer_count(sample, layer);
+  f.seed = sample.fill.seed + static_cast<std::uint64_t>(layer) * 0x9E3779B97F4A7C15ull;
+  const std::size_t bodies_before = bodies.size();
+  const std::size_t discs_before = discs.size();
+  double needed = core::expected_solid_area(f.mix, f.first_index, f.count) * f.scale * f.scale /
+                  sample.insertion_solid_fraction;
+  core::Vec2 lo, hi;
+  core::polygon_bounds(f.region, lo, hi);
+  for (;;) {
+    band_of_area(f.region, bottom, needed, f.y_min, f.y_max);
+    const core::ClusterFillResult r = core::cluster_fill(f, sample.gid_first + 2 * first_index, table, bodies, discs);
+    if (r.placed == f.count || f.y_max >= hi.y()) return r.placed;
+    bodies.resize(bodies_before);  // try again in a band twice as tall
+    discs.resize(discs_before);
+    needed *= 2.0;
+  }
 }
 
 void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& s, std::int64_t& next_gid) {
@@ -175,22 +196,20 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
       // placed area when the growth starts).
       final_scale = std::sqrt((1.0 - sample.porosity) * region_area / solid_area);
       f.scale = final_scale * std::sqrt(sample.insertion_solid_fraction / (1.0 - sample.porosity));
-    } else if (sample.method == "deposition") {
-      f.count = layer_count(sample, 0);
-      core::Vec2 lo, hi;
-      core::polygon_bounds(f.region, lo, hi);
-      insertion_band(sample, lo.y(), 0, f.count, f.y_min, f.y_max);
     }
     const core::ClusterShape largest = core::cluster_shape(f.mix, true, final_scale * (1.0 + f.mix.spread));
     sample.largest_reach = largest.distance + largest.r1;  // the centroid lies between the centres
-    const core::ClusterFillResult placed = core::cluster_fill(f, sample.gid_first, s.table, s.bodies, s.discs);
-    if (placed.placed < f.count) {
+    const bool deposition = sample.method == "deposition";
+    if (deposition) f.count = layer_count(sample, 0);
+    const std::int64_t placed =
+        deposition ? fill_layer(sample, 0, -std::numeric_limits<double>::infinity(), 0, s.table, s.bodies, s.discs)
+                   : core::cluster_fill(f, sample.gid_first, s.table, s.bodies, s.discs).placed;
+    if (placed < f.count) {
       char msg[320];
       std::snprintf(msg, sizeof msg,
-                    "only %lld of %lld clusters found room in the region at solid fraction %.2f (%lld attempts): "
-                    "lower preparation.insertion_solid_fraction, the count or the cluster radius, or enlarge the region",
-                    static_cast<long long>(placed.placed), static_cast<long long>(f.count),
-                    sample.insertion_solid_fraction, static_cast<long long>(placed.attempts));
+                    "only %lld of %lld clusters found room in the region at solid fraction %.2f: lower "
+                    "preparation.insertion_solid_fraction, the count or the cluster radius, or enlarge the region",
+                    static_cast<long long>(placed), static_cast<long long>(f.count), sample.insertion_solid_fraction);
       throw tables[i].error("region", msg);
     }
   }

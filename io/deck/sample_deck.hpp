@@ -59,9 +59,12 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
 
 // Clusters of deposition layer `layer` (of samples.layers): an even split of count.
 std::int64_t layer_count(const SampleSpec& sample, int layer);
-// The band [y_min, y_max] of the region, from `bottom` up, whose area holds `clusters`
-// clusters (from cluster index first_index) at the insertion solid fraction.
-void insertion_band(const SampleSpec& sample, double bottom, std::int64_t first_index, std::int64_t clusters,
-                    double& y_min, double& y_max);
+
+// Inserts deposition layer `layer` (clusters from index first_index on, gids from
+// gid_first + 2·first_index) into the band of the region from `bottom` up whose area
+// holds them at the insertion solid fraction; when random insertion finds no room
+// the band doubles in height, up to the region's top. Returns the clusters placed.
+std::int64_t fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
+                        const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs);
 
 }  // namespace geospar::io

@@ -109,6 +109,8 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
       w.servo.gain = servo.real_or("gain", 0.5, {0.0, 1.0, true, false}, "the servo gain in (0, 1]");
       w.servo.max_speed = servo.real("max_speed", Range::positive(), "the largest wall speed in m/s");
     }
+    w.formwork = t.boolean_or("remove_after_preparation", false,
+                              "true to take the wall away when sample preparation ends (formwork)");
     s.walls.push_back(w);
   }
 }

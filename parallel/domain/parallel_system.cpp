@@ -156,8 +156,22 @@ void ParallelSystem::add_bodies(core::DemSystem& incoming) {
     throw std::invalid_argument("new bodies are larger than the decomposition cells allow: set parallel.min_cell_side "
                                 "to at least 2·(body reach) + skin");
   s.remember_contacts();
+  rebuild_in_place(&incoming);
+}
+
+void ParallelSystem::remove_formwork() {
+  core::DemSystem& s = system_;
+  s.remember_contacts();  // wall contacts are keyed by wall gid: the removed walls' are never looked up
+  std::erase_if(s.walls, [](const core::Wall& w) { return w.formwork; });
+  has_servo_ = std::any_of(s.walls.begin(), s.walls.end(),
+                           [](const core::Wall& w) { return w.motion == core::WallMotion::servo; });
+  rebuild_in_place(nullptr);
+}
+
+void ParallelSystem::rebuild_in_place(core::DemSystem* incoming) {
+  core::DemSystem& s = system_;
   s.drop_ghosts();
-  halo_->insert_owned(s, incoming);
+  if (incoming) halo_->insert_owned(s, *incoming);
   s.sort_owned_bodies();
   halo_->build_halo(s);
   s.build_lists();

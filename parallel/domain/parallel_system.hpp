@@ -56,6 +56,8 @@ class ParallelSystem {
   // Collective. Adds the bodies of `incoming` (the same set on every rank, gids new)
   // and rebuilds the lists; each rank keeps those of its cells.
   void add_bodies(core::DemSystem& incoming);
+  // Collective. Takes away the walls marked formwork and rebuilds the lists.
+  void remove_formwork();
   // Collective reductions for drivers (which never call MPI): an exact sum, a max, a min.
   double global_sum(const core::ExactSum& local) const;
   double global_max(double local) const;
@@ -71,6 +73,7 @@ class ParallelSystem {
 
  private:
   void rebuild();
+  void rebuild_in_place(core::DemSystem* incoming);  // lists from scratch, bodies where they are (+ incoming)
   void refresh_walls();  // wall resultants summed exactly over ranks
   std::vector<std::int64_t> cell_loads() const;
   MPI_Comm comm_;
