@@ -21,3 +21,10 @@ target_compile_definitions(test_diff_command PRIVATE GEOSPAR_EXE="$<TARGET_FILE:
                                                      GEOSPAR_DECKS="${PROJECT_SOURCE_DIR}/drivers/decks"
                                                      GEOSPAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_diff_command geospar)
+geospar_add_test(test_sample_preparation SOURCES test_sample_preparation.cpp LIBS geospar::io)
+target_compile_definitions(test_sample_preparation PRIVATE GEOSPAR_EXE="$<TARGET_FILE:geospar>"
+                                                           GEOSPAR_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                                                           GEOSPAR_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks")
+add_dependencies(test_sample_preparation geospar)
+set_tests_properties(test_sample_preparation PROPERTIES PROCESSORS 2
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -1,0 +1,218 @@
+// Sample preparation and local cohesion as a user meets them, through `geospar run`:
+// radius growth reaches the requested porosity within 0.01 in a box and in a
+// trench-shaped polygon (measured independently: the fraction of a fine grid of
+// points of the region that no disc covers), and a column of the paper's sandy silt
+// stands once its side walls are removed while the same column without cohesion
+// collapses.
+#include <hdf5.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "core/bodies/polygon.hpp"
+
+namespace fs = std::filesystem;
+using geospar::core::Polygon;
+using geospar::core::Vec2;
+
+namespace {
+
+std::string run(const std::string& args, int ranks) {
+  const std::string command = std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
+                              std::to_string(ranks) + " " + GEOSPAR_EXE + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string text;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  const int raw = pclose(pipe);
+  INFO(text);
+  REQUIRE(WIFEXITED(raw));
+  REQUIRE(WEXITSTATUS(raw) == 0);
+  return text;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("geospar-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+template <class T>
+std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t type) {
+  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  REQUIRE(set >= 0);
+  const hid_t space = H5Dget_space(set);
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+  std::vector<T> values(n);
+  REQUIRE(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+  H5Sclose(space);
+  H5Dclose(set);
+  return values;
+}
+
+// Disc snapshot `index` of a run, by disc gid.
+struct Discs {
+  std::map<std::int64_t, Vec2> position;
+  std::map<std::int64_t, double> radius;
+};
+
+Discs read_discs(const fs::path& h5, int index) {
+  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  char group[64];
+  std::snprintf(group, sizeof group, "/snapshots/discs/%06d/", index);
+  const auto gid = read_dataset<std::int64_t>(file, std::string(group) + "gid", H5T_NATIVE_INT64);
+  const auto x = read_dataset<double>(file, std::string(group) + "position", H5T_NATIVE_DOUBLE);
+  const auto r = read_dataset<double>(file, std::string(group) + "radius", H5T_NATIVE_DOUBLE);
+  H5Fclose(file);
+  Discs d;
+  for (std::size_t i = 0; i < gid.size(); ++i) {
+    d.position[gid[i]] = Vec2(x[2 * i], x[2 * i + 1]);
+    d.radius[gid[i]] = r[i];
+  }
+  return d;
+}
+
+double last_value(const fs::path& h5, const std::string& column) {
+  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  const auto values = read_dataset<double>(file, "/timeseries/" + column, H5T_NATIVE_DOUBLE);
+  H5Fclose(file);
+  REQUIRE(!values.empty());
+  return values.back();
+}
+
+// Fraction of the points of a square grid (spacing h) inside the polygon that no disc covers.
+double sampled_porosity(const Polygon& region, const Discs& discs, double h) {
+  Vec2 lo, hi;
+  geospar::core::polygon_bounds(region, lo, hi);
+  // Discs binned in columns of width 4h… any disc covering a point lies within r_max of it.
+  double r_max = 0.0;
+  for (const auto& [gid, r] : discs.radius) r_max = std::max(r_max, r);
+  const auto nx = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / h));
+  const auto ny = static_cast<std::size_t>(std::ceil((hi.y() - lo.y()) / h));
+  const double cell = 2.0 * r_max;
+  const auto cx = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / cell)) + 1;
+  const auto cy = static_cast<std::size_t>(std::ceil((hi.y() - lo.y()) / cell)) + 1;
+  std::vector<std::vector<std::int64_t>> bins(cx * cy);
+  auto bin_of = [&](const Vec2& p) {
+    const auto i = static_cast<std::size_t>(std::clamp((p.x() - lo.x()) / cell, 0.0, static_cast<double>(cx - 1)));
+    const auto j = static_cast<std::size_t>(std::clamp((p.y() - lo.y()) / cell, 0.0, static_cast<double>(cy - 1)));
+    return std::pair{i, j};
+  };
+  for (const auto& [gid, x] : discs.position) {
+    const auto [i, j] = bin_of(x);
+    bins[j * cx + i].push_back(gid);
+  }
+  std::size_t inside = 0;
+  std::size_t empty = 0;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const Vec2 p = lo + Vec2((static_cast<double>(i) + 0.5) * h, (static_cast<double>(j) + 0.5) * h);
+      if (!geospar::core::polygon_contains(region, p)) continue;
+      ++inside;
+      const auto [bi, bj] = bin_of(p);
+      bool covered = false;
+      for (std::size_t b = bj > 0 ? bj - 1 : 0; b <= std::min(bj + 1, cy - 1) && !covered; ++b)
+        for (std::size_t a = bi > 0 ? bi - 1 : 0; a <= std::min(bi + 1, cx - 1) && !covered; ++a)
+          for (const std::int64_t gid : bins[b * cx + a]) {
+            const double r = discs.radius.at(gid);
+            if ((discs.position.at(gid) - p).squaredNorm() <= r * r) {
+              covered = true;
+              break;
+            }
+          }
+      empty += covered ? 0 : 1;
+    }
+  REQUIRE(inside > 100000);
+  return static_cast<double>(empty) / static_cast<double>(inside);
+}
+
+void check_growth(const std::string& deck, const std::string& set, const Polygon& region, double target) {
+  const fs::path dir = fresh_dir("preparation-" + fs::path(deck).stem().string());
+  const std::string out = run("run " + (fs::path(GEOSPAR_TEST_DECKS) / deck).string() + " -o " +
+                                  (dir / "out.h5").string() + " --steps 0 " + set,
+                              2);
+  CHECK_THAT(out, Catch::Matchers::Contains("method=radius-growth"));
+  const Discs discs = read_discs(dir / "out.h5", 0);  // right after preparation
+  for (const auto& [gid, x] : discs.position) REQUIRE(geospar::core::polygon_contains(region, x));
+  const double porosity = sampled_porosity(region, discs, 0.05 * discs.radius.begin()->second);
+  INFO("requested " << target << ", sampled " << porosity);
+  CHECK(std::abs(porosity - target) < 0.01);
+}
+
+// Median displacement of the discs between the first and last snapshot, and the
+// fraction of them that moved more than `far`.
+struct Motion {
+  double median = 0.0;
+  double moved_fraction = 0.0;
+  double width = 0.0;  // final horizontal extent of the discs, m
+};
+
+Motion column_motion(const fs::path& h5, int last, double far) {
+  const Discs a = read_discs(h5, 0);
+  const Discs b = read_discs(h5, last);
+  std::vector<double> moves;
+  double lo = 1e300;
+  double hi = -1e300;
+  for (const auto& [gid, x] : a.position) {
+    const Vec2 y = b.position.at(gid);
+    moves.push_back((y - x).norm());
+    lo = std::min(lo, y.x() - b.radius.at(gid));
+    hi = std::max(hi, y.x() + b.radius.at(gid));
+  }
+  std::sort(moves.begin(), moves.end());
+  Motion m;
+  m.median = moves[moves.size() / 2];
+  m.moved_fraction = static_cast<double>(moves.end() - std::upper_bound(moves.begin(), moves.end(), far)) /
+                     static_cast<double>(moves.size());
+  m.width = hi - lo;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("radius growth reaches the requested porosity in a box and in a trench", "[preparation]") {
+  const Polygon box{{Vec2(0.0, 0.0), Vec2(0.16, 0.0), Vec2(0.16, 0.16), Vec2(0.0, 0.16)}};
+  const std::string as_box =
+      "--set 'sample[0].region=[[0.0, 0.0], [0.16, 0.0], [0.16, 0.16], [0.0, 0.16]]' --set sample[0].preparation.porosity=0.18";
+  check_growth("growth-trench.toml", as_box, box, 0.18);
+  const Polygon trench{{Vec2(0.0, 0.1), Vec2(0.05, 0.1), Vec2(0.05, 0.0), Vec2(0.11, 0.0), Vec2(0.11, 0.1),
+                        Vec2(0.16, 0.1), Vec2(0.16, 0.16), Vec2(0.0, 0.16)}};
+  check_growth("growth-trench.toml", "", trench, 0.20);
+}
+
+TEST_CASE("a column of the sandy silt stands where the cohesionless column collapses", "[preparation][bond]") {
+  const fs::path dir = fresh_dir("column");
+  const std::string deck = (fs::path(GEOSPAR_TEST_DECKS) / "column-silt.toml").string();
+  const double small_radius = 0.003;
+  run("run " + deck + " -o " + (dir / "silt.h5").string() + " --quiet", 2);
+  run("run " + deck + " -o " + (dir / "sand.h5").string() +
+          " --quiet --set contacts[0].cohesion_normal_kPa=0 --set contacts[0].cohesion_shear_kPa=0",
+      2);
+  const Motion silt = column_motion(dir / "silt.h5", 1, small_radius);
+  const Motion loose = column_motion(dir / "sand.h5", 1, small_radius);
+  INFO("cohesive: median " << silt.median << " m, moved " << silt.moved_fraction << ", width " << silt.width);
+  INFO("cohesionless: median " << loose.median << " m, moved " << loose.moved_fraction << ", width " << loose.width);
+  // Standing: most grains move less than a tenth of a millimetre-scale settlement, few
+  // loose grains (unbonded at activation) fall off, and no bond breaks.
+  CHECK(silt.median < 1.0e-3);
+  CHECK(silt.moved_fraction < 0.1);
+  CHECK(silt.width < 0.08 * 1.5);
+  CHECK(last_value(dir / "silt.h5", "bonds_intact") > 300);
+  CHECK(last_value(dir / "silt.h5", "bonds_broken") == 0.0);
+  // Collapsing: nearly every grain moves by more than a small radius and the heap spreads.
+  CHECK(loose.median > 1.0e-2);
+  CHECK(loose.moved_fraction > 0.8);
+  CHECK(loose.width > 0.08 * 2.0);
+}
