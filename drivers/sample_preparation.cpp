@@ -1,6 +1,7 @@
 // The preparation procedures of soil samples and the measures that report them.
 #include "drivers/sample_preparation.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -29,11 +30,11 @@ struct Settled {
 };
 
 // Steps until the unbalanced-force ratio is below the criterion (checked every
-// check_every steps) or max_steps.
-Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c) {
+// check_every steps) after at least min_steps, or max_steps.
+Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, std::int64_t min_steps = 0) {
   Settled r;
   r.unbalanced_force = domain.diagnostics().unbalanced_force;
-  while (!(r.unbalanced_force < c.unbalanced_force) && r.steps < c.max_steps) {
+  while ((!(r.unbalanced_force < c.unbalanced_force) || r.steps < min_steps) && r.steps < c.max_steps) {
     for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) domain.step();
     r.unbalanced_force = domain.diagnostics().unbalanced_force;
   }
@@ -49,6 +50,27 @@ double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample
   for (std::size_t k = 0; k < s.owned_bodies; ++k)
     if (in_sample(sample, s.bodies.gid[k]) && s.bodies.x[k].y() <= level) area.add(body_area(s, k));
   return domain.global_sum(area);
+}
+
+// The lowest point of the deposit's free surface: the minimum over columns of width
+// `column` of the highest disc point in each (columns with no disc are skipped).
+double lowest_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double column) {
+  const core::DemSystem& s = domain.system();
+  core::Vec2 lo, hi;
+  core::polygon_bounds(sample.fill.region, lo, hi);
+  const auto columns = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / column));
+  std::vector<double> top(std::max<std::size_t>(columns, 1), -std::numeric_limits<double>::infinity());
+  for (std::size_t d = 0; d < s.owned_discs(); ++d) {
+    if (!in_sample(sample, s.bodies.gid[static_cast<std::size_t>(s.discs.body[d])])) continue;
+    const double c = std::clamp((s.discs.x[d].x() - lo.x()) / column, 0.0, static_cast<double>(top.size() - 1));
+    double& t = top[static_cast<std::size_t>(c)];
+    t = std::max(t, s.discs.x[d].y() + s.discs.radius[d]);
+  }
+  domain.global_max(top);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const double t : top)
+    if (t > -std::numeric_limits<double>::infinity()) lowest = std::min(lowest, t);
+  return lowest;
 }
 
 // ---- procedures ----
@@ -69,19 +91,31 @@ std::int64_t grow(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
   return sample.growth_steps;
 }
 
+// Steps a grain needs to fall from `height` onto the deposit under gravity, × 1.5:
+// the unbalanced-force ratio alone can be small while a few grains are in the air
+// above a deep deposit with large contact forces.
+std::int64_t fall_steps(const core::DemSystem& s, double height) {
+  const double g = s.params.gravity.norm();
+  if (!(g > 0.0) || !(height > 0.0)) return 0;
+  return static_cast<std::int64_t>(std::ceil(1.5 * std::sqrt(2.0 * height / g) / s.params.dt));
+}
+
 std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
   // Layer 0 was placed with the deck; each further layer goes into a band starting a
   // quarter of the small radius above the deposit's top, once the deposit has settled.
-  std::int64_t steps = 0;
+  core::Vec2 lo, hi;
+  core::polygon_bounds(sample.fill.region, lo, hi);
+  const double layer0_top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
+  std::int64_t steps = settle(domain, sample.settle, fall_steps(domain.system(), layer0_top - lo.y())).steps;
   std::int64_t placed = io::layer_count(sample, 0);
   for (int layer = 1; layer < sample.layers; ++layer) {
-    steps += settle(domain, sample.settle).steps;
     const double top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
     core::DemSystem incoming;
     incoming.table = domain.system().table;
     const std::int64_t wanted = io::layer_count(sample, layer);
-    const std::int64_t got = io::fill_layer(sample, layer, top + 0.25 * sample.fill.mix.radius * sample.fill.scale,
-                                            placed, incoming.table, incoming.bodies, incoming.discs);
+    const io::LayerFill filled = io::fill_layer(sample, layer, top + 0.25 * sample.fill.mix.radius * sample.fill.scale,
+                                                placed, incoming.table, incoming.bodies, incoming.discs);
+    const std::int64_t got = filled.placed;
     if (got < wanted) {
       char msg[320];
       std::snprintf(msg, sizeof msg,
@@ -92,6 +126,7 @@ std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
     }
     domain.add_bodies(incoming);
     placed += wanted;
+    steps += settle(domain, sample.settle, fall_steps(domain.system(), filled.band_top - top)).steps;
   }
   return steps;
 }
@@ -133,7 +168,7 @@ double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& 
   double solid = 0.0;
   if (sample.method == "deposition") {
     const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
-    const double level = domain.top_of_bodies(sample.gid_first, sample.gid_last) - 4.0 * large.r1;
+    const double level = lowest_surface(domain, sample, 4.0 * large.r1) - 4.0 * large.r1;
     window = core::polygon_area_below(sample.fill.region, level);
     solid = solid_area(domain, sample, level);
   } else if (sample.method == "compaction") {

@@ -38,8 +38,9 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
                                                bool talk);
 
 // Porosity of a sample now: its bodies in the measuring window (the region for
-// radius-growth and none; below the deposit's top minus two large-cluster diameters
-// for deposition; the bounding box of its discs for compaction), by body centroid.
+// radius-growth and none; for deposition, the region below the lowest point of the
+// free surface (over columns two large-cluster lengths wide) minus two large-cluster
+// diameters; the bounding box of its discs for compaction), by body centroid.
 // Collective.
 double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area = nullptr);
 

@@ -156,7 +156,7 @@ void band_of_area(const core::Polygon& region, double bottom, double needed, dou
 
 }  // namespace
 
-std::int64_t fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
+LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
                         const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs) {
   core::ClusterFill f = sample.fill;
   f.first_index = first_index;
@@ -171,7 +171,7 @@ std::int64_t fill_layer(const SampleSpec& sample, int layer, double bottom, std:
   for (;;) {
     band_of_area(f.region, bottom, needed, f.y_min, f.y_max);
     const core::ClusterFillResult r = core::cluster_fill(f, sample.gid_first + 2 * first_index, table, bodies, discs);
-    if (r.placed == f.count || f.y_max >= hi.y()) return r.placed;
+    if (r.placed == f.count || f.y_max >= hi.y()) return {r.placed, f.y_max};
     bodies.resize(bodies_before);  // try again in a band twice as tall
     discs.resize(discs_before);
     needed *= 2.0;
@@ -202,7 +202,7 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
     const bool deposition = sample.method == "deposition";
     if (deposition) f.count = layer_count(sample, 0);
     const std::int64_t placed =
-        deposition ? fill_layer(sample, 0, -std::numeric_limits<double>::infinity(), 0, s.table, s.bodies, s.discs)
+        deposition ? fill_layer(sample, 0, -std::numeric_limits<double>::infinity(), 0, s.table, s.bodies, s.discs).placed
                    : core::cluster_fill(f, sample.gid_first, s.table, s.bodies, s.discs).placed;
     if (placed < f.count) {
       char msg[320];

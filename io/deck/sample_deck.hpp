@@ -63,8 +63,12 @@ std::int64_t layer_count(const SampleSpec& sample, int layer);
 // Inserts deposition layer `layer` (clusters from index first_index on, gids from
 // gid_first + 2·first_index) into the band of the region from `bottom` up whose area
 // holds them at the insertion solid fraction; when random insertion finds no room
-// the band doubles in height, up to the region's top. Returns the clusters placed.
-std::int64_t fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
+// the band doubles in height, up to the region's top.
+struct LayerFill {
+  std::int64_t placed = 0;
+  double band_top = 0.0;  // m: grains fall from at most this height onto the deposit
+};
+LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
                         const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs);
 
 }  // namespace geospar::io

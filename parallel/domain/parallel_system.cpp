@@ -191,6 +191,10 @@ double ParallelSystem::global_max(double local) const {
   return local;
 }
 
+void ParallelSystem::global_max(std::span<double> local) const {
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, local.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_MAX, comm_));
+}
+
 double ParallelSystem::top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const {
   const core::DemSystem& s = system_;
   double top = -std::numeric_limits<double>::infinity();

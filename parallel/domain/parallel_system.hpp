@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <memory>
+#include <span>
 
 #include "core/system/dem_system.hpp"
 #include "parallel/decomposition/cell_partition.hpp"
@@ -61,6 +62,7 @@ class ParallelSystem {
   // Collective reductions for drivers (which never call MPI): an exact sum, a max, a min.
   double global_sum(const core::ExactSum& local) const;
   double global_max(double local) const;
+  void global_max(std::span<double> local) const;  // element-wise, in place
   double global_min(double local) const { return -global_max(-local); }
   // Collective: the largest y of a disc surface of the bodies with gid in [first, last) (−∞ if none).
   double top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const;
