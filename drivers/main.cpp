@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "Run a deck (its `kind` says which test)");
   run_cmd->add_option("deck", run.deck, "TOML deck")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("-o,--output", run.output, "HDF5 output file (default out/<deck stem>.h5)");
-  run_cmd->add_option("--steps", run.steps, "Stop when the step counter reaches N")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--steps", run.steps, "Run N steps after the sample preparation (default: run.steps)")->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--set", run.sets, "Override a deck key: --set run.steps=1000 (repeatable)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
 

@@ -138,7 +138,7 @@ void read_lattices(const DeckTable& root, core::DemSystem& s, std::int64_t& next
 RunControl read_run_control(const DeckTable& root) {
   const DeckTable run = root.table("run", "how long the run is and how often it writes");
   RunControl c;
-  c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps of the run");
+  c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps run after the samples are prepared");
   c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
   c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");

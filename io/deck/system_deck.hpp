@@ -23,7 +23,7 @@
 namespace geospar::io {
 
 struct RunControl {
-  std::int64_t steps = 0;          // the run stops when the step counter reaches this
+  std::int64_t steps = 0;          // steps run after the samples are prepared
   std::optional<double> dt;        // s; when absent: safety × critical estimate
   double safety = 0.3;             // fraction of the critical time step
   std::int64_t snapshot_every = 0; // steps between snapshots (0: first and last only)
