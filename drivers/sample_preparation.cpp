@@ -29,16 +29,29 @@ struct Settled {
   bool settled = false;
 };
 
-// Steps until the unbalanced-force ratio is below the criterion (checked every
-// check_every steps) after at least min_steps, or max_steps.
+// Whether every servo wall's stress is within the tolerance of its target (the wall
+// resultants are those of the last diagnostics: global, the same on every rank).
+bool servos_on_target(const core::DemSystem& s, double tolerance) {
+  for (const core::Wall& w : s.walls)
+    if (w.motion == core::WallMotion::servo &&
+        !(std::abs(w.normal_stress() - w.servo.target_stress) <= tolerance * w.servo.target_stress))
+      return false;
+  return true;
+}
+
+// Steps until the unbalanced-force ratio is below the criterion and the servo walls
+// are on target (checked every check_every steps) after at least min_steps, or max_steps.
 Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, std::int64_t min_steps = 0) {
   Settled r;
-  r.unbalanced_force = domain.diagnostics().unbalanced_force;
-  while ((!(r.unbalanced_force < c.unbalanced_force) || r.steps < min_steps) && r.steps < c.max_steps) {
-    for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) domain.step();
+  auto met = [&] {
     r.unbalanced_force = domain.diagnostics().unbalanced_force;
+    return r.unbalanced_force < c.unbalanced_force && servos_on_target(domain.system(), c.stress_tolerance);
+  };
+  r.settled = met();
+  while ((!r.settled || r.steps < min_steps) && r.steps < c.max_steps) {
+    for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) domain.step();
+    r.settled = met();
   }
-  r.settled = r.unbalanced_force < c.unbalanced_force;
   return r;
 }
 
@@ -154,7 +167,8 @@ const Procedure& procedure(const std::string& keyword) {
 core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction) {
   core::ContactTable changed = table;
   for (int other = 0; other < table.count(); ++other) {
-    if (!table.has_pair(material, other)) continue;
+    // Grain–grain pairs only: walls keep their own friction (frictionless biaxial walls stay so).
+    if (!table.has_pair(material, other) || table.density(other) == 0.0) continue;
     core::ContactParams p = table(material, other);
     p.tan_friction = tan_friction;
     changed.set_pair(material, other, p);

@@ -8,7 +8,7 @@
 //                  above the deposit and settles in turn, as a trench is backfilled
 //   compaction     settle with the deck's (servo) walls closing on the loose sample
 //   none           settle
-// During its preparation a sample's contacts use the preparation friction. All of it
+// During its preparation a sample's grain contacts use the preparation friction. All of it
 // is collective: every rank calls it with the same samples.
 #pragma once
 
@@ -44,8 +44,8 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
 // Collective.
 double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area = nullptr);
 
-// The contact table entries of `material` with tan μ replaced (preparation friction);
-// returns the previous table to restore.
+// The contact table with tan μ replaced for the pairs of `material` with disc
+// materials (preparation friction; wall pairs keep theirs).
 core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction);
 
 }  // namespace geospar::drivers

@@ -100,6 +100,9 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
   if (const auto settle = p.table_opt("settle")) {
     sample.settle.unbalanced_force = settle->real_or("unbalanced_force", sample.settle.unbalanced_force,
                                                      Range::positive(), "the unbalanced-force ratio that ends settling");
+    sample.settle.stress_tolerance =
+        settle->real_or("stress_tolerance", sample.settle.stress_tolerance, Range::positive(),
+                        "the relative distance of servo walls' stresses to their targets that ends settling");
     sample.settle.max_steps = settle->integer_or("max_steps", sample.settle.max_steps, 0, INT64_MAX,
                                                  "the most steps of settling");
     sample.settle.check_every = settle->integer_or("check_every", sample.settle.check_every, 1, INT64_MAX,

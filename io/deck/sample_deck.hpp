@@ -7,7 +7,7 @@
 //   [sample.preparation]      method (radius-growth | deposition | compaction | none), porosity,
 //                             insertion_solid_fraction, friction, growth_steps, layers, fill_height,
 //                             unit_weight_kN_m3
-//   [sample.preparation.settle] unbalanced_force, max_steps, check_every
+//   [sample.preparation.settle] unbalanced_force, stress_tolerance, max_steps, check_every
 #pragma once
 
 #include <cstdint>
@@ -21,10 +21,12 @@
 
 namespace geospar::io {
 
-// Steps until the unbalanced-force ratio falls below a threshold (checked every
-// check_every steps), at most max_steps.
+// Steps until the unbalanced-force ratio falls below a threshold and every servo
+// wall's stress is within stress_tolerance of its target (checked every check_every
+// steps), at most max_steps.
 struct SettleCriterion {
   double unbalanced_force = 0.01;
+  double stress_tolerance = 0.01;  // relative
   std::int64_t max_steps = 200000;
   std::int64_t check_every = 200;
 };

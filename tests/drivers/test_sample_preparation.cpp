@@ -1,9 +1,11 @@
 // Sample preparation and local cohesion as a user meets them, through `geospar run`:
 // radius growth reaches the requested porosity within 0.01 in a box and in a
 // trench-shaped polygon (measured independently: the fraction of a fine grid of
-// points of the region that no disc covers), and a column of the paper's sandy silt
-// stands once its side walls are removed while the same column without cohesion
-// collapses.
+// points of the region that no disc covers); wall compaction holds its servo stress
+// and reports the porosity it reached, denser with a lower preparation friction; a
+// column of the paper's sandy silt stands once its side walls are removed, weighs
+// what its unit weight says, while the same column without cohesion collapses; and
+// [run.until] stops a run once it has settled.
 #include <hdf5.h>
 #include <sys/wait.h>
 
@@ -81,6 +83,23 @@ Discs read_discs(const fs::path& h5, int index) {
     d.radius[gid[i]] = r[i];
   }
   return d;
+}
+
+// `key=value` of a run's preparation report attribute `sample.<name>`.
+double report_value(const fs::path& h5, const std::string& sample, const std::string& key) {
+  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  const hid_t attribute = H5Aopen(file, ("sample." + sample).c_str(), H5P_DEFAULT);
+  REQUIRE(attribute >= 0);
+  const hid_t type = H5Aget_type(attribute);
+  std::string text(H5Tget_size(type), '\0');
+  REQUIRE(H5Aread(attribute, type, text.data()) >= 0);
+  H5Tclose(type);
+  H5Aclose(attribute);
+  H5Fclose(file);
+  const auto at = text.find(" " + key + "=") != std::string::npos ? text.find(" " + key + "=") + 1 : text.find(key + "=");
+  REQUIRE(at != std::string::npos);
+  return std::stod(text.substr(at + key.size() + 1));
 }
 
 double last_value(const fs::path& h5, const std::string& column) {
@@ -192,6 +211,37 @@ TEST_CASE("radius growth reaches the requested porosity in a box and in a trench
   check_growth("growth-trench.toml", "", trench, 0.20);
 }
 
+TEST_CASE("wall compaction reaches its stress; a lower preparation friction gives a denser sample", "[preparation]") {
+  const fs::path dir = fresh_dir("compaction");
+  const std::string deck = (fs::path(GEOSPAR_TEST_DECKS) / "compaction-box.toml").string();
+  double porosity[2];
+  const int friction_deg[2] = {5, 30};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / ("mu" + std::to_string(friction_deg[k]) + ".h5");
+    const std::string log =
+        run("run " + deck + " -o " + out.string() + " --set sample[0].preparation.friction_deg=" +
+                std::to_string(friction_deg[k]),
+            2);
+    CHECK_THAT(log, Catch::Matchers::Contains("settled=yes"));
+    // The servo walls hold 50 kPa (over their 0.1 m length); the fixed walls opposite
+    // carry the same normal force; the walls stay frictionless during preparation.
+    CHECK(last_value(out, "top.stress") == Approx(50.0e3).epsilon(0.01));
+    CHECK(last_value(out, "right.stress") == Approx(50.0e3).epsilon(0.01));
+    CHECK(-last_value(out, "bottom.fy") == Approx(last_value(out, "top.fy")).epsilon(0.02));
+    CHECK(-last_value(out, "left.fx") == Approx(last_value(out, "right.fx")).epsilon(0.02));
+    CHECK(last_value(out, "bottom.fx") == Approx(0.0).margin(1e-9));
+    porosity[k] = report_value(out, "box", "porosity");
+    // Independently: the grid measure in the box the walls now form.
+    const double top = last_value(out, "top.y");
+    const double right = last_value(out, "right.x");
+    const Polygon box{{Vec2(0.0, 0.0), Vec2(right, 0.0), Vec2(right, top), Vec2(0.0, top)}};
+    const double sampled = sampled_porosity(box, read_discs(out, 0), 0.0001);
+    INFO("friction " << friction_deg[k] << "°: reported " << porosity[k] << ", sampled " << sampled);
+    CHECK(std::abs(sampled - porosity[k]) < 0.01);
+  }
+  CHECK(porosity[0] < porosity[1] - 0.03);
+}
+
 TEST_CASE("a column of the sandy silt stands where the cohesionless column collapses", "[preparation][bond]") {
   const fs::path dir = fresh_dir("column");
   const std::string deck = (fs::path(GEOSPAR_TEST_DECKS) / "column-silt.toml").string();
@@ -211,8 +261,27 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   CHECK(silt.width < 0.08 * 1.5);
   CHECK(last_value(dir / "silt.h5", "bonds_intact") > 300);
   CHECK(last_value(dir / "silt.h5", "bonds_broken") == 0.0);
+  // At rest on the floor it weighs ρs·g·Σ(disc areas) (tangent discs), ρs set from γ = 18.5 kN/m³.
+  const double density = report_value(dir / "silt.h5", "column", "density_kg_per_m3");
+  const double porosity = report_value(dir / "silt.h5", "column", "porosity");
+  CHECK(density * 9.81 * (1.0 - porosity) == Approx(18.5e3).epsilon(1e-5));  // report printed to 6 digits
+  double area = 0.0;
+  for (const auto& [gid, r] : read_discs(dir / "silt.h5", 1).radius) area += M_PI * r * r;
+  CHECK(-last_value(dir / "silt.h5", "floor.fy") == Approx(density * 9.81 * area).epsilon(0.01));
   // Collapsing: nearly every grain moves by more than a small radius and the heap spreads.
   CHECK(loose.median > 1.0e-2);
   CHECK(loose.moved_fraction > 0.8);
   CHECK(loose.width > 0.08 * 2.0);
+}
+
+TEST_CASE("[run.until] stops a run once the unbalanced-force ratio is below its threshold", "[preparation]") {
+  const fs::path dir = fresh_dir("until");
+  const fs::path out = dir / "until.h5";
+  const std::string log = run("run " + (fs::path(GEOSPAR_TEST_DECKS) / "growth-trench.toml").string() + " -o " +
+                                  out.string() + " --set run.steps=100000 --set run.until.unbalanced_force=0.005",
+                              1);
+  const double steps = last_value(out, "step");
+  const double prepared = report_value(out, "trench", "steps");
+  CHECK(steps < prepared + 100000);
+  CHECK(last_value(out, "unbalanced_force") < 0.005);
 }
