@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "drivers/commands.hpp"
+#include "geospar/build_info.hpp"
 #include "parallel/mpi/errors.hpp"
 #include "parallel/mpi/thread_count.hpp"
-#include "geospar/build_info.hpp"
 
 int main(int argc, char** argv) {
   geospar::parallel::MpiSession mpi(argc, argv);
@@ -15,8 +15,8 @@ int main(int argc, char** argv) {
   for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
 
   CLI::App app{"geospar: parallel 2D DEM–DSEM solver for geosynthetic-reinforced soil"};
-  app.set_version_flag("--version", std::string("geospar ") + geospar::build_info::version + " (" +
-                                        geospar::build_info::git_sha + ")");
+  app.set_version_flag(
+      "--version", std::string("geospar ") + geospar::build_info::version + " (" + geospar::build_info::git_sha + ")");
   app.require_subcommand(1);
 
   geospar::drivers::RunOptions run;
@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "Run a deck (its `kind` says which test)");
   run_cmd->add_option("deck", run.deck, "TOML deck")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("-o,--output", run.output, "HDF5 output file (default out/<deck stem>.h5)");
-  run_cmd->add_option("--steps", run.steps, "Run N steps after the sample preparation (default: run.steps)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--steps", run.steps, "Run N steps after the sample preparation (default: run.steps)")
+      ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--set", run.sets, "Override a deck key: --set run.steps=1000 (repeatable)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
 

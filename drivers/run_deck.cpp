@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/contact/bond_models.hpp"
 #include "core/system/dem_system.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/sample_preparation.hpp"
-#include "core/contact/bond_models.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/deck/system_deck.hpp"
@@ -155,7 +155,8 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   meta.extra.emplace_back("bonds_created", std::to_string(system.bonds_created));
   for (const PreparationReport& r : prepared) {
     char text[256];
-    std::snprintf(text, sizeof text, "method=%s clusters=%lld porosity=%.6f unit_weight_N_per_m3=%.6g density_kg_per_m3=%.6g "
+    std::snprintf(text, sizeof text,
+                  "method=%s clusters=%lld porosity=%.6f unit_weight_N_per_m3=%.6g density_kg_per_m3=%.6g "
                   "steps=%lld unbalanced_force=%.4g settled=%s",
                   r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, r.unit_weight, r.density,
                   static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
@@ -202,11 +203,12 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   // ---- report ----
   const core::Diagnostics d = domain->diagnostics();
   if (mpi.rank() == 0)
-    std::printf("geospar run: steps=%lld time_s=%.6g kinetic_energy_J_per_m=%.6g contacts_per_disc=%.3f "
-                "list_builds=%lld repartitions=%d snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
-                static_cast<long long>(system.step_index()), system.time(), d.kinetic_energy, d.contacts_per_disc,
-                static_cast<long long>(system.list_builds()), domain->repartitions(), static_cast<long long>(snapshots),
-                progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
+    std::printf(
+        "geospar run: steps=%lld time_s=%.6g kinetic_energy_J_per_m=%.6g contacts_per_disc=%.3f "
+        "list_builds=%lld repartitions=%d snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+        static_cast<long long>(system.step_index()), system.time(), d.kinetic_energy, d.contacts_per_disc,
+        static_cast<long long>(system.list_builds()), domain->repartitions(), static_cast<long long>(snapshots),
+        progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
   return 0;
 }
 

@@ -15,7 +15,9 @@ namespace {
 
 constexpr double standard_gravity = 9.81;  // m/s², for a unit weight when the deck has no gravity
 
-bool in_sample(const io::SampleSpec& sample, std::int64_t gid) { return gid >= sample.gid_first && gid < sample.gid_last; }
+bool in_sample(const io::SampleSpec& sample, std::int64_t gid) {
+  return gid >= sample.gid_first && gid < sample.gid_last;
+}
 
 // Area of body k (union of its discs) from its mass and its material's density, m².
 double body_area(const core::DemSystem& s, std::size_t k) {
@@ -151,10 +153,8 @@ struct Procedure {
   std::int64_t (*densify)(parallel::ParallelSystem&, io::SampleSpec&);  // returns the steps it took
 };
 
-constexpr std::array<Procedure, 4> procedures = {{{"radius-growth", grow},
-                                                  {"deposition", deposit},
-                                                  {"compaction", no_densification},
-                                                  {"none", no_densification}}};
+constexpr std::array<Procedure, 4> procedures = {
+    {{"radius-growth", grow}, {"deposition", deposit}, {"compaction", no_densification}, {"none", no_densification}}};
 
 const Procedure& procedure(const std::string& keyword) {
   for (const Procedure& p : procedures)
@@ -193,7 +193,8 @@ double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& 
       lo = lo.cwiseMin(s.discs.x[d] - core::Vec2::Constant(s.discs.radius[d]));
       hi = hi.cwiseMax(s.discs.x[d] + core::Vec2::Constant(s.discs.radius[d]));
     }
-    window = (domain.global_max(hi.x()) - domain.global_min(lo.x())) * (domain.global_max(hi.y()) - domain.global_min(lo.y()));
+    window = (domain.global_max(hi.x()) - domain.global_min(lo.x())) *
+             (domain.global_max(hi.y()) - domain.global_min(lo.y()));
     solid = solid_area(domain, sample);
   } else {
     window = core::polygon_area(sample.fill.region);
@@ -233,11 +234,11 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
     }
     r.unit_weight = r.density * g * (1.0 - r.porosity);
     if (talk)
-      std::printf("geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f unit_weight_kN_per_m3=%.3f "
-                  "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
-                  r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity,
-                  r.unit_weight * 1e-3, r.density, static_cast<long long>(r.steps), r.unbalanced_force,
-                  r.settled ? "yes" : "no");
+      std::printf(
+          "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f unit_weight_kN_per_m3=%.3f "
+          "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
+          r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, r.unit_weight * 1e-3,
+          r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
     reports.push_back(r);
   }
   return reports;

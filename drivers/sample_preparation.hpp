@@ -24,13 +24,13 @@ struct PreparationReport {
   std::string name;
   std::string method;
   std::int64_t clusters = 0;
-  double porosity = 0.0;        // 2D, in the sample's measuring window
-  double window_area = 0.0;     // m²
-  double density = 0.0;         // solid density at the end, kg/m³
-  double unit_weight = 0.0;     // ρs·g·(1 − n), N/m³
-  std::int64_t steps = 0;       // preparation steps of this sample
+  double porosity = 0.0;     // 2D, in the sample's measuring window
+  double window_area = 0.0;  // m²
+  double density = 0.0;      // solid density at the end, kg/m³
+  double unit_weight = 0.0;  // ρs·g·(1 − n), N/m³
+  std::int64_t steps = 0;    // preparation steps of this sample
   double unbalanced_force = 0.0;
-  bool settled = false;         // the settle criterion was met
+  bool settled = false;  // the settle criterion was met
 };
 
 // Prepares the samples in deck order. `talk`: print one line per sample.

@@ -11,8 +11,8 @@ bool bond_holds_mohr_coulomb(double fn, double ft, double rn, double rs, double 
   return -fn <= rn && ft <= rs + (fn > 0.0 ? fn : 0.0) * tan_friction;
 }
 
-constexpr std::array<BondModel, 2> models = {{{"strength", bond_holds_strength},
-                                              {"mohr-coulomb", bond_holds_mohr_coulomb}}};
+constexpr std::array<BondModel, 2> models = {
+    {{"strength", bond_holds_strength}, {"mohr-coulomb", bond_holds_mohr_coulomb}}};
 
 }  // namespace
 

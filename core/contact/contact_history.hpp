@@ -14,7 +14,7 @@ namespace geospar::core {
 enum class BondState : std::uint8_t { none = 0, intact = 1, broken = 2 };
 
 struct ContactHistory {
-  Vec2 shear = Vec2::Zero();        // stored elastic shear force on b (on the disc for walls), N/m
+  Vec2 shear = Vec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
   BondState bond = BondState::none;
 };
 

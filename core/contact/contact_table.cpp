@@ -24,7 +24,8 @@ int ContactTable::add_material(const std::string& name, double density) {
 
 void ContactTable::set_density(int m, double density) {
   if (!(density > 0.0) || density_[static_cast<std::size_t>(m)] == 0.0)
-    throw std::invalid_argument("material '" + name(m) + "': only a disc material gets a new density, and it must be > 0");
+    throw std::invalid_argument("material '" + name(m) +
+                                "': only a disc material gets a new density, and it must be > 0");
   density_[static_cast<std::size_t>(m)] = density;
 }
 

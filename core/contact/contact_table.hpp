@@ -30,7 +30,7 @@ class ContactTable {
   const std::string& name(int m) const { return names_[static_cast<std::size_t>(m)]; }
   double density(int m) const { return density_[static_cast<std::size_t>(m)]; }
   void set_density(int m, double density);  // a disc material's new solid density (> 0), kg/m³
-  double max_kn() const;  // largest normal stiffness of any pair, Pa
+  double max_kn() const;                    // largest normal stiffness of any pair, Pa
 
  private:
   void grow(int old_count);

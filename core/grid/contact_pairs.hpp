@@ -50,10 +50,10 @@ struct WallPairs {
   std::vector<std::int32_t> disc, wall;  // disc index, wall index; grouped by disc, walls in gid order
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> touching;
-  std::vector<Vec2> force;               // on the disc, N/m
-  std::vector<double> torque;            // on the disc's body about its centroid, N·m/m
-  std::vector<double> kn;                // normal stiffness when touching, else 0
-  std::vector<std::int32_t> begin;       // CSR over discs into the arrays above
+  std::vector<Vec2> force;          // on the disc, N/m
+  std::vector<double> torque;       // on the disc's body about its centroid, N·m/m
+  std::vector<double> kn;           // normal stiffness when touching, else 0
+  std::vector<std::int32_t> begin;  // CSR over discs into the arrays above
 
   std::size_t size() const { return disc.size(); }
 };
@@ -76,8 +76,8 @@ class ContactPairBuilder {
 
   // Builds new lists; discs [0, owned_discs) are owned, the rest ghosts. Histories
   // come from the remembered list.
-  void build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls, const CellGrid& grid,
-             double skin, DiscPairs& pairs, WallPairs& wall_pairs);
+  void build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls, const CellGrid& grid, double skin,
+             DiscPairs& pairs, WallPairs& wall_pairs);
 
  private:
   std::vector<KeyedHistory> old_;  // previous touching contacts, sorted by key

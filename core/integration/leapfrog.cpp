@@ -19,8 +19,8 @@ inline double damp(double f, double v_estimate, double alpha) {
 
 }  // namespace
 
-void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
-                     const Vec2& gravity, double local_damping, double dt, std::size_t owned_bodies) {
+void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs, const Vec2& gravity,
+                     double local_damping, double dt, std::size_t owned_bodies) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
 #pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {

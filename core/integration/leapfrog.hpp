@@ -39,8 +39,8 @@ inline void body_contact_resultant(const BodyStore& bodies, const DiscPairs& pai
 // gid order, discs in body order) + m·g, then Cundall's local non-viscous damping
 // per component, F_k ← F_k − α·|F_k|·sign(F_k·v̂_k) with v̂ = v + F·dt/(2m) the
 // velocity estimate at t (as Yade), the same for the torque. α = 0 disables it.
-void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
-                     const Vec2& gravity, double local_damping, double dt, std::size_t owned_bodies);
+void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs, const Vec2& gravity,
+                     double local_damping, double dt, std::size_t owned_bodies);
 
 // Leap-frog step of the first `owned_bodies` bodies.
 void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies);

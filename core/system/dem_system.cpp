@@ -25,7 +25,8 @@ void disc_bounds(const DiscStore& discs, Vec2& lo, Vec2& hi) {
   for (std::size_t i = 0; i < discs.size(); ++i) {
     const Vec2& x = discs.x[i];
     if (!x.allFinite())
-      throw std::runtime_error("disc " + std::to_string(discs.gid[i]) + " has a non-finite position (the run diverged)");
+      throw std::runtime_error("disc " + std::to_string(discs.gid[i]) +
+                               " has a non-finite position (the run diverged)");
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
@@ -47,8 +48,8 @@ Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_cr
   const std::int64_t touching = sums.disc_contacts + sums.wall_contacts;
   const double mean_contact_force = touching ? sums.contact_force.value() / static_cast<double>(touching) : 0.0;
   const double mean_unbalance = sums.bodies ? sums.body_unbalance.value() / static_cast<double>(sums.bodies) : 0.0;
-  d.unbalanced_force = mean_contact_force > 0.0 ? mean_unbalance / mean_contact_force
-                                                : std::numeric_limits<double>::infinity();
+  d.unbalanced_force =
+      mean_contact_force > 0.0 ? mean_unbalance / mean_contact_force : std::numeric_limits<double>::infinity();
   d.bonds_intact = sums.bonds_intact;
   d.bonds_broken = bonds_created - sums.bonds_intact;
   return d;

@@ -40,7 +40,7 @@ struct Diagnostics {
   // → 0 at static equilibrium; +∞ when there is no contact.
   double unbalanced_force = 0.0;
   std::int64_t bonds_intact = 0;
-  std::int64_t bonds_broken = 0;   // bonds made at activation that are no longer intact
+  std::int64_t bonds_broken = 0;  // bonds made at activation that are no longer intact
 };
 
 // One rank's share of the diagnostics: every body and contact counted on exactly one
@@ -78,7 +78,7 @@ class DemSystem {
   WallStore walls;
   ContactTable table;
   SystemParams params;
-  std::size_t owned_bodies = 0;  // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
+  std::size_t owned_bodies = 0;    // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
   std::int64_t bonds_created = 0;  // global number of bonds made by cohesion activations
 
   // ---- serial use ----
@@ -135,7 +135,7 @@ class DemSystem {
   void advance_clock();      // step counter and time
 
   DiagnosticSums diagnostic_sums() const;
-  BondActivation mark_bonds();  // the activation's phase: bonds made here, not yet counted
+  BondActivation mark_bonds();        // the activation's phase: bonds made here, not yet counted
   double critical_time_step() const;  // this rank's owned bodies
 
   std::int64_t step_index() const { return step_; }
@@ -155,15 +155,15 @@ class DemSystem {
   ContactPairBuilder builder_;
   DiscPairs pairs_;
   WallPairs wall_pairs_;
-  std::vector<Vec2> disc_at_build_;   // disc positions at the last build
-  std::vector<Vec2> wall_at_build_;   // wall anchor points at the last build
-  std::vector<std::int32_t> keys_;    // scratch: cell of each body or disc
-  std::vector<std::int32_t> order_;   // scratch: permutation
+  std::vector<Vec2> disc_at_build_;  // disc positions at the last build
+  std::vector<Vec2> wall_at_build_;  // wall anchor points at the last build
+  std::vector<std::int32_t> keys_;   // scratch: cell of each body or disc
+  std::vector<std::int32_t> order_;  // scratch: permutation
   std::vector<std::int32_t> disc_order_;
   std::vector<char> scratch_;
-  std::vector<ExactSum> wall_sums_;   // scratch: wall_sum_count per wall
-  double max_disc_move2_ = 0.0;       // largest squared owned-disc displacement since the build
-  double growth_move_ = 0.0;          // largest disc surface displacement by growth since the build, m
+  std::vector<ExactSum> wall_sums_;  // scratch: wall_sum_count per wall
+  double max_disc_move2_ = 0.0;      // largest squared owned-disc displacement since the build
+  double growth_move_ = 0.0;         // largest disc surface displacement by growth since the build, m
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
   double time_ = 0.0;

@@ -28,15 +28,15 @@ struct Wall {
   std::int64_t gid = 0;
   std::string name;
   WallShape shape = WallShape::line;
-  Vec2 a = Vec2::Zero();       // line: a point on it; segment: first end
-  Vec2 b = Vec2::Zero();       // segment: second end
-  Vec2 normal = Vec2::UnitY(); // line: unit normal towards the discs; segment: unit left normal of b − a
-  double length = 1.0;         // m over which the normal force is spread for the stress
-  int material = 0;            // row of the contact table
+  Vec2 a = Vec2::Zero();        // line: a point on it; segment: first end
+  Vec2 b = Vec2::Zero();        // segment: second end
+  Vec2 normal = Vec2::UnitY();  // line: unit normal towards the discs; segment: unit left normal of b − a
+  double length = 1.0;          // m over which the normal force is spread for the stress
+  int material = 0;             // row of the contact table
   WallMotion motion = WallMotion::fixed;
   Vec2 velocity = Vec2::Zero();  // m/s (kinematic: prescribed; servo: set by the servo)
   ServoParams servo;
-  bool formwork = false;       // removed when sample preparation ends (a support taken away)
+  bool formwork = false;  // removed when sample preparation ends (a support taken away)
 
   // Outputs, refreshed every step.
   Vec2 force = Vec2::Zero();  // force the discs exert on the wall, N/m

@@ -78,9 +78,8 @@ bool is_header_table(const toml::node& n) { return n.is_table() && !n.as_table()
 // Arrays that print as [[key]] blocks: non-empty, every element a non-inline table.
 bool is_array_of_header_tables(const toml::node& n) {
   const auto* arr = n.as_array();
-  return arr && !arr->empty() && std::all_of(arr->begin(), arr->end(), [](const toml::node& e) {
-           return is_header_table(e);
-         });
+  return arr && !arr->empty() &&
+         std::all_of(arr->begin(), arr->end(), [](const toml::node& e) { return is_header_table(e); });
 }
 
 void emit_inline(std::ostream& os, const toml::node& n) {
@@ -152,12 +151,18 @@ std::string toml_text(const toml::node& n) {
 // What the user wrote, with its TOML type name: `string "fast"`, `integer 3`, `table`.
 std::string describe(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "string \"" + n.as_string()->get() + "\"";
-    case toml::node_type::integer: return "integer " + std::to_string(n.as_integer()->get());
-    case toml::node_type::floating_point: return "floating-point " + format_real(n.as_floating_point()->get());
-    case toml::node_type::boolean: return std::string("boolean ") + (n.as_boolean()->get() ? "true" : "false");
-    case toml::node_type::table: return "table";
-    case toml::node_type::array: return "array " + toml_text(n);
+    case toml::node_type::string:
+      return "string \"" + n.as_string()->get() + "\"";
+    case toml::node_type::integer:
+      return "integer " + std::to_string(n.as_integer()->get());
+    case toml::node_type::floating_point:
+      return "floating-point " + format_real(n.as_floating_point()->get());
+    case toml::node_type::boolean:
+      return std::string("boolean ") + (n.as_boolean()->get() ? "true" : "false");
+    case toml::node_type::table:
+      return "table";
+    case toml::node_type::array:
+      return "array " + toml_text(n);
     default: {
       std::ostringstream os;
       os << n.type() << " " << toml_text(n);
@@ -213,7 +218,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
   return d[n][m];
@@ -254,9 +260,9 @@ std::string trim(const std::string& s) {
 // dotted path ("", "time", "walls[2]"), which stays valid when set() replaces nodes.
 struct Deck::Impl {
   toml::table doc;
-  std::string name;                                        // file name used in messages
-  std::map<std::string, std::set<std::string>> asked;      // table path -> keys any getter asked for
-  std::map<std::string, std::string> overrides;            // key path -> assignment given to set()
+  std::string name;                                    // file name used in messages
+  std::map<std::string, std::set<std::string>> asked;  // table path -> keys any getter asked for
+  std::map<std::string, std::string> overrides;        // key path -> assignment given to set()
 
   void mark(const std::string& table_path, const std::string& key) { asked[table_path].insert(key); }
 
@@ -438,7 +444,8 @@ void Deck::set(const std::string& assignment) {
     Part part;
     if (const auto open = seg.find('['); open != std::string::npos) {
       const std::string digits = seg.substr(open + 1, seg.size() - open - 2);
-      if (seg.back() != ']' || digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      if (seg.back() != ']' || digits.empty() ||
+          !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
         throw bad("bad index in '" + seg + "'");
       part.index = std::stoull(digits);
       seg = trim(seg.substr(0, open));
@@ -555,9 +562,9 @@ std::optional<double> DeckTable::real_unit_opt(const std::string& key, const std
   const toml::node* user = t.get(unit_key);
   if (si && user) {
     const bool unit_later = deck_->line_of(user, t) >= deck_->line_of(si, t);
-    throw deck_->fail(dotted_, t, unit_later ? unit_key : key,
-                      "give either '" + key + "' (SI) or '" + unit_key + "' (in " + unit + "), not both (" + what +
-                          ")");
+    throw deck_->fail(
+        dotted_, t, unit_later ? unit_key : key,
+        "give either '" + key + "' (SI) or '" + unit_key + "' (in " + unit + "), not both (" + what + ")");
   }
   if (si) return deck_->number(dotted_, t, key, *si, range, what, 1.0, "");
   if (user) return deck_->number(dotted_, t, unit_key, *user, range, what, to_si, unit);
@@ -739,7 +746,8 @@ std::optional<DeckTable> DeckTable::table_opt(const std::string& key) const {
   toml::node* n = t.get(key);
   if (!n) return std::nullopt;
   auto* sub = n->as_table();
-  if (!sub) throw deck_->fail(dotted_, t, key, "expected a table [" + join_key(dotted_, key) + "], got " + describe(*n));
+  if (!sub)
+    throw deck_->fail(dotted_, t, key, "expected a table [" + join_key(dotted_, key) + "], got " + describe(*n));
   return DeckTable(deck_, sub, join_key(dotted_, key));
 }
 

@@ -83,8 +83,8 @@ class DeckTable {
   // (e.g. real_unit("kn", "kPa", 1e3, ...)); giving both is an error.
   double real_unit(const std::string& key, const std::string& unit, double to_si, Range range,
                    const std::string& what) const;
-  std::optional<double> real_unit_opt(const std::string& key, const std::string& unit, double to_si,
-                                      Range range, const std::string& what) const;
+  std::optional<double> real_unit_opt(const std::string& key, const std::string& unit, double to_si, Range range,
+                                      const std::string& what) const;
   std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max, const std::string& what) const;
   std::int64_t integer_or(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max,
                           const std::string& what) const;
@@ -103,7 +103,7 @@ class DeckTable {
   std::vector<Eigen::Vector2d> points(const std::string& key, const std::string& what) const;
   std::vector<std::string> strings(const std::string& key, const std::string& what) const;
 
-  bool has(const std::string& key) const;  // does not mark the key as used
+  bool has(const std::string& key) const;                                  // does not mark the key as used
   DeckTable table(const std::string& key, const std::string& what) const;  // required sub-table
   std::optional<DeckTable> table_opt(const std::string& key) const;
   std::vector<DeckTable> array_of_tables(const std::string& key) const;  // [[key]]; empty if absent

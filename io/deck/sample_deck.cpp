@@ -26,10 +26,10 @@ core::ClusterMix read_mix(const DeckTable& c) {
                         "the relative overlap of a cluster's discs: centre distance (1 − overlap)·(r1 + r2)");
   m.size_ratio = c.real_or("size_ratio", m.size_ratio, {1.0, 1e308, false, false},
                            "the size of a large cluster over a small one, ≥ 1");
-  m.number_ratio = c.real_or("number_ratio", m.number_ratio, Range::non_negative(),
-                             "the number of small clusters per large one");
-  m.spread = c.real_or("spread", m.spread, Range::half_open(0.0, 1.0),
-                       "the relative size spread of each cluster, in [0, 1)");
+  m.number_ratio =
+      c.real_or("number_ratio", m.number_ratio, Range::non_negative(), "the number of small clusters per large one");
+  m.spread =
+      c.real_or("spread", m.spread, Range::half_open(0.0, 1.0), "the relative size spread of each cluster, in [0, 1)");
   return m;
 }
 
@@ -76,8 +76,8 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
   sample.fill.seed = static_cast<std::uint64_t>(c.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
 
   const DeckTable p = t.table("preparation", "how the sample is made");
-  sample.method = p.choice("method", {"radius-growth", "deposition", "compaction", "none"}, "",
-                           "how the sample is densified");
+  sample.method =
+      p.choice("method", {"radius-growth", "deposition", "compaction", "none"}, "", "how the sample is densified");
   const bool deposition = sample.method == "deposition";
   sample.insertion_solid_fraction =
       p.real_or("insertion_solid_fraction", sample.insertion_solid_fraction, {0.05, 0.5, false, false},
@@ -98,13 +98,14 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
                                               "the level in m the deposited sample fills the region to")
                                   : hi.y();
   if (const auto settle = p.table_opt("settle")) {
-    sample.settle.unbalanced_force = settle->real_or("unbalanced_force", sample.settle.unbalanced_force,
-                                                     Range::positive(), "the unbalanced-force ratio that ends settling");
+    sample.settle.unbalanced_force =
+        settle->real_or("unbalanced_force", sample.settle.unbalanced_force, Range::positive(),
+                        "the unbalanced-force ratio that ends settling");
     sample.settle.stress_tolerance =
         settle->real_or("stress_tolerance", sample.settle.stress_tolerance, Range::positive(),
                         "the relative distance of servo walls' stresses to their targets that ends settling");
-    sample.settle.max_steps = settle->integer_or("max_steps", sample.settle.max_steps, 0, INT64_MAX,
-                                                 "the most steps of settling");
+    sample.settle.max_steps =
+        settle->integer_or("max_steps", sample.settle.max_steps, 0, INT64_MAX, "the most steps of settling");
     sample.settle.check_every = settle->integer_or("check_every", sample.settle.check_every, 1, INT64_MAX,
                                                    "steps between two checks of the unbalanced force");
   }
@@ -113,7 +114,7 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
   // compaction, what fills the region at the insertion solid fraction.
   const double fill_area = core::polygon_area_below(sample.fill.region, sample.fill_height);
   const double solid = sample.method == "compaction" || sample.method == "none" ? sample.insertion_solid_fraction
-                                                                                  : 1.0 - sample.porosity;
+                                                                                : 1.0 - sample.porosity;
   const double derived = std::round(solid * fill_area / mean_cluster_area(sample.fill.mix));
   sample.count = c.integer_or("count", static_cast<std::int64_t>(derived), 1, INT64_MAX,
                               "the number of clusters (default: what fills the region at the porosity)");
@@ -160,15 +161,15 @@ void band_of_area(const core::Polygon& region, double bottom, double needed, dou
 }  // namespace
 
 LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
-                        const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs) {
+                     const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs) {
   core::ClusterFill f = sample.fill;
   f.first_index = first_index;
   f.count = layer_count(sample, layer);
   f.seed = sample.fill.seed + static_cast<std::uint64_t>(layer) * 0x9E3779B97F4A7C15ull;
   const std::size_t bodies_before = bodies.size();
   const std::size_t discs_before = discs.size();
-  double needed = core::expected_solid_area(f.mix, f.first_index, f.count) * f.scale * f.scale /
-                  sample.insertion_solid_fraction;
+  double needed =
+      core::expected_solid_area(f.mix, f.first_index, f.count) * f.scale * f.scale / sample.insertion_solid_fraction;
   core::Vec2 lo, hi;
   core::polygon_bounds(f.region, lo, hi);
   for (;;) {
@@ -181,7 +182,8 @@ LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::in
   }
 }
 
-void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& s, std::int64_t& next_gid) {
+void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& s,
+                   std::int64_t& next_gid) {
   const auto tables = root.array_of_tables("sample");
   for (std::size_t i = 0; i < samples.size(); ++i) {
     SampleSpec& sample = samples[i];
@@ -205,8 +207,9 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
     const bool deposition = sample.method == "deposition";
     if (deposition) f.count = layer_count(sample, 0);
     const std::int64_t placed =
-        deposition ? fill_layer(sample, 0, -std::numeric_limits<double>::infinity(), 0, s.table, s.bodies, s.discs).placed
-                   : core::cluster_fill(f, sample.gid_first, s.table, s.bodies, s.discs).placed;
+        deposition
+            ? fill_layer(sample, 0, -std::numeric_limits<double>::infinity(), 0, s.table, s.bodies, s.discs).placed
+            : core::cluster_fill(f, sample.gid_first, s.table, s.bodies, s.discs).placed;
     if (placed < f.count) {
       char msg[320];
       std::snprintf(msg, sizeof msg,

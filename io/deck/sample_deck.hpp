@@ -33,15 +33,15 @@ struct SettleCriterion {
 
 struct SampleSpec {
   std::string name;
-  std::string path;            // "sample[0]": where its deck errors point
-  core::ClusterFill fill;      // region, mix, seed, material; scale and count of the first insertion
-  std::string method;          // preparation keyword
-  double porosity = 0.0;       // radius-growth: the target; deposition: the estimate that sizes the count
+  std::string path;                        // "sample[0]": where its deck errors point
+  core::ClusterFill fill;                  // region, mix, seed, material; scale and count of the first insertion
+  std::string method;                      // preparation keyword
+  double porosity = 0.0;                   // radius-growth: the target; deposition: the estimate that sizes the count
   double insertion_solid_fraction = 0.35;  // solid area / area where clusters are inserted at random
-  std::int64_t count = 0;      // clusters of the whole sample
+  std::int64_t count = 0;                  // clusters of the whole sample
   std::int64_t growth_steps = 0;
   int layers = 1;
-  double fill_height = 0.0;    // deposition: the level the sample fills to, m
+  double fill_height = 0.0;            // deposition: the level the sample fills to, m
   std::optional<double> tan_friction;  // contact friction during preparation (default: the contact table's)
   std::optional<double> unit_weight;   // N/m³: sets the solid density after preparation
   SettleCriterion settle;
@@ -71,6 +71,6 @@ struct LayerFill {
   double band_top = 0.0;  // m: grains fall from at most this height onto the deposit
 };
 LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
-                        const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs);
+                     const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs);
 
 }  // namespace geospar::io

@@ -55,8 +55,8 @@ void read_contacts(const DeckTable& root, core::DemSystem& s) {
                                         "the contact friction angle in radians");
     p.tan_friction = std::tan(friction);
     p.gamma_n = c.real_or("damping_normal", 0.0, Range::non_negative(), "the normal viscous damping rate γn in 1/s");
-    p.gamma_t = c.real_or("damping_tangential", 0.0, Range::non_negative(),
-                          "the tangential viscous damping rate γt in 1/s");
+    p.gamma_t =
+        c.real_or("damping_tangential", 0.0, Range::non_negative(), "the tangential viscous damping rate γt in 1/s");
     p.cohesion_n = c.real_unit_opt("cohesion_normal", "kPa", kPa, Range::non_negative(),
                                    "the local normal cohesion Cn in Pa (bond tensile strength Cn·min(di, dj))")
                        .value_or(0.0);
@@ -104,8 +104,8 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
     } else if (motion == "servo") {
       w.motion = core::WallMotion::servo;
       const DeckTable servo = t.table("servo", "the servo control of the wall's normal stress");
-      w.servo.target_stress = servo.real_unit("target_stress", "kPa", kPa, Range::positive(),
-                                              "the target normal stress in Pa");
+      w.servo.target_stress =
+          servo.real_unit("target_stress", "kPa", kPa, Range::positive(), "the target normal stress in Pa");
       w.servo.gain = servo.real_or("gain", 0.5, {0.0, 1.0, true, false}, "the servo gain in (0, 1]");
       w.servo.max_speed = servo.real("max_speed", Range::positive(), "the largest wall speed in m/s");
     }
@@ -144,8 +144,8 @@ RunControl read_run_control(const DeckTable& root) {
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");
   c.series_every = run.integer_or("series_every", 100, 1, INT64_MAX, "steps between time-series rows");
   if (const auto until = run.table_opt("until"))
-    c.until_unbalanced_force = until->real_opt("unbalanced_force", Range::positive(),
-                                               "the unbalanced-force ratio below which the run stops");
+    c.until_unbalanced_force =
+        until->real_opt("unbalanced_force", Range::positive(), "the unbalanced-force ratio below which the run stops");
   return c;
 }
 

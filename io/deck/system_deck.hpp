@@ -23,11 +23,11 @@
 namespace geospar::io {
 
 struct RunControl {
-  std::int64_t steps = 0;          // steps run after the samples are prepared
-  std::optional<double> dt;        // s; when absent: safety × critical estimate
-  double safety = 0.3;             // fraction of the critical time step
-  std::int64_t snapshot_every = 0; // steps between snapshots (0: first and last only)
-  std::int64_t series_every = 100; // steps between time-series rows
+  std::int64_t steps = 0;           // steps run after the samples are prepared
+  std::optional<double> dt;         // s; when absent: safety × critical estimate
+  double safety = 0.3;              // fraction of the critical time step
+  std::int64_t snapshot_every = 0;  // steps between snapshots (0: first and last only)
+  std::int64_t series_every = 100;  // steps between time-series rows
   // [run.until]: the run also stops at a time-series row where the unbalanced-force
   // ratio is below this ("settle until").
   std::optional<double> until_unbalanced_force;

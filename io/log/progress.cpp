@@ -6,7 +6,11 @@
 namespace geospar::io {
 
 Progress::Progress(std::int64_t first_step, std::int64_t total_steps, bool enabled, double interval_s)
-    : first_(first_step), total_(total_steps), enabled_(enabled), interval_s_(interval_s), start_(std::chrono::steady_clock::now()),
+    : first_(first_step),
+      total_(total_steps),
+      enabled_(enabled),
+      interval_s_(interval_s),
+      start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
 double Progress::elapsed_s() const {

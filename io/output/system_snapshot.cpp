@@ -48,16 +48,27 @@ const SnapshotTable& SystemSnapshot::discs(const core::DemSystem& s) {
                  {"radius", radius_, 1, "m"},
                  {"force", force_, 2, "N/m"},
                  {"torque", torque_, 1, "N"}};
-  table_.integer = {{"gid", gid_},           {"body", body_gid_},
-                    {"material", material_}, {"contacts", contacts_},
-                    {"bonds_intact", bonds_intact_}, {"bonds_broken", bonds_broken_}};
+  table_.integer = {{"gid", gid_},
+                    {"body", body_gid_},
+                    {"material", material_},
+                    {"contacts", contacts_},
+                    {"bonds_intact", bonds_intact_},
+                    {"bonds_broken", bonds_broken_}};
   return table_;
 }
 
 std::vector<std::string> series_names(const core::DemSystem& s) {
-  std::vector<std::string> names = {"time",          "step",          "kinetic_energy",    "elastic_energy",
-                                    "disc_contacts", "wall_contacts", "contacts_per_disc", "coordination",
-                                    "unbalanced_force", "bonds_intact", "bonds_broken"};
+  std::vector<std::string> names = {"time",
+                                    "step",
+                                    "kinetic_energy",
+                                    "elastic_energy",
+                                    "disc_contacts",
+                                    "wall_contacts",
+                                    "contacts_per_disc",
+                                    "coordination",
+                                    "unbalanced_force",
+                                    "bonds_intact",
+                                    "bonds_broken"};
   for (const core::Wall& w : s.walls)
     for (const char* field : {".fx", ".fy", ".stress", ".x", ".y"}) names.push_back(w.name + field);
   return names;

@@ -16,7 +16,8 @@ namespace {
 // Reach of a body: the farthest point of its discs from its centroid (the largest here).
 double body_reach(const core::DemSystem& s) {
   double reach = 0.0;
-  for (std::size_t d = 0; d < s.discs.size(); ++d) reach = std::max(reach, s.discs.offset[d].norm() + s.discs.radius[d]);
+  for (std::size_t d = 0; d < s.discs.size(); ++d)
+    reach = std::max(reach, s.discs.offset[d].norm() + s.discs.radius[d]);
   return reach;
 }
 
@@ -92,10 +93,11 @@ void ParallelSystem::step() {
   // NaN compares false: both are local errors naming the disc.
   const double local_move = s.max_disc_move();
   if (!(local_move < s.params.skin))
-    local_fatal(std::isfinite(local_move)
-                    ? "a disc moved more than the Verlet skin between list builds (time step too large or skin too small)"
-                    : "a disc position is not finite (the run diverged)",
-                s.step_index(), s.farthest_moved_disc());
+    local_fatal(
+        std::isfinite(local_move)
+            ? "a disc moved more than the Verlet skin between list builds (time step too large or skin too small)"
+            : "a disc position is not finite (the run diverged)",
+        s.step_index(), s.farthest_moved_disc());
   double disc_move = local_move;
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &disc_move, 1, MPI_DOUBLE, MPI_MAX, comm_));
   if (s.lists_stale(disc_move, s.max_wall_move())) {
@@ -153,8 +155,9 @@ void ParallelSystem::activate_cohesion() {
 void ParallelSystem::add_bodies(core::DemSystem& incoming) {
   core::DemSystem& s = system_;
   if (2.0 * body_reach(incoming) + s.params.skin > grid_.side)
-    throw std::invalid_argument("new bodies are larger than the decomposition cells allow: set parallel.min_cell_side "
-                                "to at least 2·(body reach) + skin");
+    throw std::invalid_argument(
+        "new bodies are larger than the decomposition cells allow: set parallel.min_cell_side "
+        "to at least 2·(body reach) + skin");
   s.remember_contacts();
   rebuild_in_place(&incoming);
 }

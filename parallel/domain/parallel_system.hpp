@@ -66,8 +66,8 @@ class ParallelSystem {
   double global_min(double local) const { return -global_max(-local); }
   // Collective: the largest y of a disc surface of the bodies with gid in [first, last) (−∞ if none).
   double top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const;
-  double critical_time_step() const;      // global minimum
-  double imbalance() const;               // max/mean owned bodies per rank
+  double critical_time_step() const;  // global minimum
+  double imbalance() const;           // max/mean owned bodies per rank
   int repartitions() const { return repartitions_; }
   std::int64_t total_bodies() const;
   core::DemSystem& system() { return system_; }
@@ -76,7 +76,7 @@ class ParallelSystem {
  private:
   void rebuild();
   void rebuild_in_place(core::DemSystem* incoming);  // lists from scratch, bodies where they are (+ incoming)
-  void refresh_walls();  // wall resultants summed exactly over ranks
+  void refresh_walls();                              // wall resultants summed exactly over ranks
   std::vector<std::int64_t> cell_loads() const;
   MPI_Comm comm_;
   int rank_ = 0;

@@ -288,13 +288,13 @@ void HaloExchange::start_update(core::DemSystem& s) {
   requests_.assign(2 * m, MPI_REQUEST_NULL);
   for (std::size_t q = 0; q < m; ++q) {
     recv_buffers_[q].resize(recv_count_[q] * bytes);
-    GEOSPAR_MPI(MPI_Irecv(recv_buffers_[q].data(), static_cast<int>(recv_buffers_[q].size()), MPI_CHAR,
-                          neighbours_[q], tag_forward, comm_, &requests_[2 * q]));
+    GEOSPAR_MPI(MPI_Irecv(recv_buffers_[q].data(), static_cast<int>(recv_buffers_[q].size()), MPI_CHAR, neighbours_[q],
+                          tag_forward, comm_, &requests_[2 * q]));
     send_buffers_[q].clear();
     for (const std::int32_t k : send_list_[q])
       pack(body_fields, on_forward, s.bodies, static_cast<std::size_t>(k), send_buffers_[q]);
-    GEOSPAR_MPI(MPI_Isend(send_buffers_[q].data(), static_cast<int>(send_buffers_[q].size()), MPI_CHAR,
-                          neighbours_[q], tag_forward, comm_, &requests_[2 * q + 1]));
+    GEOSPAR_MPI(MPI_Isend(send_buffers_[q].data(), static_cast<int>(send_buffers_[q].size()), MPI_CHAR, neighbours_[q],
+                          tag_forward, comm_, &requests_[2 * q + 1]));
   }
 }
 

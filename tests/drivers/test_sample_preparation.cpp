@@ -97,7 +97,8 @@ double report_value(const fs::path& h5, const std::string& sample, const std::st
   H5Tclose(type);
   H5Aclose(attribute);
   H5Fclose(file);
-  const auto at = text.find(" " + key + "=") != std::string::npos ? text.find(" " + key + "=") + 1 : text.find(key + "=");
+  const auto at =
+      text.find(" " + key + "=") != std::string::npos ? text.find(" " + key + "=") + 1 : text.find(key + "=");
   REQUIRE(at != std::string::npos);
   return std::stod(text.substr(at + key.size() + 1));
 }
@@ -204,7 +205,8 @@ Motion column_motion(const fs::path& h5, int last, double far) {
 TEST_CASE("radius growth reaches the requested porosity in a box and in a trench", "[preparation]") {
   const Polygon box{{Vec2(0.0, 0.0), Vec2(0.16, 0.0), Vec2(0.16, 0.16), Vec2(0.0, 0.16)}};
   const std::string as_box =
-      "--set 'sample[0].region=[[0.0, 0.0], [0.16, 0.0], [0.16, 0.16], [0.0, 0.16]]' --set sample[0].preparation.porosity=0.18";
+      "--set 'sample[0].region=[[0.0, 0.0], [0.16, 0.0], [0.16, 0.16], [0.0, 0.16]]' --set "
+      "sample[0].preparation.porosity=0.18";
   check_growth("growth-trench.toml", as_box, box, 0.18);
   const Polygon trench{{Vec2(0.0, 0.1), Vec2(0.05, 0.1), Vec2(0.05, 0.0), Vec2(0.11, 0.0), Vec2(0.11, 0.1),
                         Vec2(0.16, 0.1), Vec2(0.16, 0.16), Vec2(0.0, 0.16)}};
@@ -218,10 +220,9 @@ TEST_CASE("wall compaction reaches its stress; a lower preparation friction give
   const int friction_deg[2] = {5, 30};
   for (int k = 0; k < 2; ++k) {
     const fs::path out = dir / ("mu" + std::to_string(friction_deg[k]) + ".h5");
-    const std::string log =
-        run("run " + deck + " -o " + out.string() + " --set sample[0].preparation.friction_deg=" +
-                std::to_string(friction_deg[k]),
-            2);
+    const std::string log = run("run " + deck + " -o " + out.string() +
+                                    " --set sample[0].preparation.friction_deg=" + std::to_string(friction_deg[k]),
+                                2);
     CHECK_THAT(log, Catch::Matchers::Contains("settled=yes"));
     // The servo walls hold 50 kPa (over their 0.1 m length); the fixed walls opposite
     // carry the same normal force; the walls stay frictionless during preparation.

@@ -14,8 +14,8 @@ using test::Vec2;
 
 namespace {
 
-constexpr double r = 0.01;           // both discs, m: min(di, dj) = 2r
-constexpr double cn = 192.0e3;       // the paper's sandy silt, Pa
+constexpr double r = 0.01;      // both discs, m: min(di, dj) = 2r
+constexpr double cn = 192.0e3;  // the paper's sandy silt, Pa
 constexpr double cs = 96.0e3;
 constexpr double tan_friction = 0.64;  // tan 32.6°
 
