@@ -17,6 +17,7 @@ add_test(NAME decomposition_invariance
 set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 geospar_add_test(test_diff_command SOURCES test_diff_command.cpp)
+target_include_directories(test_diff_command PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_diff_command PRIVATE GEOSPAR_EXE="$<TARGET_FILE:geospar>"
                                                      GEOSPAR_DECKS="${PROJECT_SOURCE_DIR}/drivers/decks"
                                                      GEOSPAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")

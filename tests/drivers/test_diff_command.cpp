@@ -1,38 +1,22 @@
 // `geospar diff` as a user meets it: two runs of the demo deck compare bitwise equal, on
 // one rank and on two; a changed deck is a difference (status 1) or, with another snapshot
 // count, a structural one (status 2, with the sentence).
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
 
+#include "tests/drivers/run_geospar.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = geospar::test::CommandResult;
 
-Result shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string text;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
-}
-
-Result geospar(const std::string& args) { return shell(std::string(GEOSPAR_EXE) + " " + args); }
-
-Result mpirun2(const std::string& args) {
-  return shell(std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " + GEOSPAR_EXE + " " + args);
-}
+Result geospar(const std::string& args) { return geospar::test::run_geospar(args); }
+Result mpirun2(const std::string& args) { return geospar::test::run_geospar(args, 2); }
 
 // `geospar run` of the demo deck for 50 steps into dir/name.h5; returns the path.
 std::string run_demo(const fs::path& dir, const std::string& name, const std::string& extra = "",

@@ -2,7 +2,6 @@
 // key with what was expected, exits with status 2 and writes no output file; a good
 // deck writes HDF5 + XDMF + CSV.
 #include <hdf5.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -11,28 +10,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/drivers/run_geospar.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = geospar::test::CommandResult;
 
-Result run(const std::string& args, int ranks = 0) {
-  const std::string launcher =
-      ranks > 0 ? std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " "
-                : std::string();
-  const std::string command = launcher + GEOSPAR_EXE + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string text;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
-}
+Result run(const std::string& args, int ranks = 0) { return geospar::test::run_geospar(args, ranks); }
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p);
@@ -86,7 +72,8 @@ TEST_CASE("on two ranks a bad deck is reported once and both ranks exit with sta
   INFO(r.output);
   CHECK(r.status == 2);
   std::size_t reports = 0;
-  for (auto at = r.output.find("geospar: error:"); at != std::string::npos; at = r.output.find("geospar: error:", at + 1))
+  for (auto at = r.output.find("geospar: error:"); at != std::string::npos;
+       at = r.output.find("geospar: error:", at + 1))
     ++reports;
   CHECK(reports == 1);
   CHECK_FALSE(fs::exists(deck.parent_path() / "out.h5"));
@@ -94,7 +81,8 @@ TEST_CASE("on two ranks a bad deck is reported once and both ranks exit with sta
 
 TEST_CASE("a value of the wrong type is refused", "[drivers]") {
   const fs::path deck = edited_demo("type", "skin = 0.0015", "skin = \"thin\"");
-  check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "skin =")) + ": key 'physics.skin': expected");
+  check_rejected(deck,
+                 deck.string() + ":" + std::to_string(line_of(deck, "skin =")) + ": key 'physics.skin': expected");
 }
 
 TEST_CASE("an out-of-range value is refused with its range", "[drivers]") {
@@ -150,7 +138,8 @@ TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid
   const fs::path dir = fs::temp_directory_path() / "geospar-test-local-error";
   fs::remove_all(dir);
   const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + (dir / "out.h5").string() +
-                       " --quiet --set physics.skin=2e-6", 2);
+                           " --quiet --set physics.skin=2e-6",
+                       2);
   INFO(r.output);
   CHECK(r.status != 0);  // MPI_Abort ended both ranks
   CHECK_THAT(r.output, Catch::Matchers::Contains("a disc moved more than the Verlet skin"));

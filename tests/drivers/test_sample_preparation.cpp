@@ -7,7 +7,6 @@
 // what its unit weight says, while the same column without cohesion collapses; and
 // [run.until] stops a run once it has settled.
 #include <hdf5.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +19,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/bodies/polygon.hpp"
+#include "tests/drivers/run_geospar.hpp"
 
 namespace fs = std::filesystem;
 using geospar::core::Polygon;
@@ -27,19 +27,12 @@ using geospar::core::Vec2;
 
 namespace {
 
+// Runs geospar on `ranks` ranks and requires success; returns what it printed.
 std::string run(const std::string& args, int ranks) {
-  const std::string command = std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
-                              std::to_string(ranks) + " " + GEOSPAR_EXE + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string text;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
-  const int raw = pclose(pipe);
-  INFO(text);
-  REQUIRE(WIFEXITED(raw));
-  REQUIRE(WEXITSTATUS(raw) == 0);
-  return text;
+  const geospar::test::CommandResult r = geospar::test::run_geospar(args, ranks);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  return r.output;
 }
 
 fs::path fresh_dir(const std::string& name) {

@@ -19,8 +19,9 @@ constexpr double cn = 192.0e3;  // the paper's sandy silt, Pa
 constexpr double cs = 96.0e3;
 constexpr double tan_friction = 0.64;  // tan 32.6°
 
-// Two touching discs (overlap `overlap`, along x) with a bond made at activation.
-core::DemSystem bonded_pair(double overlap, const char* model) {
+// A system of the sandy silt's contact law with the bond model `model`, no gravity,
+// and two touching discs (overlap `overlap`, along x).
+core::DemSystem silt_pair(double overlap, const char* model) {
   core::DemSystem s;
   core::ContactParams law{1.5e7, 0.75e7, tan_friction, 0.0, 0.0};
   law.cohesion_n = cn;
@@ -33,6 +34,12 @@ core::DemSystem bonded_pair(double overlap, const char* model) {
   s.params.gravity = Vec2::Zero();
   s.params.skin = 0.2 * r;
   s.params.dt = 1.0e-5;
+  return s;
+}
+
+// The pair of silt_pair with its bond made at activation.
+core::DemSystem bonded_pair(double overlap, const char* model) {
+  core::DemSystem s = silt_pair(overlap, model);
   s.prepare();
   s.activate_cohesion();
   REQUIRE(s.bonds_created == 1);
@@ -142,17 +149,8 @@ TEST_CASE("the mohr-coulomb bond model adds the friction of the normal force to 
 }
 
 TEST_CASE("contacts made after the activation are purely frictional", "[contact][bond]") {
-  core::DemSystem s;
-  core::ContactParams law{1.5e7, 0.75e7, tan_friction, 0.0, 0.0};
-  law.cohesion_n = cn;
-  law.cohesion_s = cs;
-  const auto m = test::add_materials(s, 2700.0, law, law);
-  test::add_disc(s, 1, Vec2(0.0, 0.0), r, m.grain);
-  test::add_disc(s, 2, Vec2(2.0 * r - 1.0e-7, 0.0), r, m.grain);
-  test::add_disc(s, 3, Vec2(0.0, 2.0 * r + 1.0e-4), r, m.grain, Vec2(0.0, -0.05));  // arrives later
-  s.params.gravity = Vec2::Zero();
-  s.params.skin = 0.2 * r;
-  s.params.dt = 1.0e-5;
+  core::DemSystem s = silt_pair(1.0e-7, "strength");
+  test::add_disc(s, 3, Vec2(0.0, 2.0 * r + 1.0e-4), r, s.discs.material[0], Vec2(0.0, -0.05));  // arrives later
   s.prepare();
   s.activate_cohesion();
   REQUIRE(s.bonds_created == 1);
