@@ -15,7 +15,7 @@ namespace {
 
 using Result = geospar::test::CommandResult;
 
-Result geospar(const std::string& args) { return geospar::test::run_geospar(args); }
+Result one_rank(const std::string& args) { return geospar::test::run_geospar(args); }
 Result mpirun2(const std::string& args) { return geospar::test::run_geospar(args, 2); }
 
 // `geospar run` of the demo deck for 50 steps into dir/name.h5; returns the path.
@@ -24,7 +24,7 @@ std::string run_demo(const fs::path& dir, const std::string& name, const std::st
   const std::string out = (dir / (name + ".h5")).string();
   const std::string args =
       "run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + out + " --steps 50 --quiet " + extra;
-  const Result r = two_ranks ? mpirun2(args) : geospar(args);
+  const Result r = two_ranks ? mpirun2(args) : one_rank(args);
   INFO(r.output);
   REQUIRE(r.status == 0);
   return out;
@@ -45,14 +45,14 @@ TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal"
   const std::string second = run_demo(dir, "second");
   const std::string two_ranks = run_demo(dir, "two_ranks", "", true);
 
-  const Result same = geospar("diff " + first + " " + second);
+  const Result same = one_rank("diff " + first + " " + second);
   INFO(same.output);
   CHECK(same.status == 0);
   CHECK_THAT(same.output,
              Catch::Matchers::Contains("/snapshots/discs/000001/position max_abs_diff=0 gid=- beyond_tol=0/"));
   CHECK_THAT(same.output, Catch::Matchers::Contains(" max_abs_diff=0 within_tol=yes"));
 
-  const Result ranks = geospar("diff " + first + " " + two_ranks);
+  const Result ranks = one_rank("diff " + first + " " + two_ranks);
   INFO(ranks.output);
   CHECK(ranks.status == 0);
   CHECK_THAT(ranks.output, Catch::Matchers::Contains("within_tol=yes"));
@@ -68,11 +68,11 @@ TEST_CASE("a changed deck is a difference, another snapshot count a structural o
   const std::string base = run_demo(dir, "base");
 
   const std::string gravity = run_demo(dir, "gravity", "--set 'physics.gravity=[0.0, -9.0]'");
-  const Result changed = geospar("diff " + base + " " + gravity);
+  const Result changed = one_rank("diff " + base + " " + gravity);
   INFO(changed.output);
   CHECK(changed.status == 1);
   CHECK_THAT(changed.output, Catch::Matchers::Contains("within_tol=no"));
-  CHECK(geospar("diff " + base + " " + gravity + " --tol 1e3").status == 0);
+  CHECK(one_rank("diff " + base + " " + gravity + " --tol 1e3").status == 0);
 
   const std::string more = run_demo(dir, "more_snapshots", "--set run.snapshot_every=25");
   const Result structural = mpirun2("diff " + base + " " + more);
@@ -80,8 +80,8 @@ TEST_CASE("a changed deck is a difference, another snapshot count a structural o
   CHECK(structural.status == 2);
   CHECK_THAT(structural.output, Catch::Matchers::Contains("/snapshots/discs holds 2 snapshots in " + base));
 
-  const Result missing = geospar("diff " + base + " " + (dir / "nothing.h5").string());
+  const Result missing = one_rank("diff " + base + " " + (dir / "nothing.h5").string());
   CHECK(missing.status == 2);
-  const Result negative = geospar("diff " + base + " " + base + " --tol -1");
+  const Result negative = one_rank("diff " + base + " " + base + " --tol -1");
   CHECK(negative.status == 2);
 }
