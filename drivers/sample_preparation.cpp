@@ -148,13 +148,49 @@ std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
 
 std::int64_t no_densification(parallel::ParallelSystem&, io::SampleSpec&) { return 0; }
 
+// ---- measuring windows of the porosity (area, and the solid area of the bodies in it) ----
+
+struct Window {
+  double area = 0.0;   // m²
+  double solid = 0.0;  // m²
+};
+
+Window whole_region(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
+  return {core::polygon_area(sample.fill.region), solid_area(domain, sample)};
+}
+
+// Below the lowest point of the free surface minus two large-cluster diameters.
+Window below_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
+  const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
+  const double level = lowest_surface(domain, sample, 4.0 * large.r1) - 4.0 * large.r1;
+  return {core::polygon_area_below(sample.fill.region, level), solid_area(domain, sample, level)};
+}
+
+// The bounding box of the sample's discs (the box its walls closed to).
+Window disc_bounds(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
+  const core::DemSystem& s = domain.system();
+  core::Vec2 lo = core::Vec2::Constant(std::numeric_limits<double>::infinity());
+  core::Vec2 hi = -lo;
+  for (std::size_t d = 0; d < s.owned_discs(); ++d) {
+    if (!in_sample(sample, s.bodies.gid[static_cast<std::size_t>(s.discs.body[d])])) continue;
+    lo = lo.cwiseMin(s.discs.x[d] - core::Vec2::Constant(s.discs.radius[d]));
+    hi = hi.cwiseMax(s.discs.x[d] + core::Vec2::Constant(s.discs.radius[d]));
+  }
+  const double area =
+      (domain.global_max(hi.x()) - domain.global_min(lo.x())) * (domain.global_max(hi.y()) - domain.global_min(lo.y()));
+  return {area, solid_area(domain, sample)};
+}
+
 struct Procedure {
   std::string_view keyword;
   std::int64_t (*densify)(parallel::ParallelSystem&, io::SampleSpec&);  // returns the steps it took
+  Window (*window)(parallel::ParallelSystem&, const io::SampleSpec&);   // where its porosity is measured
 };
 
-constexpr std::array<Procedure, 4> procedures = {
-    {{"radius-growth", grow}, {"deposition", deposit}, {"compaction", no_densification}, {"none", no_densification}}};
+constexpr std::array<Procedure, 4> procedures = {{{"radius-growth", grow, whole_region},
+                                                  {"deposition", deposit, below_surface},
+                                                  {"compaction", no_densification, disc_bounds},
+                                                  {"none", no_densification, whole_region}}};
 
 const Procedure& procedure(const std::string& keyword) {
   for (const Procedure& p : procedures)
@@ -177,31 +213,9 @@ core::ContactTable with_friction(const core::ContactTable& table, int material, 
 }
 
 double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area) {
-  const core::DemSystem& s = domain.system();
-  double window = 0.0;
-  double solid = 0.0;
-  if (sample.method == "deposition") {
-    const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
-    const double level = lowest_surface(domain, sample, 4.0 * large.r1) - 4.0 * large.r1;
-    window = core::polygon_area_below(sample.fill.region, level);
-    solid = solid_area(domain, sample, level);
-  } else if (sample.method == "compaction") {
-    core::Vec2 lo = core::Vec2::Constant(std::numeric_limits<double>::infinity());
-    core::Vec2 hi = -lo;
-    for (std::size_t d = 0; d < s.owned_discs(); ++d) {
-      if (!in_sample(sample, s.bodies.gid[static_cast<std::size_t>(s.discs.body[d])])) continue;
-      lo = lo.cwiseMin(s.discs.x[d] - core::Vec2::Constant(s.discs.radius[d]));
-      hi = hi.cwiseMax(s.discs.x[d] + core::Vec2::Constant(s.discs.radius[d]));
-    }
-    window = (domain.global_max(hi.x()) - domain.global_min(lo.x())) *
-             (domain.global_max(hi.y()) - domain.global_min(lo.y()));
-    solid = solid_area(domain, sample);
-  } else {
-    window = core::polygon_area(sample.fill.region);
-    solid = solid_area(domain, sample);
-  }
-  if (window_area) *window_area = window;
-  return window > 0.0 ? 1.0 - solid / window : 1.0;
+  const Window w = procedure(sample.method).window(domain, sample);
+  if (window_area) *window_area = w.area;
+  return w.area > 0.0 ? 1.0 - w.solid / w.area : 1.0;
 }
 
 std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
