@@ -79,6 +79,8 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
   sample.method =
       p.choice("method", {"radius-growth", "deposition", "compaction", "none"}, "", "how the sample is densified");
   const bool deposition = sample.method == "deposition";
+  if (deposition && !(s.params.gravity.norm() > 0.0))
+    throw p.error("method", "deposition needs gravity (physics.gravity is zero)");
   sample.insertion_solid_fraction =
       p.real_or("insertion_solid_fraction", sample.insertion_solid_fraction, {0.05, 0.5, false, false},
                 "the solid fraction of the random insertion, in [0.05, 0.5]");

@@ -279,3 +279,28 @@ TEST_CASE("[run.until] stops a run once the unbalanced-force ratio is below its 
   CHECK(steps < prepared + 100000);
   CHECK(last_value(out, "unbalanced_force") < 0.005);
 }
+
+TEST_CASE("sample deck errors name the key and write nothing", "[preparation][deck]") {
+  const fs::path dir = fresh_dir("sample-errors");
+  const std::string deck = (fs::path(GEOSPAR_TEST_DECKS) / "growth-trench.toml").string();
+  struct Case {
+    std::string set;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"'sample[0].region=[[0.0, 0.0], [0.1, 0.1], [0.1, 0.0], [0.0, 0.1]]'", "key 'sample[0].region'"},
+      {"sample[0].preparation.method='\"shaking\"'", "key 'sample[0].preparation.method'"},
+      {"sample[0].clusters.disc_ratio=1.5", "key 'sample[0].clusters.disc_ratio'"},
+      {"'physics.gravity=[0.0, 0.0]' --set sample[0].preparation.method='\"deposition\"'", "deposition needs gravity"},
+      {"sample[0].clusters.count=100000", "found room"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir / "out.h5";
+    const geospar::test::CommandResult r =
+        geospar::test::run_geospar("run " + deck + " -o " + out.string() + " --set " + c.set, 2);
+    INFO(c.set << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Matchers::Contains(c.message));
+    CHECK_FALSE(fs::exists(out));
+  }
+}
