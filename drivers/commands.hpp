@@ -12,15 +12,19 @@
 namespace geospar::drivers {
 
 struct RunOptions {
-  std::string deck;                  // path of the TOML deck
-  std::string output;                // HDF5 path; empty: out/<deck stem>.h5
-  std::optional<std::int64_t> steps; // stop when the step counter reaches this
-  std::vector<std::string> sets;     // "key.path=value" deck overrides
+  std::string deck;                   // path of the TOML deck
+  std::string output;                 // HDF5 path; empty: out/<deck stem>.h5
+  std::optional<std::int64_t> steps;  // stop when the step counter reaches this
+  std::vector<std::string> sets;      // "key.path=value" deck overrides
   bool quiet = false;
   std::string command_line;
 };
 
 int run_deck(const RunOptions& options, const parallel::MpiSession& mpi);
+
+// geospar biaxial DECK (deck kind "biaxial"): options.steps is not used (the test
+// stops at its axial strain limit).
+int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi);
 
 struct DiscBedOptions {
   int nx = 100;                 // lattice columns (the peer's NX)

@@ -29,6 +29,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "Override a deck key: --set run.steps=1000 (repeatable)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
 
+  geospar::drivers::RunOptions biaxial;
+  biaxial.command_line = command_line;
+  auto* biaxial_cmd = app.add_subcommand("biaxial", "Biaxial compression of a soil sample (deck kind \"biaxial\")");
+  biaxial_cmd->add_option("deck", biaxial.deck, "TOML deck")->required()->check(CLI::ExistingFile);
+  biaxial_cmd->add_option("-o,--output", biaxial.output, "HDF5 output file (default out/<deck stem>.h5)");
+  biaxial_cmd->add_option("--set", biaxial.sets, "Override a deck key: --set biaxial.confining_stress_kPa=100");
+  biaxial_cmd->add_flag("-q,--quiet", biaxial.quiet, "No progress lines");
+
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
   bench_cmd->require_subcommand(1);
@@ -58,6 +66,7 @@ int main(int argc, char** argv) {
   // errors are handled inside the drivers): abort them all rather than hang.
   try {
     if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
+    if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);
     if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
     if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
   } catch (const std::exception& e) {

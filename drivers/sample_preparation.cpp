@@ -25,12 +25,6 @@ double body_area(const core::DemSystem& s, std::size_t k) {
   return s.bodies.mass[k] / s.table.density(s.discs.material[d]);
 }
 
-struct Settled {
-  std::int64_t steps = 0;
-  double unbalanced_force = 0.0;
-  bool settled = false;
-};
-
 // Whether every servo wall's stress is within the tolerance of its target (the wall
 // resultants are those of the last diagnostics: global, the same on every rank).
 bool servos_on_target(const core::DemSystem& s, double tolerance) {
@@ -41,9 +35,9 @@ bool servos_on_target(const core::DemSystem& s, double tolerance) {
   return true;
 }
 
-// Steps until the unbalanced-force ratio is below the criterion and the servo walls
-// are on target (checked every check_every steps) after at least min_steps, or max_steps.
-Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, std::int64_t min_steps = 0) {
+}  // namespace
+
+Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, std::int64_t min_steps) {
   Settled r;
   auto met = [&] {
     r.unbalanced_force = domain.diagnostics().unbalanced_force;
@@ -56,6 +50,8 @@ Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, s
   }
   return r;
 }
+
+namespace {
 
 // Global solid area of the sample's bodies whose centroid is at or below `level`, m².
 double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample,

@@ -33,6 +33,16 @@ struct PreparationReport {
   bool settled = false;  // the settle criterion was met
 };
 
+struct Settled {
+  std::int64_t steps = 0;
+  double unbalanced_force = 0.0;
+  bool settled = false;
+};
+
+// Steps until the unbalanced-force ratio is below the criterion and every servo wall
+// is on target (checked every check_every steps) after at least min_steps, or max_steps.
+Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& criterion, std::int64_t min_steps = 0);
+
 // Prepares the samples in deck order. `talk`: print one line per sample.
 std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
                                                bool talk);

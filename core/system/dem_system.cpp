@@ -209,6 +209,7 @@ void DemSystem::move_walls() {
     if (wall.motion == WallMotion::servo) update_servo_velocity(wall, params.dt);
     advance_wall(wall, params.dt);
   }
+  update_spanned_lengths(walls);
 }
 
 void DemSystem::advance_clock() {

@@ -2,6 +2,9 @@
 #include "core/walls/wall_store.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace geospar::core {
 
@@ -23,8 +26,23 @@ void update_servo_velocity(Wall& wall, double dt) {
   const double error = wall.servo.target_stress - wall.normal_stress();  // > 0: push harder
   const double max_step = wall.servo.max_speed * dt;
   double step = error > 0.0 ? max_step : 0.0;  // no contact: advance towards the discs
-  if (wall.stiffness > 0.0) step = std::clamp(wall.servo.gain * error * wall.length / wall.stiffness, -max_step, max_step);
+  if (wall.stiffness > 0.0)
+    step = std::clamp(wall.servo.gain * error * wall.length / wall.stiffness, -max_step, max_step);
   wall.velocity = (step / dt) * wall.normal;
+}
+
+void update_spanned_lengths(WallStore& walls) {
+  auto anchor = [&](const Wall& of, std::int64_t gid) -> const Vec2& {
+    for (const Wall& w : walls)
+      if (w.gid == gid) return w.a;
+    throw std::invalid_argument("wall '" + of.name + "': its length spans wall gid " + std::to_string(gid) +
+                                ", which does not exist");
+  };
+  for (Wall& w : walls) {
+    if (w.length_from < 0) continue;
+    const Vec2 tangent(-w.normal.y(), w.normal.x());
+    w.length = std::abs((anchor(w, w.length_to) - anchor(w, w.length_from)).dot(tangent));
+  }
 }
 
 double advance_wall(Wall& wall, double dt) {

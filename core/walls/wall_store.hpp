@@ -37,6 +37,10 @@ struct Wall {
   Vec2 velocity = Vec2::Zero();  // m/s (kinematic: prescribed; servo: set by the servo)
   ServoParams servo;
   bool formwork = false;  // removed when sample preparation ends (a support taken away)
+  // When ≥ 0: the gids of two walls whose distance along this wall's tangent is its
+  // length, updated as they move (the side of a biaxial box spans bottom to top).
+  std::int64_t length_from = -1;
+  std::int64_t length_to = -1;
 
   // Outputs, refreshed every step.
   Vec2 force = Vec2::Zero();  // force the discs exert on the wall, N/m
@@ -48,6 +52,11 @@ struct Wall {
 };
 
 using WallStore = std::vector<Wall>;
+
+// Sets the length of every wall with length_from/length_to to the distance between
+// those two walls' anchor points along its tangent. Throws std::invalid_argument
+// naming a wall whose length walls do not exist.
+void update_spanned_lengths(WallStore& walls);
 
 // Closest point of the wall to p (lines: the projection; segments: clamped).
 Vec2 closest_point(const Wall& wall, const Vec2& p);

@@ -1,6 +1,7 @@
 // Reading the shared deck sections into materials, contacts, walls and bodies.
 #include "io/deck/system_deck.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -73,7 +74,8 @@ void read_contacts(const DeckTable& root, core::DemSystem& s) {
 }
 
 void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
-  for (const DeckTable& t : root.array_of_tables("walls")) {
+  const auto tables = root.array_of_tables("walls");
+  for (const DeckTable& t : tables) {
     core::Wall w;
     w.gid = next_gid++;
     w.name = t.string_or("name", "wall" + std::to_string(w.gid), "the wall's name in outputs");
@@ -95,8 +97,11 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
       w.normal = core::Vec2(-d.y(), d.x());
     }
     const double default_length = shape == "segment" ? (w.b - w.a).norm() : 1.0;
-    w.length = t.real_or("length", default_length, Range::positive(),
-                         "the length in m over which the wall's normal force gives its stress");
+    const bool spanned = t.has("length_between");  // resolved below, once every wall exists
+    if (spanned && t.has("length")) throw t.error("length", "give either length or length_between");
+    if (!spanned)
+      w.length = t.real_or("length", default_length, Range::positive(),
+                           "the length in m over which the wall's normal force gives its stress");
     const std::string motion = t.choice("motion", {"fixed", "kinematic", "servo"}, "fixed", "how the wall moves");
     if (motion == "kinematic") {
       w.motion = core::WallMotion::kinematic;
@@ -113,6 +118,25 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
                               "true to take the wall away when sample preparation ends (formwork)");
     s.walls.push_back(w);
   }
+  // length_between names walls defined anywhere in the deck: resolved once all exist.
+  const std::size_t first = s.walls.size() - tables.size();
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const DeckTable& t = tables[i];
+    if (!t.has("length_between")) continue;
+    const auto names = t.strings("length_between", "the two walls whose distance is this wall's length");
+    if (names.size() != 2) throw t.error("length_between", "expected two wall names [a, b]");
+    std::int64_t gids[2];
+    for (int k = 0; k < 2; ++k) {
+      const auto it = std::find_if(s.walls.begin(), s.walls.end(),
+                                   [&](const core::Wall& w) { return w.name == names[static_cast<std::size_t>(k)]; });
+      if (it == s.walls.end())
+        throw t.error("length_between", "unknown wall '" + names[static_cast<std::size_t>(k)] + "'");
+      gids[k] = it->gid;
+    }
+    s.walls[first + i].length_from = gids[0];
+    s.walls[first + i].length_to = gids[1];
+  }
+  core::update_spanned_lengths(s.walls);
 }
 
 void read_lattices(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
@@ -135,10 +159,11 @@ void read_lattices(const DeckTable& root, core::DemSystem& s, std::int64_t& next
 
 }  // namespace
 
-RunControl read_run_control(const DeckTable& root) {
+RunControl read_run_control(const DeckTable& root, bool steps_required) {
   const DeckTable run = root.table("run", "how long the run is and how often it writes");
   RunControl c;
-  c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps run after the samples are prepared");
+  if (steps_required)
+    c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps run after the samples are prepared");
   c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
   c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");

@@ -33,7 +33,9 @@ struct RunControl {
   std::optional<double> until_unbalanced_force;
 };
 
-RunControl read_run_control(const DeckTable& root);
+// steps_required: false for tests that end by their own criterion (biaxial), where
+// [run] steps is not a key.
+RunControl read_run_control(const DeckTable& root, bool steps_required = true);
 
 // The optional [parallel] table.
 parallel::DecompositionParams read_decomposition(const DeckTable& root);

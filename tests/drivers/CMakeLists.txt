@@ -29,3 +29,10 @@ target_compile_definitions(test_sample_preparation PRIVATE GEOSPAR_EXE="$<TARGET
 add_dependencies(test_sample_preparation geospar)
 set_tests_properties(test_sample_preparation PROPERTIES PROCESSORS 2
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+geospar_add_test(test_biaxial SOURCES test_biaxial.cpp LIBS geospar::io)
+target_compile_definitions(test_biaxial PRIVATE GEOSPAR_EXE="$<TARGET_FILE:geospar>"
+                                                GEOSPAR_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                                                GEOSPAR_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks")
+add_dependencies(test_biaxial geospar)
+set_tests_properties(test_biaxial PROPERTIES PROCESSORS 2
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

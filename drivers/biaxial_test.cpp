@@ -1,0 +1,222 @@
+// geospar biaxial DECK: the paper's biaxial compression (§3.2.1, Fig. 6; DESIGN §3).
+// read deck → a rectangle of clusters ([[sample]]) between four frictionless walls
+// → preparation (compaction by the servo walls, or radius growth between fixed ones)
+// → isotropic consolidation to σ3 → shear: the top wall closes at a constant axial
+// strain rate, the bottom is fixed, the side walls hold σ3 → stop at the axial
+// strain limit → report the peak deviator. Each wall's stress is its normal force
+// over the current length of the sample side it bears on.
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "drivers/commands.hpp"
+#include "drivers/run_support.hpp"
+#include "io/log/progress.hpp"
+#include "io/output/output_file.hpp"
+#include "io/output/system_snapshot.hpp"
+#include "parallel/mpi/errors.hpp"
+
+namespace geospar::drivers {
+
+namespace {
+
+constexpr double kPa = 1.0e3;
+
+struct BiaxialParams {
+  double sigma3 = 0.0;                                   // confining stress, Pa
+  double strain_rate = 1.0;                              // axial strain rate, 1/s
+  double axial_strain_limit = 0.1;                       // the test stops there
+  std::size_t left = 0, right = 0, bottom = 0, top = 0;  // wall indices
+};
+
+// The walls of the box around the sample's rectangular region, servo-controlled to σ3
+// (compaction) or fixed (radius growth: the sample grows against them first).
+void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b) {
+  const io::DeckTable t = root.table("biaxial", "the biaxial test: confining stress, strain rate, walls");
+  b.sigma3 = t.real_unit("confining_stress", "kPa", kPa, io::Range::positive(), "the confining stress σ3 in Pa");
+  b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
+  b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
+                                   "the axial strain at which the test stops, in (0, 0.5]");
+  const double gain = t.real_or("servo_gain", 0.5, {0.0, 1.0, true, false}, "the side walls' servo gain in (0, 1]");
+  const double max_speed =
+      t.real_or("servo_max_speed", 0.5, io::Range::positive(), "the largest speed of a servo wall in m/s");
+  core::DemSystem& s = run.system;
+  const std::string wall_name = t.string("wall_material", "the material of the four walls (frictionless contacts)");
+  const int material = s.table.find(wall_name);
+  if (material < 0 || s.table.density(material) != 0.0)
+    throw t.error("wall_material", "'" + wall_name + "' is not a wall material (wall = true)");
+  if (run.samples.size() != 1) throw root.error("sample", "a biaxial deck has exactly one [[sample]], the rectangle");
+  const io::SampleSpec& sample = run.samples.front();
+  if (sample.method != "compaction" && sample.method != "radius-growth")
+    throw root.error("sample", "the biaxial sample is prepared by \"compaction\" or \"radius-growth\"");
+  core::Vec2 lo, hi;
+  core::polygon_bounds(sample.fill.region, lo, hi);
+  if (std::abs(core::polygon_area(sample.fill.region) - (hi - lo).prod()) > 1e-9 * (hi - lo).prod())
+    throw root.error("sample", "the biaxial sample's region must be an axis-aligned rectangle");
+  if (s.walls.size() != 0)
+    throw root.error("walls", "a biaxial deck makes its own four walls: no [[walls]] and edge_walls = false");
+
+  std::int64_t gid = sample.gid_last;
+  auto add_wall = [&](const char* name, const core::Vec2& point, const core::Vec2& normal) {
+    core::Wall w;
+    w.gid = gid++;
+    w.name = name;
+    w.a = point;
+    w.normal = normal;
+    w.material = material;
+    w.motion = sample.method == "compaction" ? core::WallMotion::servo : core::WallMotion::fixed;
+    w.servo = {b.sigma3, gain, max_speed};
+    s.walls.push_back(w);
+    return s.walls.size() - 1;
+  };
+  b.left = add_wall("left", lo, core::Vec2(1.0, 0.0));
+  b.right = add_wall("right", hi, core::Vec2(-1.0, 0.0));
+  b.bottom = add_wall("bottom", lo, core::Vec2(0.0, 1.0));
+  b.top = add_wall("top", hi, core::Vec2(0.0, -1.0));
+  for (const std::size_t side : {b.left, b.right}) {
+    s.walls[side].length_from = s.walls[b.bottom].gid;
+    s.walls[side].length_to = s.walls[b.top].gid;
+  }
+  for (const std::size_t end : {b.bottom, b.top}) {
+    s.walls[end].length_from = s.walls[b.left].gid;
+    s.walls[end].length_to = s.walls[b.right].gid;
+  }
+  core::update_spanned_lengths(s.walls);
+}
+
+// Wall stresses and box of the current state (walls are the same on every rank).
+struct BoxState {
+  double width = 0.0, height = 0.0;   // m
+  double sigma1 = 0.0, sigma3 = 0.0;  // Pa: top wall; mean of the side walls
+};
+
+BoxState box_state(const core::DemSystem& s, const BiaxialParams& b) {
+  const core::WallStore& w = s.walls;
+  return {w[b.right].a.x() - w[b.left].a.x(), w[b.top].a.y() - w[b.bottom].a.y(), w[b.top].normal_stress(),
+          0.5 * (w[b.left].normal_stress() + w[b.right].normal_stress())};
+}
+
+// Global Σ of the body areas (mass over density), m².
+double solid_area(parallel::ParallelSystem& domain) {
+  const core::DemSystem& s = domain.system();
+  core::ExactSum area;
+  for (std::size_t k = 0; k < s.owned_bodies; ++k)
+    area.add(s.bodies.mass[k] / s.table.density(s.discs.material[static_cast<std::size_t>(s.bodies.disc_begin[k])]));
+  return domain.global_sum(area);
+}
+
+}  // namespace
+
+int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi) {
+  // ---- read deck, materials, the sample and its box; preparation; consolidation ----
+  BiaxialParams b;
+  std::int64_t consolidation_steps = 0;
+  bool consolidated = false;
+  RunHooks hooks;
+  hooks.read_deck = [&](const io::DeckTable& root, PreparedRun& run) { read_biaxial(root, run, b); };
+  hooks.after_preparation = [&](PreparedRun& run) {
+    // Isotropic consolidation to σ3 with the contact friction of the table.
+    for (const std::size_t w : {b.left, b.right, b.bottom, b.top}) run.system.walls[w].motion = core::WallMotion::servo;
+    const Settled c = settle(*run.domain, run.samples.front().settle);
+    consolidation_steps = c.steps;
+    consolidated = c.settled;
+  };
+  PreparedRun run;
+  if (const int status = prepare_run(options, mpi, "biaxial", hooks, run); status != 0) return status;
+  core::DemSystem& system = run.system;
+  parallel::ParallelSystem& domain = *run.domain;
+  const bool talk = mpi.rank() == 0 && !options.quiet;
+  print_banner(run, mpi, talk);
+
+  // ---- shear: top wall at constant axial strain rate, bottom fixed, sides at σ3 ----
+  const BoxState start = box_state(system, b);
+  const double area_solid = solid_area(domain);
+  const double porosity0 = 1.0 - area_solid / (start.width * start.height);
+  system.walls[b.bottom].motion = core::WallMotion::fixed;
+  system.walls[b.top].motion = core::WallMotion::kinematic;
+  system.walls[b.top].velocity = core::Vec2(0.0, -b.strain_rate * start.height);
+  // Inertial number I = ε̇·d·√(ρs/σ3), d the mean disc diameter.
+  const io::SampleSpec& sample = run.samples.front();
+  core::ExactSum diameters;
+  for (std::size_t i = 0; i < system.owned_discs(); ++i) diameters.add(2.0 * system.discs.radius[i]);
+  const double d = domain.global_sum(diameters) / static_cast<double>(domain.diagnostics().discs);
+  const double inertial = b.strain_rate * d * std::sqrt(system.table.density(sample.fill.material) / b.sigma3);
+  if (talk)
+    std::printf(
+        "consolidated to sigma3 = %.4g kPa in %lld steps (%s); porosity %.4f; shearing at %.3g 1/s "
+        "(inertial number %.2e) to axial strain %.3g\n",
+        b.sigma3 / kPa, static_cast<long long>(consolidation_steps), consolidated ? "settled" : "NOT settled",
+        porosity0, b.strain_rate, inertial, b.axial_strain_limit);
+
+  // ---- output ----
+  io::RunMetadata meta = run_metadata(options, mpi, run, "biaxial");
+  char numbers[64];
+  std::snprintf(numbers, sizeof numbers, "%.17g", b.sigma3);
+  meta.extra.emplace_back("sigma3", numbers);
+  std::snprintf(numbers, sizeof numbers, "%.17g", inertial);
+  meta.extra.emplace_back("inertial_number", numbers);
+  io::OutputFile out(mpi.world(), output_path(options, mpi), meta);
+  std::vector<std::string> names = io::series_names(system);
+  std::vector<std::string> units = io::series_units(system);
+  for (const char* n :
+       {"axial_strain", "volumetric_strain", "sigma1", "sigma3", "deviator", "stress_ratio", "porosity"})
+    names.emplace_back(n);
+  for (const char* u : {"1", "1", "Pa", "Pa", "Pa", "1", "1"}) units.emplace_back(u);
+  out.define_timeseries(names, units);
+  io::SystemSnapshot snapshot;
+  std::vector<double> row;
+  core::Diagnostics last;
+  auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
+  auto record_series = [&] {
+    last = domain.diagnostics();
+    io::series_row(system, last, row);
+    if (!std::isfinite(last.kinetic_energy))
+      parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
+    const BoxState now = box_state(system, b);
+    const double box = now.width * now.height;
+    row.insert(row.end(), {axial_strain(now), 1.0 - box / (start.width * start.height), now.sigma1, now.sigma3,
+                           now.sigma1 - now.sigma3, now.sigma1 / now.sigma3, 1.0 - area_solid / box});
+    out.append_timeseries(row);
+  };
+  out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
+  record_series();
+
+  // ---- run: the peak deviator is followed every step ----
+  const auto shear_steps =
+      static_cast<std::int64_t>(std::ceil(b.axial_strain_limit / (b.strain_rate * system.params.dt)));
+  io::Progress progress(system.step_index(), system.step_index() + shear_steps, talk);
+  double peak_q = -std::numeric_limits<double>::infinity();
+  double peak_strain = 0.0;
+  double strain = 0.0;
+  while (strain < b.axial_strain_limit) {
+    domain.step();
+    const BoxState now = box_state(system, b);
+    strain = axial_strain(now);
+    if (now.sigma1 - now.sigma3 > peak_q) {
+      peak_q = now.sigma1 - now.sigma3;
+      peak_strain = strain;
+    }
+    const std::int64_t step = system.step_index();
+    if (step % run.control.series_every == 0) record_series();
+    if (run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0)
+      out.write_snapshot(step, system.time(), snapshot.discs(system));
+    if (progress.due(step)) progress.print(step, system.time(), "axial strain", strain);
+  }
+  if (system.step_index() % run.control.series_every != 0) record_series();
+  out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
+  out.close();
+
+  // ---- report ----
+  if (mpi.rank() == 0) {
+    std::printf(
+        "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "
+        "csv=%s\n",
+        static_cast<long long>(system.step_index()), system.time(), static_cast<long long>(last.bonds_broken), inertial,
+        progress.elapsed_s(), out.path().c_str(), out.csv_path().c_str());
+    std::printf("sigma3_kPa=%.6g peak_q_kPa=%.6g peak_axial_strain=%.6g porosity=%.6g\n", b.sigma3 / kPa, peak_q / kPa,
+                peak_strain, porosity0);
+  }
+  return 0;
+}
+
+}  // namespace geospar::drivers

@@ -1,0 +1,161 @@
+// The shared set-up of deck-driven runs: deck → system → decomposition → preparation
+// → cohesion → time step, and the output metadata.
+#include "drivers/run_support.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/contact/bond_models.hpp"
+#include "geospar/build_info.hpp"
+#include "io/deck/deck_reader.hpp"
+#include "parallel/mpi/errors.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace geospar::drivers {
+
+namespace {
+
+// The decomposition must cover the samples' regions (bodies are inserted there later)
+// and have cells for their bodies at full size (radius growth).
+void size_for_samples(const std::vector<io::SampleSpec>& samples, double skin, parallel::DecompositionParams& p) {
+  for (const io::SampleSpec& sample : samples) {
+    core::Vec2 lo, hi;
+    core::polygon_bounds(sample.fill.region, lo, hi);
+    p.cover_lower = p.cover_lower.cwiseMin(lo);
+    p.cover_upper = p.cover_upper.cwiseMax(hi);
+    p.min_cell_side = std::max(p.min_cell_side, 2.0 * sample.largest_reach + skin);
+  }
+}
+
+// The first cohesive pair of materials, or nullptr.
+const core::ContactParams* cohesive_pair(const core::ContactTable& table) {
+  for (int a = 0; a < table.count(); ++a)
+    for (int b = a; b < table.count(); ++b)
+      if (table.has_pair(a, b) && table(a, b).cohesive()) return &table(a, b);
+  return nullptr;
+}
+
+// The step the deck asks for, or safety × critical; a deck dt above the critical
+// estimate is refused (both numbers in the message).
+double time_step(const io::RunControl& control, double dt_critical, const io::DeckTable& root, const char* when) {
+  if (control.dt && *control.dt > dt_critical) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg, "run.dt = %.6g s is above the critical time step estimate %.6g s %s", *control.dt,
+                  dt_critical, when);
+    throw root.error("run", msg);
+  }
+  return control.dt ? *control.dt : control.safety * dt_critical;
+}
+
+}  // namespace
+
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+int prepare_run(const RunOptions& options, const parallel::MpiSession& mpi, const std::string& kind,
+                const RunHooks& hooks, PreparedRun& run) {
+  core::DemSystem& system = run.system;
+  try {
+    io::Deck deck = io::Deck::from_file(options.deck);
+    for (const std::string& s : options.sets) deck.set(s);
+    const io::DeckTable root = deck.root();
+    root.choice("kind", {kind}, "", "the kind of run (\"" + kind + "\" for this command)");
+    run.title = root.string_or("title", "", "a one-line description of the run");
+    run.control = io::read_run_control(root, kind == "simulation");
+    // ---- materials and contact table, geometry ----
+    io::read_system(root, system, run.samples);
+    if (hooks.read_deck) hooks.read_deck(root, run);
+    parallel::DecompositionParams decomposition = io::read_decomposition(root);
+    size_for_samples(run.samples, system.params.skin, decomposition);
+    deck.check_all_keys_used();
+    // ---- solver: decomposition, contacts of the initial state, then the time step ----
+    run.domain = std::make_unique<parallel::ParallelSystem>(mpi.world(), system, decomposition);
+    run.domain->prepare();
+    system.params.dt = time_step(run.control, run.domain->critical_time_step(), root, "(initial state)");
+    // ---- sample preparation, then local cohesion and the time step of the run ----
+    run.prepared = prepare_samples(*run.domain, run.samples, mpi.rank() == 0 && !options.quiet);
+    if (std::any_of(system.walls.begin(), system.walls.end(), [](const core::Wall& w) { return w.formwork; }))
+      run.domain->remove_formwork();
+    if (hooks.after_preparation) hooks.after_preparation(run);
+    if (cohesive_pair(system.table)) run.domain->activate_cohesion();
+    run.dt_critical = run.domain->critical_time_step();
+    system.params.dt = time_step(run.control, run.dt_critical, root, "(after preparation)");
+    run.resolved = deck.resolved_toml();
+  } catch (const io::DeckError& e) {
+    parallel::report_collective_error(mpi.world(), e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    parallel::report_collective_error(mpi.world(), options.deck + ": " + e.what());
+    return 2;
+  }
+  run.prepare_steps = system.step_index();
+  return 0;
+}
+
+void print_banner(const PreparedRun& run, const parallel::MpiSession& mpi, bool talk) {
+  const std::int64_t bodies = run.domain->total_bodies();  // collective: before the rank test
+  if (!talk) return;
+  const core::DemSystem& s = run.system;
+  std::printf("geospar %s (%s), %d rank(s) × %d thread(s)\n", build_info::version, build_info::git_sha, mpi.size(),
+              thread_count());
+  if (!run.title.empty()) std::printf("%s\n", run.title.c_str());
+  std::printf("%lld bodies, %zu walls; dt = %.4g s (critical estimate %.4g s)", static_cast<long long>(bodies),
+              s.walls.size(), s.params.dt, run.dt_critical);
+  if (run.prepare_steps > 0) std::printf(" after %lld preparation steps", static_cast<long long>(run.prepare_steps));
+  if (s.bonds_created > 0)
+    std::printf("; %lld bonds (%s model)", static_cast<long long>(s.bonds_created),
+                std::string(core::bond_model_name(cohesive_pair(s.table)->bond_holds)).c_str());
+  std::printf("\n");
+}
+
+std::string output_path(const RunOptions& options, const parallel::MpiSession& mpi) {
+  const std::string path =
+      options.output.empty()
+          ? (std::filesystem::path("out") / std::filesystem::path(options.deck).stem()).string() + ".h5"
+          : options.output;
+  if (mpi.rank() == 0 && std::filesystem::path(path).has_parent_path())
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  return path;
+}
+
+io::RunMetadata run_metadata(const RunOptions& options, const parallel::MpiSession& mpi, const PreparedRun& run,
+                             const std::string& kind) {
+  io::RunMetadata meta;
+  meta.deck_path = options.deck;
+  meta.resolved_deck = run.resolved;
+  meta.command_line = options.command_line;
+  meta.kind = kind;
+  meta.version = build_info::version;
+  meta.git_sha = build_info::git_sha;
+  meta.ranks = mpi.size();
+  meta.threads = thread_count();
+  char numbers[128];
+  std::snprintf(numbers, sizeof numbers, "%.17g", run.system.params.dt);
+  meta.extra = {{"dt", numbers}, {"title", run.title}};
+  std::snprintf(numbers, sizeof numbers, "%.17g", run.system.params.local_damping);
+  meta.extra.emplace_back("local_damping", numbers);
+  meta.extra.emplace_back("bonds_created", std::to_string(run.system.bonds_created));
+  if (const core::ContactParams* c = cohesive_pair(run.system.table))
+    meta.extra.emplace_back("bond_model", std::string(core::bond_model_name(c->bond_holds)));
+  for (const PreparationReport& r : run.prepared) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "method=%s clusters=%lld porosity=%.6f unit_weight_N_per_m3=%.6g density_kg_per_m3=%.6g "
+                  "steps=%lld unbalanced_force=%.4g settled=%s",
+                  r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, r.unit_weight, r.density,
+                  static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
+    meta.extra.emplace_back("sample." + r.name, text);
+  }
+  return meta;
+}
+
+}  // namespace geospar::drivers

@@ -1,0 +1,57 @@
+// What every deck-driven run shares (geospar run, geospar biaxial): reading the deck
+// into a decomposed system, preparing its samples, activating cohesion, choosing the
+// time step, and the output file's metadata. A driver adds its own tables and walls
+// through RunHooks and then runs its own loop.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drivers/commands.hpp"
+#include "drivers/sample_preparation.hpp"
+#include "io/deck/system_deck.hpp"
+#include "io/output/output_file.hpp"
+#include "parallel/domain/parallel_system.hpp"
+
+namespace geospar::drivers {
+
+struct PreparedRun {
+  core::DemSystem system;
+  std::vector<io::SampleSpec> samples;
+  std::vector<PreparationReport> prepared;
+  io::RunControl control;
+  std::string resolved;  // the resolved deck (TOML)
+  std::string title;
+  double dt_critical = 0.0;  // s, after preparation
+  std::int64_t prepare_steps = 0;
+  std::unique_ptr<parallel::ParallelSystem> domain;  // refers to `system`: a PreparedRun never moves
+};
+
+struct RunHooks {
+  // After the shared sections are read (before any check of unused keys): the
+  // driver's own tables, walls around its samples. Throws DeckError.
+  std::function<void(const io::DeckTable& root, PreparedRun& run)> read_deck;
+  // After the samples are prepared and the formwork removed, before cohesion is
+  // activated (e.g. a consolidation). Throws std::invalid_argument for a collective error.
+  std::function<void(PreparedRun& run)> after_preparation;
+};
+
+// Reads, validates and prepares; returns 0, or 2 after reporting a collective error
+// (bad deck, set-up) once. `kind`: the deck's required `kind`.
+int prepare_run(const RunOptions& options, const parallel::MpiSession& mpi, const std::string& kind,
+                const RunHooks& hooks, PreparedRun& run);
+
+// The banner of a run on rank 0 (version, ranks × threads, bodies, walls, dt, bonds).
+void print_banner(const PreparedRun& run, const parallel::MpiSession& mpi, bool talk);
+
+// The output path (options.output or out/<deck stem>.h5; its folder made on rank 0)
+// and the metadata every output file carries.
+std::string output_path(const RunOptions& options, const parallel::MpiSession& mpi);
+io::RunMetadata run_metadata(const RunOptions& options, const parallel::MpiSession& mpi, const PreparedRun& run,
+                             const std::string& kind);
+
+int thread_count();
+
+}  // namespace geospar::drivers

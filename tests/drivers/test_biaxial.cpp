@@ -1,0 +1,104 @@
+// `geospar biaxial` as a user meets it, on the small CI sample
+// (tests/drivers/decks/biaxial-small.toml: 300 sand clusters, σ3 = 50 kPa): the last
+// line reports σ3, the peak deviator, its axial strain and the porosity; the peak
+// matches the stored reference; the side walls hold σ3 on average; the run on 2
+// ranks is bitwise the run on 1 (geospar diff); and deck mistakes are refused.
+#include <hdf5.h>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "tests/drivers/run_geospar.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/biaxial-small.toml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("geospar-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<double> column(const fs::path& h5, const std::string& name) {
+  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  const hid_t set = H5Dopen2(file, ("/timeseries/" + name).c_str(), H5P_DEFAULT);
+  REQUIRE(set >= 0);
+  const hid_t space = H5Dget_space(set);
+  std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  REQUIRE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+  H5Sclose(space);
+  H5Dclose(set);
+  H5Fclose(file);
+  return values;
+}
+
+}  // namespace
+
+TEST_CASE("the small biaxial test reports its peak, as stored, the same on 1 and 2 ranks", "[biaxial]") {
+  const fs::path dir = fresh_dir("biaxial");
+  const geospar::test::CommandResult one =
+      geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "r1.h5").string() + " --quiet");
+  INFO(one.output);
+  REQUIRE(one.status == 0);
+  // The last line, exactly as the issue states it.
+  const std::regex last(R"(sigma3_kPa=(\S+) peak_q_kPa=(\S+) peak_axial_strain=(\S+) porosity=(\S+)\n$)");
+  std::smatch m;
+  REQUIRE(std::regex_search(one.output, m, last));
+  CHECK(std::stod(m[1]) == 50.0);
+  // Reference of this deck (measured when the test was written, 1 and 2 ranks alike):
+  // peak q = 249.79 kPa at ε1 = 0.0624, porosity 0.2036 after consolidation. The
+  // tolerance (2 %) allows another compiler or libm, not another physics.
+  CHECK(std::stod(m[2]) == Approx(249.79).epsilon(0.02));
+  CHECK(std::stod(m[3]) == Approx(0.0624).margin(0.01));
+  CHECK(std::stod(m[4]) == Approx(0.2036).margin(0.005));
+
+  // Shearing: the axial strain reaches the limit, the side walls hold σ3 on average
+  // (the proportional servo lags a dilating sample: see README).
+  const std::vector<double> strain = column(dir / "r1.h5", "axial_strain");
+  const std::vector<double> sigma3 = column(dir / "r1.h5", "sigma3");
+  CHECK(strain.back() >= 0.1);
+  double mean = 0.0;
+  for (std::size_t k = 1; k < sigma3.size(); ++k) mean += sigma3[k] / static_cast<double>(sigma3.size() - 1);
+  CHECK(mean == Approx(50.0e3).epsilon(0.03));
+
+  const geospar::test::CommandResult two =
+      geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "r2.h5").string() + " --quiet", 2);
+  REQUIRE(two.status == 0);
+  const geospar::test::CommandResult diff =
+      geospar::test::run_geospar("diff " + (dir / "r1.h5").string() + " " + (dir / "r2.h5").string());
+  INFO(diff.output);
+  CHECK(diff.status == 0);
+}
+
+TEST_CASE("biaxial deck mistakes are refused with the key", "[biaxial][deck]") {
+  const fs::path dir = fresh_dir("biaxial-errors");
+  struct Case {
+    std::string set;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"'sample[0].region=[[0.0, 0.0], [0.6, 0.0], [0.3, 0.6]]'", "axis-aligned rectangle"},
+      {"sample[0].preparation.method='\"deposition\"'", "\"compaction\" or \"radius-growth\""},
+      {"biaxial.wall_material='\"sand\"'", "key 'biaxial.wall_material'"},
+      {"biaxial.confining_stress_kPa=-5", "key 'biaxial.confining_stress_kPa'"},
+  };
+  for (const Case& c : cases) {
+    const geospar::test::CommandResult r =
+        geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "out.h5").string() + " --set " + c.set +
+                                   " --set 'physics.gravity=[0.0, -9.81]'");
+    INFO(c.set << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Matchers::Contains(c.message));
+    CHECK_FALSE(fs::exists(dir / "out.h5"));
+  }
+}
