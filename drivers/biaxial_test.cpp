@@ -37,7 +37,9 @@ void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b)
   b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
-  const double gain = t.real_or("servo_gain", 0.5, {0.0, 1.0, true, false}, "the side walls' servo gain in (0, 1]");
+  const double gain = t.real_or("servo_gain", 0.5, {0.0, 1.0, true, false}, "the walls' servo gain in (0, 1]");
+  const double integral_gain = t.real_or("servo_integral_gain", 0.02, {0.0, 0.1, false, false},
+                                         "the walls' servo integral gain in [0, 0.1]");
   const double max_speed =
       t.real_or("servo_max_speed", 0.5, io::Range::positive(), "the largest speed of a servo wall in m/s");
   core::DemSystem& s = run.system;
@@ -65,7 +67,7 @@ void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b)
     w.normal = normal;
     w.material = material;
     w.motion = sample.method == "compaction" ? core::WallMotion::servo : core::WallMotion::fixed;
-    w.servo = {b.sigma3, gain, max_speed};
+    w.servo = {b.sigma3, gain, integral_gain, max_speed, 0.0};
     s.walls.push_back(w);
     return s.walls.size() - 1;
   };

@@ -23,11 +23,16 @@ WallContactGeometry wall_contact_geometry(const Wall& wall, const Vec2& x, doubl
 }
 
 void update_servo_velocity(Wall& wall, double dt) {
-  const double error = wall.servo.target_stress - wall.normal_stress();  // > 0: push harder
-  const double max_step = wall.servo.max_speed * dt;
+  ServoParams& servo = wall.servo;
+  const double error = servo.target_stress - wall.normal_stress();  // > 0: push harder
+  const double max_step = servo.max_speed * dt;
   double step = error > 0.0 ? max_step : 0.0;  // no contact: advance towards the discs
-  if (wall.stiffness > 0.0)
-    step = std::clamp(wall.servo.gain * error * wall.length / wall.stiffness, -max_step, max_step);
+  if (wall.stiffness > 0.0) {
+    const double sum = servo.error_sum + error;
+    const double wanted = (servo.gain * error + servo.integral_gain * sum) * wall.length / wall.stiffness;
+    step = std::clamp(wanted, -max_step, max_step);
+    if (step == wanted) servo.error_sum = sum;  // no wind-up while the speed is capped
+  }
   wall.velocity = (step / dt) * wall.normal;
 }
 

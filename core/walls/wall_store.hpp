@@ -15,13 +15,18 @@ enum class WallShape : std::uint8_t { line, segment };
 enum class WallMotion : std::uint8_t { fixed, kinematic, servo };
 
 // Servo (DESIGN §2.5, after Yade's TriaxialStressController): each step the wall
-// moves along its normal by gain·(σ_target − σ)·length / K, K the summed normal
-// stiffness of its contacts, capped at max_speed·dt; with no contact it advances
-// at max_speed.
+// moves along its normal by (gain·e + integral_gain·Σe)·length / K, e = σ_target − σ
+// the stress error, Σe its sum over the steps with contacts, K the summed normal
+// stiffness of its contacts, capped at max_speed·dt; with no contact it advances at
+// max_speed. The integral term (0 by default: Yade's proportional servo) removes the
+// steady lag of a proportional servo behind a sample that dilates or contracts
+// steadily (a biaxial test); the sum is not accumulated while the step is capped.
 struct ServoParams {
   double target_stress = 0.0;  // Pa, compression positive
   double gain = 0.5;           // dimensionless, (0, 1]
+  double integral_gain = 0.0;  // dimensionless, ≥ 0, small beside gain (e.g. gain/50)
   double max_speed = 0.0;      // m/s
+  double error_sum = 0.0;      // Σe, Pa (state)
 };
 
 struct Wall {

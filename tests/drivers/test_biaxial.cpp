@@ -1,7 +1,7 @@
 // `geospar biaxial` as a user meets it, on the small CI sample
 // (tests/drivers/decks/biaxial-small.toml: 300 sand clusters, σ3 = 50 kPa): the last
 // line reports σ3, the peak deviator, its axial strain and the porosity; the peak
-// matches the stored reference; the side walls hold σ3 on average; the run on 2
+// matches the stored reference; the side walls hold σ3 within 1 %; the run on 2
 // ranks is bitwise the run on 1 (geospar diff); and deck mistakes are refused.
 #include <hdf5.h>
 
@@ -56,20 +56,21 @@ TEST_CASE("the small biaxial test reports its peak, as stored, the same on 1 and
   REQUIRE(std::regex_search(one.output, m, last));
   CHECK(std::stod(m[1]) == 50.0);
   // Reference of this deck (measured when the test was written, 1 and 2 ranks alike):
-  // peak q = 249.79 kPa at ε1 = 0.0624, porosity 0.2036 after consolidation. The
+  // peak q = 230.775 kPa at ε1 = 0.0282, porosity 0.1993 after consolidation. The
   // tolerance (2 %) allows another compiler or libm, not another physics.
-  CHECK(std::stod(m[2]) == Approx(249.79).epsilon(0.02));
-  CHECK(std::stod(m[3]) == Approx(0.0624).margin(0.01));
-  CHECK(std::stod(m[4]) == Approx(0.2036).margin(0.005));
+  CHECK(std::stod(m[2]) == Approx(230.775).epsilon(0.02));
+  CHECK(std::stod(m[3]) == Approx(0.0282).margin(0.005));
+  CHECK(std::stod(m[4]) == Approx(0.1993).margin(0.005));
 
-  // Shearing: the axial strain reaches the limit, the side walls hold σ3 on average
-  // (the proportional servo lags a dilating sample: see README).
+  // Shearing: the axial strain reaches the limit and the side walls hold σ3 within
+  // 1 % at every time-series row (the servo's integral term follows the dilation).
   const std::vector<double> strain = column(dir / "r1.h5", "axial_strain");
   const std::vector<double> sigma3 = column(dir / "r1.h5", "sigma3");
   CHECK(strain.back() >= 0.1);
-  double mean = 0.0;
-  for (std::size_t k = 1; k < sigma3.size(); ++k) mean += sigma3[k] / static_cast<double>(sigma3.size() - 1);
-  CHECK(mean == Approx(50.0e3).epsilon(0.03));
+  for (std::size_t k = 1; k < sigma3.size(); ++k) {
+    INFO("row " << k << ", axial strain " << strain[k]);
+    CHECK(sigma3[k] == Approx(50.0e3).epsilon(0.01));
+  }
 
   const geospar::test::CommandResult two =
       geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "r2.h5").string() + " --quiet", 2);
