@@ -38,8 +38,8 @@ void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b)
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
   const double gain = t.real_or("servo_gain", 0.5, {0.0, 1.0, true, false}, "the walls' servo gain in (0, 1]");
-  const double integral_gain = t.real_or("servo_integral_gain", 0.02, {0.0, 0.1, false, false},
-                                         "the walls' servo integral gain in [0, 0.1]");
+  const double integral_gain =
+      t.real_or("servo_integral_gain", 0.02, {0.0, 0.1, false, false}, "the walls' servo integral gain in [0, 0.1]");
   const double max_speed =
       t.real_or("servo_max_speed", 0.5, io::Range::positive(), "the largest speed of a servo wall in m/s");
   core::DemSystem& s = run.system;
@@ -109,7 +109,7 @@ double solid_area(parallel::ParallelSystem& domain) {
 
 }  // namespace
 
-int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi) {
+int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, BiaxialResult* result) {
   // ---- read deck, materials, the sample and its box; preparation; consolidation ----
   BiaxialParams b;
   std::int64_t consolidation_steps = 0;
@@ -190,6 +190,8 @@ int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi) {
   double peak_q = -std::numeric_limits<double>::infinity();
   double peak_strain = 0.0;
   double strain = 0.0;
+  double end_q_sum = 0.0;  // over the steps of the last tenth of the axial strain
+  std::int64_t end_steps = 0;
   while (strain < b.axial_strain_limit) {
     domain.step();
     const BoxState now = box_state(system, b);
@@ -197,6 +199,10 @@ int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi) {
     if (now.sigma1 - now.sigma3 > peak_q) {
       peak_q = now.sigma1 - now.sigma3;
       peak_strain = strain;
+    }
+    if (strain >= 0.9 * b.axial_strain_limit) {
+      end_q_sum += now.sigma1 - now.sigma3;
+      ++end_steps;
     }
     const std::int64_t step = system.step_index();
     if (step % run.control.series_every == 0) record_series();
@@ -209,6 +215,8 @@ int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi) {
   out.close();
 
   // ---- report ----
+  if (result)
+    *result = {b.sigma3, peak_q, peak_strain, end_q_sum / static_cast<double>(end_steps), porosity0, inertial};
   if (mpi.rank() == 0) {
     std::printf(
         "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "

@@ -23,8 +23,22 @@ struct RunOptions {
 int run_deck(const RunOptions& options, const parallel::MpiSession& mpi);
 
 // geospar biaxial DECK (deck kind "biaxial"): options.steps is not used (the test
-// stops at its axial strain limit).
-int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi);
+// stops at its axial strain limit). `result`, when given, receives the outcome (the
+// same on every rank).
+struct BiaxialResult {
+  double sigma3 = 0.0;       // Pa
+  double peak_q = 0.0;       // Pa
+  double peak_strain = 0.0;  // axial strain at the peak
+  double end_q = 0.0;        // Pa: mean deviator over the last tenth of the axial strain (large-strain state)
+  double porosity = 0.0;     // after consolidation
+  double inertial_number = 0.0;
+};
+int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, BiaxialResult* result = nullptr);
+
+// geospar calibrate DECK (deck kind "calibration"): biaxial tests of one biaxial deck
+// at several confining stresses and seeds, one after the other on all ranks; the
+// Mohr–Coulomb c and φ of their peak and large-strain states.
+int calibrate(const RunOptions& options, const parallel::MpiSession& mpi);
 
 struct DiscBedOptions {
   int nx = 100;                 // lattice columns (the peer's NX)

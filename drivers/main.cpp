@@ -37,6 +37,16 @@ int main(int argc, char** argv) {
   biaxial_cmd->add_option("--set", biaxial.sets, "Override a deck key: --set biaxial.confining_stress_kPa=100");
   biaxial_cmd->add_flag("-q,--quiet", biaxial.quiet, "No progress lines");
 
+  geospar::drivers::RunOptions calibration;
+  calibration.command_line = command_line;
+  auto* calibrate_cmd =
+      app.add_subcommand("calibrate", "Biaxial tests at several confining stresses → Mohr–Coulomb c and φ");
+  calibrate_cmd->add_option("deck", calibration.deck, "TOML deck (kind \"calibration\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  calibrate_cmd->add_option("-o,--output", calibration.output, "Folder of the runs (default out/<deck stem>/)");
+  calibrate_cmd->add_option("--set", calibration.sets, "Override a key of the calibration deck");
+
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
   bench_cmd->require_subcommand(1);
@@ -67,6 +77,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
     if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);
+    if (*calibrate_cmd) return geospar::drivers::calibrate(calibration, mpi);
     if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
     if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
   } catch (const std::exception& e) {

@@ -6,7 +6,9 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -102,4 +104,33 @@ TEST_CASE("biaxial deck mistakes are refused with the key", "[biaxial][deck]") {
     CHECK_THAT(r.output, Catch::Matchers::Contains(c.message));
     CHECK_FALSE(fs::exists(dir / "out.h5"));
   }
+}
+
+TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[biaxial][calibrate]") {
+  const fs::path dir = fresh_dir("calibrate");
+  const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + std::string(GEOSPAR_TEST_DECKS) +
+                                                                    "/calibrate-small.toml -o " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::regex last(R"(c_kPa=(\S+) phi_deg=(\S+) c_stderr_kPa=(\S+) phi_stderr_deg=(\S+) samples=2\n$)");
+  std::smatch m;
+  REQUIRE(std::regex_search(r.output, m, last));
+  // Two states define the line exactly: t = a + b·s through (s1, t1) and (s2, t2).
+  std::ifstream csv(dir / "states.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::vector<std::pair<double, double>> st;  // (s, t) in kPa
+  while (std::getline(csv, line)) {
+    double sigma3 = 0.0, seed = 0.0, sigma1 = 0.0;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &sigma3, &seed, &sigma1) == 3);
+    st.emplace_back(0.5 * (sigma1 + sigma3), 0.5 * (sigma1 - sigma3));
+  }
+  REQUIRE(st.size() == 2);
+  const double b = (st[1].second - st[0].second) / (st[1].first - st[0].first);
+  const double a = st[0].second - b * st[0].first;
+  const double phi = std::asin(b);
+  CHECK(std::stod(m[2]) == Approx(phi * 180.0 / M_PI).epsilon(1e-3));
+  CHECK(std::stod(m[1]) == Approx(a / std::cos(phi)).margin(0.01));
+  CHECK(fs::exists(dir / "sigma3-25-seed-1.h5"));
+  CHECK(fs::exists(dir / "sigma3-50-seed-1.h5"));
 }
