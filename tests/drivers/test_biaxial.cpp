@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -22,6 +21,14 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/biaxial-small.toml";
+
+// The last line of a command's output.
+std::string last_line(const std::string& output) {
+  const std::size_t end = output.find_last_not_of('\n');
+  const std::size_t begin = output.rfind('\n', end);
+  return output.substr(begin == std::string::npos ? 0 : begin + 1,
+                       end - (begin == std::string::npos ? 0 : begin + 1) + 1);
+}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("geospar-test-" + name);
@@ -53,16 +60,20 @@ TEST_CASE("the small biaxial test reports its peak, as stored, the same on 1 and
   INFO(one.output);
   REQUIRE(one.status == 0);
   // The last line, exactly as the issue states it.
-  const std::regex last(R"(sigma3_kPa=(\S+) peak_q_kPa=(\S+) peak_axial_strain=(\S+) porosity=(\S+)\n$)");
-  std::smatch m;
-  REQUIRE(std::regex_search(one.output, m, last));
-  CHECK(std::stod(m[1]) == 50.0);
+  double m[4] = {};
+  int chars = 0;
+  const std::string line = last_line(one.output);
+  INFO(line);
+  REQUIRE(std::sscanf(line.c_str(), "sigma3_kPa=%lf peak_q_kPa=%lf peak_axial_strain=%lf porosity=%lf%n", &m[0], &m[1],
+                      &m[2], &m[3], &chars) == 4);
+  CHECK(static_cast<std::size_t>(chars) == line.size());
+  CHECK(m[0] == 50.0);
   // Reference of this deck (measured when the test was written, 1 and 2 ranks alike):
   // peak q = 230.775 kPa at ε1 = 0.0282, porosity 0.1993 after consolidation. The
   // tolerance (2 %) allows another compiler or libm, not another physics.
-  CHECK(std::stod(m[2]) == Approx(230.775).epsilon(0.02));
-  CHECK(std::stod(m[3]) == Approx(0.0282).margin(0.005));
-  CHECK(std::stod(m[4]) == Approx(0.1993).margin(0.005));
+  CHECK(m[1] == Approx(230.775).epsilon(0.02));
+  CHECK(m[2] == Approx(0.0282).margin(0.005));
+  CHECK(m[3] == Approx(0.1993).margin(0.005));
 
   // Shearing: the axial strain reaches the limit and the side walls hold σ3 within
   // 1 % at every time-series row (the servo's integral term follows the dilation).
@@ -112,9 +123,13 @@ TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[biaxial][ca
                                                                     "/calibrate-small.toml -o " + dir.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
-  const std::regex last(R"(c_kPa=(\S+) phi_deg=(\S+) c_stderr_kPa=(\S+) phi_stderr_deg=(\S+) samples=2\n$)");
-  std::smatch m;
-  REQUIRE(std::regex_search(r.output, m, last));
+  double m[4] = {};
+  int samples = 0;
+  const std::string summary = last_line(r.output);
+  INFO(summary);
+  REQUIRE(std::sscanf(summary.c_str(), "c_kPa=%lf phi_deg=%lf c_stderr_kPa=%lf phi_stderr_deg=%lf samples=%d", &m[0],
+                      &m[1], &m[2], &m[3], &samples) == 5);
+  CHECK(samples == 2);
   // Two states define the line exactly: t = a + b·s through (s1, t1) and (s2, t2).
   std::ifstream csv(dir / "states.csv");
   std::string header, line;
@@ -129,8 +144,8 @@ TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[biaxial][ca
   const double b = (st[1].second - st[0].second) / (st[1].first - st[0].first);
   const double a = st[0].second - b * st[0].first;
   const double phi = std::asin(b);
-  CHECK(std::stod(m[2]) == Approx(phi * 180.0 / M_PI).epsilon(1e-3));
-  CHECK(std::stod(m[1]) == Approx(a / std::cos(phi)).margin(0.01));
+  CHECK(m[1] == Approx(phi * 180.0 / M_PI).epsilon(1e-3));
+  CHECK(m[0] == Approx(a / std::cos(phi)).margin(0.01));
   CHECK(fs::exists(dir / "sigma3-25-seed-1.h5"));
   CHECK(fs::exists(dir / "sigma3-50-seed-1.h5"));
 }
