@@ -98,15 +98,6 @@ BoxState box_state(const core::DemSystem& s, const BiaxialParams& b) {
           0.5 * (w[b.left].normal_stress() + w[b.right].normal_stress())};
 }
 
-// Global Σ of the body areas (mass over density), m².
-double solid_area(parallel::ParallelSystem& domain) {
-  const core::DemSystem& s = domain.system();
-  core::ExactSum area;
-  for (std::size_t k = 0; k < s.owned_bodies; ++k)
-    area.add(s.bodies.mass[k] / s.table.density(s.discs.material[static_cast<std::size_t>(s.bodies.disc_begin[k])]));
-  return domain.global_sum(area);
-}
-
 }  // namespace
 
 int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, BiaxialResult* result) {
@@ -132,7 +123,7 @@ int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, Bia
 
   // ---- shear: top wall at constant axial strain rate, bottom fixed, sides at σ3 ----
   const BoxState start = box_state(system, b);
-  const double area_solid = solid_area(domain);
+  const double area_solid = solid_area(domain, run.samples.front());  // the one sample: every body
   const double porosity0 = 1.0 - area_solid / (start.width * start.height);
   system.walls[b.bottom].motion = core::WallMotion::fixed;
   system.walls[b.top].motion = core::WallMotion::kinematic;

@@ -37,6 +37,14 @@ bool servos_on_target(const core::DemSystem& s, double tolerance) {
 
 }  // namespace
 
+double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double level) {
+  const core::DemSystem& s = domain.system();
+  core::ExactSum area;
+  for (std::size_t k = 0; k < s.owned_bodies; ++k)
+    if (in_sample(sample, s.bodies.gid[k]) && s.bodies.x[k].y() <= level) area.add(body_area(s, k));
+  return domain.global_sum(area);
+}
+
 Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, std::int64_t min_steps) {
   Settled r;
   auto met = [&] {
@@ -52,16 +60,6 @@ Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, s
 }
 
 namespace {
-
-// Global solid area of the sample's bodies whose centroid is at or below `level`, m².
-double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample,
-                  double level = std::numeric_limits<double>::infinity()) {
-  const core::DemSystem& s = domain.system();
-  core::ExactSum area;
-  for (std::size_t k = 0; k < s.owned_bodies; ++k)
-    if (in_sample(sample, s.bodies.gid[k]) && s.bodies.x[k].y() <= level) area.add(body_area(s, k));
-  return domain.global_sum(area);
-}
 
 // The lowest point of the deposit's free surface: the minimum over columns of width
 // `column` of the highest disc point in each (columns with no disc are skipped).

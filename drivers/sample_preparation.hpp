@@ -12,6 +12,7 @@
 // is collective: every rank calls it with the same samples.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct Settled {
 // Steps until the unbalanced-force ratio is below the criterion and every servo wall
 // is on target (checked every check_every steps) after at least min_steps, or max_steps.
 Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& criterion, std::int64_t min_steps = 0);
+
+// Global Σ of the areas (mass over density) of the sample's bodies whose centroid is
+// at or below `level`, m². Collective.
+double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample,
+                  double level = std::numeric_limits<double>::infinity());
 
 // Prepares the samples in deck order. `talk`: print one line per sample.
 std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
