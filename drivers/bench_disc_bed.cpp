@@ -20,7 +20,7 @@
 
 namespace geospar::drivers {
 
-int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
+int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   // ---- materials and contact table ----
   core::DemSystem s;
   const int grain = s.table.add_material("disc", 4.0 / std::numbers::pi);
@@ -62,7 +62,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   s.params.dt = 0.001;
 
   // ---- solver ----
-  parallel::ParallelSystem domain(mpi.world(), s, parallel::DecompositionParams{});
+  parallel::ParallelSystem domain(mpi.comm(), s, parallel::DecompositionParams{});
   domain.prepare();
   const double dt_critical = domain.critical_time_step();
   const auto n = static_cast<std::size_t>(domain.total_bodies());
@@ -73,7 +73,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
   // ---- run: settle, then time ----
   const auto t0 = std::chrono::steady_clock::now();
   for (std::int64_t k = 0; k < o.settle; ++k) domain.step();
-  MPI_Barrier(mpi.world());
+  MPI_Barrier(mpi.comm());
   const auto t1 = std::chrono::steady_clock::now();
   const std::int64_t builds_before = s.list_builds();
   // Ten equal segments: the spread shows how noisy the machine was.
@@ -83,7 +83,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::MpiSession& mpi) {
     const std::int64_t count = std::min(segment, o.steps - done);
     const auto start = std::chrono::steady_clock::now();
     for (std::int64_t k = 0; k < count; ++k) domain.step();
-    MPI_Barrier(mpi.world());
+    MPI_Barrier(mpi.comm());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     segment_rates.push_back(static_cast<double>(n) * static_cast<double>(count) / seconds);
     done += count;

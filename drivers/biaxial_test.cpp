@@ -100,7 +100,7 @@ BoxState box_state(const core::DemSystem& s, const BiaxialParams& b) {
 
 }  // namespace
 
-int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, BiaxialResult* result) {
+int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, BiaxialResult* result) {
   // ---- read deck, materials, the sample and its box; preparation; consolidation ----
   BiaxialParams b;
   std::int64_t consolidation_steps = 0;
@@ -148,7 +148,7 @@ int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, Bia
   meta.extra.emplace_back("sigma3", numbers);
   std::snprintf(numbers, sizeof numbers, "%.17g", inertial);
   meta.extra.emplace_back("inertial_number", numbers);
-  io::OutputFile out(mpi.world(), output_path(options, mpi), meta);
+  io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
   std::vector<std::string> names = io::series_names(system);
   std::vector<std::string> units = io::series_units(system);
   for (const char* n :

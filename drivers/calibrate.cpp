@@ -1,17 +1,29 @@
 // geospar calibrate DECK: the paper's "macroscopic analogy" (§3.2.1; DESIGN §3). read
-// deck → for every confining stress × seed, a biaxial test of the named biaxial deck
-// (one after the other, each on all ranks) → the Mohr–Coulomb envelope of the peak
-// states and of the large-strain states (least squares in the s–t plane) → table,
-// CSV of the states, and one line `c_kPa=… phi_deg=… c_stderr_kPa=… phi_stderr_deg=…
-// samples=…` (peak states).
+// deck → a calibration pass (calibration_runs.hpp: biaxial tests at every confining
+// stress × seed, side by side on groups of the ranks; Mohr–Coulomb envelopes of the
+// peak and large-strain states) → table, states.csv, and one line `c_kPa=… phi_deg=…
+// c_stderr_kPa=… phi_stderr_deg=… samples=…` (peak states).
+//
+// Inverse mode ([calibration.inverse], beyond the paper): given target c and φ, search
+// the contact friction angle μ and the local cohesions (Cs/Cn fixed) of one [[contacts]]
+// entry of the biaxial deck, one calibration pass per iteration. φ is driven mostly by
+// μ and c by Cn, so each parameter follows the secant of its own pair:
+//   μ ← μ + (φ* − φ)/sφ,   Cn ← max(Cn + (c* − c)/sc, 0),   Cs = ratio·Cn,
+// the slopes sφ = dφ/dμ and sc = dc/dCn starting at 1 and 0.07 (the paper's silt:
+// c/Cn = 13/192) and replaced by the measured secant once two passes exist, when it
+// is positive (a noisy secant of the wrong sign keeps the previous slope). μ moves at
+// most 10° per iteration; a parameter whose measure is within its tolerance is left
+// alone. It stops when |φ − φ*| and |c − c*| are both within tolerance.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/diagnostics/mohr_coulomb_fit.hpp"
+#include "drivers/calibration_runs.hpp"
 #include "drivers/commands.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
@@ -23,21 +35,84 @@ namespace {
 constexpr double kPa = 1.0e3;
 constexpr double degree = std::numbers::pi / 180.0;
 
-struct CalibrationPlan {
-  std::string biaxial_deck;            // path
-  std::vector<double> sigma3_kPa;      // confining stresses
-  std::vector<std::int64_t> seeds;     // cluster insertion seeds
-  std::vector<std::string> overrides;  // --set of every biaxial run
-  std::string title;
+// The tuned parameters of one [[contacts]] entry.
+struct ContactParameters {
+  double friction_deg = 0.0;
+  double cohesion_normal_kPa = 0.0;
+  double cohesion_shear_kPa = 0.0;
 };
 
-CalibrationPlan read_plan(const RunOptions& options) {
+struct InverseSearch {
+  double target_c_kPa = 0.0;
+  double target_phi_deg = 0.0;
+  double c_tolerance_kPa = 2.0;
+  double phi_tolerance_deg = 1.0;
+  int max_iterations = 8;
+  int contact = 0;           // index into the biaxial deck's [[contacts]]
+  double shear_ratio = 0.5;  // Cs/Cn
+  ContactParameters start;
+  // The deck's key names of the tuned values (SI or unit-suffixed, as the deck gives them).
+  std::string friction_key, normal_key, shear_key;
+};
+
+struct CalibrationDeck {
+  CalibrationPlan plan;
+  std::string title;
+  std::optional<InverseSearch> inverse;
+};
+
+// `name` or `name_unit`: the one the contact table uses (the unit-suffixed one if neither).
+std::string key_form(const io::DeckTable& contact, const std::string& name, const std::string& unit) {
+  return contact.has(name) ? name : name + "_" + unit;
+}
+
+// The starting contact parameters, read from the biaxial deck with the plan's overrides.
+void read_start(const CalibrationPlan& plan, InverseSearch& search, const io::DeckTable& inverse) {
+  io::Deck biaxial = io::Deck::from_file(plan.biaxial_deck);
+  for (const std::string& s : plan.overrides) biaxial.set(s);
+  const std::vector<io::DeckTable> contacts = biaxial.root().array_of_tables("contacts");
+  if (search.contact >= static_cast<int>(contacts.size()))
+    throw inverse.error("contact", "the biaxial deck has " + std::to_string(contacts.size()) + " [[contacts]] entries");
+  const io::DeckTable& c = contacts[static_cast<std::size_t>(search.contact)];
+  const io::Range any = io::Range::non_negative();
+  search.start.friction_deg = c.real_unit("friction", "deg", degree, any, "the contact friction angle") / degree;
+  search.start.cohesion_normal_kPa =
+      c.real_unit_opt("cohesion_normal", "kPa", kPa, any, "the local normal cohesion").value_or(0.0) / kPa;
+  search.start.cohesion_shear_kPa =
+      c.real_unit_opt("cohesion_shear", "kPa", kPa, any, "the local shear cohesion").value_or(0.0) / kPa;
+  search.friction_key = key_form(c, "friction", "deg");
+  search.normal_key = key_form(c, "cohesion_normal", "kPa");
+  search.shear_key = key_form(c, "cohesion_shear", "kPa");
+  if (search.start.cohesion_normal_kPa > 0.0)
+    search.shear_ratio = search.start.cohesion_shear_kPa / search.start.cohesion_normal_kPa;
+  search.shear_ratio = inverse.real_or("cohesion_shear_ratio", search.shear_ratio, io::Range::non_negative(),
+                                       "Cs/Cn, fixed during the search (default: the deck's, else 0.5)");
+}
+
+InverseSearch read_inverse(const io::DeckTable& t, const CalibrationPlan& plan) {
+  InverseSearch s;
+  s.target_c_kPa = t.real("target_c_kPa", io::Range::non_negative(), "the target cohesion c in kPa");
+  s.target_phi_deg =
+      t.real("target_phi_deg", io::Range{0.0, 90.0, true, true}, "the target friction angle φ in degrees");
+  s.c_tolerance_kPa =
+      t.real_or("c_tolerance_kPa", s.c_tolerance_kPa, io::Range::positive(), "the accepted |c − target| in kPa");
+  s.phi_tolerance_deg = t.real_or("phi_tolerance_deg", s.phi_tolerance_deg, io::Range::positive(),
+                                  "the accepted |φ − target| in degrees");
+  s.max_iterations = static_cast<int>(
+      t.integer_or("max_iterations", s.max_iterations, 1, 100, "the largest number of calibration passes"));
+  s.contact = static_cast<int>(t.integer_or("contact", 0, 0, 1000, "the index of the tuned [[contacts]] entry"));
+  read_start(plan, s, t);
+  return s;
+}
+
+CalibrationDeck read_calibration_deck(const RunOptions& options) {
   io::Deck deck = io::Deck::from_file(options.deck);
   for (const std::string& s : options.sets) deck.set(s);
   const io::DeckTable root = deck.root();
   root.choice("kind", {"calibration"}, "", "the kind of run (\"calibration\" for this command)");
-  CalibrationPlan plan;
-  plan.title = root.string_or("title", "", "a one-line description of the calibration");
+  CalibrationDeck out;
+  CalibrationPlan& plan = out.plan;
+  out.title = root.string_or("title", "", "a one-line description of the calibration");
   const io::DeckTable c = root.table("calibration", "the biaxial deck and the tests to run");
   const std::string name = c.string("biaxial_deck", "the biaxial deck, relative to this deck's folder");
   plan.biaxial_deck = (std::filesystem::path(options.deck).parent_path() / name).string();
@@ -52,102 +127,135 @@ CalibrationPlan read_plan(const RunOptions& options) {
   }
   if (plan.seeds.empty()) throw c.error("seeds", "give at least one seed");
   if (c.has("set")) plan.overrides = c.strings("set", "deck overrides of every biaxial run, \"key=value\"");
+  if (const auto inverse = c.table_opt("inverse")) out.inverse = read_inverse(*inverse, plan);
   deck.check_all_keys_used();
-  return plan;
+  return out;
 }
 
-void print_fit(const char* state, const core::MohrCoulombFit& fit) {
-  std::printf("%s: c = %.2f ± %.2f kPa, φ = %.2f ± %.2f° (%d samples)\n", state, fit.cohesion / kPa,
-              fit.cohesion_stderr / kPa, fit.friction / degree, fit.friction_stderr / degree, fit.states);
+std::filesystem::path output_folder(const RunOptions& options) {
+  return options.output.empty() ? std::filesystem::path("out") / std::filesystem::path(options.deck).stem()
+                                : std::filesystem::path(options.output);
+}
+
+void print_result_line(const core::MohrCoulombFit& fit) {
+  std::printf("c_kPa=%.4g phi_deg=%.4g c_stderr_kPa=%.4g phi_stderr_deg=%.4g samples=%d\n", fit.cohesion / kPa,
+              fit.friction / degree, fit.cohesion_stderr / kPa, fit.friction_stderr / degree, fit.states);
+}
+
+std::string assignment(int contact, const std::string& key, double value) {
+  char text[160];
+  std::snprintf(text, sizeof text, "contacts[%d].%s=%.17g", contact, key.c_str(), value);
+  return text;
+}
+
+// The overrides that give one contact entry `p`, in the deck's own key forms.
+std::vector<std::string> contact_overrides(const InverseSearch& s, const ContactParameters& p) {
+  const bool si = s.friction_key == "friction";
+  return {assignment(s.contact, s.friction_key, si ? p.friction_deg * degree : p.friction_deg),
+          assignment(s.contact, s.normal_key,
+                     s.normal_key == "cohesion_normal" ? p.cohesion_normal_kPa * kPa : p.cohesion_normal_kPa),
+          assignment(s.contact, s.shear_key,
+                     s.shear_key == "cohesion_shear" ? p.cohesion_shear_kPa * kPa : p.cohesion_shear_kPa)};
+}
+
+// The secant slope of one (parameter, measure) pair, or `previous` when the pair did
+// not move or the secant has the wrong sign.
+double secant_slope(double dx, double dy, double previous) {
+  if (std::abs(dx) < 1e-12) return previous;
+  const double slope = dy / dx;
+  return slope > 0.0 ? slope : previous;
+}
+
+int run_inverse(const CalibrationDeck& deck, const RunOptions& options, const std::filesystem::path& folder,
+                const parallel::Communicator& mpi) {
+  const InverseSearch& s = *deck.inverse;
+  const bool talk = mpi.rank() == 0;
+  if (talk)
+    std::printf("inverse: target c = %g kPa (± %g), φ = %g° (± %g), tuning [[contacts]] %d with Cs/Cn = %g\n",
+                s.target_c_kPa, s.c_tolerance_kPa, s.target_phi_deg, s.phi_tolerance_deg, s.contact, s.shear_ratio);
+  ContactParameters p = s.start;
+  p.cohesion_shear_kPa = s.shear_ratio * p.cohesion_normal_kPa;
+  double slope_phi = 1.0, slope_c = 0.07;
+  ContactParameters previous;
+  double previous_phi = 0.0, previous_c = 0.0;
+  CalibrationPass pass;
+  bool reached = false;
+  int iteration = 0;
+  while (iteration < s.max_iterations && !reached) {
+    ++iteration;
+    CalibrationPlan plan = deck.plan;
+    for (std::string& o : contact_overrides(s, p)) plan.overrides.push_back(std::move(o));
+    const std::filesystem::path here = folder / ("iteration-" + std::to_string(iteration));
+    if (talk) std::filesystem::create_directories(here);
+    MPI_Barrier(mpi.comm());
+    if (const int status = run_calibration_pass(plan, options, here, mpi, pass); status != 0) return status;
+    const double phi = pass.peak.friction / degree, c = pass.peak.cohesion / kPa;
+    if (talk)
+      std::printf(
+          "iteration %d: friction_deg=%.6g cohesion_normal_kPa=%.6g cohesion_shear_kPa=%.6g → c = %.2f ± %.2f "
+          "kPa, φ = %.2f ± %.2f°\n",
+          iteration, p.friction_deg, p.cohesion_normal_kPa, p.cohesion_shear_kPa, c, pass.peak.cohesion_stderr / kPa,
+          phi, pass.peak.friction_stderr / degree);
+    std::fflush(stdout);
+    const bool phi_reached = std::abs(phi - s.target_phi_deg) <= s.phi_tolerance_deg;
+    const bool c_reached = std::abs(c - s.target_c_kPa) <= s.c_tolerance_kPa;
+    reached = phi_reached && c_reached;
+    if (reached || iteration == s.max_iterations) break;
+    if (iteration > 1) {
+      slope_phi = secant_slope(p.friction_deg - previous.friction_deg, phi - previous_phi, slope_phi);
+      slope_c = secant_slope(p.cohesion_normal_kPa - previous.cohesion_normal_kPa, c - previous_c, slope_c);
+    }
+    previous = p;
+    previous_phi = phi;
+    previous_c = c;
+    if (!phi_reached) {
+      p.friction_deg += std::clamp((s.target_phi_deg - phi) / slope_phi, -10.0, 10.0);
+      p.friction_deg = std::clamp(p.friction_deg, 1.0, 85.0);
+    }
+    if (!c_reached) {
+      p.cohesion_normal_kPa = std::max(p.cohesion_normal_kPa + (s.target_c_kPa - c) / slope_c, 0.0);
+      p.cohesion_shear_kPa = s.shear_ratio * p.cohesion_normal_kPa;
+    }
+  }
+  if (talk) {
+    report_calibration_pass(deck.plan, pass, folder / ("iteration-" + std::to_string(iteration)));
+    std::printf(
+        "inverse: %s after %d iteration(s): friction_deg=%.6g cohesion_normal_kPa=%.6g cohesion_shear_kPa=%.6g\n",
+        reached ? "target reached" : "target NOT reached", iteration, p.friction_deg, p.cohesion_normal_kPa,
+        p.cohesion_shear_kPa);
+    print_result_line(pass.peak);
+  }
+  return reached ? 0 : 1;
 }
 
 }  // namespace
 
-int calibrate(const RunOptions& options, const parallel::MpiSession& mpi) {
+int calibrate(const RunOptions& options, const parallel::Communicator& mpi) {
   // ---- read deck ----
-  CalibrationPlan plan;
+  CalibrationDeck deck;
   try {
-    plan = read_plan(options);
+    deck = read_calibration_deck(options);
   } catch (const io::DeckError& e) {
-    parallel::report_collective_error(mpi.world(), e.what());
+    parallel::report_collective_error(mpi.comm(), e.what());
     return 2;
   }
   const bool talk = mpi.rank() == 0;
-  const std::filesystem::path folder = options.output.empty()
-                                           ? std::filesystem::path("out") / std::filesystem::path(options.deck).stem()
-                                           : std::filesystem::path(options.output);
+  const std::filesystem::path folder = output_folder(options);
   if (talk) {
     std::filesystem::create_directories(folder);
-    if (!plan.title.empty()) std::printf("%s\n", plan.title.c_str());
-    std::printf("calibration: %zu confining stresses × %zu seeds of %s\n", plan.sigma3_kPa.size(), plan.seeds.size(),
-                plan.biaxial_deck.c_str());
+    if (!deck.title.empty()) std::printf("%s\n", deck.title.c_str());
+    std::printf("calibration: %zu confining stresses × %zu seeds of %s on %d rank(s)\n", deck.plan.sigma3_kPa.size(),
+                deck.plan.seeds.size(), deck.plan.biaxial_deck.c_str(), mpi.size());
   }
+  MPI_Barrier(mpi.comm());
+  if (deck.inverse) return run_inverse(deck, options, folder, mpi);
 
-  // ---- run: one biaxial test per stress and seed ----
-  struct Row {
-    double sigma3_kPa;
-    std::int64_t seed;
-    BiaxialResult result;
-  };
-  std::vector<Row> rows;
-  for (const double s3 : plan.sigma3_kPa)
-    for (const std::int64_t seed : plan.seeds) {
-      RunOptions run;
-      run.deck = plan.biaxial_deck;
-      run.quiet = true;
-      run.command_line = options.command_line;
-      run.sets = plan.overrides;
-      char set[96];
-      std::snprintf(set, sizeof set, "biaxial.confining_stress_kPa=%.17g", s3);
-      run.sets.emplace_back(set);
-      run.sets.push_back("sample[0].clusters.seed=" + std::to_string(seed));
-      std::snprintf(set, sizeof set, "sigma3-%g-seed-%lld.h5", s3, static_cast<long long>(seed));
-      run.output = (folder / set).string();
-      BiaxialResult r;
-      if (const int status = biaxial_test(run, mpi, &r); status != 0) return status;
-      rows.push_back({s3, seed, r});
-    }
-
-  // ---- report: table, fits, CSV ----
-  std::vector<core::FailureState> peaks, ends;
-  for (const Row& row : rows) {
-    peaks.push_back({row.result.sigma3 + row.result.peak_q, row.result.sigma3});
-    ends.push_back({row.result.sigma3 + row.result.end_q, row.result.sigma3});
-  }
-  core::MohrCoulombFit peak_fit, end_fit;
-  try {
-    peak_fit = core::fit_mohr_coulomb(peaks);
-    end_fit = core::fit_mohr_coulomb(ends);
-  } catch (const std::invalid_argument& e) {
-    parallel::report_collective_error(mpi.world(), options.deck + ": " + e.what());
-    return 2;
-  }
+  // ---- run and report ----
+  CalibrationPass pass;
+  if (const int status = run_calibration_pass(deck.plan, options, folder, mpi, pass); status != 0) return status;
   if (talk) {
-    const std::string csv = (folder / "states.csv").string();
-    std::ofstream out(csv);
-    out << "sigma3_kPa,seed,peak_sigma1_kPa,peak_axial_strain,end_sigma1_kPa,porosity,inertial_number\n";
-    std::printf("\n  σ3 (kPa)  seed  porosity  peak σ1 (kPa)  at ε1    end σ1 (kPa)\n");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const BiaxialResult& r = rows[i].result;
-      std::printf("  %8.1f  %4lld  %8.4f  %13.1f  %6.4f  %13.1f\n", rows[i].sigma3_kPa,
-                  static_cast<long long>(rows[i].seed), r.porosity, peaks[i].sigma1 / kPa, r.peak_strain,
-                  ends[i].sigma1 / kPa);
-      out << rows[i].sigma3_kPa << ',' << rows[i].seed << ',' << peaks[i].sigma1 / kPa << ',' << r.peak_strain << ','
-          << ends[i].sigma1 / kPa << ',' << r.porosity << ',' << r.inertial_number << '\n';
-    }
-    for (const double s3 : plan.sigma3_kPa) {
-      double mean = 0.0;
-      for (std::size_t i = 0; i < rows.size(); ++i)
-        if (rows[i].sigma3_kPa == s3) mean += peaks[i].sigma1 / kPa / static_cast<double>(plan.seeds.size());
-      std::printf("  mean peak σ1 at σ3 = %g kPa: %.1f kPa\n", s3, mean);
-    }
-    print_fit("peak", peak_fit);
-    print_fit("large strain", end_fit);
-    std::printf("states: %s (Mohr circles: /usr/bin/python3 io/scripts/plot_mohr.py %s OUT.png)\n", csv.c_str(),
-                csv.c_str());
-    std::printf("c_kPa=%.4g phi_deg=%.4g c_stderr_kPa=%.4g phi_stderr_deg=%.4g samples=%d\n", peak_fit.cohesion / kPa,
-                peak_fit.friction / degree, peak_fit.cohesion_stderr / kPa, peak_fit.friction_stderr / degree,
-                peak_fit.states);
+    report_calibration_pass(deck.plan, pass, folder);
+    print_result_line(pass.peak);
   }
   return 0;
 }

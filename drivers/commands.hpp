@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "parallel/mpi/mpi_session.hpp"
+#include "parallel/mpi/communicator.hpp"
 
 namespace geospar::drivers {
 
@@ -20,7 +20,7 @@ struct RunOptions {
   std::string command_line;
 };
 
-int run_deck(const RunOptions& options, const parallel::MpiSession& mpi);
+int run_deck(const RunOptions& options, const parallel::Communicator& mpi);
 
 // geospar biaxial DECK (deck kind "biaxial"): options.steps is not used (the test
 // stops at its axial strain limit). `result`, when given, receives the outcome (the
@@ -33,12 +33,14 @@ struct BiaxialResult {
   double porosity = 0.0;     // after consolidation
   double inertial_number = 0.0;
 };
-int biaxial_test(const RunOptions& options, const parallel::MpiSession& mpi, BiaxialResult* result = nullptr);
+int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, BiaxialResult* result = nullptr);
 
 // geospar calibrate DECK (deck kind "calibration"): biaxial tests of one biaxial deck
-// at several confining stresses and seeds, one after the other on all ranks; the
-// Mohr–Coulomb c and φ of their peak and large-strain states.
-int calibrate(const RunOptions& options, const parallel::MpiSession& mpi);
+// at several confining stresses and seeds, side by side on groups of the ranks; the
+// Mohr–Coulomb c and φ of their peak and large-strain states. With
+// [calibration.inverse]: the search of contact parameters reaching a target c and φ
+// (status 1 when max_iterations pass without reaching it).
+int calibrate(const RunOptions& options, const parallel::Communicator& mpi);
 
 struct DiscBedOptions {
   int nx = 100;                 // lattice columns (the peer's NX)
@@ -48,7 +50,7 @@ struct DiscBedOptions {
   double skin = 0.2;            // Verlet skin (the peer's neighbor 0.2 bin)
 };
 
-int bench_disc_bed(const DiscBedOptions& options, const parallel::MpiSession& mpi);
+int bench_disc_bed(const DiscBedOptions& options, const parallel::Communicator& mpi);
 
 struct DiffOptions {
   std::string a;     // first output file
@@ -59,6 +61,6 @@ struct DiffOptions {
 // Rank 0 compares the files (io/diff/h5_diff.hpp) and prints one line per compared item and a
 // summary; every rank returns rank 0's status: 0 within tol, 1 beyond, 2 unreadable or
 // structurally different files.
-int diff_files(const DiffOptions& options, const parallel::MpiSession& mpi);
+int diff_files(const DiffOptions& options, const parallel::Communicator& mpi);
 
 }  // namespace geospar::drivers

@@ -30,9 +30,9 @@ int compare_and_print(const DiffOptions& options) {
 
 }  // namespace
 
-int diff_files(const DiffOptions& options, const parallel::MpiSession& mpi) {
+int diff_files(const DiffOptions& options, const parallel::Communicator& mpi) {
   int status = mpi.rank() == 0 ? compare_and_print(options) : 0;
-  GEOSPAR_MPI(MPI_Bcast(&status, 1, MPI_INT, 0, mpi.world()));
+  GEOSPAR_MPI(MPI_Bcast(&status, 1, MPI_INT, 0, mpi.comm()));
   return status;
 }
 

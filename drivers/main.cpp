@@ -6,11 +6,13 @@
 #include "drivers/commands.hpp"
 #include "geospar/build_info.hpp"
 #include "parallel/mpi/errors.hpp"
+#include "parallel/mpi/mpi_session.hpp"
 #include "parallel/mpi/thread_count.hpp"
 
 int main(int argc, char** argv) {
-  geospar::parallel::MpiSession mpi(argc, argv);
-  geospar::parallel::configure_threads(mpi.world());
+  const geospar::parallel::MpiSession session(argc, argv);
+  const geospar::parallel::Communicator mpi = geospar::parallel::Communicator::world();
+  geospar::parallel::configure_threads(mpi.comm());
   std::string command_line;
   for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
 

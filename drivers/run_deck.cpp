@@ -13,7 +13,7 @@
 
 namespace geospar::drivers {
 
-int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
+int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
   // ---- read deck, materials, geometry, solver, sample preparation ----
   PreparedRun run;
   if (const int status = prepare_run(options, mpi, "simulation", {}, run); status != 0) return status;
@@ -25,7 +25,7 @@ int run_deck(const RunOptions& options, const parallel::MpiSession& mpi) {
   print_banner(run, mpi, talk);
 
   // ---- output ----
-  io::OutputFile out(mpi.world(), output_path(options, mpi), run_metadata(options, mpi, run, "simulation"));
+  io::OutputFile out(mpi.comm(), output_path(options, mpi), run_metadata(options, mpi, run, "simulation"));
   out.define_timeseries(io::series_names(system), io::series_units(system));
   io::SystemSnapshot snapshot;
   std::vector<double> row;

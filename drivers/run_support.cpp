@@ -61,7 +61,7 @@ int thread_count() {
 #endif
 }
 
-int prepare_run(const RunOptions& options, const parallel::MpiSession& mpi, const std::string& kind,
+int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const std::string& kind,
                 const RunHooks& hooks, PreparedRun& run) {
   core::DemSystem& system = run.system;
   try {
@@ -78,7 +78,7 @@ int prepare_run(const RunOptions& options, const parallel::MpiSession& mpi, cons
     size_for_samples(run.samples, system.params.skin, decomposition);
     deck.check_all_keys_used();
     // ---- solver: decomposition, contacts of the initial state, then the time step ----
-    run.domain = std::make_unique<parallel::ParallelSystem>(mpi.world(), system, decomposition);
+    run.domain = std::make_unique<parallel::ParallelSystem>(mpi.comm(), system, decomposition);
     run.domain->prepare();
     system.params.dt = time_step(run.control, run.domain->critical_time_step(), root, "(initial state)");
     // ---- sample preparation, then local cohesion and the time step of the run ----
@@ -91,17 +91,17 @@ int prepare_run(const RunOptions& options, const parallel::MpiSession& mpi, cons
     system.params.dt = time_step(run.control, run.dt_critical, root, "(after preparation)");
     run.resolved = deck.resolved_toml();
   } catch (const io::DeckError& e) {
-    parallel::report_collective_error(mpi.world(), e.what());
+    parallel::report_collective_error(mpi.comm(), e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
-    parallel::report_collective_error(mpi.world(), options.deck + ": " + e.what());
+    parallel::report_collective_error(mpi.comm(), options.deck + ": " + e.what());
     return 2;
   }
   run.prepare_steps = system.step_index();
   return 0;
 }
 
-void print_banner(const PreparedRun& run, const parallel::MpiSession& mpi, bool talk) {
+void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, bool talk) {
   const std::int64_t bodies = run.domain->total_bodies();  // collective: before the rank test
   if (!talk) return;
   const core::DemSystem& s = run.system;
@@ -117,7 +117,7 @@ void print_banner(const PreparedRun& run, const parallel::MpiSession& mpi, bool 
   std::printf("\n");
 }
 
-std::string output_path(const RunOptions& options, const parallel::MpiSession& mpi) {
+std::string output_path(const RunOptions& options, const parallel::Communicator& mpi) {
   const std::string path =
       options.output.empty()
           ? (std::filesystem::path("out") / std::filesystem::path(options.deck).stem()).string() + ".h5"
@@ -127,7 +127,7 @@ std::string output_path(const RunOptions& options, const parallel::MpiSession& m
   return path;
 }
 
-io::RunMetadata run_metadata(const RunOptions& options, const parallel::MpiSession& mpi, const PreparedRun& run,
+io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communicator& mpi, const PreparedRun& run,
                              const std::string& kind) {
   io::RunMetadata meta;
   meta.deck_path = options.deck;

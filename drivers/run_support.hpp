@@ -40,16 +40,16 @@ struct RunHooks {
 
 // Reads, validates and prepares; returns 0, or 2 after reporting a collective error
 // (bad deck, set-up) once. `kind`: the deck's required `kind`.
-int prepare_run(const RunOptions& options, const parallel::MpiSession& mpi, const std::string& kind,
+int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const std::string& kind,
                 const RunHooks& hooks, PreparedRun& run);
 
 // The banner of a run on rank 0 (version, ranks × threads, bodies, walls, dt, bonds).
-void print_banner(const PreparedRun& run, const parallel::MpiSession& mpi, bool talk);
+void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, bool talk);
 
 // The output path (options.output or out/<deck stem>.h5; its folder made on rank 0)
 // and the metadata every output file carries.
-std::string output_path(const RunOptions& options, const parallel::MpiSession& mpi);
-io::RunMetadata run_metadata(const RunOptions& options, const parallel::MpiSession& mpi, const PreparedRun& run,
+std::string output_path(const RunOptions& options, const parallel::Communicator& mpi);
+io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communicator& mpi, const PreparedRun& run,
                              const std::string& kind);
 
 int thread_count();

@@ -15,8 +15,6 @@ MpiSession::MpiSession(int& argc, char**& argv) {
     std::fprintf(stderr, "geospar: this MPI library does not support MPI_THREAD_FUNNELED\n");
     MPI_Abort(MPI_COMM_WORLD, 3);
   }
-  GEOSPAR_MPI(MPI_Comm_rank(MPI_COMM_WORLD, &rank_));
-  GEOSPAR_MPI(MPI_Comm_size(MPI_COMM_WORLD, &size_));
 }
 
 MpiSession::~MpiSession() { MPI_Finalize(); }

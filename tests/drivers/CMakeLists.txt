@@ -18,6 +18,7 @@ geospar_add_driver_test(test_run_deck)
 geospar_add_driver_test(test_diff_command)
 geospar_add_driver_test(test_sample_preparation)
 geospar_add_driver_test(test_biaxial)
+geospar_add_driver_test(test_calibrate)
 
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;

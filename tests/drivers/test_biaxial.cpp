@@ -17,25 +17,12 @@
 #include "tests/drivers/run_geospar.hpp"
 
 namespace fs = std::filesystem;
+using geospar::test::fresh_dir;
+using geospar::test::last_line;
 
 namespace {
 
 const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/biaxial-small.toml";
-
-// The last line of a command's output.
-std::string last_line(const std::string& output) {
-  const std::size_t end = output.find_last_not_of('\n');
-  const std::size_t begin = output.rfind('\n', end);
-  return output.substr(begin == std::string::npos ? 0 : begin + 1,
-                       end - (begin == std::string::npos ? 0 : begin + 1) + 1);
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("geospar-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::vector<double> column(const fs::path& h5, const std::string& name) {
   const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -115,37 +102,4 @@ TEST_CASE("biaxial deck mistakes are refused with the key", "[biaxial][deck]") {
     CHECK_THAT(r.output, Catch::Matchers::Contains(c.message));
     CHECK_FALSE(fs::exists(dir / "out.h5"));
   }
-}
-
-TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[biaxial][calibrate]") {
-  const fs::path dir = fresh_dir("calibrate");
-  const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + std::string(GEOSPAR_TEST_DECKS) +
-                                                                    "/calibrate-small.toml -o " + dir.string());
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  double m[4] = {};
-  int samples = 0;
-  const std::string summary = last_line(r.output);
-  INFO(summary);
-  REQUIRE(std::sscanf(summary.c_str(), "c_kPa=%lf phi_deg=%lf c_stderr_kPa=%lf phi_stderr_deg=%lf samples=%d", &m[0],
-                      &m[1], &m[2], &m[3], &samples) == 5);
-  CHECK(samples == 2);
-  // Two states define the line exactly: t = a + b·s through (s1, t1) and (s2, t2).
-  std::ifstream csv(dir / "states.csv");
-  std::string header, line;
-  std::getline(csv, header);
-  std::vector<std::pair<double, double>> st;  // (s, t) in kPa
-  while (std::getline(csv, line)) {
-    double sigma3 = 0.0, seed = 0.0, sigma1 = 0.0;
-    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &sigma3, &seed, &sigma1) == 3);
-    st.emplace_back(0.5 * (sigma1 + sigma3), 0.5 * (sigma1 - sigma3));
-  }
-  REQUIRE(st.size() == 2);
-  const double b = (st[1].second - st[0].second) / (st[1].first - st[0].first);
-  const double a = st[0].second - b * st[0].first;
-  const double phi = std::asin(b);
-  CHECK(m[1] == Approx(phi * 180.0 / M_PI).epsilon(1e-3));
-  CHECK(m[0] == Approx(a / std::cos(phi)).margin(0.01));
-  CHECK(fs::exists(dir / "sigma3-25-seed-1.h5"));
-  CHECK(fs::exists(dir / "sigma3-50-seed-1.h5"));
 }

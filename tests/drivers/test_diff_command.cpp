@@ -30,17 +30,10 @@ std::string run_demo(const fs::path& dir, const std::string& name, const std::st
   return out;
 }
 
-fs::path fresh_dir() {
-  const fs::path dir = fs::temp_directory_path() / "geospar-test-diff";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 }  // namespace
 
 TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal", "[drivers][diff]") {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = geospar::test::fresh_dir("diff");
   const std::string first = run_demo(dir, "first");
   const std::string second = run_demo(dir, "second");
   const std::string two_ranks = run_demo(dir, "two_ranks", "", true);
@@ -64,7 +57,7 @@ TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal"
 }
 
 TEST_CASE("a changed deck is a difference, another snapshot count a structural one", "[drivers][diff]") {
-  const fs::path dir = fresh_dir();
+  const fs::path dir = geospar::test::fresh_dir("diff");
   const std::string base = run_demo(dir, "base");
 
   const std::string gravity = run_demo(dir, "gravity", "--set 'physics.gravity=[0.0, -9.0]'");

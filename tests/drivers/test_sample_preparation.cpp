@@ -22,6 +22,7 @@
 #include "tests/drivers/run_geospar.hpp"
 
 namespace fs = std::filesystem;
+using geospar::test::fresh_dir;
 using geospar::core::Polygon;
 using geospar::core::Vec2;
 
@@ -33,13 +34,6 @@ std::string run(const std::string& args, int ranks) {
   INFO(r.output);
   REQUIRE(r.status == 0);
   return r.output;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("geospar-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 template <class T>

@@ -1,0 +1,124 @@
+// A calibration pass: the grid of biaxial tests on groups of ranks, and the fits.
+#include "drivers/calibration_runs.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+
+#include "parallel/mpi/errors.hpp"
+#include "parallel/mpi/mpi_check.hpp"
+
+namespace geospar::drivers {
+
+namespace {
+
+constexpr double kPa = 1.0e3;
+constexpr double degree = std::numbers::pi / 180.0;
+
+// The biaxial test of one row, on `part`; its HDF5 file goes to `folder`.
+int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
+             const parallel::Communicator& part, CalibrationTest& test) {
+  RunOptions run;
+  run.deck = plan.biaxial_deck;
+  run.quiet = true;
+  run.command_line = options.command_line;
+  run.sets = plan.overrides;
+  char text[96];
+  std::snprintf(text, sizeof text, "biaxial.confining_stress_kPa=%.17g", test.sigma3_kPa);
+  run.sets.emplace_back(text);
+  run.sets.push_back("sample[0].clusters.seed=" + std::to_string(test.seed));
+  std::snprintf(text, sizeof text, "sigma3-%g-seed-%lld.h5", test.sigma3_kPa, static_cast<long long>(test.seed));
+  run.output = (folder / text).string();
+  return biaxial_test(run, part, &test.result);
+}
+
+// BiaxialResult as a flat row of doubles for the reduction, and back.
+constexpr int result_fields = 6;
+void pack(const BiaxialResult& r, double* v) {
+  const double values[result_fields] = {r.sigma3, r.peak_q, r.peak_strain, r.end_q, r.porosity, r.inertial_number};
+  std::copy(values, values + result_fields, v);
+}
+BiaxialResult unpack(const double* v) { return {v[0], v[1], v[2], v[3], v[4], v[5]}; }
+
+void print_fit(const char* state, const core::MohrCoulombFit& fit) {
+  std::printf("%s: c = %.2f ± %.2f kPa, φ = %.2f ± %.2f° (%d samples)\n", state, fit.cohesion / kPa,
+              fit.cohesion_stderr / kPa, fit.friction / degree, fit.friction_stderr / degree, fit.states);
+}
+
+}  // namespace
+
+int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
+                         const parallel::Communicator& mpi, CalibrationPass& pass) {
+  pass.tests.clear();
+  for (const double s3 : plan.sigma3_kPa)
+    for (const std::int64_t seed : plan.seeds) pass.tests.push_back({s3, seed, {}});
+
+  // ---- the tests, side by side ----
+  const int tests = static_cast<int>(pass.tests.size());
+  const int groups = std::min(mpi.size(), tests);
+  const int group = mpi.rank() * groups / mpi.size();
+  const parallel::Communicator part = mpi.split(group);
+  // Each result is written by its group's first rank, zeros elsewhere: the sum is exact.
+  std::vector<double> results(static_cast<std::size_t>(tests * result_fields), 0.0);
+  int status = 0;
+  for (int i = group; i < tests && status == 0; i += groups) {
+    CalibrationTest& test = pass.tests[static_cast<std::size_t>(i)];
+    status = run_test(plan, options, folder, part, test);
+    if (status != 0 || part.rank() != 0) continue;
+    pack(test.result, results.data() + i * result_fields);
+    std::printf("  test %d/%d (σ3 = %g kPa, seed %lld) on %d rank(s): peak q = %.1f kPa\n", i + 1, tests,
+                test.sigma3_kPa, static_cast<long long>(test.seed), part.size(), test.result.peak_q / kPa);
+    std::fflush(stdout);
+  }
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &status, 1, MPI_INT, MPI_MAX, mpi.comm()));
+  if (status != 0) return status;
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, results.data(), tests * result_fields, MPI_DOUBLE, MPI_SUM, mpi.comm()));
+  for (int i = 0; i < tests; ++i)
+    pass.tests[static_cast<std::size_t>(i)].result = unpack(results.data() + i * result_fields);
+
+  // ---- the envelopes ----
+  std::vector<core::FailureState> peaks, ends;
+  for (const CalibrationTest& t : pass.tests) {
+    peaks.push_back({t.result.sigma3 + t.result.peak_q, t.result.sigma3});
+    ends.push_back({t.result.sigma3 + t.result.end_q, t.result.sigma3});
+  }
+  try {
+    pass.peak = core::fit_mohr_coulomb(peaks);
+    pass.large_strain = core::fit_mohr_coulomb(ends);
+  } catch (const std::invalid_argument& e) {
+    parallel::report_collective_error(mpi.comm(), options.deck + ": " + e.what());
+    return 2;
+  }
+  return 0;
+}
+
+void report_calibration_pass(const CalibrationPlan& plan, const CalibrationPass& pass,
+                             const std::filesystem::path& folder) {
+  const std::string csv = (folder / "states.csv").string();
+  std::ofstream out(csv);
+  out << "sigma3_kPa,seed,peak_sigma1_kPa,peak_axial_strain,end_sigma1_kPa,porosity,inertial_number\n";
+  std::printf("\n  σ3 (kPa)  seed  porosity  peak σ1 (kPa)  at ε1    end σ1 (kPa)\n");
+  for (const CalibrationTest& t : pass.tests) {
+    const BiaxialResult& r = t.result;
+    const double peak_sigma1 = (r.sigma3 + r.peak_q) / kPa, end_sigma1 = (r.sigma3 + r.end_q) / kPa;
+    std::printf("  %8.1f  %4lld  %8.4f  %13.1f  %6.4f  %13.1f\n", t.sigma3_kPa, static_cast<long long>(t.seed),
+                r.porosity, peak_sigma1, r.peak_strain, end_sigma1);
+    out << t.sigma3_kPa << ',' << t.seed << ',' << peak_sigma1 << ',' << r.peak_strain << ',' << end_sigma1 << ','
+        << r.porosity << ',' << r.inertial_number << '\n';
+  }
+  for (const double s3 : plan.sigma3_kPa) {
+    double mean = 0.0;
+    for (const CalibrationTest& t : pass.tests)
+      if (t.sigma3_kPa == s3)
+        mean += (t.result.sigma3 + t.result.peak_q) / kPa / static_cast<double>(plan.seeds.size());
+    std::printf("  mean peak σ1 at σ3 = %g kPa: %.1f kPa\n", s3, mean);
+  }
+  print_fit("peak", pass.peak);
+  print_fit("large strain", pass.large_strain);
+  std::printf("states: %s (Mohr circles: /usr/bin/python3 io/scripts/plot_mohr.py %s OUT.png)\n", csv.c_str(),
+              csv.c_str());
+}
+
+}  // namespace geospar::drivers

@@ -1,0 +1,50 @@
+// One calibration pass (DESIGN §3, paper §3.2.1): a biaxial deck tested at every
+// confining stress × seed, side by side on groups of the ranks, and the Mohr–Coulomb
+// envelopes of the peak and large-strain states. `geospar calibrate` runs one pass,
+// or, in inverse mode, one pass per iteration of its parameter search.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics/mohr_coulomb_fit.hpp"
+#include "drivers/commands.hpp"
+
+namespace geospar::drivers {
+
+struct CalibrationPlan {
+  std::string biaxial_deck;            // path
+  std::vector<double> sigma3_kPa;      // confining stresses
+  std::vector<std::int64_t> seeds;     // cluster insertion seeds
+  std::vector<std::string> overrides;  // --set of every biaxial run
+};
+
+struct CalibrationTest {
+  double sigma3_kPa = 0.0;
+  std::int64_t seed = 0;
+  BiaxialResult result;
+};
+
+struct CalibrationPass {
+  std::vector<CalibrationTest> tests;  // stress-major, seeds inner
+  core::MohrCoulombFit peak;
+  core::MohrCoulombFit large_strain;
+};
+
+// Runs the plan's tests (their HDF5 files into `folder`, which exists) and fits both
+// envelopes. The ranks split into min(ranks, tests) groups of adjacent ranks; group
+// g runs tests g, g + groups, …; every rank returns every result. A test's result
+// does not depend on its group's size (decomposition invariance), so a pass gives
+// the same numbers at any rank count. Returns 0, a failed test's status, or 2 after
+// reporting a fit that is impossible (collective).
+int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
+                         const parallel::Communicator& mpi, CalibrationPass& pass);
+
+// Rank 0's report of a pass: the table of states, the mean peak σ1 per stress, both
+// fits; and `folder`/states.csv.
+void report_calibration_pass(const CalibrationPlan& plan, const CalibrationPass& pass,
+                             const std::filesystem::path& folder);
+
+}  // namespace geospar::drivers

@@ -1,0 +1,171 @@
+// `geospar calibrate` on the small CI sample (tests/drivers/decks/calibrate-small.toml:
+// biaxial-small.toml at σ3 = 25 and 50 kPa, one seed): the fit goes exactly through
+// two states; the tests run side by side on 2 ranks give the same states as one after
+// the other on 1; and the inverse mode (calibrate-inverse-small.toml) steps its
+// parameters by the documented rule, stops when the target is met, and refuses a
+// contact index the biaxial deck does not have.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "tests/drivers/run_geospar.hpp"
+
+namespace fs = std::filesystem;
+using geospar::test::fresh_dir;
+using geospar::test::last_line;
+
+namespace {
+
+const std::string small = std::string(GEOSPAR_TEST_DECKS) + "/calibrate-small.toml";
+const std::string inverse = std::string(GEOSPAR_TEST_DECKS) + "/calibrate-inverse-small.toml";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Summary {
+  double c = 0.0, phi = 0.0, c_stderr = 0.0, phi_stderr = 0.0;
+  int samples = 0;
+};
+
+// The last `c_kPa=…` line (under mpirun, a failing status appends mpirun's own lines).
+Summary parse_summary(const std::string& output) {
+  Summary s;
+  const std::size_t at = output.rfind("\nc_kPa=");
+  REQUIRE(at != std::string::npos);
+  const std::string line = output.substr(at + 1, output.find('\n', at + 1) - at - 1);
+  INFO(line);
+  REQUIRE(std::sscanf(line.c_str(), "c_kPa=%lf phi_deg=%lf c_stderr_kPa=%lf phi_stderr_deg=%lf samples=%d", &s.c,
+                      &s.phi, &s.c_stderr, &s.phi_stderr, &s.samples) == 5);
+  return s;
+}
+
+// One `iteration k: …` line of the inverse mode.
+struct Iteration {
+  double friction_deg = 0.0, cohesion_normal_kPa = 0.0, cohesion_shear_kPa = 0.0;
+  double c = 0.0, phi = 0.0;
+};
+
+std::vector<Iteration> parse_iterations(const std::string& output) {
+  std::vector<Iteration> out;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    Iteration it;
+    int k = 0;
+    double c_err = 0.0, phi_err = 0.0;
+    if (std::sscanf(line.c_str(),
+                    "iteration %d: friction_deg=%lf cohesion_normal_kPa=%lf cohesion_shear_kPa=%lf → c = %lf ± %lf "
+                    "kPa, φ = %lf ± %lf",
+                    &k, &it.friction_deg, &it.cohesion_normal_kPa, &it.cohesion_shear_kPa, &it.c, &c_err, &it.phi,
+                    &phi_err) == 8)
+      out.push_back(it);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[calibrate]") {
+  const fs::path dir = fresh_dir("calibrate");
+  const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + small + " -o " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const Summary m = parse_summary(r.output);
+  CHECK(m.samples == 2);
+  // Two states define the line exactly: t = a + b·s through (s1, t1) and (s2, t2).
+  std::ifstream csv(dir / "states.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::vector<std::pair<double, double>> st;  // (s, t) in kPa
+  while (std::getline(csv, line)) {
+    double sigma3 = 0.0, seed = 0.0, sigma1 = 0.0;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &sigma3, &seed, &sigma1) == 3);
+    st.emplace_back(0.5 * (sigma1 + sigma3), 0.5 * (sigma1 - sigma3));
+  }
+  REQUIRE(st.size() == 2);
+  const double b = (st[1].second - st[0].second) / (st[1].first - st[0].first);
+  const double a = st[0].second - b * st[0].first;
+  const double phi = std::asin(b);
+  CHECK(m.phi == Approx(phi * 180.0 / M_PI).epsilon(1e-3));
+  CHECK(m.c == Approx(a / std::cos(phi)).margin(0.01));
+  CHECK(fs::exists(dir / "sigma3-25-seed-1.h5"));
+  CHECK(fs::exists(dir / "sigma3-50-seed-1.h5"));
+
+  {  // On 2 ranks each test runs on one rank, side by side, with the same states.
+    const fs::path two = fresh_dir("calibrate-2");
+    const geospar::test::CommandResult r2 = geospar::test::run_geospar("calibrate " + small + " -o " + two.string(), 2);
+    INFO(r2.output);
+    REQUIRE(r2.status == 0);
+    CHECK_THAT(r2.output, Catch::Matchers::Contains("test 1/2 (σ3 = 25 kPa, seed 1) on 1 rank(s)"));
+    CHECK_THAT(r2.output, Catch::Matchers::Contains("test 2/2 (σ3 = 50 kPa, seed 1) on 1 rank(s)"));
+    CHECK(read_text(two / "states.csv") == read_text(dir / "states.csv"));
+    CHECK(last_line(r2.output) == last_line(r.output));
+  }
+}
+
+TEST_CASE("inverse calibration steps μ and Cn by the secant rule", "[calibrate][inverse]") {
+  const fs::path dir = fresh_dir("calibrate-inverse");
+  const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string(), 2);
+  INFO(r.output);
+  const std::vector<Iteration> it = parse_iterations(r.output);
+  REQUIRE(it.size() >= 2);
+  const double target_c = 10.0, target_phi = 45.0;
+  // The deck's grain contacts: μ = 38.7°, no cohesion.
+  CHECK(it[0].friction_deg == Approx(38.7));
+  CHECK(it[0].cohesion_normal_kPa == 0.0);
+  // First step: slopes dφ/dμ = 1, dc/dCn = 0.07 (printed values are rounded to 0.01).
+  CHECK(it[1].friction_deg == Approx(38.7 + (target_phi - it[0].phi)).margin(0.01));
+  CHECK(it[1].cohesion_normal_kPa == Approx((target_c - it[0].c) / 0.07).margin(0.2));
+  CHECK(it[1].cohesion_shear_kPa == Approx(0.5 * it[1].cohesion_normal_kPa).epsilon(1e-5));
+  if (it.size() == 3) {
+    // Second step: each pair's secant when positive, else the previous slope.
+    const double s_phi = (it[1].phi - it[0].phi) / (it[1].friction_deg - it[0].friction_deg);
+    const double s_c = (it[1].c - it[0].c) / (it[1].cohesion_normal_kPa - it[0].cohesion_normal_kPa);
+    const double phi_step = std::clamp((target_phi - it[1].phi) / (s_phi > 0.0 ? s_phi : 1.0), -10.0, 10.0);
+    const double c_step = (target_c - it[1].c) / (s_c > 0.0 ? s_c : 0.07);
+    if (std::abs(it[1].phi - target_phi) > 0.5)
+      CHECK(it[2].friction_deg == Approx(it[1].friction_deg + phi_step).margin(0.1));
+    if (std::abs(it[1].c - target_c) > 1.0)
+      CHECK(it[2].cohesion_normal_kPa == Approx(std::max(it[1].cohesion_normal_kPa + c_step, 0.0)).margin(2.0));
+  }
+  // The summary is the last pass; its status says whether the target was met.
+  const Summary m = parse_summary(r.output);
+  CHECK(m.c == Approx(it.back().c).margin(0.01));
+  CHECK(m.phi == Approx(it.back().phi).margin(0.01));
+  const bool met = std::abs(m.phi - target_phi) <= 0.5 && std::abs(m.c - target_c) <= 1.0;
+  CHECK(r.status == (met ? 0 : 1));
+  CHECK_THAT(r.output, Catch::Matchers::Contains(met ? "target reached" : "target NOT reached"));
+
+  {  // A target the deck itself meets stops after one pass with status 0.
+    char sets[160];
+    std::snprintf(sets, sizeof sets,
+                  " --set calibration.inverse.target_c_kPa=%.6f --set calibration.inverse.target_phi_deg=%.6f", it[0].c,
+                  it[0].phi);
+    const geospar::test::CommandResult met_now =
+        geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string() + sets, 2);
+    INFO(met_now.output);
+    CHECK(met_now.status == 0);
+    CHECK(parse_iterations(met_now.output).size() == 1);
+    CHECK_THAT(met_now.output, Catch::Matchers::Contains("target reached after 1 iteration(s)"));
+  }
+}
+
+TEST_CASE("inverse calibration refuses a contact the biaxial deck does not have", "[calibrate][inverse]") {
+  const fs::path dir = fresh_dir("calibrate-inverse-error");
+  const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string() +
+                                                                    " --set calibration.inverse.contact=7");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("calibration.inverse.contact"));
+  CHECK_THAT(r.output, Catch::Matchers::Contains("has 2 [[contacts]] entries"));
+}
