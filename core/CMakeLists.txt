@@ -1,4 +1,4 @@
-# geospar_core: physics only (storage, bodies, contact laws, walls, cell grid,
+# geospar_core: physics only (storage, bodies, contact laws, walls, sheets, cell grid,
 # integration, diagnostics). Eigen and OpenMP; never MPI or HDF5.
 add_library(geospar_core)
 add_library(geospar::core ALIAS geospar_core)
@@ -13,6 +13,7 @@ add_subdirectory(bodies)
 add_subdirectory(contact)
 add_subdirectory(grid)
 add_subdirectory(walls)
+add_subdirectory(sheets)
 add_subdirectory(integration)
 add_subdirectory(diagnostics)
 add_subdirectory(system)

@@ -19,15 +19,16 @@ inline double damp(double f, double v_estimate, double alpha) {
 
 }  // namespace
 
-void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs, const Vec2& gravity,
-                     double local_damping, double dt, std::size_t owned_bodies) {
+void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
+                     const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
+                     std::size_t owned_bodies) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
 #pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
     Vec2 f;
     double t;
-    body_contact_resultant(bodies, pairs, wall_pairs, k, f, t);
+    body_contact_resultant(bodies, pairs, wall_pairs, sheet_pairs, k, f, t);
     const double m = bodies.mass[k];
     f += m * gravity;
     if (local_damping > 0.0) {

@@ -5,13 +5,15 @@
 #pragma once
 
 #include "core/grid/contact_pairs.hpp"
+#include "core/sheets/sheet_pairs.hpp"
 
 namespace geospar::core {
 
 // Σ of the contact forces and torques on body k: each disc's disc partners in gid
-// order, then its walls in gid order, discs in body order (the canonical order).
+// order, then its walls in gid order, then its sheet elements in gid order, discs in
+// body order (the canonical order).
 inline void body_contact_resultant(const BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
-                                   std::size_t k, Vec2& f, double& t) {
+                                   const SheetPairs& sheet_pairs, std::size_t k, Vec2& f, double& t) {
   f = Vec2::Zero();
   t = 0.0;
   const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
@@ -32,15 +34,19 @@ inline void body_contact_resultant(const BodyStore& bodies, const DiscPairs& pai
       f += wall_pairs.force[static_cast<std::size_t>(w)];
       t += wall_pairs.torque[static_cast<std::size_t>(w)];
     }
+    for (auto e = sheet_pairs.begin[d]; e < sheet_pairs.begin[d + 1]; ++e) {
+      f += sheet_pairs.force[static_cast<std::size_t>(e)];
+      t += sheet_pairs.torque[static_cast<std::size_t>(e)];
+    }
   }
 }
 
-// F = Σ contact forces (each disc's disc partners in gid order, then its walls in
-// gid order, discs in body order) + m·g, then Cundall's local non-viscous damping
+// F = Σ contact forces (body_contact_resultant's canonical order) + m·g, then Cundall's local non-viscous damping
 // per component, F_k ← F_k − α·|F_k|·sign(F_k·v̂_k) with v̂ = v + F·dt/(2m) the
 // velocity estimate at t (as Yade), the same for the torque. α = 0 disables it.
-void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs, const Vec2& gravity,
-                     double local_damping, double dt, std::size_t owned_bodies);
+void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
+                     const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
+                     std::size_t owned_bodies);
 
 // Leap-frog step of the first `owned_bodies` bodies.
 void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies);

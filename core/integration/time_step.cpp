@@ -8,7 +8,8 @@
 namespace geospar::core {
 
 double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const DiscPairs& pairs,
-                          const WallPairs& wall_pairs, const ContactTable& table, std::size_t owned_bodies) {
+                          const WallPairs& wall_pairs, const SheetPairs& sheet_pairs, const ContactTable& table,
+                          std::size_t owned_bodies) {
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < owned_bodies; ++k) {
     double kn_sum = 0.0;
@@ -37,6 +38,11 @@ double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const
       for (auto w = wall_pairs.begin[d]; w < wall_pairs.begin[d + 1]; ++w) {
         if (!wall_pairs.touching[static_cast<std::size_t>(w)]) continue;
         kn_sum += wall_pairs.kn[static_cast<std::size_t>(w)];
+        kr_sum += stiffest_ks * arm * arm;
+      }
+      for (auto e = sheet_pairs.begin[d]; e < sheet_pairs.begin[d + 1]; ++e) {
+        if (!sheet_pairs.touching[static_cast<std::size_t>(e)]) continue;
+        kn_sum += sheet_pairs.kn[static_cast<std::size_t>(e)];
         kr_sum += stiffest_ks * arm * arm;
       }
     }

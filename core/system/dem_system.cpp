@@ -11,6 +11,7 @@
 #include "core/contact/pair_forces.hpp"
 #include "core/integration/leapfrog.hpp"
 #include "core/integration/time_step.hpp"
+#include "core/sheets/element_forces.hpp"
 #include "core/storage/rigid_layout.hpp"
 
 namespace geospar::core {
@@ -40,12 +41,13 @@ Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_cr
   d.elastic_energy = sums.elastic_energy.value();
   d.disc_contacts = sums.disc_contacts;
   d.wall_contacts = sums.wall_contacts;
+  d.sheet_contacts = sums.sheet_contacts;
   d.discs = sums.discs;
   d.bodies = sums.bodies;
   const auto contacts = static_cast<double>(2 * sums.disc_contacts);
   d.contacts_per_disc = sums.discs ? contacts / static_cast<double>(sums.discs) : 0.0;
   d.coordination = sums.bodies ? contacts / static_cast<double>(sums.bodies) : 0.0;
-  const std::int64_t touching = sums.disc_contacts + sums.wall_contacts;
+  const std::int64_t touching = sums.disc_contacts + sums.wall_contacts + sums.sheet_contacts;
   const double mean_contact_force = touching ? sums.contact_force.value() / static_cast<double>(touching) : 0.0;
   const double mean_unbalance = sums.bodies ? sums.body_unbalance.value() / static_cast<double>(sums.bodies) : 0.0;
   d.unbalanced_force =
@@ -98,6 +100,7 @@ void DemSystem::evaluate_contacts() {
   compute_ghost_forces();
   wall_partial_sums(wall_sums_);
   set_wall_sums(wall_sums_);
+  set_sheet_sums(node_sums_);
 }
 
 double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_) + growth_move_; }
@@ -119,10 +122,15 @@ double DemSystem::max_wall_move() const {
   double move = 0.0;
   for (std::size_t w = 0; w < walls.size() && w < wall_at_build_.size(); ++w)
     move = std::max(move, (walls[w].a - wall_at_build_[w]).norm());
+  for (std::size_t q = 0; q < sheets.nodes() && q < node_at_build_.size(); ++q)
+    move = std::max(move, (sheets.x[q] - node_at_build_[q]).norm());
   return move;
 }
 
-void DemSystem::remember_contacts() { builder_.remember_touching(discs, walls, pairs_, wall_pairs_); }
+void DemSystem::remember_contacts() {
+  builder_.remember_touching(discs, walls, pairs_, wall_pairs_);
+  sheet_builder_.remember(discs, sheets, sheet_pairs_);
+}
 
 void DemSystem::drop_ghosts() {
   const std::size_t owned = owned_discs();
@@ -160,6 +168,8 @@ void DemSystem::build_lists() {
   disc_at_build_ = discs.x;
   wall_at_build_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_at_build_[w] = walls[w].a;
+  sheet_builder_.build(discs, owned_discs(), sheets, grid_, params.skin, sheet_pairs_);
+  node_at_build_ = sheets.x;
   max_disc_move2_ = 0.0;
   growth_move_ = 0.0;
   ++builds_;
@@ -168,6 +178,8 @@ void DemSystem::build_lists() {
 void DemSystem::compute_interior_forces() {
   compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, 0, pairs_.interior);
   compute_wall_pair_forces(bodies, discs, walls, table, params.dt, wall_pairs_);
+  node_sums_.assign(node_sum_count * sheets.nodes(), ExactSum{});
+  compute_sheet_pair_forces(bodies, discs, sheets, table, params.dt, sheet_pairs_, node_sums_);
 }
 
 void DemSystem::compute_ghost_forces() {
@@ -195,10 +207,23 @@ void DemSystem::set_wall_sums(std::span<const ExactSum> sums) {
   }
 }
 
+void DemSystem::set_sheet_sums(std::span<const ExactSum> sums) {
+  for (std::size_t q = 0; q < sheets.nodes(); ++q) {
+    const ExactSum* node = &sums[node_sum_count * q];
+    sheets.contact_force[q] = Vec2(node[0].value(), node[1].value());
+    sheets.contact_stiffness[q] = node[2].value();
+  }
+}
+
 void DemSystem::integrate_owned() {
-  sum_body_forces(bodies, pairs_, wall_pairs_, params.gravity, params.local_damping, params.dt, owned_bodies);
+  sum_body_forces(bodies, pairs_, wall_pairs_, sheet_pairs_, params.gravity, params.local_damping, params.dt,
+                  owned_bodies);
   integrate_bodies(bodies, params.dt, owned_bodies);
   max_disc_move2_ = place_discs(bodies, discs, disc_at_build_, 0, owned_discs());
+  if (sheets.nodes() == 0) return;
+  update_element_tensions(sheets);
+  sum_node_forces(sheets, params.gravity);
+  integrate_nodes(sheets, params.local_damping, params.dt);
 }
 
 void DemSystem::place_ghost_discs() { place_discs(bodies, discs, {}, owned_discs(), discs.size()); }
@@ -218,7 +243,14 @@ void DemSystem::advance_clock() {
 }
 
 double DemSystem::critical_time_step() const {
-  return core::critical_time_step(bodies, discs, pairs_, wall_pairs_, table, owned_bodies);
+  double dt = core::critical_time_step(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, table, owned_bodies);
+  for (const SheetChain& chain : sheets.chains) {
+    double stiffest = 0.0;  // the stiffest grain contact this sheet can form
+    for (int m = 0; m < table.count(); ++m)
+      if (table.has_pair(chain.material, m)) stiffest = std::max(stiffest, table(chain.material, m).kn);
+    dt = std::min(dt, node_critical_time_step(sheets, stiffest));
+  }
+  return dt;
 }
 
 DiagnosticSums DemSystem::diagnostic_sums() const {
@@ -228,7 +260,7 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
     d.kinetic_energy.add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
     Vec2 f;
     double t;
-    body_contact_resultant(bodies, pairs_, wall_pairs_, k, f, t);
+    body_contact_resultant(bodies, pairs_, wall_pairs_, sheet_pairs_, k, f, t);
     d.body_unbalance.add((f + bodies.mass[k] * params.gravity).norm());
   }
   const std::size_t owned = owned_discs();
@@ -248,6 +280,20 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
     if (pairs_.touching[p]) d.contact_force.add(pairs_.force[p].norm());
     const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
     add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p]);
+  }
+  for (std::size_t p = 0; p < sheet_pairs_.size(); ++p) {
+    if (!sheet_pairs_.touching[p]) continue;
+    const auto e = static_cast<std::size_t>(sheet_pairs_.element[p]);
+    ++d.sheet_contacts;
+    d.contact_force.add(sheet_pairs_.force[p].norm());
+    const ContactParams& c =
+        table(sheets.chain_of_element(e).material, discs.material[static_cast<std::size_t>(sheet_pairs_.disc[p])]);
+    add_elastic(c, sheet_pairs_.geometry[p].overlap, sheet_pairs_.history[p]);
+  }
+  if (counts_sheet_nodes) {
+    d.kinetic_energy.add(node_kinetic_energy(sheets));
+    for (std::size_t e = 0; e < sheets.elements(); ++e)  // ½·T·ε·l0 = ½·J·ε²·l0 in tension
+      d.elastic_energy.add(0.5 * sheets.tension[e] * sheets.strain[e] * sheets.rest_length[e]);
   }
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(wall_pairs_.disc[p]);

@@ -1,7 +1,10 @@
-// One rank's DEM state and its time step: bodies, discs, walls, the contact table
-// and the Verlet lists, advanced by the leap-frog scheme. Knows nothing of ranks:
-// bodies [0, owned_bodies) are owned, the rest are ghosts that the parallel layer
-// appends and keeps up to date (forward). Serial runs own everything and call step().
+// One rank's DEM state and its time step: bodies, discs, walls, sheets, the contact
+// table and the Verlet lists, advanced by the leap-frog scheme. Knows nothing of
+// ranks: bodies [0, owned_bodies) are owned, the rest are ghosts that the parallel
+// layer appends and keeps up to date (forward). Sheets are held whole by every rank:
+// each rank adds its owned discs' contacts into exact per-node sums, the parallel
+// layer sums those over ranks (set_sheet_sums), and every rank then advances every
+// node identically. Serial runs own everything and call step().
 #pragma once
 
 #include <cstdint>
@@ -12,6 +15,8 @@
 #include "core/diagnostics/exact_sum.hpp"
 #include "core/grid/cell_grid.hpp"
 #include "core/grid/contact_pairs.hpp"
+#include "core/sheets/sheet_pairs.hpp"
+#include "core/sheets/sheet_store.hpp"
 #include "core/storage/body_store.hpp"
 #include "core/storage/disc_store.hpp"
 #include "core/walls/wall_store.hpp"
@@ -27,10 +32,11 @@ struct SystemParams {
 
 // Global measures of the state; sums are exact (order-independent).
 struct Diagnostics {
-  double kinetic_energy = 0.0;     // translational + rotational, J/m
-  double elastic_energy = 0.0;     // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
-  std::int64_t disc_contacts = 0;  // touching disc–disc pairs (bonded pairs apart included)
-  std::int64_t wall_contacts = 0;  // touching disc–wall pairs
+  double kinetic_energy = 0.0;      // translational + rotational, J/m
+  double elastic_energy = 0.0;      // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
+  std::int64_t disc_contacts = 0;   // touching disc–disc pairs (bonded pairs apart included)
+  std::int64_t wall_contacts = 0;   // touching disc–wall pairs
+  std::int64_t sheet_contacts = 0;  // touching disc–element pairs
   std::int64_t discs = 0;
   std::int64_t bodies = 0;
   double contacts_per_disc = 0.0;  // 2·disc_contacts / discs (as LAMMPS contact/atom)
@@ -53,6 +59,7 @@ struct DiagnosticSums {
   ExactSum contact_force;   // Σ |f| over touching contacts
   std::int64_t disc_contacts = 0;
   std::int64_t wall_contacts = 0;
+  std::int64_t sheet_contacts = 0;
   std::int64_t discs = 0;
   std::int64_t bodies = 0;
   std::int64_t bonds_intact = 0;
@@ -76,10 +83,12 @@ class DemSystem {
   BodyStore bodies;
   DiscStore discs;
   WallStore walls;
+  SheetStore sheets;
   ContactTable table;
   SystemParams params;
   std::size_t owned_bodies = 0;    // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
   std::int64_t bonds_created = 0;  // global number of bonds made by cohesion activations
+  bool counts_sheet_nodes = true;  // adds the (replicated) sheet nodes to diagnostic_sums: one rank only
 
   // ---- serial use ----
   // Owns every body, builds the first lists and evaluates the contacts of the
@@ -102,8 +111,8 @@ class DemSystem {
   void scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last);
 
   // ---- phases, in the order step() calls them (the parallel layer interleaves its verbs) ----
-  // Largest displacement of an owned disc, and of a wall, since the last build: the
-  // lists are stale when 2·disc ≥ skin or disc + wall ≥ skin.
+  // Largest displacement of an owned disc, and of a wall or sheet node, since the last
+  // build: the lists are stale when 2·disc ≥ skin or disc + wall ≥ skin.
   double max_disc_move() const;
   double max_wall_move() const;
   std::int64_t farthest_moved_disc() const;  // gid of the owned disc that moved most since the build
@@ -113,14 +122,15 @@ class DemSystem {
   // Rebuild, part 1: keep the histories of touching contacts by gid pair.
   void remember_contacts();
   ContactPairBuilder& pair_builder() { return builder_; }  // the remembered histories (migration)
+  SheetPairBuilder& sheet_pair_builder() { return sheet_builder_; }
   // Rebuild, part 2: sort owned bodies by cell (ghosts must have been dropped).
   void sort_owned_bodies();
   // Rebuild, part 3: bin owned and ghost discs and build the lists.
   void build_lists();
   void drop_ghosts();  // forget every ghost (before migration)
 
-  // Contact forces of the interior pairs and of the wall pairs (no ghost needed), then
-  // of the pairs with a ghost (after the forward halo).
+  // Contact forces of the interior pairs, of the wall pairs and of the sheet pairs (no
+  // ghost needed), then of the pairs with a ghost (after the forward halo).
   void compute_interior_forces();
   void compute_ghost_forces();
   // Wall resultants: this rank's exact partial sums (per wall: fx, fy, Σkn, contacts),
@@ -128,7 +138,13 @@ class DemSystem {
   static constexpr std::size_t wall_sum_count = 4;
   void wall_partial_sums(std::vector<ExactSum>& sums) const;
   void set_wall_sums(std::span<const ExactSum> sums);
-  // Σ forces in canonical order, local damping, leap-frog, owned discs placed.
+  // Sheet node contact sums: this rank's exact partial sums (3 per node: fx, fy,
+  // Σ ξ·kn), then the global sums set on every node.
+  static constexpr std::size_t node_sum_count = 3;
+  const std::vector<ExactSum>& sheet_partial_sums() const { return node_sums_; }
+  void set_sheet_sums(std::span<const ExactSum> sums);
+  // Σ forces in canonical order, local damping, leap-frog, owned discs placed; then
+  // the sheets: element tensions, node forces, node leap-frog (after set_sheet_sums).
   void integrate_owned();
   void place_ghost_discs();  // after a forward update of ghost bodies
   void move_walls();         // kinematic and servo walls (servo uses the global wall sums)
@@ -136,13 +152,14 @@ class DemSystem {
 
   DiagnosticSums diagnostic_sums() const;
   BondActivation mark_bonds();        // the activation's phase: bonds made here, not yet counted
-  double critical_time_step() const;  // this rank's owned bodies
+  double critical_time_step() const;  // this rank's owned bodies and the sheet nodes
 
   std::int64_t step_index() const { return step_; }
   double time() const { return time_; }
   std::int64_t list_builds() const { return builds_; }
   const DiscPairs& disc_pairs() const { return pairs_; }
   const WallPairs& wall_pairs() const { return wall_pairs_; }
+  const SheetPairs& sheet_pairs() const { return sheet_pairs_; }
   std::size_t owned_discs() const {
     return owned_bodies < bodies.size() ? static_cast<std::size_t>(bodies.disc_begin[owned_bodies]) : discs.size();
   }
@@ -155,6 +172,10 @@ class DemSystem {
   ContactPairBuilder builder_;
   DiscPairs pairs_;
   WallPairs wall_pairs_;
+  SheetPairBuilder sheet_builder_;
+  SheetPairs sheet_pairs_;
+  std::vector<ExactSum> node_sums_;  // node_sum_count per sheet node, this rank's contacts
+  std::vector<Vec2> node_at_build_;  // sheet node positions at the last build
   std::vector<Vec2> disc_at_build_;  // disc positions at the last build
   std::vector<Vec2> wall_at_build_;  // wall anchor points at the last build
   std::vector<std::int32_t> keys_;   // scratch: cell of each body or disc

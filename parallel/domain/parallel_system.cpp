@@ -68,7 +68,9 @@ void ParallelSystem::prepare() {
   s.compute_ghost_forces();
   has_servo_ = std::any_of(s.walls.begin(), s.walls.end(),
                            [](const core::Wall& w) { return w.motion == core::WallMotion::servo; });
+  s.counts_sheet_nodes = rank_ == 0;
   refresh_walls();
+  refresh_sheets();
 }
 
 void ParallelSystem::rebuild() {
@@ -113,6 +115,7 @@ void ParallelSystem::step() {
   // Servo walls need this step's global resultants; otherwise they are summed only
   // when someone looks (diagnostics, outputs).
   if (has_servo_) refresh_walls();
+  refresh_sheets();
   s.integrate_owned();
   s.move_walls();
   s.advance_clock();
@@ -122,6 +125,13 @@ void ParallelSystem::refresh_walls() {
   system_.wall_partial_sums(wall_sums_);
   exact_allreduce(comm_, wall_sums_);
   system_.set_wall_sums(wall_sums_);
+}
+
+void ParallelSystem::refresh_sheets() {
+  if (system_.sheets.nodes() == 0) return;
+  node_sums_ = system_.sheet_partial_sums();
+  exact_allreduce(comm_, node_sums_);
+  system_.set_sheet_sums(node_sums_);
 }
 
 core::Diagnostics ParallelSystem::diagnostics() {
@@ -134,13 +144,15 @@ core::Diagnostics ParallelSystem::diagnostics() {
   sums.elastic_energy = exact[1];
   sums.body_unbalance = exact[2];
   sums.contact_force = exact[3];
-  std::int64_t counts[5] = {sums.disc_contacts, sums.wall_contacts, sums.discs, sums.bodies, sums.bonds_intact};
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, counts, 5, MPI_INT64_T, MPI_SUM, comm_));
+  std::int64_t counts[6] = {sums.disc_contacts, sums.wall_contacts, sums.sheet_contacts,
+                            sums.discs,         sums.bodies,        sums.bonds_intact};
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, counts, 6, MPI_INT64_T, MPI_SUM, comm_));
   sums.disc_contacts = counts[0];
   sums.wall_contacts = counts[1];
-  sums.discs = counts[2];
-  sums.bodies = counts[3];
-  sums.bonds_intact = counts[4];
+  sums.sheet_contacts = counts[2];
+  sums.discs = counts[3];
+  sums.bodies = counts[4];
+  sums.bonds_intact = counts[5];
   return core::finish_diagnostics(sums, system_.bonds_created);
 }
 

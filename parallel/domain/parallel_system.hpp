@@ -77,6 +77,7 @@ class ParallelSystem {
   void rebuild();
   void rebuild_in_place(core::DemSystem* incoming);  // lists from scratch, bodies where they are (+ incoming)
   void refresh_walls();                              // wall resultants summed exactly over ranks
+  void refresh_sheets();                             // sheet node contact sums, exactly over ranks
   std::vector<std::int64_t> cell_loads() const;
   MPI_Comm comm_;
   int rank_ = 0;
@@ -87,6 +88,7 @@ class ParallelSystem {
   std::unique_ptr<CellPartition> partition_;
   std::unique_ptr<HaloExchange> halo_;
   std::vector<core::ExactSum> wall_sums_;
+  std::vector<core::ExactSum> node_sums_;
   int repartitions_ = 0;
   bool has_servo_ = false;
 };

@@ -42,6 +42,29 @@ void put_history(std::vector<char>& buffer, const core::KeyedHistory& h) {
   put(buffer, static_cast<std::uint8_t>(h.history.bond));
 }
 
+// A disc–sheet pair travels with its disc: key, shear, bond, side, touching.
+void put_sheet_history(std::vector<char>& buffer, const core::KeyedSheetHistory& h) {
+  put(buffer, h.disc_gid);
+  put(buffer, h.element_gid);
+  put(buffer, h.history.shear.x());
+  put(buffer, h.history.shear.y());
+  put(buffer, static_cast<std::uint8_t>(h.history.bond));
+  put(buffer, h.side);
+  put(buffer, h.touching);
+}
+
+core::KeyedSheetHistory take_sheet_history(const char*& cursor) {
+  core::KeyedSheetHistory h;
+  h.disc_gid = take<std::int64_t>(cursor);
+  h.element_gid = take<std::int64_t>(cursor);
+  const double sx = take<double>(cursor), sy = take<double>(cursor);
+  h.history.shear = core::Vec2(sx, sy);
+  h.history.bond = static_cast<core::BondState>(take<std::uint8_t>(cursor));
+  h.side = take<std::int8_t>(cursor);
+  h.touching = take<std::uint8_t>(cursor);
+  return h;
+}
+
 core::KeyedHistory take_history(const char*& cursor) {
   core::KeyedHistory h;
   h.first = take<std::int64_t>(cursor);
@@ -159,9 +182,12 @@ void HaloExchange::migrate(core::DemSystem& s) {
     return (it != leaving_discs.end() && it->first == gid) ? it->second : -1;
   };
 
-  // Messages: [body count][bodies with discs][history count][histories].
-  std::vector<std::vector<char>> bodies_out(static_cast<std::size_t>(size_)), histories_out(bodies_out.size());
-  std::vector<std::int64_t> body_count(bodies_out.size(), 0), history_count(bodies_out.size(), 0);
+  // Messages: [body count][bodies with discs][history count][histories][sheet
+  // history count][sheet histories].
+  std::vector<std::vector<char>> bodies_out(static_cast<std::size_t>(size_)), histories_out(bodies_out.size()),
+      sheet_out(bodies_out.size());
+  std::vector<std::int64_t> body_count(bodies_out.size(), 0), history_count(bodies_out.size(), 0),
+      sheet_count(bodies_out.size(), 0);
   for (std::size_t k = 0; k < n; ++k) {
     if (dest[k] == rank_) continue;
     pack_body(s, k, on_migrate, bodies_out[static_cast<std::size_t>(dest[k])]);
@@ -176,16 +202,24 @@ void HaloExchange::migrate(core::DemSystem& s) {
       ++history_count[static_cast<std::size_t>(d)];
     }
   }
+  for (const core::KeyedSheetHistory& h : s.sheet_pair_builder().remembered()) {
+    const int d = destination_of_disc(h.disc_gid);
+    if (d < 0) continue;
+    put_sheet_history(sheet_out[static_cast<std::size_t>(d)], h);
+    ++sheet_count[static_cast<std::size_t>(d)];
+  }
   // Byte counts by all-to-all, then the payloads by non-blocking point-to-point
   // messages between the ranks that have something to say.
   std::vector<std::vector<char>> outgoing(bodies_out.size());
   std::vector<std::uint64_t> send_bytes(bodies_out.size(), 0), recv_bytes(bodies_out.size(), 0);
   for (std::size_t r = 0; r < bodies_out.size(); ++r) {
-    if (static_cast<int>(r) == rank_ || body_count[r] + history_count[r] == 0) continue;
+    if (static_cast<int>(r) == rank_ || body_count[r] + history_count[r] + sheet_count[r] == 0) continue;
     put(outgoing[r], body_count[r]);
     outgoing[r].insert(outgoing[r].end(), bodies_out[r].begin(), bodies_out[r].end());
     put(outgoing[r], history_count[r]);
     outgoing[r].insert(outgoing[r].end(), histories_out[r].begin(), histories_out[r].end());
+    put(outgoing[r], sheet_count[r]);
+    outgoing[r].insert(outgoing[r].end(), sheet_out[r].begin(), sheet_out[r].end());
     send_bytes[r] = outgoing[r].size();
   }
   GEOSPAR_MPI(MPI_Alltoall(send_bytes.data(), 1, MPI_UINT64_T, recv_bytes.data(), 1, MPI_UINT64_T, comm_));
@@ -221,8 +255,12 @@ void HaloExchange::migrate(core::DemSystem& s) {
     for (std::int64_t b = 0; b < bodies; ++b) cursor = unpack_body(s, on_migrate, cursor);
     const auto histories = take<std::int64_t>(cursor);
     for (std::int64_t h = 0; h < histories; ++h) remembered.push_back(take_history(cursor));
+    const auto sheet_histories = take<std::int64_t>(cursor);
+    for (std::int64_t h = 0; h < sheet_histories; ++h)
+      s.sheet_pair_builder().remembered().push_back(take_sheet_history(cursor));
   }
   s.pair_builder().sort_remembered();
+  s.sheet_pair_builder().sort_remembered();
   s.owned_bodies = s.bodies.size();
 }
 

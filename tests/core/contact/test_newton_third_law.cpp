@@ -48,7 +48,7 @@ TEST_CASE("contact forces and torques sum to zero over all bodies", "[contact]")
   std::iota(order.begin(), order.end(), 0);
   core::DemSystem s = make_cluster(order, false, 0);  // prepare() evaluated the contacts, nothing moved
   REQUIRE(s.diagnostics().disc_contacts > 20);
-  core::sum_body_forces(s.bodies, s.disc_pairs(), s.wall_pairs(), Vec2::Zero(), 0.0, s.params.dt,
+  core::sum_body_forces(s.bodies, s.disc_pairs(), s.wall_pairs(), s.sheet_pairs(), Vec2::Zero(), 0.0, s.params.dt,
                         s.bodies.size());
   Vec2 total = Vec2::Zero();
   double moment = 0.0;  // about the origin: Σ (T_k + x_k × F_k)

@@ -1,0 +1,105 @@
+// Element tensions, node forces and the node leap-frog.
+#include "core/sheets/element_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace geospar::core {
+
+namespace {
+
+// Unit vector from the element's first node to its second (zero for a collapsed element).
+Vec2 element_direction(const SheetStore& s, std::size_t e) {
+  const auto q = static_cast<std::size_t>(s.element_node[e]);
+  const Vec2 d = s.x[q + 1] - s.x[q];
+  const double l = d.norm();
+  return l > 0.0 ? Vec2(d / l) : Vec2(Vec2::Zero());
+}
+
+double damped(double f, double v, double alpha) {
+  return f - alpha * std::abs(f) * (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0));
+}
+
+}  // namespace
+
+void update_element_tensions(SheetStore& s) {
+  for (std::size_t e = 0; e < s.elements(); ++e) {
+    const auto q = static_cast<std::size_t>(s.element_node[e]);
+    const double l = (s.x[q + 1] - s.x[q]).norm();
+    s.strain[e] = (l - s.rest_length[e]) / s.rest_length[e];
+    s.tension[e] = std::max(s.chain_of_element(e).stiffness * s.strain[e], 0.0);
+  }
+}
+
+void sum_node_forces(SheetStore& s, const Vec2& gravity) {
+  for (const SheetChain& c : s.chains) {
+    for (std::int32_t n = c.node_begin; n < c.node_end; ++n) {
+      const auto q = static_cast<std::size_t>(n);
+      Vec2 f = Vec2::Zero();
+      if (n > c.node_begin) {
+        const auto before = static_cast<std::size_t>(c.element_begin + (n - 1 - c.node_begin));
+        f -= s.tension[before] * element_direction(s, before);
+      }
+      if (n + 1 < c.node_end) {
+        const auto after = static_cast<std::size_t>(c.element_begin + (n - c.node_begin));
+        f += s.tension[after] * element_direction(s, after);
+      }
+      s.force[q] = f + s.contact_force[q] + s.mass[q] * gravity;
+    }
+  }
+}
+
+void integrate_nodes(SheetStore& s, double alpha, double dt) {
+  for (std::size_t q = 0; q < s.nodes(); ++q) {
+    switch (s.motion[q]) {
+      case NodeMotion::free: {
+        const Vec2 f = s.force[q];
+        const Vec2 v_at_t = s.v[q] + 0.5 * dt * f / s.mass[q];
+        const Vec2 fd(damped(f.x(), v_at_t.x(), alpha), damped(f.y(), v_at_t.y(), alpha));
+        s.v[q] += dt * fd / s.mass[q];
+        s.reaction[q] = Vec2::Zero();
+        break;
+      }
+      case NodeMotion::fixed:
+        s.v[q] = Vec2::Zero();
+        s.reaction[q] = -s.force[q];
+        break;
+      case NodeMotion::driven:
+        s.v[q] = s.drive_velocity[q];
+        s.reaction[q] = -s.force[q];
+        break;
+    }
+    s.x[q] += dt * s.v[q];
+  }
+}
+
+double pull_tension(const SheetStore& s, std::size_t q) {
+  const double speed = s.drive_velocity[q].norm();
+  if (s.motion[q] != NodeMotion::driven || !(speed > 0.0)) return 0.0;
+  return s.reaction[q].dot(s.drive_velocity[q]) / speed;
+}
+
+double node_critical_time_step(const SheetStore& s, double contact_kn) {
+  double dt = std::numeric_limits<double>::infinity();
+  for (const SheetChain& c : s.chains)
+    for (std::int32_t n = c.node_begin; n < c.node_end; ++n) {
+      const auto q = static_cast<std::size_t>(n);
+      if (s.motion[q] != NodeMotion::free) continue;
+      double k = std::max(s.contact_stiffness[q], contact_kn);
+      if (n > c.node_begin)
+        k += c.stiffness / s.rest_length[static_cast<std::size_t>(c.element_begin + n - 1 - c.node_begin)];
+      if (n + 1 < c.node_end)
+        k += c.stiffness / s.rest_length[static_cast<std::size_t>(c.element_begin + n - c.node_begin)];
+      if (k > 0.0) dt = std::min(dt, std::sqrt(s.mass[q] / k));
+    }
+  return dt;
+}
+
+double node_kinetic_energy(const SheetStore& s) {
+  double e = 0.0;
+  for (std::size_t q = 0; q < s.nodes(); ++q) e += 0.5 * s.mass[q] * s.v[q].squaredNorm();
+  return e;
+}
+
+}  // namespace geospar::core

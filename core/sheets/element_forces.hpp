@@ -1,0 +1,40 @@
+// Spar element tension and the motion of sheet nodes (DESIGN §2.6; the paper's eq. 1–3):
+//   ε_q = (l_q − l0_q)/l0_q,   T_q = max(J·ε_q, 0)        (tension only, eq. 1)
+//   m_q·a_q = T_{q−1}·(−e_{q−1}) + T_q·e_q + m_q·g + Σ ξ_k·f_k   (eq. 2–3)
+// with e_q the unit vector from node q to q + 1 and f_k the grain contacts' forces on
+// the sheet (ξ = 1 − s on the element's first node, s on its second). No bending:
+// the nodes are frictionless hinges.
+#pragma once
+
+#include "core/sheets/sheet_store.hpp"
+
+namespace geospar::core {
+
+// Strain and tension of every element at the current node positions.
+void update_element_tensions(SheetStore& sheets);
+
+// force_q = T_q·e_q − T_{q−1}·e_{q−1} + contact_force_q + m_q·g for every node (the
+// element before first, then the element after: one fixed order per node).
+void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
+
+// Leap-frog of the nodes with Cundall's local damping α (as the bodies,
+// leapfrog.hpp): free nodes move under their force; fixed nodes stay; driven nodes
+// move at their prescribed velocity. Fixed and driven nodes get reaction = −force,
+// the force that holds them to their motion (a driven node moves at constant
+// velocity: no inertial term).
+void integrate_nodes(SheetStore& sheets, double local_damping, double dt);
+
+// The pull-out tension at a driven node: its reaction along the drive direction
+// (positive when it pulls the sheet that way); 0 for a node not driven or at rest.
+double pull_tension(const SheetStore& sheets, std::size_t node);
+
+// Critical time step of the free nodes: min sqrt(m_q / K_q), K_q = J/l0_{q−1} +
+// J/l0_q (its elements) + the larger of its contacts' Σ ξ·kn this step and
+// `contact_kn` (the stiffest grain contact the sheet can form: a contact that may
+// come). +∞ without free nodes.
+double node_critical_time_step(const SheetStore& sheets, double contact_kn);
+
+// Σ ½·m·|v|² of the nodes, J/m.
+double node_kinetic_energy(const SheetStore& sheets);
+
+}  // namespace geospar::core

@@ -1,0 +1,90 @@
+// Geosynthetic sheets as chains of dynamic spar elements (DESIGN §2.6; the paper's
+// §2, eq. 1–3), in structure-of-arrays form. A chain is a contiguous run of nodes
+// [node_begin, node_end) and of elements [element_begin, element_end()); its element
+// q joins its nodes q and q + 1 (one element fewer than nodes). Node masses are
+// lumped: m_q = s·ρ_A·(l0_{q−1} + l0_q)/2, ρ_A the areal mass and s the chain's mass
+// scale (≥ 1, dynamic relaxation: larger masses allow a larger time step).
+//
+// Ids: a node's gid is global across chains; an element's gid is its first node's
+// gid (a chain's last node starts no element), so both are unique.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/storage/vec2.hpp"
+
+namespace geospar::core {
+
+enum class NodeMotion : std::uint8_t {
+  free,    // moves under its forces
+  fixed,   // held in place
+  driven,  // moves at a prescribed velocity (the pull-out head)
+};
+
+struct SheetChain {
+  std::int64_t gid = 0;
+  std::string name;
+  std::int32_t node_begin = 0, node_end = 0;  // node indices
+  std::int32_t element_begin = 0;             // element index of its first element
+  int material = 0;                           // row of the contact table
+  double stiffness = 0.0;                     // J, N/m (tension per unit width per unit strain)
+  double half_thickness = 0.0;                // t/2, m: grains touch the sheet at this distance from its line
+  double areal_mass = 0.0;                    // ρ_A, kg/m²
+  double mass_scale = 1.0;                    // s ≥ 1 applied to every node mass
+  std::int32_t element_end() const { return element_begin + (node_end - node_begin) - 1; }
+};
+
+struct SheetStore {
+  // ---- nodes ----
+  std::vector<std::int64_t> node_gid;
+  std::vector<std::int32_t> node_chain;  // index into chains
+  std::vector<Vec2> x;                   // m
+  std::vector<Vec2> v;                   // at t − dt/2, m/s
+  std::vector<double> mass;              // kg per metre width
+  std::vector<NodeMotion> motion;
+  std::vector<Vec2> drive_velocity;       // driven nodes: the prescribed velocity, m/s
+  std::vector<Vec2> contact_force;        // Σ ξ·(−f) of the grain contacts this step, N/m
+  std::vector<Vec2> force;                // total this step: elements + contacts + m·g, N/m
+  std::vector<Vec2> reaction;             // fixed and driven nodes: the force that holds them to their motion, N/m
+  std::vector<double> contact_stiffness;  // Σ ξ·kn of this step's touching contacts, Pa (time step)
+
+  // ---- elements (element e joins nodes element_node[e] and element_node[e] + 1) ----
+  std::vector<std::int64_t> element_gid;
+  std::vector<std::int32_t> element_node;
+  std::vector<std::int32_t> element_chain;
+  std::vector<double> rest_length;  // l0, m
+  std::vector<double> strain;       // ε = (l − l0)/l0, this step
+  std::vector<double> tension;      // T = max(J·ε, 0), N/m, this step
+
+  std::vector<SheetChain> chains;
+
+  std::size_t nodes() const { return node_gid.size(); }
+  std::size_t elements() const { return element_gid.size(); }
+  const SheetChain& chain_of_element(std::size_t e) const { return chains[static_cast<std::size_t>(element_chain[e])]; }
+};
+
+// What a deck says of one sheet.
+struct SheetSpec {
+  std::string name;
+  int material = 0;
+  double stiffness = 0.0;       // J, N/m (> 0)
+  double areal_mass = 0.0;      // ρ_A, kg/m² (> 0)
+  double thickness = 0.0;       // t, m (≥ 0)
+  double element_length = 0.0;  // largest element length, m (> 0)
+  double mass_scale = 1.0;      // ≥ 1
+};
+
+// Lays a chain along `polyline` (two or more distinct vertices): each polyline
+// segment is split into ⌈length / element_length⌉ equal elements at rest (l0 = their
+// length), every vertex is a node; all nodes free and at rest. Node gids
+// first_node_gid, first_node_gid + 1, … along the chain. Returns the chain's index.
+// Throws std::invalid_argument for a bad spec or a degenerate polyline.
+std::size_t add_sheet(SheetStore& sheets, const std::vector<Vec2>& polyline, const SheetSpec& spec,
+                      std::int64_t chain_gid, std::int64_t first_node_gid);
+
+// The index of the node with `gid`, or −1.
+std::int64_t find_node(const SheetStore& sheets, std::int64_t gid);
+
+}  // namespace geospar::core

@@ -1,0 +1,143 @@
+// Spar elements on their own (DESIGN §2.6, eq. 1–3): tension only, T = J·ε exact at
+// rest and in tension, zero in compression; a free chain keeps its momentum; a chain
+// hanging between two fixed points settles to the catenary.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/sheets/element_forces.hpp"
+
+using namespace geospar;
+using core::Vec2;
+
+namespace {
+
+core::SheetSpec spec(double J, double areal_mass, double element_length) {
+  core::SheetSpec s;
+  s.name = "sheet";
+  s.stiffness = J;
+  s.areal_mass = areal_mass;
+  s.element_length = element_length;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a spar element carries J·ε in tension and nothing in compression", "[sheets]") {
+  core::SheetStore s;
+  const double J = 2.0e5, l0 = 0.1;
+  core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(l0, 0.0)}, spec(J, 0.5, l0), 0, 0);
+  REQUIRE(s.elements() == 1);
+  CHECK(s.rest_length[0] == l0);
+  CHECK(s.mass[0] == Approx(0.5 * 0.5 * l0));
+
+  core::update_element_tensions(s);  // at rest length
+  CHECK(s.strain[0] == 0.0);
+  CHECK(s.tension[0] == 0.0);
+
+  s.x[1] = Vec2(0.0, 1.02 * l0);  // stretched by 2 %, turned upright
+  core::update_element_tensions(s);
+  CHECK(s.strain[0] == Approx(0.02).epsilon(1e-12));
+  CHECK(s.tension[0] == Approx(J * 0.02).epsilon(1e-12));
+  core::sum_node_forces(s, Vec2::Zero());
+  // The element pulls its nodes together along its axis.
+  CHECK(s.force[0].y() == Approx(J * 0.02).epsilon(1e-12));
+  CHECK(s.force[1].y() == Approx(-J * 0.02).epsilon(1e-12));
+  CHECK(std::abs(s.force[0].x()) < 1e-12);
+
+  s.x[1] = Vec2(0.97 * l0, 0.0);  // compressed by 3 %
+  core::update_element_tensions(s);
+  CHECK(s.strain[0] == Approx(-0.03).epsilon(1e-12));
+  CHECK(s.tension[0] == 0.0);
+  core::sum_node_forces(s, Vec2::Zero());
+  CHECK(s.force[0] == Vec2::Zero());
+  CHECK(s.force[1] == Vec2::Zero());
+}
+
+TEST_CASE("a polyline is split into equal elements no longer than asked", "[sheets]") {
+  core::SheetStore s;
+  core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(1.0, -0.25)}, spec(1e5, 1.0, 0.3), 7, 100);
+  // ⌈1/0.3⌉ = 4 elements of 0.25, then ⌈0.25/0.3⌉ = 1 of 0.25.
+  REQUIRE(s.elements() == 5);
+  REQUIRE(s.nodes() == 6);
+  for (std::size_t e = 0; e < 5; ++e) CHECK(s.rest_length[e] == Approx(0.25));
+  CHECK(s.x[4] == Vec2(1.0, 0.0));
+  CHECK(s.node_gid.front() == 100);
+  CHECK(s.element_gid.back() == 104);
+  double mass = 0.0;
+  for (const double m : s.mass) mass += m;
+  CHECK(mass == Approx(1.25));  // ρ_A × length
+  CHECK_THROWS_WITH(core::add_sheet(s, {Vec2(0, 0), Vec2(0, 0)}, spec(1e5, 1.0, 0.3), 8, 200),
+                    Catch::Matchers::Contains("coincide"));
+  CHECK_THROWS_WITH(core::add_sheet(s, {Vec2(0, 0), Vec2(1, 0)}, spec(0.0, 1.0, 0.3), 8, 200),
+                    Catch::Matchers::Contains("tensile stiffness J"));
+}
+
+TEST_CASE("a free stretched chain keeps its momentum", "[sheets]") {
+  core::SheetStore s;
+  core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(1.0, 0.0)}, spec(1e4, 0.8, 0.1), 0, 0);
+  // Stretch it unevenly and throw it.
+  for (std::size_t q = 0; q < s.nodes(); ++q) {
+    s.x[q] *= 1.0 + 0.05 * std::sin(3.0 * static_cast<double>(q));
+    s.v[q] = Vec2(0.3, -0.1 + 0.02 * static_cast<double>(q));
+  }
+  auto momentum = [&] {
+    Vec2 p = Vec2::Zero();
+    for (std::size_t q = 0; q < s.nodes(); ++q) p += s.mass[q] * s.v[q];
+    return p;
+  };
+  const Vec2 p0 = momentum();
+  const double dt = 0.2 * core::node_critical_time_step(s, 0.0);
+  for (int step = 0; step < 20000; ++step) {
+    core::update_element_tensions(s);
+    core::sum_node_forces(s, Vec2::Zero());
+    core::integrate_nodes(s, 0.0, dt);
+  }
+  CHECK((momentum() - p0).norm() < 1e-12 * p0.norm() + 1e-14);
+  double largest = 0.0;
+  for (const double t : s.tension) largest = std::max(largest, t);
+  CHECK(largest > 0.0);  // it did carry tension while flying
+}
+
+TEST_CASE("a chain hanging between two fixed points settles to the catenary", "[sheets]") {
+  // Supports at x = ±a, chain length L: the inextensible catenary y = c·cosh(x/c)
+  // with L = 2c·sinh(a/c) has sag c·(cosh(a/c) − 1). A stiff J (strain ~1e-5) and
+  // 40 elements make the discrete chain's sag match within 1 %.
+  const double a = 0.5, L = 1.2, rho_A = 0.5, g = 9.81;
+  double c = 0.5;  // Newton on f(c) = 2c·sinh(a/c) − L
+  for (int k = 0; k < 100; ++k) {
+    const double f = 2.0 * c * std::sinh(a / c) - L;
+    const double df = 2.0 * std::sinh(a / c) - 2.0 * a / c * std::cosh(a / c);
+    c -= f / df;
+  }
+  REQUIRE(2.0 * c * std::sinh(a / c) == Approx(L).epsilon(1e-12));
+  const double sag = c * (std::cosh(a / c) - 1.0);
+
+  core::SheetStore s;
+  const double leg = 0.5 * L, depth = std::sqrt(leg * leg - a * a);  // start as a V of the right length
+  core::add_sheet(s, {Vec2(-a, 0.0), Vec2(0.0, -depth), Vec2(a, 0.0)}, spec(1e6, rho_A, L / 40.0), 0, 0);
+  s.motion.front() = core::NodeMotion::fixed;
+  s.motion.back() = core::NodeMotion::fixed;
+  const double dt = 0.5 * core::node_critical_time_step(s, 0.0);
+  double lowest = 0.0;
+  for (int step = 0; step < 400000; ++step) {
+    core::update_element_tensions(s);
+    core::sum_node_forces(s, Vec2(0.0, -g));
+    core::integrate_nodes(s, 0.3, dt);
+  }
+  double speed = 0.0;
+  for (std::size_t q = 0; q < s.nodes(); ++q) {
+    lowest = std::min(lowest, s.x[q].y());
+    speed = std::max(speed, s.v[q].norm());
+  }
+  INFO("analytic sag " << sag << " m, chain sag " << -lowest << " m");
+  CHECK(speed < 1e-6);
+  CHECK(-lowest == Approx(sag).epsilon(0.01));
+  // The supports carry the chain's weight.
+  const double weight = rho_A * L * g;
+  CHECK(s.reaction.front().y() + s.reaction.back().y() == Approx(weight).epsilon(1e-6));
+  // Horizontal tension at the lowest point: H = ρ_A·g·c.
+  double tension_min = 1e300;
+  for (const double t : s.tension) tension_min = std::min(tension_min, t);
+  CHECK(tension_min == Approx(rho_A * g * c).epsilon(0.02));
+}
