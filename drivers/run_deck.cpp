@@ -37,7 +37,7 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
       parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
     out.append_timeseries(row);
   };
-  out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
+  snapshot.write(out, system, mpi.rank() == 0);
   record_series();
 
   // ---- run ----
@@ -52,14 +52,14 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
       settled = control.until_unbalanced_force && last.unbalanced_force < *control.until_unbalanced_force;
     }
     if (control.snapshot_every > 0 && step % control.snapshot_every == 0 && step < last_step) {
-      out.write_snapshot(step, system.time(), snapshot.discs(system));
+      snapshot.write(out, system, mpi.rank() == 0);
       ++snapshots;
     }
     // The kinetic energy of the last time-series row: no collective call on rank 0 alone.
     if (progress.due(step)) progress.print(step, system.time(), "kinetic energy", last.kinetic_energy);
   }
   if (system.step_index() % control.series_every != 0) record_series();
-  out.write_snapshot(system.step_index(), system.time(), snapshot.discs(system));
+  snapshot.write(out, system, mpi.rank() == 0);
   ++snapshots;
   out.close();
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/contact/bond_models.hpp"
+#include "core/sheets/element_forces.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
@@ -87,6 +88,7 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
       run.domain->remove_formwork();
     if (hooks.after_preparation) hooks.after_preparation(run);
     if (cohesive_pair(system.table)) run.domain->activate_cohesion();
+    core::start_pulls(system.sheets, system.time());  // every rank holds every sheet: the same on all
     run.dt_critical = run.domain->critical_time_step();
     system.params.dt = time_step(run.control, run.dt_critical, root, "(after preparation)");
     run.resolved = deck.resolved_toml();
@@ -115,6 +117,9 @@ void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, boo
     std::printf("; %lld bonds (%s model)", static_cast<long long>(s.bonds_created),
                 std::string(core::bond_model_name(cohesive_pair(s.table)->bond_holds)).c_str());
   std::printf("\n");
+  for (const core::SheetChain& c : s.sheets.chains)
+    std::printf("sheet '%s': %d nodes, %d elements, J = %.4g N/m, node mass scale %g\n", c.name.c_str(),
+                c.node_end - c.node_begin, c.element_end() - c.element_begin, c.stiffness, c.mass_scale);
 }
 
 std::string output_path(const RunOptions& options, const parallel::Communicator& mpi) {

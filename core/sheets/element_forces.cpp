@@ -50,7 +50,7 @@ void sum_node_forces(SheetStore& s, const Vec2& gravity) {
   }
 }
 
-void integrate_nodes(SheetStore& s, double alpha, double dt) {
+void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
   for (std::size_t q = 0; q < s.nodes(); ++q) {
     switch (s.motion[q]) {
       case NodeMotion::free: {
@@ -66,7 +66,7 @@ void integrate_nodes(SheetStore& s, double alpha, double dt) {
         s.reaction[q] = -s.force[q];
         break;
       case NodeMotion::driven:
-        s.v[q] = s.drive_velocity[q];
+        s.v[q] = time >= s.drive_start[q] ? s.drive_velocity[q] : Vec2(Vec2::Zero());
         s.reaction[q] = -s.force[q];
         break;
     }
@@ -74,9 +74,20 @@ void integrate_nodes(SheetStore& s, double alpha, double dt) {
   }
 }
 
+int start_pulls(SheetStore& s, double time) {
+  int armed = 0;
+  for (std::size_t q = 0; q < s.nodes(); ++q)
+    if (s.motion[q] == NodeMotion::fixed && s.drive_velocity[q] != Vec2::Zero()) {
+      s.motion[q] = NodeMotion::driven;
+      s.drive_start[q] += time;
+      ++armed;
+    }
+  return armed;
+}
+
 double pull_tension(const SheetStore& s, std::size_t q) {
   const double speed = s.drive_velocity[q].norm();
-  if (s.motion[q] != NodeMotion::driven || !(speed > 0.0)) return 0.0;
+  if (!(speed > 0.0)) return 0.0;
   return s.reaction[q].dot(s.drive_velocity[q]) / speed;
 }
 

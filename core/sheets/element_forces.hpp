@@ -17,15 +17,21 @@ void update_element_tensions(SheetStore& sheets);
 // element before first, then the element after: one fixed order per node).
 void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 
-// Leap-frog of the nodes with Cundall's local damping α (as the bodies,
-// leapfrog.hpp): free nodes move under their force; fixed nodes stay; driven nodes
-// move at their prescribed velocity. Fixed and driven nodes get reaction = −force,
-// the force that holds them to their motion (a driven node moves at constant
-// velocity: no inertial term).
-void integrate_nodes(SheetStore& sheets, double local_damping, double dt);
+// Leap-frog of the nodes from `time` to time + dt with Cundall's local damping α (as
+// the bodies, leapfrog.hpp): free nodes move under their force; fixed nodes stay;
+// driven nodes move at their prescribed velocity once time ≥ drive_start and stay
+// before. Fixed and driven nodes get reaction = −force, the force that holds them to
+// their motion (a driven node moves at constant velocity: no inertial term).
+void integrate_nodes(SheetStore& sheets, double local_damping, double dt, double time);
+
+// Arms the pulls at `time` (decks hold a pulled node fixed while the samples are
+// prepared, with its delay in drive_start): every fixed node with a drive velocity
+// becomes driven, starting at time + its delay. Returns how many were armed.
+int start_pulls(SheetStore& sheets, double time);
 
 // The pull-out tension at a driven node: its reaction along the drive direction
-// (positive when it pulls the sheet that way); 0 for a node not driven or at rest.
+// (positive when it pulls the sheet that way), also while it is held before its
+// start; 0 for a node without a drive velocity.
 double pull_tension(const SheetStore& sheets, std::size_t node);
 
 // Critical time step of the free nodes: min sqrt(m_q / K_q), K_q = J/l0_{q−1} +

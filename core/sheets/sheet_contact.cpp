@@ -30,7 +30,7 @@ SheetContactGeometry sheet_contact_geometry(const SheetStore& s, std::size_t e, 
   const auto last = static_cast<std::int32_t>(e) + 1 == chain.element_end();
   const double u = element_parameter(s, e, x);
   if (u < 0.0)
-    g.handled = first;
+    g.handled = first || element_parameter(s, e - 1, x) < 0.0;
   else if (u < 1.0 || (u == 1.0 && last))
     g.handled = true;
   else

@@ -7,7 +7,8 @@
 // when u ∈ [0, 1) (the chain's last element: [0, 1]); beyond its end (u ≥ 1) only
 // when the next element does not continue past the node (its u' < 0: the disc sits
 // in the wedge outside a convex bend, both elements reach it at the node); before its
-// start (u < 0) only when it is the chain's first element. On a straight chain every
+// start (u < 0) when it is the chain's first element or the previous element does not
+// reach the node either (its u'' < 0: a fold sharper than a right angle). On a straight chain every
 // position is handled by exactly one element and the distance is continuous across a
 // node: no bump. Inside a concave bend both legs handle the disc (two true contacts).
 //

@@ -58,6 +58,7 @@ std::size_t add_sheet(SheetStore& sheets, const std::vector<Vec2>& polyline, con
     sheets.mass.push_back(spec.mass_scale * spec.areal_mass * 0.5 * (before + after));
     sheets.motion.push_back(NodeMotion::free);
     sheets.drive_velocity.push_back(Vec2::Zero());
+    sheets.drive_start.push_back(0.0);
     sheets.contact_force.push_back(Vec2::Zero());
     sheets.force.push_back(Vec2::Zero());
     sheets.reaction.push_back(Vec2::Zero());

@@ -45,6 +45,7 @@ struct SheetStore {
   std::vector<double> mass;              // kg per metre width
   std::vector<NodeMotion> motion;
   std::vector<Vec2> drive_velocity;       // driven nodes: the prescribed velocity, m/s
+  std::vector<double> drive_start;        // driven nodes: held until this time, s (before start_pulls: the delay)
   std::vector<Vec2> contact_force;        // Σ ξ·(−f) of the grain contacts this step, N/m
   std::vector<Vec2> force;                // total this step: elements + contacts + m·g, N/m
   std::vector<Vec2> reaction;             // fixed and driven nodes: the force that holds them to their motion, N/m

@@ -223,7 +223,7 @@ void DemSystem::integrate_owned() {
   if (sheets.nodes() == 0) return;
   update_element_tensions(sheets);
   sum_node_forces(sheets, params.gravity);
-  integrate_nodes(sheets, params.local_damping, params.dt);
+  integrate_nodes(sheets, params.local_damping, params.dt, time_);
 }
 
 void DemSystem::place_ghost_discs() { place_discs(bodies, discs, {}, owned_discs(), discs.size()); }

@@ -7,6 +7,7 @@
 
 #include "core/bodies/lattice_fill.hpp"
 #include "core/contact/bond_models.hpp"
+#include "io/deck/sheet_deck.hpp"
 
 namespace geospar::io {
 
@@ -20,7 +21,7 @@ void read_materials(const DeckTable& root, core::DemSystem& s) {
   if (materials.empty()) throw root.error("materials", "missing required key (at least one [[materials]] table)");
   for (const DeckTable& m : materials) {
     const std::string name = m.string("name", "the material's name, used by [[contacts]], [[walls]] and [[lattice]]");
-    const bool wall = m.boolean_or("wall", false, "true for a wall material (no density)");
+    const bool wall = m.boolean_or("wall", false, "true for a material without density (walls and sheets)");
     const double density = wall ? 0.0 : m.real("density", Range::positive(), "the solid density in kg/m³");
     if (s.table.find(name) >= 0) throw m.error("name", "material '" + name + "' is defined twice");
     s.table.add_material(name, density);
@@ -195,6 +196,7 @@ void read_system(const DeckTable& root, core::DemSystem& s, std::vector<SampleSp
   read_contacts(root, s);
   std::int64_t next_gid = 1;  // walls first, then bodies: one gid space
   read_walls(root, s, next_gid);
+  read_sheets(root, s);
   samples = read_samples(root, s, next_gid);
   read_lattices(root, s, next_gid);
   place_samples(root, samples, s, next_gid);

@@ -4,6 +4,7 @@
 //   [[materials]]   name, density (discs) or wall = true
 //   [[contacts]]    pair = [a, b], kn, ks, friction, viscous damping (no mixing rule)
 //   [[walls]]       line or segment, material, motion fixed | kinematic | servo
+//   [[sheets]]      geosynthetic sheets along polylines (sheet_deck.hpp)
 //   [[lattice]]     rectangles filled with single-disc bodies
 //   [[sample]]      soil samples of two-disc clusters in polygons (sample_deck.hpp)
 //   [cohesion]      the bond model of local cohesion (strength | mohr-coulomb)

@@ -16,15 +16,27 @@ class SystemSnapshot {
   // radius, material, force and torque of its body, coordination (touching contacts),
   // and its contacts whose bond is intact and broken (a broken one while it still touches).
   const SnapshotTable& discs(const core::DemSystem& system);
+  // Rows of the sheet nodes (gid, chain, position, velocity, contact force, reaction)
+  // and elements (gid, chain, midpoint position, tension, strain). Every rank holds
+  // every sheet: only the `writer` rank gives rows, the others none.
+  const SnapshotTable& sheet_nodes(const core::DemSystem& system, bool writer);
+  const SnapshotTable& sheet_elements(const core::DemSystem& system, bool writer);
+
+  // Collective: the discs' snapshot, and the sheets' when the system has sheets.
+  void write(OutputFile& out, const core::DemSystem& system, bool sheet_writer);
 
  private:
   SnapshotTable table_;
+  std::vector<std::int64_t> node_gid_, node_chain_, element_gid_, element_chain_;
+  std::vector<double> node_position_, node_velocity_, node_force_, node_reaction_, element_position_, tension_, strain_;
   std::vector<std::int64_t> gid_, body_gid_, material_, contacts_, bonds_intact_, bonds_broken_;
   std::vector<double> position_, velocity_, radius_, force_, torque_;
 };
 
 // Time-series columns of a system: names, units, and one row of values from the
-// global diagnostics (walls are the same on every rank).
+// global diagnostics (walls and sheets are the same on every rank). Per sheet: the
+// pull tension at its pulled node (0 without one), that node's position (the first
+// node's without one) and the largest element tension.
 std::vector<std::string> series_names(const core::DemSystem& system);
 std::vector<std::string> series_units(const core::DemSystem& system);
 void series_row(const core::DemSystem& system, const core::Diagnostics& global, std::vector<double>& row);

@@ -22,12 +22,14 @@ geospar_add_driver_test(test_calibrate)
 
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;
-# clusters deposited in layers whose bonds break as the column slumps.
+# clusters deposited in layers whose bonds break as the column slumps; discs falling
+# on a pulled sheet that crosses every rank boundary.
 add_test(NAME decomposition_invariance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decomposition_invariance.sh $<TARGET_FILE:geospar>
                  ${CMAKE_CURRENT_BINARY_DIR}/invariance
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/deposition-servo.toml
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/growth-trench.toml
-                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/cohesive-collapse.toml)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/cohesive-collapse.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks/sheet-trampoline.toml)
 set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -91,7 +91,7 @@ TEST_CASE("a free stretched chain keeps its momentum", "[sheets]") {
   for (int step = 0; step < 20000; ++step) {
     core::update_element_tensions(s);
     core::sum_node_forces(s, Vec2::Zero());
-    core::integrate_nodes(s, 0.0, dt);
+    core::integrate_nodes(s, 0.0, dt, 0.0);
   }
   CHECK((momentum() - p0).norm() < 1e-12 * p0.norm() + 1e-14);
   double largest = 0.0;
@@ -123,7 +123,7 @@ TEST_CASE("a chain hanging between two fixed points settles to the catenary", "[
   for (int step = 0; step < 400000; ++step) {
     core::update_element_tensions(s);
     core::sum_node_forces(s, Vec2(0.0, -g));
-    core::integrate_nodes(s, 0.3, dt);
+    core::integrate_nodes(s, 0.3, dt, 0.0);
   }
   double speed = 0.0;
   for (std::size_t q = 0; q < s.nodes(); ++q) {

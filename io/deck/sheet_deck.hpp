@@ -1,0 +1,29 @@
+// The [[sheets]] deck section: geosynthetic sheets laid along polylines (DESIGN §2.6).
+//   [[sheets]]
+//   name = "geotextile"            (default "sheet<k>")
+//   material = "sheet"             a material with wall = true (no density); the
+//                                  grain–sheet law, with the interface friction δ, is
+//                                  the [[contacts]] entry of (grain material, sheet material)
+//   points = [[x0, y0], [x1, y1], …]
+//   element_length = 0.02          m, the largest element length
+//   stiffness_kN_m = 500.0         J, tension per unit width per unit strain (or `stiffness` in N/m)
+//   areal_mass = 0.5               kg/m²
+//   thickness = 0.002              m (default 0): grains touch at half of it from the line
+//   mass_scale = 1.0               ≥ 1: node masses × this (dynamic relaxation; logged)
+//   fixed_nodes = [0, -1]          node indices along the chain held fixed (negative: from the end)
+//   [sheets.pull]                  optional: the pulled head
+//   node = 0                       its index along the chain (negative: from the end)
+//   velocity = [-0.001, 0.0]       m/s; the node is held fixed until the samples are prepared
+//   start_after = 0.0              s: and for this long after (consolidation under a load)
+// Node gids start at 0 in deck order, one gid space for every sheet.
+#pragma once
+
+#include "core/system/dem_system.hpp"
+#include "io/deck/deck_reader.hpp"
+
+namespace geospar::io {
+
+// Adds every [[sheets]] entry to system.sheets. Throws DeckError naming file, line and key.
+void read_sheets(const DeckTable& root, core::DemSystem& system);
+
+}  // namespace geospar::io

@@ -1,0 +1,138 @@
+// Grains on sheets (DESIGN §2.6): the contact force of a disc on an element is split
+// (1 − s)·f, s·f onto its nodes with −f on the disc; a disc sliding along a straight
+// chain keeps exactly one contact and a constant normal force across the nodes; a
+// disc thrown hard at a sheet of zero thickness bounces back instead of passing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/sheets/element_forces.hpp"
+#include "tests/core/system_fixture.hpp"
+
+using namespace geospar;
+using test::Vec2;
+
+namespace {
+
+struct Bench {
+  core::DemSystem s;
+  int grain = 0, sheet = 0;
+};
+
+// One grain material (ρ = 2650) and one sheet material with the grain–sheet law `law`.
+void add_sheet_materials(Bench& b, const core::ContactParams& law) {
+  b.grain = b.s.table.add_material("grain", 2650.0);
+  b.sheet = b.s.table.add_material("sheet", 0.0);
+  b.s.table.set_pair(b.grain, b.grain, law);
+  b.s.table.set_pair(b.grain, b.sheet, law);
+}
+
+// A sheet of fixed nodes along the polyline.
+void add_fixed_sheet(Bench& b, const std::vector<Vec2>& polyline, double element_length, double thickness) {
+  core::SheetSpec spec;
+  spec.name = "sheet";
+  spec.material = b.sheet;
+  spec.stiffness = 1.0e6;
+  spec.areal_mass = 0.5;
+  spec.thickness = thickness;
+  spec.element_length = element_length;
+  core::add_sheet(b.s.sheets, polyline, spec, 0, 0);
+  for (auto& m : b.s.sheets.motion) m = core::NodeMotion::fixed;
+}
+
+int touching_pairs(const core::DemSystem& s) {
+  int n = 0;
+  for (const std::uint8_t t : s.sheet_pairs().touching) n += t;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a disc pressed on an element loads its nodes with (1 − s)·f and s·f", "[sheets][contact]") {
+  for (const double at : {0.0, 0.2, 0.5, 0.9}) {
+    Bench b;
+    const double kn = 2.0e6;
+    add_sheet_materials(b, core::ContactParams{kn, 0.5 * kn, 0.5, 0.0, 0.0});
+    const double h = 0.001, r = 0.01, overlap = 1.0e-4;
+    add_fixed_sheet(b, {Vec2(0.0, 0.0), Vec2(1.0, 0.0)}, 1.0, 2.0 * h);
+    test::add_disc(b.s, 1, Vec2(at, r + h - overlap), r, b.grain);
+    b.s.params.gravity = Vec2::Zero();
+    b.s.params.skin = 0.2 * r;
+    b.s.params.dt = 1e-6;
+    b.s.prepare();
+    INFO("s = " << at);
+    REQUIRE(touching_pairs(b.s) == 1);
+    const Vec2 f = b.s.sheet_pairs().force[0];
+    CHECK(f.x() == Approx(0.0).margin(1e-12));
+    CHECK(f.y() == Approx(kn * overlap).epsilon(1e-9));
+    CHECK(b.s.sheet_pairs().torque[0] == Approx(0.0).margin(1e-15));
+    CHECK(b.s.sheets.contact_force[0].y() == Approx(-(1.0 - at) * f.y()).epsilon(1e-12).margin(1e-15));
+    CHECK(b.s.sheets.contact_force[1].y() == Approx(-at * f.y()).epsilon(1e-12).margin(1e-15));
+    CHECK((b.s.sheets.contact_force[0] + b.s.sheets.contact_force[1] + f).norm() < 1e-12 * f.norm());
+  }
+}
+
+TEST_CASE("a disc sliding along a straight sheet keeps one contact and a steady normal force", "[sheets][contact]") {
+  Bench b;
+  const double kn = 1.0e6;
+  add_sheet_materials(b, core::ContactParams{kn, 0.5 * kn, 0.0, 0.0, 0.0});  // frictionless
+  const double r = 0.02, h = 0.0005, g = 9.81;
+  add_fixed_sheet(b, {Vec2(0.0, 0.0), Vec2(0.9, 0.0)}, 0.1, 2.0 * h);  // 10 nodes
+  REQUIRE(b.s.sheets.nodes() == 10);
+  const double mass = 2650.0 * std::numbers::pi * r * r;
+  const double weight = mass * g;
+  test::add_disc(b.s, 1, Vec2(0.05, r + h - weight / kn), r, b.grain, Vec2(0.5, 0.0));
+  b.s.params.gravity = Vec2(0.0, -g);
+  b.s.params.skin = 0.2 * r;
+  b.s.params.dt = 0.05 * std::sqrt(mass / kn);
+  b.s.prepare();
+  const std::size_t k = test::body_index(b.s, 1);
+  double largest_deviation = 0.0;
+  int steps = 0, nodes_crossed = 0;
+  double x_before = b.s.bodies.x[k].x();
+  while (b.s.bodies.x[k].x() < 0.85) {
+    b.s.step();
+    ++steps;
+    REQUIRE(touching_pairs(b.s) == 1);
+    const auto& pairs = b.s.sheet_pairs();
+    for (std::size_t p = 0; p < pairs.size(); ++p)
+      if (pairs.touching[p]) largest_deviation = std::max(largest_deviation, std::abs(pairs.force[p].y() / weight - 1.0));
+    const double x = b.s.bodies.x[k].x();
+    nodes_crossed += std::floor(x / 0.1) != std::floor(x_before / 0.1);
+    x_before = x;
+  }
+  INFO(steps << " steps, largest normal-force deviation " << largest_deviation);
+  CHECK(nodes_crossed == 8);
+  CHECK(largest_deviation < 0.01);
+  CHECK(b.s.bodies.v[k].x() == Approx(0.5).epsilon(1e-9));  // frictionless: no drag at the joints
+}
+
+TEST_CASE("a disc thrown at a sheet of zero thickness does not pass through it", "[sheets][contact]") {
+  for (const double x0 : {0.03, 0.0}) {  // inside an element, and exactly at a node
+    Bench b;
+    const double kn = 1.0e6;
+    add_sheet_materials(b, core::ContactParams{kn, 0.5 * kn, 0.0, 0.0, 0.0});
+    const double r = 0.01;
+    add_fixed_sheet(b, {Vec2(-0.5, 0.0), Vec2(0.5, 0.0)}, 0.1, 0.0);
+    const double mass = 2650.0 * std::numbers::pi * r * r;
+    // The peak overlap of an elastic impact is v0·sqrt(m/kn): 1.5·r, so the centre
+    // crosses the sheet's line by half a radius before the contact throws it back.
+    const double v0 = 1.5 * r / std::sqrt(mass / kn);
+    test::add_disc(b.s, 1, Vec2(x0, 2.0 * r), r, b.grain, Vec2(0.0, -v0));
+    b.s.params.gravity = Vec2::Zero();
+    b.s.params.skin = 0.5 * r;
+    b.s.params.dt = 0.02 * std::sqrt(mass / kn);
+    b.s.prepare();
+    const std::size_t k = test::body_index(b.s, 1);
+    double lowest = 1.0;
+    for (int step = 0; step < 400; ++step) {
+      b.s.step();
+      lowest = std::min(lowest, b.s.bodies.x[k].y());
+    }
+    INFO("x0 = " << x0 << ": lowest centre " << lowest << " m");
+    CHECK(lowest < 0.0);  // the centre did cross the line…
+    CHECK(b.s.bodies.x[k].y() > 2.0 * r);  // …and the disc went back up
+    CHECK(b.s.bodies.v[k].y() == Approx(v0).epsilon(1e-3));  // elastic rebound
+  }
+}
