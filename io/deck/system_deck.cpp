@@ -200,8 +200,9 @@ void read_system(const DeckTable& root, core::DemSystem& s, std::vector<SampleSp
   samples = read_samples(root, s, next_gid);
   read_lattices(root, s, next_gid);
   place_samples(root, samples, s, next_gid);
-  if (s.bodies.size() == 0)
-    throw root.error("lattice", "the deck creates no discs (add a [[lattice]] or a [[sample]] table)");
+  if (s.bodies.size() == 0 && s.sheets.chains.empty())
+    throw root.error("lattice",
+                     "the deck creates no discs and no sheets (add a [[lattice]], [[sample]] or [[sheets]] table)");
   try {
     s.table.check_complete();
   } catch (const std::invalid_argument& e) {

@@ -223,7 +223,7 @@ double ParallelSystem::top_of_bodies(std::int64_t gid_first, std::int64_t gid_la
 }
 
 double ParallelSystem::critical_time_step() const {
-  double dt = system_.owned_bodies > 0 ? system_.critical_time_step() : std::numeric_limits<double>::infinity();
+  double dt = system_.critical_time_step();  // +∞ on a rank with no body and no free sheet node
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, comm_));
   return dt;
 }
