@@ -532,6 +532,11 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
       snapshot.columns.push_back({column.name, column.components, false});
     }
     for (const IntColumn& column : table.integer) snapshot.columns.push_back({column.name, 1, true});
+    snapshot.segments = table.segments;
+    if (!table.segments.empty() && !table.cell_entity.empty()) {
+      snapshot.cell_group = "/snapshots/" + table.cell_entity + "/" + index_name;
+      snapshot.cell_columns = table.cell_columns;
+    }
     m.xdmf.add(snapshot);
     m.write_xdmf();
   }

@@ -38,13 +38,21 @@ struct IntColumn {
   std::span<const std::int64_t> values;
 };
 
-// One snapshot of one kind of entity ("discs", later "nodes"): this rank's rows.
+// One snapshot of one kind of entity ("discs", "sheet_nodes", ...): this rank's rows.
 // The column named `position_column` (2 components) is the XDMF geometry.
+// Segments (XDMF only, given on rank 0): pairs of global row indices; when there are
+// any the XDMF grid is a set of 2-node polylines instead of points, and `cell_entity`
+// names the entity whose snapshot of the same index holds one row per segment, its
+// 1-component real columns `cell_columns` shown as cell data (a sheet's nodes as
+// lines, coloured by the tension of its elements).
 struct SnapshotTable {
   std::string entity = "discs";
   std::vector<RealColumn> real;
   std::vector<IntColumn> integer;
   std::string position_column = "position";
+  std::vector<std::int64_t> segments;  // 2 per segment
+  std::string cell_entity;
+  std::vector<std::string> cell_columns;
 };
 
 // Every call marked collective is made by every rank of `comm`, in the same order; `comm`

@@ -47,6 +47,9 @@ const SnapshotTable& SystemSnapshot::discs(const core::DemSystem& s) {
   }
   table_.entity = "discs";
   table_.position_column = "position";
+  table_.segments.clear();
+  table_.cell_entity.clear();
+  table_.cell_columns.clear();
   table_.real = {{"position", position_, 2, "m"},
                  {"velocity", velocity_, 2, "m/s"},
                  {"radius", radius_, 1, "m"},
@@ -102,6 +105,17 @@ const SnapshotTable& SystemSnapshot::sheet_nodes(const core::DemSystem& s, bool 
                  {"contact_force", node_force_, 2, "N/m"},
                  {"reaction", node_reaction_, 2, "N/m"}};
   table_.integer = {{"gid", node_gid_}, {"chain", node_chain_}};
+  // XDMF: the elements as segments between node rows (the writer's rows are in node
+  // order), coloured by the element snapshot written next with the same index.
+  segments_.clear();
+  if (writer)
+    for (std::size_t e = 0; e < sh.elements(); ++e) {
+      segments_.push_back(sh.element_node[e]);
+      segments_.push_back(sh.element_node[e] + 1);
+    }
+  table_.segments = segments_;
+  table_.cell_entity = "sheet_elements";
+  table_.cell_columns = {"tension", "strain"};
   return table_;
 }
 
@@ -125,6 +139,9 @@ const SnapshotTable& SystemSnapshot::sheet_elements(const core::DemSystem& s, bo
   table_.position_column = "position";
   table_.real = {{"position", element_position_, 2, "m"}, {"tension", tension_, 1, "N/m"}, {"strain", strain_, 1, "1"}};
   table_.integer = {{"gid", element_gid_}, {"chain", element_chain_}};
+  table_.segments.clear();
+  table_.cell_entity.clear();
+  table_.cell_columns.clear();
   return table_;
 }
 

@@ -16,7 +16,8 @@ class SystemSnapshot {
   // radius, material, force and torque of its body, coordination (touching contacts),
   // and its contacts whose bond is intact and broken (a broken one while it still touches).
   const SnapshotTable& discs(const core::DemSystem& system);
-  // Rows of the sheet nodes (gid, chain, position, velocity, contact force, reaction)
+  // Rows of the sheet nodes (gid, chain, position, velocity, contact force, reaction;
+  // in the XDMF the elements as lines between them, with their tension and strain)
   // and elements (gid, chain, midpoint position, tension, strain). Every rank holds
   // every sheet: only the `writer` rank gives rows, the others none.
   const SnapshotTable& sheet_nodes(const core::DemSystem& system, bool writer);
@@ -27,7 +28,7 @@ class SystemSnapshot {
 
  private:
   SnapshotTable table_;
-  std::vector<std::int64_t> node_gid_, node_chain_, element_gid_, element_chain_;
+  std::vector<std::int64_t> node_gid_, node_chain_, element_gid_, element_chain_, segments_;
   std::vector<double> node_position_, node_velocity_, node_force_, node_reaction_, element_position_, tension_, strain_;
   std::vector<std::int64_t> gid_, body_gid_, material_, contacts_, bonds_intact_, bonds_broken_;
   std::vector<double> position_, velocity_, radius_, force_, torque_;

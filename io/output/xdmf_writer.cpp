@@ -77,8 +77,19 @@ void XdmfWriter::add(const XdmfSnapshot& s) {
   grid += ind + "<Grid Name=\"" + xml_escape(s.entity + "_" + index) + "\" GridType=\"Uniform\">\n";
   grid += ind + "  <Time Value=\"" + format_double(s.time) + "\"/>\n";
   grid += ind + "  <Information Name=\"step\" Value=\"" + std::to_string(s.step) + "\"/>\n";
-  grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(s.rows) +
-          "\" NodesPerElement=\"1\"/>\n";
+  if (s.segments.empty()) {
+    grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(s.rows) +
+            "\" NodesPerElement=\"1\"/>\n";
+  } else {
+    const std::string count = std::to_string(s.segments.size() / 2);
+    grid += ind + "  <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + count + "\" NodesPerElement=\"2\">\n";
+    grid += ind + "    <DataItem Dimensions=\"" + count + " 2\" " + number_type(true) + " Format=\"XML\">";
+    for (std::size_t k = 0; k < s.segments.size(); ++k) {
+      if (k > 0) grid += ' ';
+      grid += std::to_string(s.segments[k]);
+    }
+    grid += "</DataItem>\n" + ind + "  </Topology>\n";
+  }
   grid += ind + "  <Geometry GeometryType=\"XY\">\n";
   grid += hdf_item(h5_name_, base + s.position_column, s.rows, XdmfColumn{s.position_column, 2, false}, ind + "    ");
   grid += ind + "  </Geometry>\n";
@@ -87,6 +98,12 @@ void XdmfWriter::add(const XdmfSnapshot& s) {
     grid += ind + "  <Attribute Name=\"" + xml_escape(column.name) + "\" AttributeType=\"" +
             attribute_type(column.components) + "\" Center=\"Node\">\n";
     grid += hdf_item(h5_name_, base + column.name, s.rows, column, ind + "    ");
+    grid += ind + "  </Attribute>\n";
+  }
+  for (const std::string& name : s.cell_columns) {
+    grid += ind + "  <Attribute Name=\"" + xml_escape(name) + "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+    grid += hdf_item(h5_name_, s.cell_group + "/" + name, static_cast<std::int64_t>(s.segments.size() / 2),
+                     XdmfColumn{name, 1, false}, ind + "    ");
     grid += ind + "  </Attribute>\n";
   }
   grid += ind + "</Grid>\n";

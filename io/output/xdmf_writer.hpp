@@ -24,6 +24,11 @@ struct XdmfSnapshot {
   std::int64_t rows = 0;        // total rows over all ranks
   std::string position_column;  // the (rows, 2) column used as geometry
   std::vector<XdmfColumn> columns;
+  // Polyline topology: 2 row indices per segment (empty: Polyvertex), with cell data
+  // from `cell_group`'s 1-component real datasets `cell_columns` (one row per segment).
+  std::vector<std::int64_t> segments;
+  std::string cell_group;
+  std::vector<std::string> cell_columns;
 };
 
 // Keeps the rendered <Grid> of every snapshot added so far (one temporal collection per
@@ -33,6 +38,8 @@ struct XdmfSnapshot {
 //   - Topology Polyvertex, one element per row, implicit connectivity 0..rows-1 (no extra
 //     dataset). The XDMF Reader builds one vertex cell per row; the Xdmf3 readers load the
 //     points and arrays without cells (show them with the Point Gaussian representation).
+//   - With segments: Topology Polyline, 2 nodes per element, the connectivity inline
+//     (XML DataItem) as it is small; cell attributes from another group's datasets.
 //   - Geometry "XY" from the position column; the readers add z = 0.
 //   - a 1-component column is a Scalar attribute; a 2-component column is a "Vector"
 //     attribute on the (rows, 2) dataset as it is: the XDMF Reader turns it into a

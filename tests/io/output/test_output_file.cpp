@@ -458,3 +458,42 @@ TEST_CASE("OutputFile rejects a bad snapshot table on every rank", "[io][mpi]") 
   CHECK(!std::filesystem::exists(out.csv_path()));  // no time series defined, no CSV
   remove_outputs(out);
 }
+
+TEST_CASE("a snapshot with segments is an XDMF polyline with cell data of another entity", "[io][mpi]") {
+  // Three nodes in a row written by rank 0 (the others give no rows), two segments.
+  const bool writer = comm_rank() == 0;
+  const std::vector<double> position =
+      writer ? std::vector<double>{0.0, 0.0, 1.0, 0.0, 2.0, 0.5} : std::vector<double>{};
+  const std::vector<std::int64_t> gid = writer ? std::vector<std::int64_t>{7, 8, 9} : std::vector<std::int64_t>{};
+  const std::vector<double> midpoints = writer ? std::vector<double>{0.5, 0.0, 1.5, 0.25} : std::vector<double>{};
+  const std::vector<double> tension = writer ? std::vector<double>{10.0, 20.0} : std::vector<double>{};
+  const std::vector<std::int64_t> element_gid = writer ? std::vector<std::int64_t>{7, 8} : std::vector<std::int64_t>{};
+  OutputFile out(MPI_COMM_WORLD, test_path("polyline"), RunMetadata{});
+  SnapshotTable nodes;
+  nodes.entity = "sheet_nodes";
+  nodes.real = {{"position", position, 2, "m"}};
+  nodes.integer = {{"gid", gid}};
+  if (writer) nodes.segments = {0, 1, 1, 2};
+  nodes.cell_entity = "sheet_elements";
+  nodes.cell_columns = {"tension"};
+  out.write_snapshot(3, 0.25, nodes);
+  SnapshotTable elements;
+  elements.entity = "sheet_elements";
+  elements.real = {{"position", midpoints, 2, "m"}, {"tension", tension, 1, "N/m"}};
+  elements.integer = {{"gid", element_gid}};
+  out.write_snapshot(3, 0.25, elements);
+  out.close();
+  if (comm_rank() == 0) {
+    const std::string xdmf = read_text(out.xdmf_path());
+    const std::string grid = grid_text(xdmf, "sheet_nodes_000000");
+    REQUIRE(!grid.empty());
+    CHECK(grid.find(R"(TopologyType="Polyline" NumberOfElements="2" NodesPerElement="2")") != std::string::npos);
+    CHECK(grid.find(R"(Format="XML">0 1 1 2</DataItem>)") != std::string::npos);
+    CHECK(grid.find(R"(<Attribute Name="tension" AttributeType="Scalar" Center="Cell">)") != std::string::npos);
+    const std::string h5_name = std::filesystem::path(out.path()).filename().string();
+    CHECK(grid.find(h5_name + ":/snapshots/sheet_elements/000000/tension") != std::string::npos);
+    CHECK(grid_text(xdmf, "sheet_elements_000000").find("Polyvertex") != std::string::npos);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (comm_rank() == 0) remove_outputs(out);
+}
