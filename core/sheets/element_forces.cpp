@@ -33,21 +33,15 @@ void update_element_tensions(SheetStore& s) {
 }
 
 void sum_node_forces(SheetStore& s, const Vec2& gravity) {
-  for (const SheetChain& c : s.chains) {
-    for (std::int32_t n = c.node_begin; n < c.node_end; ++n) {
-      const auto q = static_cast<std::size_t>(n);
-      Vec2 f = Vec2::Zero();
-      if (n > c.node_begin) {
-        const auto before = static_cast<std::size_t>(c.element_begin + (n - 1 - c.node_begin));
-        f -= s.tension[before] * element_direction(s, before);
-      }
-      if (n + 1 < c.node_end) {
-        const auto after = static_cast<std::size_t>(c.element_begin + (n - c.node_begin));
-        f += s.tension[after] * element_direction(s, after);
-      }
-      s.force[q] = f + s.contact_force[q] + s.mass[q] * gravity;
-    }
+  // Elements in index order: a node gets the element before it, then the one after.
+  std::fill(s.force.begin(), s.force.end(), Vec2::Zero());
+  for (std::size_t e = 0; e < s.elements(); ++e) {
+    const auto q = static_cast<std::size_t>(s.element_node[e]);
+    const Vec2 pull = s.tension[e] * element_direction(s, e);
+    s.force[q] += pull;
+    s.force[q + 1] -= pull;
   }
+  for (std::size_t q = 0; q < s.nodes(); ++q) s.force[q] = s.force[q] + s.contact_force[q] + s.mass[q] * gravity;
 }
 
 void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {

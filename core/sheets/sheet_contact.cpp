@@ -44,10 +44,10 @@ SheetContactGeometry sheet_contact_geometry(const SheetStore& s, std::size_t e, 
   const double h = chain.half_thickness;
   g.s = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
   const Vec2 n_left = l > 0.0 ? Vec2(left_normal(d) / l) : Vec2(Vec2::UnitY());
-  g.distance = n_left.dot(x - p0);
+  const double distance = n_left.dot(x - p0);  // signed, left positive
   if (u >= 0.0 && u <= 1.0) {
     g.normal = static_cast<double>(side) * n_left;
-    g.overlap = r + h - static_cast<double>(side) * g.distance;
+    g.overlap = r + h - static_cast<double>(side) * distance;
     return g;
   }
   const Vec2 node = u < 0.0 ? p0 : p1;

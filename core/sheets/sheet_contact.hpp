@@ -30,7 +30,6 @@ struct SheetContactGeometry {
   Vec2 normal = Vec2::UnitY();  // unit, from the sheet to the disc
   double overlap = 0.0;         // > 0 when touching
   double s = 0.0;               // contact point parameter on the element, [0, 1]
-  double distance = 0.0;        // signed distance of the centre from the element's line (left positive)
 };
 
 // Raw parameter u of point x on element e.

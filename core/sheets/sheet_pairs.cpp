@@ -25,7 +25,6 @@ void clear_pair(SheetPairs& pairs, std::size_t p) {
   pairs.force[p] = Vec2::Zero();
   pairs.torque[p] = 0.0;
   pairs.kn[p] = 0.0;
-  pairs.s[p] = 0.0;
 }
 
 // Elements e and f are neighbours in one chain.
@@ -84,7 +83,6 @@ void SheetPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, co
   pairs.force.assign(n, Vec2::Zero());
   pairs.torque.assign(n, 0.0);
   pairs.kn.assign(n, 0.0);
-  pairs.s.assign(n, 0.0);
   pairs.geometry.resize(n);
   pairs.begin.assign(discs.size() + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
@@ -161,7 +159,6 @@ void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, 
       pairs.force[p] = f.force;
       pairs.torque[p] = cross(arm, f.force);
       pairs.kn[p] = params.kn;
-      pairs.s[p] = g.s;
       ExactSum* n0 = &node_sums[3 * q];
       ExactSum* n1 = &node_sums[3 * (q + 1)];
       n0[0].add(-xi0 * f.force.x());
@@ -171,13 +168,6 @@ void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, 
       n1[1].add(-xi1 * f.force.y());
       n1[2].add(xi1 * params.kn);
     }
-  }
-}
-
-void set_node_contact_forces(SheetStore& sheets, const std::vector<ExactSum>& node_sums) {
-  for (std::size_t q = 0; q < sheets.nodes(); ++q) {
-    sheets.contact_force[q] = Vec2(node_sums[3 * q].value(), node_sums[3 * q + 1].value());
-    sheets.contact_stiffness[q] = node_sums[3 * q + 2].value();
   }
 }
 

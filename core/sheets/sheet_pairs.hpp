@@ -41,7 +41,6 @@ struct SheetPairs {
   std::vector<Vec2> force;                     // on the disc, N/m
   std::vector<double> torque;                  // on the disc's body about its centroid, N·m/m
   std::vector<double> kn;                      // normal stiffness when touching, else 0
-  std::vector<double> s;                       // contact point parameter on the element when touching
   std::vector<SheetContactGeometry> geometry;  // scratch of the step
   std::vector<std::int32_t> begin;             // CSR over discs into the arrays above
 
@@ -85,12 +84,9 @@ class SheetPairBuilder {
 
 // Evaluates every pair (joint rule, side, hand-over, linear law) and adds each
 // touching pair's node shares into node_sums (3 per node: fx, fy, Σ ξ·kn), which the
-// caller clears first and turns into SheetStore::contact_force.
+// caller clears first and turns into SheetStore::contact_force (DemSystem::set_sheet_sums).
 void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, const SheetStore& sheets,
                                const ContactTable& table, double dt, SheetPairs& pairs,
                                std::vector<ExactSum>& node_sums);
-
-// contact_force and contact_stiffness of every node from the sums.
-void set_node_contact_forces(SheetStore& sheets, const std::vector<ExactSum>& node_sums);
 
 }  // namespace geospar::core

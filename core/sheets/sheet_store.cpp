@@ -44,7 +44,6 @@ std::size_t add_sheet(SheetStore& sheets, const std::vector<Vec2>& polyline, con
   chain.material = spec.material;
   chain.stiffness = spec.stiffness;
   chain.half_thickness = 0.5 * spec.thickness;
-  chain.areal_mass = spec.areal_mass;
   chain.mass_scale = spec.mass_scale;
   const auto index = static_cast<std::int32_t>(sheets.chains.size());
 
@@ -73,12 +72,6 @@ std::size_t add_sheet(SheetStore& sheets, const std::vector<Vec2>& polyline, con
   }
   sheets.chains.push_back(chain);
   return static_cast<std::size_t>(index);
-}
-
-std::int64_t find_node(const SheetStore& sheets, std::int64_t gid) {
-  for (std::size_t q = 0; q < sheets.nodes(); ++q)
-    if (sheets.node_gid[q] == gid) return static_cast<std::int64_t>(q);
-  return -1;
 }
 
 }  // namespace geospar::core

@@ -31,7 +31,6 @@ struct SheetChain {
   int material = 0;                           // row of the contact table
   double stiffness = 0.0;                     // J, N/m (tension per unit width per unit strain)
   double half_thickness = 0.0;                // t/2, m: grains touch the sheet at this distance from its line
-  double areal_mass = 0.0;                    // ρ_A, kg/m²
   double mass_scale = 1.0;                    // s ≥ 1 applied to every node mass
   std::int32_t element_end() const { return element_begin + (node_end - node_begin) - 1; }
 };
@@ -84,8 +83,5 @@ struct SheetSpec {
 // Throws std::invalid_argument for a bad spec or a degenerate polyline.
 std::size_t add_sheet(SheetStore& sheets, const std::vector<Vec2>& polyline, const SheetSpec& spec,
                       std::int64_t chain_gid, std::int64_t first_node_gid);
-
-// The index of the node with `gid`, or −1.
-std::int64_t find_node(const SheetStore& sheets, std::int64_t gid);
 
 }  // namespace geospar::core

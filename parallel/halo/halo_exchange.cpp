@@ -33,22 +33,42 @@ T take(const char*& cursor) {
   return value;
 }
 
-// A contact history travels as its key, its shear force and its bond state.
+// A contact's state on the wire: its shear force and its bond state.
+void put_contact(std::vector<char>& buffer, const core::ContactHistory& h) {
+  put(buffer, h.shear.x());
+  put(buffer, h.shear.y());
+  put(buffer, static_cast<std::uint8_t>(h.bond));
+}
+
+core::ContactHistory take_contact(const char*& cursor) {
+  core::ContactHistory h;
+  const double sx = take<double>(cursor);
+  const double sy = take<double>(cursor);
+  h.shear = core::Vec2(sx, sy);
+  h.bond = static_cast<core::BondState>(take<std::uint8_t>(cursor));
+  return h;
+}
+
+// A disc contact history travels as its key and its state.
 void put_history(std::vector<char>& buffer, const core::KeyedHistory& h) {
   put(buffer, h.first);
   put(buffer, h.second);
-  put(buffer, h.history.shear.x());
-  put(buffer, h.history.shear.y());
-  put(buffer, static_cast<std::uint8_t>(h.history.bond));
+  put_contact(buffer, h.history);
 }
 
-// A disc–sheet pair travels with its disc: key, shear, bond, side, touching.
+core::KeyedHistory take_history(const char*& cursor) {
+  core::KeyedHistory h;
+  h.first = take<std::int64_t>(cursor);
+  h.second = take<std::int64_t>(cursor);
+  h.history = take_contact(cursor);
+  return h;
+}
+
+// A disc–sheet pair travels with its disc: key, state, side, touching.
 void put_sheet_history(std::vector<char>& buffer, const core::KeyedSheetHistory& h) {
   put(buffer, h.disc_gid);
   put(buffer, h.element_gid);
-  put(buffer, h.history.shear.x());
-  put(buffer, h.history.shear.y());
-  put(buffer, static_cast<std::uint8_t>(h.history.bond));
+  put_contact(buffer, h.history);
   put(buffer, h.side);
   put(buffer, h.touching);
 }
@@ -57,22 +77,9 @@ core::KeyedSheetHistory take_sheet_history(const char*& cursor) {
   core::KeyedSheetHistory h;
   h.disc_gid = take<std::int64_t>(cursor);
   h.element_gid = take<std::int64_t>(cursor);
-  const double sx = take<double>(cursor), sy = take<double>(cursor);
-  h.history.shear = core::Vec2(sx, sy);
-  h.history.bond = static_cast<core::BondState>(take<std::uint8_t>(cursor));
+  h.history = take_contact(cursor);
   h.side = take<std::int8_t>(cursor);
   h.touching = take<std::uint8_t>(cursor);
-  return h;
-}
-
-core::KeyedHistory take_history(const char*& cursor) {
-  core::KeyedHistory h;
-  h.first = take<std::int64_t>(cursor);
-  h.second = take<std::int64_t>(cursor);
-  const double sx = take<double>(cursor);
-  const double sy = take<double>(cursor);
-  h.history.shear = core::Vec2(sx, sy);
-  h.history.bond = static_cast<core::BondState>(take<std::uint8_t>(cursor));
   return h;
 }
 
