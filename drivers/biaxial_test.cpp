@@ -171,7 +171,7 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
                            now.sigma1 - now.sigma3, now.sigma1 / now.sigma3, 1.0 - area_solid / box});
     out.append_timeseries(row);
   };
-  snapshot.write(out, system, mpi.rank() == 0);
+  snapshot.write(out, system);
   record_series();
 
   // ---- run: the peak deviator is followed every step ----
@@ -198,11 +198,11 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
     const std::int64_t step = system.step_index();
     if (step % run.control.series_every == 0) record_series();
     if (run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0)
-      snapshot.write(out, system, mpi.rank() == 0);
+      snapshot.write(out, system);
     if (progress.due(step)) progress.print(step, system.time(), "axial strain", strain);
   }
   if (system.step_index() % run.control.series_every != 0) record_series();
-  snapshot.write(out, system, mpi.rank() == 0);
+  snapshot.write(out, system);
   out.close();
 
   // ---- report ----

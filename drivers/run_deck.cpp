@@ -37,7 +37,7 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
       parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
     out.append_timeseries(row);
   };
-  snapshot.write(out, system, mpi.rank() == 0);
+  snapshot.write(out, system);
   record_series();
 
   // ---- run ----
@@ -52,14 +52,14 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
       settled = control.until_unbalanced_force && last.unbalanced_force < *control.until_unbalanced_force;
     }
     if (control.snapshot_every > 0 && step % control.snapshot_every == 0 && step < last_step) {
-      snapshot.write(out, system, mpi.rank() == 0);
+      snapshot.write(out, system);
       ++snapshots;
     }
     // The kinetic energy of the last time-series row: no collective call on rank 0 alone.
     if (progress.due(step)) progress.print(step, system.time(), "kinetic energy", last.kinetic_energy);
   }
   if (system.step_index() % control.series_every != 0) record_series();
-  snapshot.write(out, system, mpi.rank() == 0);
+  snapshot.write(out, system);
   ++snapshots;
   out.close();
 

@@ -119,7 +119,7 @@ void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, boo
   std::printf("\n");
   for (const core::SheetChain& c : s.sheets.chains)
     std::printf("sheet '%s': %d nodes, %d elements, J = %.4g N/m, node mass scale %g\n", c.name.c_str(),
-                c.node_end - c.node_begin, c.element_end() - c.element_begin, c.stiffness, c.mass_scale);
+                c.node_count, c.node_count - 1, c.stiffness, c.mass_scale);
 }
 
 std::string output_path(const RunOptions& options, const parallel::Communicator& mpi) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace geospar::core {
 
@@ -34,18 +35,24 @@ void update_element_tensions(SheetStore& s) {
 
 void sum_node_forces(SheetStore& s, const Vec2& gravity) {
   // Elements in index order: a node gets the element before it, then the one after.
-  std::fill(s.force.begin(), s.force.end(), Vec2::Zero());
-  for (std::size_t e = 0; e < s.elements(); ++e) {
-    const auto q = static_cast<std::size_t>(s.element_node[e]);
-    const Vec2 pull = s.tension[e] * element_direction(s, e);
-    s.force[q] += pull;
-    s.force[q + 1] -= pull;
+  for (const SheetChain& c : s.chains) {
+    if (!c.owned) continue;
+    for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
+      s.force[q] = Vec2::Zero();
+    for (auto e = static_cast<std::size_t>(c.element_begin); e < static_cast<std::size_t>(c.element_end); ++e) {
+      const auto q = static_cast<std::size_t>(s.element_node[e]);
+      const Vec2 pull = s.tension[e] * element_direction(s, e);
+      s.force[q] += pull;
+      s.force[q + 1] -= pull;
+    }
+    for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
+      s.force[q] = s.force[q] + s.contact_force[q] + s.mass[q] * gravity;
   }
-  for (std::size_t q = 0; q < s.nodes(); ++q) s.force[q] = s.force[q] + s.contact_force[q] + s.mass[q] * gravity;
 }
 
 void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
   for (std::size_t q = 0; q < s.nodes(); ++q) {
+    if (!s.chains[static_cast<std::size_t>(s.node_chain[q])].owned) continue;
     switch (s.motion[q]) {
       case NodeMotion::free: {
         const Vec2 f = s.force[q];
@@ -71,7 +78,8 @@ void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
 int start_pulls(SheetStore& s, double time) {
   int armed = 0;
   for (std::size_t q = 0; q < s.nodes(); ++q)
-    if (s.motion[q] == NodeMotion::fixed && s.drive_velocity[q] != Vec2::Zero()) {
+    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned && s.motion[q] == NodeMotion::fixed &&
+        s.drive_velocity[q] != Vec2::Zero()) {
       s.motion[q] = NodeMotion::driven;
       s.drive_start[q] += time;
       ++armed;
@@ -85,9 +93,10 @@ double pull_tension(const SheetStore& s, std::size_t q) {
   return s.reaction[q].dot(s.drive_velocity[q]) / speed;
 }
 
-double node_critical_time_step(const SheetStore& s, double contact_kn) {
+double node_critical_time_step(const SheetStore& s, std::size_t chain, double contact_kn) {
   double dt = std::numeric_limits<double>::infinity();
-  for (const SheetChain& c : s.chains)
+  const SheetChain& c = s.chains[chain];
+  if (c.owned)
     for (std::int32_t n = c.node_begin; n < c.node_end; ++n) {
       const auto q = static_cast<std::size_t>(n);
       if (s.motion[q] != NodeMotion::free) continue;
@@ -101,10 +110,22 @@ double node_critical_time_step(const SheetStore& s, double contact_kn) {
   return dt;
 }
 
-double node_kinetic_energy(const SheetStore& s) {
-  double e = 0.0;
-  for (std::size_t q = 0; q < s.nodes(); ++q) e += 0.5 * s.mass[q] * s.v[q].squaredNorm();
-  return e;
+SheetReadout read_sheet(const SheetStore& s, std::size_t chain) {
+  const SheetChain& c = s.chains[chain];
+  if (!c.owned) throw std::logic_error("read_sheet: sheet '" + c.name + "' is not owned by this rank");
+  auto head = static_cast<std::size_t>(c.node_begin);
+  for (auto q = head; q < static_cast<std::size_t>(c.node_end); ++q)
+    if (s.drive_velocity[q] != Vec2::Zero()) {
+      head = q;
+      break;
+    }
+  SheetReadout r;
+  r.pull_tension = pull_tension(s, head);
+  r.head_x = s.x[head].x();
+  r.head_y = s.x[head].y();
+  for (auto e = static_cast<std::size_t>(c.element_begin); e < static_cast<std::size_t>(c.element_end); ++e)
+    r.max_tension = std::max(r.max_tension, s.tension[e]);
+  return r;
 }
 
 }  // namespace geospar::core

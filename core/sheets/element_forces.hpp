@@ -10,14 +10,15 @@
 
 namespace geospar::core {
 
-// Strain and tension of every element at the current node positions.
+// Strain and tension of every element held (ghost pieces too) at the current node positions.
 void update_element_tensions(SheetStore& sheets);
 
-// force_q = T_q·e_q − T_{q−1}·e_{q−1} + contact_force_q + m_q·g for every node (the
-// element before first, then the element after: one fixed order per node).
+// force_q = T_q·e_q − T_{q−1}·e_{q−1} + contact_force_q + m_q·g for every node of the
+// owned chains (the element before first, then the element after: one fixed order
+// per node).
 void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 
-// Leap-frog of the nodes from `time` to time + dt with Cundall's local damping α (as
+// Leap-frog of the owned chains' nodes from `time` to time + dt with Cundall's local damping α (as
 // the bodies, leapfrog.hpp): free nodes move under their force; fixed nodes stay;
 // driven nodes move at their prescribed velocity once time ≥ drive_start and stay
 // before. Fixed and driven nodes get reaction = −force, the force that holds them to
@@ -25,8 +26,8 @@ void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 void integrate_nodes(SheetStore& sheets, double local_damping, double dt, double time);
 
 // Arms the pulls at `time` (decks hold a pulled node fixed while the samples are
-// prepared, with its delay in drive_start): every fixed node with a drive velocity
-// becomes driven, starting at time + its delay. Returns how many were armed.
+// prepared, with its delay in drive_start): every fixed node of an owned chain with a
+// drive velocity becomes driven, starting at time + its delay. Returns how many were armed.
 int start_pulls(SheetStore& sheets, double time);
 
 // The pull-out tension at a driven node: its reaction along the drive direction
@@ -34,13 +35,20 @@ int start_pulls(SheetStore& sheets, double time);
 // start; 0 for a node without a drive velocity.
 double pull_tension(const SheetStore& sheets, std::size_t node);
 
-// Critical time step of the free nodes: min sqrt(m_q / K_q), K_q = J/l0_{q−1} +
-// J/l0_q (its elements) + the larger of its contacts' Σ ξ·kn this step and
-// `contact_kn` (the stiffest grain contact the sheet can form: a contact that may
-// come). +∞ without free nodes.
-double node_critical_time_step(const SheetStore& sheets, double contact_kn);
+// Critical time step of the free nodes of owned chain c: min sqrt(m_q / K_q), K_q =
+// J/l0_{q−1} + J/l0_q (its elements) + the larger of its contacts' Σ ξ·kn this step
+// and `contact_kn` (the stiffest grain contact the sheet can form: a contact that may
+// come). +∞ without free nodes or for a chain not owned here.
+double node_critical_time_step(const SheetStore& sheets, std::size_t c, double contact_kn);
 
-// Σ ½·m·|v|² of the nodes, J/m.
-double node_kinetic_energy(const SheetStore& sheets);
+// What the time series shows of an owned chain: the pull-out tension at its head
+// (the pulled node, or its first node without a pull), the head's position and the
+// largest element tension.
+struct SheetReadout {
+  double pull_tension = 0.0;          // N/m
+  double head_x = 0.0, head_y = 0.0;  // m
+  double max_tension = 0.0;           // N/m
+};
+SheetReadout read_sheet(const SheetStore& sheets, std::size_t c);
 
 }  // namespace geospar::core

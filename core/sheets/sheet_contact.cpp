@@ -26,15 +26,15 @@ int side_of(const SheetStore& s, std::size_t e, const Vec2& x) {
 SheetContactGeometry sheet_contact_geometry(const SheetStore& s, std::size_t e, const Vec2& x, double r, int side) {
   SheetContactGeometry g;
   const SheetChain& chain = s.chain_of_element(e);
-  const auto first = static_cast<std::int32_t>(e) == chain.element_begin;
-  const auto last = static_cast<std::int32_t>(e) + 1 == chain.element_end();
+  const bool first = s.element_gid[e] == chain.first_node_gid;
+  const bool last = s.element_gid[e] == chain.last_element_gid();
   const double u = element_parameter(s, e, x);
   if (u < 0.0)
-    g.handled = first || element_parameter(s, e - 1, x) < 0.0;
+    g.handled = first || element_parameter(s, adjacent_element(s, e, -1), x) < 0.0;
   else if (u < 1.0 || (u == 1.0 && last))
     g.handled = true;
   else
-    g.handled = last || element_parameter(s, e + 1, x) < 0.0;
+    g.handled = last || element_parameter(s, adjacent_element(s, e, +1), x) < 0.0;
   if (!g.handled) return g;
 
   const auto q = static_cast<std::size_t>(s.element_node[e]);

@@ -35,7 +35,9 @@ struct SheetContactGeometry {
 // Raw parameter u of point x on element e.
 double element_parameter(const SheetStore& sheets, std::size_t e, const Vec2& x);
 
-// The geometry of a disc on element e for a pair whose side is σ (±1).
+// The geometry of a disc on element e for a pair whose side is σ (±1). The joint
+// rule may read element e's neighbours: MissingSheetNode when this rank's ghost piece
+// lacks one.
 SheetContactGeometry sheet_contact_geometry(const SheetStore& sheets, std::size_t e, const Vec2& x, double r, int side);
 
 // The side of the element's line the point is on: +1 left (or on it), −1 right.

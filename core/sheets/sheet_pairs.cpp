@@ -29,7 +29,8 @@ void clear_pair(SheetPairs& pairs, std::size_t p) {
 
 // Elements e and f are neighbours in one chain.
 bool adjacent(const SheetStore& s, std::size_t e, std::size_t f) {
-  return s.element_chain[e] == s.element_chain[f] && (e + 1 == f || f + 1 == e);
+  return s.element_chain[e] == s.element_chain[f] &&
+         (s.element_gid[e] + 1 == s.element_gid[f] || s.element_gid[f] + 1 == s.element_gid[e]);
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_cr
       mean_contact_force > 0.0 ? mean_unbalance / mean_contact_force : std::numeric_limits<double>::infinity();
   d.bonds_intact = sums.bonds_intact;
   d.bonds_broken = bonds_created - sums.bonds_intact;
+  d.sheets = sums.sheets;
   return d;
 }
 
@@ -244,11 +245,12 @@ void DemSystem::advance_clock() {
 
 double DemSystem::critical_time_step() const {
   double dt = core::critical_time_step(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, table, owned_bodies);
-  for (const SheetChain& chain : sheets.chains) {
+  for (std::size_t c = 0; c < sheets.chains.size(); ++c) {
+    const int material = sheets.chains[c].material;
     double stiffest = 0.0;  // the stiffest grain contact this sheet can form
     for (int m = 0; m < table.count(); ++m)
-      if (table.has_pair(chain.material, m)) stiffest = std::max(stiffest, table(chain.material, m).kn);
-    dt = std::min(dt, node_critical_time_step(sheets, stiffest));
+      if (table.has_pair(material, m)) stiffest = std::max(stiffest, table(material, m).kn);
+    dt = std::min(dt, node_critical_time_step(sheets, c, stiffest));
   }
   return dt;
 }
@@ -290,10 +292,16 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
         table(sheets.chain_of_element(e).material, discs.material[static_cast<std::size_t>(sheet_pairs_.disc[p])]);
     add_elastic(c, sheet_pairs_.geometry[p].overlap, sheet_pairs_.history[p]);
   }
-  if (counts_sheet_nodes) {
-    d.kinetic_energy.add(node_kinetic_energy(sheets));
-    for (std::size_t e = 0; e < sheets.elements(); ++e)  // ½·T·ε·l0 = ½·J·ε²·l0 in tension
-      d.elastic_energy.add(0.5 * sheets.tension[e] * sheets.strain[e] * sheets.rest_length[e]);
+  constexpr double none = -std::numeric_limits<double>::infinity();
+  d.sheets.assign(sheets.chains.size(), SheetReadout{none, none, none, none});
+  for (std::size_t c = 0; c < sheets.chains.size(); ++c) {
+    const SheetChain& chain = sheets.chains[c];
+    if (!chain.owned) continue;
+    d.sheets[c] = read_sheet(sheets, c);
+    for (auto q = static_cast<std::size_t>(chain.node_begin); q < static_cast<std::size_t>(chain.node_end); ++q)
+      d.kinetic_energy.add(0.5 * sheets.mass[q] * sheets.v[q].squaredNorm());
+    for (auto e = static_cast<std::size_t>(chain.element_begin); e < static_cast<std::size_t>(chain.element_end); ++e)
+      d.elastic_energy.add(0.5 * sheets.tension[e] * sheets.strain[e] * sheets.rest_length[e]);  // ½·J·ε²·l0
   }
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(wall_pairs_.disc[p]);

@@ -1,10 +1,11 @@
 // One rank's DEM state and its time step: bodies, discs, walls, sheets, the contact
 // table and the Verlet lists, advanced by the leap-frog scheme. Knows nothing of
 // ranks: bodies [0, owned_bodies) are owned, the rest are ghosts that the parallel
-// layer appends and keeps up to date (forward). Sheets are held whole by every rank:
-// each rank adds its owned discs' contacts into exact per-node sums, the parallel
-// layer sums those over ranks (set_sheet_sums), and every rank then advances every
-// node identically. Serial runs own everything and call step().
+// layer appends and keeps up to date (forward). Sheets: a rank advances the chains
+// it owns and holds ghost pieces of the others near its cells (sheet_store.hpp); it
+// adds its owned discs' contacts into exact per-node sums, the parallel layer adds
+// the ghost nodes' sums into their owners' (set_sheet_sums) and sends the advanced
+// nodes back to the ghosts. Serial runs own everything and call step().
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "core/diagnostics/exact_sum.hpp"
 #include "core/grid/cell_grid.hpp"
 #include "core/grid/contact_pairs.hpp"
+#include "core/sheets/element_forces.hpp"
 #include "core/sheets/sheet_pairs.hpp"
 #include "core/sheets/sheet_store.hpp"
 #include "core/storage/body_store.hpp"
@@ -47,6 +49,7 @@ struct Diagnostics {
   double unbalanced_force = 0.0;
   std::int64_t bonds_intact = 0;
   std::int64_t bonds_broken = 0;  // bonds made at activation that are no longer intact
+  std::vector<SheetReadout> sheets;  // one per chain
 };
 
 // One rank's share of the diagnostics: every body and contact counted on exactly one
@@ -63,6 +66,7 @@ struct DiagnosticSums {
   std::int64_t discs = 0;
   std::int64_t bodies = 0;
   std::int64_t bonds_intact = 0;
+  std::vector<SheetReadout> sheets;  // one per chain: the owner's, all fields −∞ on other ranks (combine by max)
 };
 // bonds_created: the global number of bonds made at activation.
 Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_created);
@@ -88,7 +92,6 @@ class DemSystem {
   SystemParams params;
   std::size_t owned_bodies = 0;    // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
   std::int64_t bonds_created = 0;  // global number of bonds made by cohesion activations
-  bool counts_sheet_nodes = true;  // adds the (replicated) sheet nodes to diagnostic_sums: one rank only
 
   // ---- serial use ----
   // Owns every body, builds the first lists and evaluates the contacts of the
@@ -138,10 +141,11 @@ class DemSystem {
   static constexpr std::size_t wall_sum_count = 4;
   void wall_partial_sums(std::vector<ExactSum>& sums) const;
   void set_wall_sums(std::span<const ExactSum> sums);
-  // Sheet node contact sums: this rank's exact partial sums (3 per node: fx, fy,
-  // Σ ξ·kn), then the global sums set on every node.
+  // Sheet node contact sums: this rank's exact partial sums (3 per node held: fx, fy,
+  // Σ ξ·kn), to which the parallel layer adds the other ranks' shares of the owned
+  // nodes; then set on the nodes (a ghost node's keeps only this rank's share).
   static constexpr std::size_t node_sum_count = 3;
-  const std::vector<ExactSum>& sheet_partial_sums() const { return node_sums_; }
+  std::vector<ExactSum>& sheet_node_sums() { return node_sums_; }
   void set_sheet_sums(std::span<const ExactSum> sums);
   // Σ forces in canonical order, local damping, leap-frog, owned discs placed; then
   // the sheets: element tensions, node forces, node leap-frog (after set_sheet_sums).
@@ -152,7 +156,7 @@ class DemSystem {
 
   DiagnosticSums diagnostic_sums() const;
   BondActivation mark_bonds();        // the activation's phase: bonds made here, not yet counted
-  double critical_time_step() const;  // this rank's owned bodies and the sheet nodes
+  double critical_time_step() const;  // this rank's owned bodies and owned sheet nodes
 
   std::int64_t step_index() const { return step_; }
   double time() const { return time_; }

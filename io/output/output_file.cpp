@@ -206,6 +206,7 @@ struct OutputFile::Impl {
 
   MPI_Comm comm;
   int rank = 0;
+  int size = 1;
   H5Id file;
   H5Id transfer;    // dataset transfer: collective MPI-IO
   H5Id contiguous;  // dataset creation: contiguous, no fill
@@ -237,6 +238,7 @@ OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xd
       csv_path(std::move(csv_file)),
       xdmf(std::filesystem::path(path).filename().string()) {
   GEOSPAR_MPI(MPI_Comm_rank(comm, &rank));
+  GEOSPAR_MPI(MPI_Comm_size(comm, &size));
   const RunMetadata meta = bcast_metadata(comm, meta_in);
   validate_extra(meta);
 
@@ -519,6 +521,20 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   m.snapshot_counts[table.entity] = index + 1;
   GEOSPAR_H5(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL));  // an interrupted run keeps this snapshot
 
+  // Segments: this rank's row indices made global, gathered on rank 0 in rank order
+  // (the order in which the cell entity's rows are written too).
+  std::vector<std::int64_t> local_segments(table.segments.begin(), table.segments.end());
+  for (std::int64_t& row : local_segments) row += offset;
+  const int sent = static_cast<int>(local_segments.size());
+  std::vector<int> counts(m.rank == 0 ? static_cast<std::size_t>(m.size) : 0);
+  GEOSPAR_MPI(MPI_Gather(&sent, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, m.comm));
+  std::vector<int> displacements(counts.size(), 0);
+  for (std::size_t r = 1; r < counts.size(); ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
+  std::vector<std::int64_t> segments(counts.empty() ? 0
+                                                    : static_cast<std::size_t>(displacements.back() + counts.back()));
+  GEOSPAR_MPI(MPI_Gatherv(local_segments.data(), sent, MPI_INT64_T, segments.data(), counts.data(),
+                          displacements.data(), MPI_INT64_T, 0, m.comm));
+
   if (m.rank == 0) {
     XdmfSnapshot snapshot;
     snapshot.entity = table.entity;
@@ -532,8 +548,8 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
       snapshot.columns.push_back({column.name, column.components, false});
     }
     for (const IntColumn& column : table.integer) snapshot.columns.push_back({column.name, 1, true});
-    snapshot.segments = table.segments;
-    if (!table.segments.empty() && !table.cell_entity.empty()) {
+    snapshot.segments = std::move(segments);
+    if (!snapshot.segments.empty() && !table.cell_entity.empty()) {
       snapshot.cell_group = "/snapshots/" + table.cell_entity + "/" + index_name;
       snapshot.cell_columns = table.cell_columns;
     }

@@ -40,9 +40,10 @@ struct IntColumn {
 
 // One snapshot of one kind of entity ("discs", "sheet_nodes", ...): this rank's rows.
 // The column named `position_column` (2 components) is the XDMF geometry.
-// Segments (XDMF only, given on rank 0): pairs of global row indices; when there are
-// any the XDMF grid is a set of 2-node polylines instead of points, and `cell_entity`
-// names the entity whose snapshot of the same index holds one row per segment, its
+// Segments (XDMF only): pairs of this rank's row indices, made global and gathered in
+// rank order; when there are any the XDMF grid is a set of 2-node polylines instead
+// of points, and `cell_entity` names the entity whose snapshot of the same index holds
+// one row per segment in the same order (each rank's rows in its segments' order), its
 // 1-component real columns `cell_columns` shown as cell data (a sheet's nodes as
 // lines, coloured by the tension of its elements).
 struct SnapshotTable {

@@ -66,37 +66,39 @@ const SnapshotTable& SystemSnapshot::discs(const core::DemSystem& s) {
 
 namespace {
 
-// The pulled node of a chain, or its first node.
-std::size_t head_node(const core::SheetStore& sheets, const core::SheetChain& c) {
-  for (std::int32_t n = c.node_begin; n < c.node_end; ++n)
-    if (sheets.drive_velocity[static_cast<std::size_t>(n)] != core::Vec2::Zero()) return static_cast<std::size_t>(n);
-  return static_cast<std::size_t>(c.node_begin);
-}
-
-template <class T>
-void put2(std::vector<T>& out, std::size_t i, const core::Vec2& v) {
-  out[2 * i] = v.x();
-  out[2 * i + 1] = v.y();
+void put2(std::vector<double>& out, const core::Vec2& v) {
+  out.push_back(v.x());
+  out.push_back(v.y());
 }
 
 }  // namespace
 
-const SnapshotTable& SystemSnapshot::sheet_nodes(const core::DemSystem& s, bool writer) {
+const SnapshotTable& SystemSnapshot::sheet_nodes(const core::DemSystem& s) {
   const core::SheetStore& sh = s.sheets;
-  const std::size_t n = writer ? sh.nodes() : 0;
-  node_gid_.resize(n);
-  node_chain_.resize(n);
-  node_position_.resize(2 * n);
-  node_velocity_.resize(2 * n);
-  node_force_.resize(2 * n);
-  node_reaction_.resize(2 * n);
-  for (std::size_t q = 0; q < n; ++q) {
-    node_gid_[q] = sh.node_gid[q];
-    node_chain_[q] = sh.chains[static_cast<std::size_t>(sh.node_chain[q])].gid;
-    put2(node_position_, q, sh.x[q]);
-    put2(node_velocity_, q, sh.v[q]);
-    put2(node_force_, q, sh.contact_force[q]);
-    put2(node_reaction_, q, sh.reaction[q]);
+  node_gid_.clear();
+  node_chain_.clear();
+  node_position_.clear();
+  node_velocity_.clear();
+  node_force_.clear();
+  node_reaction_.clear();
+  segments_.clear();
+  for (const core::SheetChain& c : sh.chains) {
+    if (!c.owned) continue;
+    const auto first_row = static_cast<std::int64_t>(node_gid_.size());
+    for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q) {
+      node_gid_.push_back(sh.node_gid[q]);
+      node_chain_.push_back(c.gid);
+      put2(node_position_, sh.x[q]);
+      put2(node_velocity_, sh.v[q]);
+      put2(node_force_, sh.contact_force[q]);
+      put2(node_reaction_, sh.reaction[q]);
+    }
+    // XDMF: the elements as segments between this rank's node rows, coloured by the
+    // element rows written next in the same order.
+    for (std::int64_t k = 0; k + 1 < c.node_end - c.node_begin; ++k) {
+      segments_.push_back(first_row + k);
+      segments_.push_back(first_row + k + 1);
+    }
   }
   table_.entity = "sheet_nodes";
   table_.position_column = "position";
@@ -105,35 +107,29 @@ const SnapshotTable& SystemSnapshot::sheet_nodes(const core::DemSystem& s, bool 
                  {"contact_force", node_force_, 2, "N/m"},
                  {"reaction", node_reaction_, 2, "N/m"}};
   table_.integer = {{"gid", node_gid_}, {"chain", node_chain_}};
-  // XDMF: the elements as segments between node rows (the writer's rows are in node
-  // order), coloured by the element snapshot written next with the same index.
-  segments_.clear();
-  if (writer)
-    for (std::size_t e = 0; e < sh.elements(); ++e) {
-      segments_.push_back(sh.element_node[e]);
-      segments_.push_back(sh.element_node[e] + 1);
-    }
   table_.segments = segments_;
   table_.cell_entity = "sheet_elements";
   table_.cell_columns = {"tension", "strain"};
   return table_;
 }
 
-const SnapshotTable& SystemSnapshot::sheet_elements(const core::DemSystem& s, bool writer) {
+const SnapshotTable& SystemSnapshot::sheet_elements(const core::DemSystem& s) {
   const core::SheetStore& sh = s.sheets;
-  const std::size_t n = writer ? sh.elements() : 0;
-  element_gid_.resize(n);
-  element_chain_.resize(n);
-  element_position_.resize(2 * n);
-  tension_.resize(n);
-  strain_.resize(n);
-  for (std::size_t e = 0; e < n; ++e) {
-    const auto q = static_cast<std::size_t>(sh.element_node[e]);
-    element_gid_[e] = sh.element_gid[e];
-    element_chain_[e] = sh.chain_of_element(e).gid;
-    put2(element_position_, e, 0.5 * (sh.x[q] + sh.x[q + 1]));
-    tension_[e] = sh.tension[e];
-    strain_[e] = sh.strain[e];
+  element_gid_.clear();
+  element_chain_.clear();
+  element_position_.clear();
+  tension_.clear();
+  strain_.clear();
+  for (const core::SheetChain& c : sh.chains) {
+    if (!c.owned) continue;
+    for (auto e = static_cast<std::size_t>(c.element_begin); e < static_cast<std::size_t>(c.element_end); ++e) {
+      const auto q = static_cast<std::size_t>(sh.element_node[e]);
+      element_gid_.push_back(sh.element_gid[e]);
+      element_chain_.push_back(c.gid);
+      put2(element_position_, 0.5 * (sh.x[q] + sh.x[q + 1]));
+      tension_.push_back(sh.tension[e]);
+      strain_.push_back(sh.strain[e]);
+    }
   }
   table_.entity = "sheet_elements";
   table_.position_column = "position";
@@ -145,11 +141,11 @@ const SnapshotTable& SystemSnapshot::sheet_elements(const core::DemSystem& s, bo
   return table_;
 }
 
-void SystemSnapshot::write(OutputFile& out, const core::DemSystem& s, bool sheet_writer) {
+void SystemSnapshot::write(OutputFile& out, const core::DemSystem& s) {
   out.write_snapshot(s.step_index(), s.time(), discs(s));
   if (s.sheets.chains.empty()) return;
-  out.write_snapshot(s.step_index(), s.time(), sheet_nodes(s, sheet_writer));
-  out.write_snapshot(s.step_index(), s.time(), sheet_elements(s, sheet_writer));
+  out.write_snapshot(s.step_index(), s.time(), sheet_nodes(s));
+  out.write_snapshot(s.step_index(), s.time(), sheet_elements(s));
 }
 
 std::vector<std::string> series_names(const core::DemSystem& s) {
@@ -202,15 +198,11 @@ void series_row(const core::DemSystem& s, const core::Diagnostics& d, std::vecto
     row.push_back(w.a.y());
   }
   if (!s.sheets.chains.empty()) row.push_back(static_cast<double>(d.sheet_contacts));
-  for (const core::SheetChain& c : s.sheets.chains) {
-    const std::size_t head = head_node(s.sheets, c);
-    double largest = 0.0;
-    for (std::int32_t e = c.element_begin; e < c.element_end(); ++e)
-      largest = std::max(largest, s.sheets.tension[static_cast<std::size_t>(e)]);
-    row.push_back(core::pull_tension(s.sheets, head));
-    row.push_back(s.sheets.x[head].x());
-    row.push_back(s.sheets.x[head].y());
-    row.push_back(largest);
+  for (const core::SheetReadout& r : d.sheets) {
+    row.push_back(r.pull_tension);
+    row.push_back(r.head_x);
+    row.push_back(r.head_y);
+    row.push_back(r.max_tension);
   }
 }
 

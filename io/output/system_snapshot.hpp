@@ -18,13 +18,13 @@ class SystemSnapshot {
   const SnapshotTable& discs(const core::DemSystem& system);
   // Rows of the sheet nodes (gid, chain, position, velocity, contact force, reaction;
   // in the XDMF the elements as lines between them, with their tension and strain)
-  // and elements (gid, chain, midpoint position, tension, strain). Every rank holds
-  // every sheet: only the `writer` rank gives rows, the others none.
-  const SnapshotTable& sheet_nodes(const core::DemSystem& system, bool writer);
-  const SnapshotTable& sheet_elements(const core::DemSystem& system, bool writer);
+  // and elements (gid, chain, midpoint position, tension, strain) of the chains this
+  // rank owns.
+  const SnapshotTable& sheet_nodes(const core::DemSystem& system);
+  const SnapshotTable& sheet_elements(const core::DemSystem& system);
 
   // Collective: the discs' snapshot, and the sheets' when the system has sheets.
-  void write(OutputFile& out, const core::DemSystem& system, bool sheet_writer);
+  void write(OutputFile& out, const core::DemSystem& system);
 
  private:
   SnapshotTable table_;
@@ -35,7 +35,8 @@ class SystemSnapshot {
 };
 
 // Time-series columns of a system: names, units, and one row of values from the
-// global diagnostics (walls and sheets are the same on every rank). Per sheet: the
+// global diagnostics (walls are the same on every rank, sheets read by their owner
+// into the diagnostics). Per sheet: the
 // pull tension at its pulled node (0 without one), that node's position (the first
 // node's without one) and the largest element tension.
 std::vector<std::string> series_names(const core::DemSystem& system);

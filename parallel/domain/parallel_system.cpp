@@ -24,7 +24,7 @@ double body_reach(const core::DemSystem& s) {
 }  // namespace
 
 ParallelSystem::ParallelSystem(MPI_Comm comm, core::DemSystem& system, const DecompositionParams& params)
-    : comm_(comm), system_(system), params_(params) {
+    : comm_(comm), system_(system), params_(params), sheet_halo_(comm) {
   GEOSPAR_MPI(MPI_Comm_rank(comm_, &rank_));
   GEOSPAR_MPI(MPI_Comm_size(comm_, &size_));
 }
@@ -51,24 +51,24 @@ void ParallelSystem::prepare() {
   // Two bodies can touch within a skin only when their centroids are closer than
   // 2·reach + skin, so cells of that side make the 8 neighbour cells hold every
   // possible partner.
-  double reach = body_reach(s);
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &reach, 1, MPI_DOUBLE, MPI_MAX, comm_));
-  const double side = std::max(params_.min_cell_side, 2.0 * reach + s.params.skin);
+  reach_ = body_reach(s);
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &reach_, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  const double side = std::max(params_.min_cell_side, 2.0 * reach_ + s.params.skin);
   grid_ = make_decomposition_grid(lo - core::Vec2::Constant(side), hi + core::Vec2::Constant(side), side);
   std::vector<std::int64_t> loads(static_cast<std::size_t>(grid_.cells()), 0);
   for (const core::Vec2& x : s.bodies.x) ++loads[static_cast<std::size_t>(grid_.cell_of(x))];
   partition_ = std::make_unique<CellPartition>(CellPartition::compute(comm_, grid_, loads));
   halo_ = std::make_unique<HaloExchange>(comm_, grid_, *partition_);
   halo_->keep_owned(s);
+  sheet_halo_.assign_owners(s.sheets, *partition_);
   s.remember_contacts();
   s.sort_owned_bodies();
   halo_->build_halo(s);
+  build_sheet_ghosts();
   s.build_lists();
-  s.compute_interior_forces();
-  s.compute_ghost_forces();
+  compute_forces(false);
   has_servo_ = std::any_of(s.walls.begin(), s.walls.end(),
                            [](const core::Wall& w) { return w.motion == core::WallMotion::servo; });
-  s.counts_sheet_nodes = rank_ == 0;
   refresh_walls();
   refresh_sheets();
 }
@@ -86,7 +86,24 @@ void ParallelSystem::rebuild() {
   halo_->migrate(s);
   s.sort_owned_bodies();
   halo_->build_halo(s);
+  build_sheet_ghosts();
   s.build_lists();
+}
+
+void ParallelSystem::build_sheet_ghosts() {
+  if (!system_.sheets.chains.empty()) sheet_halo_.build(system_.sheets, *partition_, reach_ + system_.params.skin);
+}
+
+void ParallelSystem::compute_forces(bool ghost_update) {
+  core::DemSystem& s = system_;
+  try {
+    if (ghost_update) halo_->start_update(s);
+    s.compute_interior_forces();
+    if (ghost_update) halo_->finish_update(s);
+    s.compute_ghost_forces();
+  } catch (const core::MissingSheetNode& missing) {
+    local_fatal(missing.what(), s.step_index(), missing.node_gid());
+  }
 }
 
 void ParallelSystem::step() {
@@ -100,23 +117,18 @@ void ParallelSystem::step() {
             ? "a disc moved more than the Verlet skin between list builds (time step too large or skin too small)"
             : "a disc position is not finite (the run diverged)",
         s.step_index(), s.farthest_moved_disc());
-  double disc_move = local_move;
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &disc_move, 1, MPI_DOUBLE, MPI_MAX, comm_));
-  if (s.lists_stale(disc_move, s.max_wall_move())) {
-    rebuild();
-    s.compute_interior_forces();
-    s.compute_ghost_forces();
-  } else {
-    halo_->start_update(s);
-    s.compute_interior_forces();
-    halo_->finish_update(s);
-    s.compute_ghost_forces();
-  }
+  // Walls are the same everywhere; sheet nodes are not (each rank holds its own).
+  double moves[2] = {local_move, s.max_wall_move()};
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, moves, 2, MPI_DOUBLE, MPI_MAX, comm_));
+  const bool stale = s.lists_stale(moves[0], moves[1]);
+  if (stale) rebuild();
+  compute_forces(!stale);
   // Servo walls need this step's global resultants; otherwise they are summed only
   // when someone looks (diagnostics, outputs).
   if (has_servo_) refresh_walls();
   refresh_sheets();
   s.integrate_owned();
+  if (!s.sheets.chains.empty()) sheet_halo_.forward(s.sheets);
   s.move_walls();
   s.advance_clock();
 }
@@ -128,10 +140,9 @@ void ParallelSystem::refresh_walls() {
 }
 
 void ParallelSystem::refresh_sheets() {
-  if (system_.sheets.nodes() == 0) return;
-  node_sums_ = system_.sheet_partial_sums();
-  exact_allreduce(comm_, node_sums_);
-  system_.set_sheet_sums(node_sums_);
+  if (system_.sheets.chains.empty()) return;
+  sheet_halo_.reverse(system_.sheet_node_sums());
+  system_.set_sheet_sums(system_.sheet_node_sums());
 }
 
 core::Diagnostics ParallelSystem::diagnostics() {
@@ -153,6 +164,10 @@ core::Diagnostics ParallelSystem::diagnostics() {
   sums.discs = counts[3];
   sums.bodies = counts[4];
   sums.bonds_intact = counts[5];
+  // Each chain is read by its owner, −∞ elsewhere: the max is the owner's value.
+  static_assert(sizeof(core::SheetReadout) == 4 * sizeof(double));
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.sheets.data(), static_cast<int>(4 * sums.sheets.size()), MPI_DOUBLE,
+                            MPI_MAX, comm_));
   return core::finish_diagnostics(sums, system_.bonds_created);
 }
 
@@ -166,10 +181,12 @@ void ParallelSystem::activate_cohesion() {
 
 void ParallelSystem::add_bodies(core::DemSystem& incoming) {
   core::DemSystem& s = system_;
-  if (2.0 * body_reach(incoming) + s.params.skin > grid_.side)
+  const double incoming_reach = body_reach(incoming);  // the same on every rank
+  if (2.0 * incoming_reach + s.params.skin > grid_.side)
     throw std::invalid_argument(
         "new bodies are larger than the decomposition cells allow: set parallel.min_cell_side "
         "to at least 2·(body reach) + skin");
+  reach_ = std::max(reach_, incoming_reach);
   s.remember_contacts();
   rebuild_in_place(&incoming);
 }
@@ -189,10 +206,11 @@ void ParallelSystem::rebuild_in_place(core::DemSystem* incoming) {
   if (incoming) halo_->insert_owned(s, *incoming);
   s.sort_owned_bodies();
   halo_->build_halo(s);
+  build_sheet_ghosts();
   s.build_lists();
-  s.compute_interior_forces();
-  s.compute_ghost_forces();
+  compute_forces(false);
   refresh_walls();
+  refresh_sheets();
 }
 
 double ParallelSystem::global_sum(const core::ExactSum& local) const {

@@ -13,6 +13,7 @@
 #include "core/system/dem_system.hpp"
 #include "parallel/decomposition/cell_partition.hpp"
 #include "parallel/halo/halo_exchange.hpp"
+#include "parallel/halo/sheet_halo.hpp"
 
 namespace geospar::parallel {
 
@@ -35,15 +36,22 @@ class ParallelSystem {
   void prepare();
 
   // One step. The verbs, in this order:
-  //   1. rebuild check: global max displacement since the last build (allreduce MAX);
+  //   1. rebuild check: global max displacement of discs, walls and sheet nodes since
+  //      the last build (allreduce MAX);
   //      stale → remember contacts, drop ghosts, [repartition], migrate, sort owned,
-  //              build_halo, build lists, then all contact forces;
-  //      else  → update_halo started; interior forces (owned–owned, walls) while the
-  //              forward messages fly; update finished; forces of pairs with a ghost.
+  //              build_halo, the sheets' ghost pieces (sheet_halo.hpp), build lists,
+  //              then all contact forces;
+  //      else  → update_halo started; interior forces (owned–owned, walls, sheets)
+  //              while the forward messages fly; update finished; forces of pairs
+  //              with a ghost.
   //   2. reverse_halo: not needed for disc contacts (each pair with an owned disc is
-  //      computed on every rank that holds it, in canonical orientation).
+  //      computed on every rank that holds it, in canonical orientation); the sheet
+  //      nodes' contact sums go from the ghosts to their owners;
   //   3. wall resultants: exact sums over ranks (each step only when a servo needs
-  //      them); integrate owned bodies; walls move.
+  //      them); integrate owned bodies and owned sheet chains; the advanced sheet
+  //      nodes go forward to their ghosts; walls move.
+  // A rank missing a ghost sheet node it needs is a local fatal error naming the
+  // chain, the node gid, the rank and the step.
   void step();
 
   // Global, exact. Refreshes the ghosts first (forward), since the elastic energy of a
@@ -72,12 +80,15 @@ class ParallelSystem {
   std::int64_t total_bodies() const;
   core::DemSystem& system() { return system_; }
   const HaloExchange& halo() const { return *halo_; }
+  const SheetHalo& sheet_halo() const { return sheet_halo_; }
 
  private:
   void rebuild();
   void rebuild_in_place(core::DemSystem* incoming);  // lists from scratch, bodies where they are (+ incoming)
   void refresh_walls();                              // wall resultants summed exactly over ranks
-  void refresh_sheets();                             // sheet node contact sums, exactly over ranks
+  void build_sheet_ghosts();                         // after build_halo: the sheets' ghost pieces
+  void refresh_sheets();                             // sheet node contact sums, ghosts into owners
+  void compute_forces(bool ghost_update);            // the contact phase of a step
   std::vector<std::int64_t> cell_loads() const;
   MPI_Comm comm_;
   int rank_ = 0;
@@ -87,8 +98,9 @@ class ParallelSystem {
   DecompositionGrid grid_;
   std::unique_ptr<CellPartition> partition_;
   std::unique_ptr<HaloExchange> halo_;
+  SheetHalo sheet_halo_;
+  double reach_ = 0.0;  // the largest body reach, m
   std::vector<core::ExactSum> wall_sums_;
-  std::vector<core::ExactSum> node_sums_;
   int repartitions_ = 0;
   bool has_servo_ = false;
 };

@@ -1,1 +1,1 @@
-target_sources(geospar_parallel PRIVATE halo_exchange.cpp)
+target_sources(geospar_parallel PRIVATE halo_exchange.cpp sheet_halo.cpp)

@@ -4,3 +4,5 @@ geospar_add_mpi_test(test_cell_partition SOURCES decomposition/test_cell_partiti
                      RANKS 1 2 4 THREADS 1)
 geospar_add_mpi_test(test_halo_exchange SOURCES halo/test_halo_exchange.cpp LIBS geospar::parallel
                      RANKS 1 2 4 THREADS 1)
+geospar_add_mpi_test(test_sheet_halo SOURCES halo/test_sheet_halo.cpp LIBS geospar::parallel
+                     RANKS 1 2 4 THREADS 1)

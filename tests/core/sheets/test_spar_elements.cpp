@@ -87,7 +87,7 @@ TEST_CASE("a free stretched chain keeps its momentum", "[sheets]") {
     return p;
   };
   const Vec2 p0 = momentum();
-  const double dt = 0.2 * core::node_critical_time_step(s, 0.0);
+  const double dt = 0.2 * core::node_critical_time_step(s, 0, 0.0);
   for (int step = 0; step < 20000; ++step) {
     core::update_element_tensions(s);
     core::sum_node_forces(s, Vec2::Zero());
@@ -118,7 +118,7 @@ TEST_CASE("a chain hanging between two fixed points settles to the catenary", "[
   core::add_sheet(s, {Vec2(-a, 0.0), Vec2(0.0, -depth), Vec2(a, 0.0)}, spec(1e6, rho_A, L / 40.0), 0, 0);
   s.motion.front() = core::NodeMotion::fixed;
   s.motion.back() = core::NodeMotion::fixed;
-  const double dt = 0.5 * core::node_critical_time_step(s, 0.0);
+  const double dt = 0.5 * core::node_critical_time_step(s, 0, 0.0);
   double lowest = 0.0;
   for (int step = 0; step < 400000; ++step) {
     core::update_element_tensions(s);
