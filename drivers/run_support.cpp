@@ -88,7 +88,7 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
       run.domain->remove_formwork();
     if (hooks.after_preparation) hooks.after_preparation(run);
     if (cohesive_pair(system.table)) run.domain->activate_cohesion();
-    core::start_pulls(system.sheets, system.time());  // every rank holds every sheet: the same on all
+    core::start_pulls(system.sheets, system.time());  // each owner its chains
     run.dt_critical = run.domain->critical_time_step();
     system.params.dt = time_step(run.control, run.dt_critical, root, "(after preparation)");
     run.resolved = deck.resolved_toml();

@@ -63,6 +63,7 @@ void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
         break;
       }
       case NodeMotion::fixed:
+      case NodeMotion::held:
         s.v[q] = Vec2::Zero();
         s.reaction[q] = -s.force[q];
         break;
@@ -78,11 +79,13 @@ void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
 int start_pulls(SheetStore& s, double time) {
   int armed = 0;
   for (std::size_t q = 0; q < s.nodes(); ++q)
-    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned && s.motion[q] == NodeMotion::fixed &&
-        s.drive_velocity[q] != Vec2::Zero()) {
-      s.motion[q] = NodeMotion::driven;
-      s.drive_start[q] += time;
-      ++armed;
+    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned) {
+      if (s.motion[q] == NodeMotion::held) s.motion[q] = NodeMotion::free;
+      if (s.motion[q] == NodeMotion::fixed && s.drive_velocity[q] != Vec2::Zero()) {
+        s.motion[q] = NodeMotion::driven;
+        s.drive_start[q] += time;
+        ++armed;
+      }
     }
   return armed;
 }
@@ -99,7 +102,7 @@ double node_critical_time_step(const SheetStore& s, std::size_t chain, double co
   if (c.owned)
     for (std::int32_t n = c.node_begin; n < c.node_end; ++n) {
       const auto q = static_cast<std::size_t>(n);
-      if (s.motion[q] != NodeMotion::free) continue;
+      if (s.motion[q] == NodeMotion::fixed || s.motion[q] == NodeMotion::driven) continue;
       double k = std::max(s.contact_stiffness[q], contact_kn);
       if (n > c.node_begin)
         k += c.stiffness / s.rest_length[static_cast<std::size_t>(c.element_begin + n - 1 - c.node_begin)];

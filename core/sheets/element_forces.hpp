@@ -19,15 +19,16 @@ void update_element_tensions(SheetStore& sheets);
 void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 
 // Leap-frog of the owned chains' nodes from `time` to time + dt with Cundall's local damping α (as
-// the bodies, leapfrog.hpp): free nodes move under their force; fixed nodes stay;
+// the bodies, leapfrog.hpp): free nodes move under their force; fixed and held nodes stay;
 // driven nodes move at their prescribed velocity once time ≥ drive_start and stay
-// before. Fixed and driven nodes get reaction = −force, the force that holds them to
+// before. Fixed, held and driven nodes get reaction = −force, the force that holds them to
 // their motion (a driven node moves at constant velocity: no inertial term).
 void integrate_nodes(SheetStore& sheets, double local_damping, double dt, double time);
 
-// Arms the pulls at `time` (decks hold a pulled node fixed while the samples are
-// prepared, with its delay in drive_start): every fixed node of an owned chain with a
-// drive velocity becomes driven, starting at time + its delay. Returns how many were armed.
+// Ends the preparation of the sheets at `time` (decks hold a pulled node fixed while
+// the samples are prepared, with its delay in drive_start): on the owned chains every
+// fixed node with a drive velocity becomes driven, starting at time + its delay, and
+// every held node becomes free. Returns how many pulls were armed.
 int start_pulls(SheetStore& sheets, double time);
 
 // The pull-out tension at a driven node: its reaction along the drive direction
@@ -35,7 +36,7 @@ int start_pulls(SheetStore& sheets, double time);
 // start; 0 for a node without a drive velocity.
 double pull_tension(const SheetStore& sheets, std::size_t node);
 
-// Critical time step of the free nodes of owned chain c: min sqrt(m_q / K_q), K_q =
+// Critical time step of the free and held (free later) nodes of owned chain c: min sqrt(m_q / K_q), K_q =
 // J/l0_{q−1} + J/l0_q (its elements) + the larger of its contacts' Σ ξ·kn this step
 // and `contact_kn` (the stiffest grain contact the sheet can form: a contact that may
 // come). +∞ without free nodes or for a chain not owned here.

@@ -28,6 +28,7 @@ enum class NodeMotion : std::uint8_t {
   free,    // moves under its forces
   fixed,   // held in place
   driven,  // moves at a prescribed velocity (the pull-out head)
+  held,    // held in place while the samples are prepared, free once the pulls start
 };
 
 struct SheetChain {

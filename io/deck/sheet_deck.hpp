@@ -11,6 +11,8 @@
 //   thickness = 0.002              m (default 0): grains touch at half of it from the line
 //   mass_scale = 1.0               ≥ 1: node masses × this (dynamic relaxation; logged)
 //   fixed_nodes = [0, -1]          node indices along the chain held fixed (negative: from the end)
+//   held_while_preparing = false   true: every other node too is held in place while the
+//                                  samples are prepared (the sheet keeps its laid shape), then free
 //   [sheets.pull]                  optional: the pulled head
 //   node = 0                       its index along the chain (negative: from the end)
 //   velocity = [-0.001, 0.0]       m/s; the node is held fixed until the samples are prepared

@@ -19,6 +19,7 @@ geospar_add_driver_test(test_diff_command)
 geospar_add_driver_test(test_sample_preparation)
 geospar_add_driver_test(test_biaxial)
 geospar_add_driver_test(test_calibrate)
+geospar_add_driver_test(test_sheet_pullout)
 
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;

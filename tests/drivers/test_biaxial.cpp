@@ -3,8 +3,6 @@
 // line reports σ3, the peak deviator, its axial strain and the porosity; the peak
 // matches the stored reference; the side walls hold σ3 within 1 %; the run on 2
 // ranks is bitwise the run on 1 (geospar diff); and deck mistakes are refused.
-#include <hdf5.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,28 +13,16 @@
 #include <catch2/catch.hpp>
 
 #include "tests/drivers/run_geospar.hpp"
+#include "tests/drivers/timeseries_column.hpp"
 
 namespace fs = std::filesystem;
 using geospar::test::fresh_dir;
 using geospar::test::last_line;
+using geospar::test::timeseries_column;
 
 namespace {
 
 const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/biaxial-small.toml";
-
-std::vector<double> column(const fs::path& h5, const std::string& name) {
-  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  REQUIRE(file >= 0);
-  const hid_t set = H5Dopen2(file, ("/timeseries/" + name).c_str(), H5P_DEFAULT);
-  REQUIRE(set >= 0);
-  const hid_t space = H5Dget_space(set);
-  std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-  REQUIRE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
-  H5Sclose(space);
-  H5Dclose(set);
-  H5Fclose(file);
-  return values;
-}
 
 }  // namespace
 
@@ -64,8 +50,8 @@ TEST_CASE("the small biaxial test reports its peak, as stored, the same on 1 and
 
   // Shearing: the axial strain reaches the limit and the side walls hold σ3 within
   // 1 % at every time-series row (the servo's integral term follows the dilation).
-  const std::vector<double> strain = column(dir / "r1.h5", "axial_strain");
-  const std::vector<double> sigma3 = column(dir / "r1.h5", "sigma3");
+  const std::vector<double> strain = timeseries_column(dir / "r1.h5", "axial_strain");
+  const std::vector<double> sigma3 = timeseries_column(dir / "r1.h5", "sigma3");
   CHECK(strain.back() >= 0.1);
   for (std::size_t k = 1; k < sigma3.size(); ++k) {
     INFO("row " << k << ", axial strain " << strain[k]);

@@ -67,6 +67,40 @@ start_after = 0.5
   CHECK(armed.motion.back() == core::NodeMotion::fixed);  // a fixed node without a drive stays fixed
 }
 
+TEST_CASE("a sheet held while preparing keeps its shape until the pulls start, then is free", "[deck][sheets]") {
+  core::DemSystem s;
+  read(R"(
+[[sheets]]
+material = "geotextile"
+points = [[0.0, 0.3], [0.4, 0.3]]
+element_length = 0.1
+stiffness = 1.0e5
+areal_mass = 0.4
+fixed_nodes = [-1]
+held_while_preparing = true
+[sheets.pull]
+node = 0
+velocity = [-0.001, 0.0]
+)",
+       s);
+  core::SheetStore& sh = s.sheets;
+  REQUIRE(sh.nodes() == 5);
+  CHECK(sh.motion[2] == core::NodeMotion::held);
+  const core::Vec2 laid = sh.x[2];
+  core::update_element_tensions(sh);
+  core::sum_node_forces(sh, core::Vec2(0.0, -9.81));
+  core::integrate_nodes(sh, 0.0, 1e-3, 0.0);
+  CHECK(sh.x[2] == laid);                                  // held: it does not sag
+  CHECK(sh.reaction[2].y() == Approx(sh.mass[2] * 9.81));  // the force that holds it up
+  CHECK(core::start_pulls(sh, 1.0) == 1);
+  CHECK(sh.motion[2] == core::NodeMotion::free);
+  CHECK(sh.motion[0] == core::NodeMotion::driven);
+  CHECK(sh.motion[4] == core::NodeMotion::fixed);
+  core::sum_node_forces(sh, core::Vec2(0.0, -9.81));
+  core::integrate_nodes(sh, 0.0, 1e-3, 1.0);
+  CHECK(sh.x[2].y() < laid.y());  // free: it falls
+}
+
 TEST_CASE("sheet deck mistakes are named by key", "[deck][sheets]") {
   struct Case {
     const char* table;
