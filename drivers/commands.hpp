@@ -42,6 +42,10 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
 // (status 1 when max_iterations pass without reaching it).
 int calibrate(const RunOptions& options, const parallel::Communicator& mpi);
 
+// geospar pullout DECK (deck kind "pullout"): an anchorage pulled out of its trench;
+// options.steps, when given, replaces the pull's steps (max_displacement / (speed·dt)).
+int pullout(const RunOptions& options, const parallel::Communicator& mpi);
+
 struct DiscBedOptions {
   int nx = 100;                 // lattice columns (the peer's NX)
   int ny = 200;                 // lattice rows (NY)

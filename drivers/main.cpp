@@ -49,6 +49,16 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("-o,--output", calibration.output, "Folder of the runs (default out/<deck stem>/)");
   calibrate_cmd->add_option("--set", calibration.sets, "Override a key of the calibration deck");
 
+  geospar::drivers::RunOptions pull;
+  pull.command_line = command_line;
+  auto* pullout_cmd = app.add_subcommand("pullout", "Pull-out of a geosynthetic anchorage (deck kind \"pullout\")");
+  pullout_cmd->add_option("deck", pull.deck, "TOML deck")->required()->check(CLI::ExistingFile);
+  pullout_cmd->add_option("-o,--output", pull.output, "HDF5 output file (default out/<deck stem>.h5)");
+  pullout_cmd->add_option("--steps", pull.steps, "Pull N steps (default: to pull.max_displacement)")
+      ->check(CLI::NonNegativeNumber);
+  pullout_cmd->add_option("--set", pull.sets, "Override a deck key: --set trench.depth=0.4 (repeatable)");
+  pullout_cmd->add_flag("-q,--quiet", pull.quiet, "No progress lines");
+
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
   bench_cmd->require_subcommand(1);
@@ -79,6 +89,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
     if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);
+    if (*pullout_cmd) return geospar::drivers::pullout(pull, mpi);
     if (*calibrate_cmd) return geospar::drivers::calibrate(calibration, mpi);
     if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
     if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);

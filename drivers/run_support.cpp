@@ -70,8 +70,9 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     for (const std::string& s : options.sets) deck.set(s);
     const io::DeckTable root = deck.root();
     root.choice("kind", {kind}, "", "the kind of run (\"" + kind + "\" for this command)");
+    if (hooks.expand_deck) hooks.expand_deck(deck);
     run.title = root.string_or("title", "", "a one-line description of the run");
-    run.control = io::read_run_control(root, kind == "simulation");
+    run.control = io::read_run_control(root, kind == "simulation");  // other kinds end by their own criterion
     // ---- materials and contact table, geometry ----
     io::read_system(root, system, run.samples);
     if (hooks.read_deck) hooks.read_deck(root, run);
@@ -84,8 +85,7 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     system.params.dt = time_step(run.control, run.domain->critical_time_step(), root, "(initial state)");
     // ---- sample preparation, then local cohesion and the time step of the run ----
     run.prepared = prepare_samples(*run.domain, run.samples, mpi.rank() == 0 && !options.quiet);
-    if (std::any_of(system.walls.begin(), system.walls.end(), [](const core::Wall& w) { return w.formwork; }))
-      run.domain->remove_formwork();
+    run.domain->remove_formwork();  // what is left of it
     if (hooks.after_preparation) hooks.after_preparation(run);
     if (cohesive_pair(system.table)) run.domain->activate_cohesion();
     core::start_pulls(system.sheets, system.time());  // each owner its chains

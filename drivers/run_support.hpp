@@ -30,6 +30,9 @@ struct PreparedRun {
 };
 
 struct RunHooks {
+  // Before anything is read: a driver that generates tables from its own keys (the
+  // pull-out geometry) appends them. Throws DeckError.
+  std::function<void(io::Deck& deck)> expand_deck;
   // After the shared sections are read (before any check of unused keys): the
   // driver's own tables, walls around its samples. Throws DeckError.
   std::function<void(const io::DeckTable& root, PreparedRun& run)> read_deck;

@@ -110,20 +110,29 @@ std::int64_t fall_steps(const core::DemSystem& s, double height) {
 }
 
 std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
-  // Layer 0 was placed with the deck; each further layer goes into a band starting a
-  // quarter of the small radius above the deposit's top, once the deposit has settled.
+  // Layer 0 was placed with the deck (unless the sample waited for others); each further
+  // layer goes into a band starting a quarter of the small radius above the deposit's
+  // top, once the deposit has settled.
   core::Vec2 lo, hi;
   core::polygon_bounds(sample.fill.region, lo, hi);
-  const double layer0_top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
-  std::int64_t steps = settle(domain, sample.settle, fall_steps(domain.system(), layer0_top - lo.y())).steps;
-  std::int64_t placed = io::layer_count(sample, 0);
-  for (int layer = 1; layer < sample.layers; ++layer) {
-    const double top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
+  std::int64_t steps = 0, placed = 0;
+  int first = 0;
+  if (sample.first_layer_placed) {
+    const double layer0_top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
+    steps = settle(domain, sample.settle, fall_steps(domain.system(), layer0_top - lo.y())).steps;
+    placed = io::layer_count(sample, 0);
+    first = 1;
+  }
+  for (int layer = first; layer < sample.layers; ++layer) {
+    // No deposit of its own yet: from the region's bottom.
+    const double top = layer == 0 ? lo.y() : domain.top_of_bodies(sample.gid_first, sample.gid_last);
+    const double bottom = layer == 0 ? -std::numeric_limits<double>::infinity()
+                                     : top + 0.25 * sample.fill.mix.radius * sample.fill.scale;
     core::DemSystem incoming;
     incoming.table = domain.system().table;
     const std::int64_t wanted = io::layer_count(sample, layer);
-    const io::LayerFill filled = io::fill_layer(sample, layer, top + 0.25 * sample.fill.mix.radius * sample.fill.scale,
-                                                placed, incoming.table, incoming.bodies, incoming.discs);
+    const io::LayerFill filled =
+        io::fill_layer(sample, layer, bottom, placed, incoming.table, incoming.bodies, incoming.discs);
     const std::int64_t got = filled.placed;
     if (got < wanted) {
       char msg[320];
@@ -153,8 +162,11 @@ Window whole_region(parallel::ParallelSystem& domain, const io::SampleSpec& samp
   return {core::polygon_area(sample.fill.region), solid_area(domain, sample)};
 }
 
-// Below the lowest point of the free surface minus two large-cluster diameters.
+// Below the lowest point of the free surface minus two large-cluster diameters; a
+// levelled deposit (trim_above): all of it in the region below its level.
 Window below_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
+  if (sample.trim_above)
+    return {core::polygon_area_below(sample.fill.region, *sample.trim_above), solid_area(domain, sample)};
   const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
   const double level = lowest_surface(domain, sample, 4.0 * large.r1) - 4.0 * large.r1;
   return {core::polygon_area_below(sample.fill.region, level), solid_area(domain, sample, level)};
@@ -226,12 +238,20 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
     const core::ContactTable table = s.table;
     if (sample.tan_friction) s.table = with_friction(table, material, *sample.tan_friction);
     r.steps = procedure(sample.method).densify(domain, sample);
-    const Settled settled = settle(domain, sample.settle);
-    s.table = table;
+    Settled settled = settle(domain, sample.settle);
     r.steps += settled.steps;
+    if (sample.trim_above) {  // level off the deposit, then let it settle again
+      r.clusters -= domain.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
+      settled = settle(domain, sample.settle);
+      r.steps += settled.steps;
+    }
+    s.table = table;
     r.unbalanced_force = settled.unbalanced_force;
     r.settled = settled.settled;
     r.porosity = measure_porosity(domain, sample, &r.window_area);
+    if (!(r.porosity < 1.0))  // the same on every rank: the sums are global
+      throw std::invalid_argument(sample.path + ": no clusters in the window that measures the porosity (area " +
+                                  std::to_string(r.window_area) + " m²): the sample is too thin for its clusters");
     // ρs = γ / (g·(1 − n)) (DESIGN §2.1): masses follow, the geometry does not.
     r.density = s.table.density(material);
     if (sample.unit_weight) {
@@ -248,6 +268,9 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
           r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, r.unit_weight * 1e-3,
           r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
     reports.push_back(r);
+    // What waited for this sample: its formwork goes, the sheets laid on it are laid.
+    domain.remove_formwork(sample.name);
+    domain.lay_sheets(sample.name);
   }
   return reports;
 }

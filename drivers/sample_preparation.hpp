@@ -8,6 +8,9 @@
 //                  above the deposit and settles in turn, as a trench is backfilled
 //   compaction     settle with the deck's (servo) walls closing on the loose sample
 //   none           settle
+// With trim_above, the bodies reaching above that level are then removed (the surface
+// levelled off) and the sample settles again. When a sample is prepared, the formwork
+// walls removed after it go and the sheets laid after it are laid.
 // During its preparation a sample's grain contacts use the preparation friction. All of it
 // is collective: every rank calls it with the same samples.
 #pragma once
@@ -56,7 +59,8 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
 // Porosity of a sample now: its bodies in the measuring window (the region for
 // radius-growth and none; for deposition, the region below the lowest point of the
 // free surface (over columns two large-cluster lengths wide) minus two large-cluster
-// diameters; the bounding box of its discs for compaction), by body centroid.
+// diameters, by body centroid, or for a levelled deposition all its bodies in the
+// region below its level; the bounding box of its discs for compaction).
 // Collective.
 double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area = nullptr);
 

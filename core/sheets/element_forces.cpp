@@ -76,16 +76,25 @@ void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
   }
 }
 
+int release_held_nodes(SheetStore& s) {
+  int released = 0;
+  for (std::size_t q = 0; q < s.nodes(); ++q)
+    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned && s.motion[q] == NodeMotion::held) {
+      s.motion[q] = NodeMotion::free;
+      ++released;
+    }
+  return released;
+}
+
 int start_pulls(SheetStore& s, double time) {
+  release_held_nodes(s);
   int armed = 0;
   for (std::size_t q = 0; q < s.nodes(); ++q)
-    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned) {
-      if (s.motion[q] == NodeMotion::held) s.motion[q] = NodeMotion::free;
-      if (s.motion[q] == NodeMotion::fixed && s.drive_velocity[q] != Vec2::Zero()) {
-        s.motion[q] = NodeMotion::driven;
-        s.drive_start[q] += time;
-        ++armed;
-      }
+    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned && s.motion[q] == NodeMotion::fixed &&
+        s.drive_velocity[q] != Vec2::Zero()) {
+      s.motion[q] = NodeMotion::driven;
+      s.drive_start[q] += time;
+      ++armed;
     }
   return armed;
 }
@@ -128,6 +137,10 @@ SheetReadout read_sheet(const SheetStore& s, std::size_t chain) {
   r.head_y = s.x[head].y();
   for (auto e = static_cast<std::size_t>(c.element_begin); e < static_cast<std::size_t>(c.element_end); ++e)
     r.max_tension = std::max(r.max_tension, s.tension[e]);
+  // The head's element: the one it starts, or for the chain's last node the one it ends.
+  const std::size_t head_element = static_cast<std::size_t>(c.element_begin) + (head - static_cast<std::size_t>(c.node_begin)) -
+                                   (head + 1 == static_cast<std::size_t>(c.node_end) ? 1 : 0);
+  r.head_element_tension = s.tension[head_element];
   return r;
 }
 

@@ -31,6 +31,10 @@ void integrate_nodes(SheetStore& sheets, double local_damping, double dt, double
 // every held node becomes free. Returns how many pulls were armed.
 int start_pulls(SheetStore& sheets, double time);
 
+// Frees every held node of the owned chains (the sheets take their place before the
+// pulls start). Returns how many.
+int release_held_nodes(SheetStore& sheets);
+
 // The pull-out tension at a driven node: its reaction along the drive direction
 // (positive when it pulls the sheet that way), also while it is held before its
 // start; 0 for a node without a drive velocity.
@@ -43,12 +47,13 @@ double pull_tension(const SheetStore& sheets, std::size_t node);
 double node_critical_time_step(const SheetStore& sheets, std::size_t c, double contact_kn);
 
 // What the time series shows of an owned chain: the pull-out tension at its head
-// (the pulled node, or its first node without a pull), the head's position and the
-// largest element tension.
+// (the pulled node, or its first node without a pull), the head's position, the
+// largest element tension and the tension of the element at the head.
 struct SheetReadout {
   double pull_tension = 0.0;          // N/m
   double head_x = 0.0, head_y = 0.0;  // m
   double max_tension = 0.0;           // N/m
+  double head_element_tension = 0.0;  // N/m
 };
 SheetReadout read_sheet(const SheetStore& sheets, std::size_t c);
 

@@ -51,6 +51,7 @@ void SheetPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, co
   // Candidates: the owned discs binned in the cells an element's reach box covers.
   found_.clear();
   for (std::size_t e = 0; e < sheets.elements(); ++e) {
+    if (!sheets.chain_of_element(e).laid) continue;  // not laid yet: no contacts
     const auto q = static_cast<std::size_t>(sheets.element_node[e]);
     const double h = sheets.chain_of_element(e).half_thickness;
     const double box = r_max + h + skin;

@@ -43,6 +43,11 @@ struct SheetChain {
   double stiffness = 0.0;                           // J, N/m (tension per unit width per unit strain)
   double half_thickness = 0.0;                      // t/2, m: grains touch the sheet at this distance from its line
   double mass_scale = 1.0;                          // s ≥ 1 applied to every node mass
+  // A sheet laid during the preparation: until the sample named `laid_after` is prepared
+  // it forms no grain contacts (the soil below it is deposited through it) and its
+  // nodes are held; then it is laid (the same on every rank).
+  bool laid = true;
+  std::string laid_after;
   std::int64_t last_element_gid() const { return first_node_gid + node_count - 2; }
 };
 

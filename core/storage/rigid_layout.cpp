@@ -18,4 +18,19 @@ void reorder_bodies(BodyStore& bodies, DiscStore& discs, std::span<const std::in
       discs.body[static_cast<std::size_t>(d)] = static_cast<std::int32_t>(k);
 }
 
+void keep_bodies(BodyStore& bodies, DiscStore& discs, const std::vector<char>& keep, std::vector<std::int32_t>& order,
+                 std::vector<std::int32_t>& disc_order, std::vector<char>& scratch) {
+  const std::size_t n = bodies.size();
+  order.clear();
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) order.push_back(static_cast<std::int32_t>(k));
+  const std::size_t kept = order.size();
+  for (std::size_t k = 0; k < n; ++k)
+    if (!keep[k]) order.push_back(static_cast<std::int32_t>(k));
+  reorder_bodies(bodies, discs, order, disc_order, scratch);
+  const auto kept_discs = kept < n ? static_cast<std::size_t>(bodies.disc_begin[kept]) : discs.size();
+  bodies.resize(kept);
+  discs.resize(kept_discs);
+}
+
 }  // namespace geospar::core

@@ -27,4 +27,9 @@ inline Vec2 disc_world_position(const BodyStore& bodies, const DiscStore& discs,
 void reorder_bodies(BodyStore& bodies, DiscStore& discs, std::span<const std::int32_t> order,
                     std::vector<std::int32_t>& disc_order, std::vector<char>& scratch);
 
+// Keeps the bodies whose keep[k] is true, in their order, with their discs; drops the
+// others. The buffers are reused as in reorder_bodies.
+void keep_bodies(BodyStore& bodies, DiscStore& discs, const std::vector<char>& keep, std::vector<std::int32_t>& order,
+                 std::vector<std::int32_t>& disc_order, std::vector<char>& scratch);
+
 }  // namespace geospar::core

@@ -262,8 +262,9 @@ struct Deck::Impl {
   toml::table doc;
   std::string name;                                    // file name used in messages
   std::map<std::string, std::set<std::string>> asked;  // table path -> keys any getter asked for
-  std::map<std::string, std::string> overrides;        // key path -> assignment given to set()
+  std::map<std::string, std::string> overrides;        // key path -> where it came from: "set 'a=b'", or a driver's table
 
+  std::set<std::string> templates;                     // root tables copied into generated ones (Deck::append_table)
   void mark(const std::string& table_path, const std::string& key) { asked[table_path].insert(key); }
 
   // The header line of a table; 1 for the root and for tables that set() created.
@@ -291,7 +292,7 @@ struct Deck::Impl {
 
   // "demo.toml:12" or, for a value that came from set(), "set 'time.dt=-1'".
   std::string where(const std::string& full_path, std::size_t line) const {
-    if (const std::string* a = override_for(full_path)) return "set '" + *a + "'";
+    if (const std::string* a = override_for(full_path)) return *a;
     return name + ":" + std::to_string(line);
   }
 
@@ -376,6 +377,7 @@ struct Deck::Impl {
         out.push_back({path, key, key_line > 0 ? key_line : line_of(&node, tbl), override_for(full) != nullptr});
         continue;
       }
+      if (templates.contains(full)) continue;  // its copies are checked where they went
       if (const auto* sub = node.as_table()) {
         collect_unknown(*sub, full, out);
       } else if (const auto* arr = node.as_array()) {
@@ -497,7 +499,51 @@ void Deck::set(const std::string& assignment) {
                        (k[full.size()] == '.' || k[full.size()] == '[');
     it = below ? impl_->overrides.erase(it) : std::next(it);
   }
-  impl_->overrides[full] = assignment;
+  impl_->overrides[full] = "set '" + assignment + "'";
+}
+
+namespace {
+
+// Copies into `to` every value of `from` (the table at path `from_path`) that `asked`
+// does not list and `to` does not set, recursing into its sub-tables.
+void copy_unread(const toml::table& from, const std::string& from_path,
+                 const std::map<std::string, std::set<std::string>>& asked, toml::table& to) {
+  const auto it = asked.find(from_path);
+  for (const auto& [k, node] : from) {
+    const std::string key(k.str());
+    if (const toml::table* sub = node.as_table()) {
+      if (!to.contains(key)) to.insert(key, toml::table{});
+      if (toml::table* into = to.get_as<toml::table>(key)) copy_unread(*sub, join_key(from_path, key), asked, *into);
+      continue;
+    }
+    if ((it != asked.end() && it->second.contains(key)) || to.contains(key)) continue;
+    to.insert(key, node);
+  }
+}
+
+}  // namespace
+
+void Deck::append_table(const std::string& key, const std::string& toml_text, const std::string& origin,
+                        const std::string& template_key) {
+  toml::table generated;
+  try {
+    generated = toml::parse(toml_text, origin);
+  } catch (const toml::parse_error& e) {
+    throw std::logic_error(origin + ": generated TOML does not parse: " + std::string(e.description()));
+  }
+  toml::table& doc = impl_->doc;
+  if (!template_key.empty())
+    if (const toml::table* model = doc.get_as<toml::table>(template_key)) {
+      copy_unread(*model, template_key, impl_->asked, generated);
+      impl_->mark("", template_key);
+      impl_->templates.insert(template_key);
+    }
+  if (!doc.contains(key)) doc.insert(key, toml::array{});
+  toml::array* list = doc.get_as<toml::array>(key);
+  if (!list || (!list->empty() && !list->is_array_of_tables()))
+    throw DeckError(impl_->name + ": key '" + key + "': the driver makes this array of tables itself");
+  list->push_back(std::move(generated));
+  impl_->overrides[indexed(key, list->size() - 1)] = origin;
 }
 
 void Deck::check_all_keys_used() const {

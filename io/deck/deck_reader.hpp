@@ -42,6 +42,15 @@ class Deck {
   // "set 'a.b.c=value'" instead of a file line.
   void set(const std::string& assignment);
 
+  // Appends a table a driver generates from the deck's own keys (the pull-out geometry)
+  // to the array of tables `key`, created when absent. `toml_text` holds its keys; when
+  // `template_key` names a root table of the deck, every key of it (recursively) that no
+  // getter has read and the text does not set is copied in; the template itself is then
+  // not checked for unknown keys (its copies are, in their place). Errors about the
+  // generated table's keys are located at `origin` instead of a file line.
+  void append_table(const std::string& key, const std::string& toml_text, const std::string& origin,
+                    const std::string& template_key = "");
+
   // Throws DeckError naming the first key that no getter read (unknown key),
   // with its file and line. Call after everything was read.
   void check_all_keys_used() const;

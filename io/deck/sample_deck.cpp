@@ -92,6 +92,7 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
     sample.tan_friction = std::tan(*friction);
   sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
                                        "the unit weight γ the solid density is set to give, in N/m³");
+  sample.trim_above = p.real_opt("trim_above", Range{}, "the level in m above which the deposit is levelled off");
   sample.growth_steps = p.integer_or("growth_steps", 20000, 1, INT64_MAX, "the steps of the radius growth");
   sample.layers = static_cast<int>(p.integer_or("layers", 5, 1, 10000, "the number of deposition layers"));
   core::Vec2 lo, hi;
@@ -207,6 +208,10 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
     const core::ClusterShape largest = core::cluster_shape(f.mix, true, final_scale * (1.0 + f.mix.spread));
     sample.largest_reach = largest.distance + largest.r1;  // the centroid lies between the centres
     const bool deposition = sample.method == "deposition";
+    if (deposition && i > 0) {  // its first layer goes in when the samples before it are prepared
+      sample.first_layer_placed = false;
+      continue;
+    }
     if (deposition) f.count = layer_count(sample, 0);
     const std::int64_t placed =
         deposition

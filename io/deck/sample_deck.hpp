@@ -6,7 +6,7 @@
 //   [sample.clusters]         radius, disc_ratio, overlap, size_ratio, number_ratio, spread, seed, count
 //   [sample.preparation]      method (radius-growth | deposition | compaction | none), porosity,
 //                             insertion_solid_fraction, friction, growth_steps, layers, fill_height,
-//                             unit_weight_kN_m3
+//                             unit_weight_kN_m3, trim_above
 //   [sample.preparation.settle] unbalanced_force, stress_tolerance, max_steps, check_every
 #pragma once
 
@@ -44,8 +44,10 @@ struct SampleSpec {
   double fill_height = 0.0;            // deposition: the level the sample fills to, m
   std::optional<double> tan_friction;  // contact friction during preparation (default: the contact table's)
   std::optional<double> unit_weight;   // N/m³: sets the solid density after preparation
+  std::optional<double> trim_above;    // m: after densifying, bodies reaching above this level are removed
   SettleCriterion settle;
-  std::int64_t gid_first = 0;  // the sample's bodies have gids in [gid_first, gid_last)
+  bool first_layer_placed = true;  // false: a later deposition, whose first layer its preparation inserts
+  std::int64_t gid_first = 0;      // the sample's bodies have gids in [gid_first, gid_last)
   std::int64_t gid_last = 0;
   double largest_reach = 0.0;  // of any of its bodies at the end of preparation, m
 };
@@ -55,7 +57,9 @@ struct SampleSpec {
 std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& system, std::int64_t& next_gid);
 
 // Reserves the samples' gids from next_gid and inserts their first clusters (all of
-// them, or the first layer of a deposition). Throws DeckError when they do not fit.
+// them, or the first layer of a deposition; a deposition after the first sample inserts
+// its first layer when its preparation starts, on what is prepared before it). Throws
+// DeckError when they do not fit.
 void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& system,
                    std::int64_t& next_gid);
 

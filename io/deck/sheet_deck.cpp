@@ -59,7 +59,13 @@ void read_sheets(const DeckTable& root, core::DemSystem& s) {
       s.sheets.drive_start[q] = pull->real_or("start_after", 0.0, Range::non_negative(),
                                               "the time in s from the end of sample preparation to the pull's start");
     }
-    if (t.boolean_or("held_while_preparing", false, "hold every node in place until the samples are prepared"))
+    if (t.has("laid_after")) {
+      core::SheetChain& laid = s.sheets.chains[chain];
+      laid.laid = false;
+      laid.laid_after = t.string("laid_after", "the sample after whose preparation the sheet is laid (held till then)");
+    }
+    if (t.boolean_or("held_while_preparing", false, "hold every node in place until the samples are prepared") ||
+        !c.laid)
       for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
         if (s.sheets.motion[q] == core::NodeMotion::free) s.sheets.motion[q] = core::NodeMotion::held;
   }

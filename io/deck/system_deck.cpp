@@ -117,6 +117,10 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
     }
     w.formwork = t.boolean_or("remove_after_preparation", false,
                               "true to take the wall away when sample preparation ends (formwork)");
+    if (t.has("remove_after")) {
+      w.removed_after = t.string("remove_after", "the sample after whose preparation the wall is taken away");
+      w.formwork = true;
+    }
     s.walls.push_back(w);
   }
   // length_between names walls defined anywhere in the deck: resolved once all exist.
@@ -186,6 +190,19 @@ parallel::DecompositionParams read_decomposition(const DeckTable& root) {
   return p;
 }
 
+// Walls removed after a sample and sheets laid after one must name a sample of the deck.
+void check_sample_names(const DeckTable& root, const core::DemSystem& s, const std::vector<SampleSpec>& samples) {
+  const auto known = [&](const std::string& name) {
+    return std::any_of(samples.begin(), samples.end(), [&](const SampleSpec& p) { return p.name == name; });
+  };
+  for (const core::Wall& w : s.walls)
+    if (w.formwork && !w.removed_after.empty() && !known(w.removed_after))
+      throw root.error("walls", "wall '" + w.name + "': remove_after names no sample ('" + w.removed_after + "')");
+  for (const core::SheetChain& c : s.sheets.chains)
+    if (!c.laid && !known(c.laid_after))
+      throw root.error("sheets", "sheet '" + c.name + "': laid_after names no sample ('" + c.laid_after + "')");
+}
+
 void read_system(const DeckTable& root, core::DemSystem& s, std::vector<SampleSpec>& samples) {
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
@@ -200,6 +217,7 @@ void read_system(const DeckTable& root, core::DemSystem& s, std::vector<SampleSp
   samples = read_samples(root, s, next_gid);
   read_lattices(root, s, next_gid);
   place_samples(root, samples, s, next_gid);
+  check_sample_names(root, s, samples);
   if (s.bodies.size() == 0 && s.sheets.chains.empty())
     throw root.error("lattice",
                      "the deck creates no discs and no sheets (add a [[lattice]], [[sample]] or [[sheets]] table)");

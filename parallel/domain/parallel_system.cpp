@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/storage/rigid_layout.hpp"
 #include "parallel/mpi/errors.hpp"
 #include "parallel/mpi/mpi_check.hpp"
 #include "parallel/reduce/exact_allreduce.hpp"
@@ -165,8 +166,8 @@ core::Diagnostics ParallelSystem::diagnostics() {
   sums.bodies = counts[4];
   sums.bonds_intact = counts[5];
   // Each chain is read by its owner, −∞ elsewhere: the max is the owner's value.
-  static_assert(sizeof(core::SheetReadout) == 4 * sizeof(double));
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.sheets.data(), static_cast<int>(4 * sums.sheets.size()), MPI_DOUBLE,
+  static_assert(sizeof(core::SheetReadout) == 5 * sizeof(double));
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.sheets.data(), static_cast<int>(5 * sums.sheets.size()), MPI_DOUBLE,
                             MPI_MAX, comm_));
   return core::finish_diagnostics(sums, system_.bonds_created);
 }
@@ -191,13 +192,53 @@ void ParallelSystem::add_bodies(core::DemSystem& incoming) {
   rebuild_in_place(&incoming);
 }
 
-void ParallelSystem::remove_formwork() {
+int ParallelSystem::remove_formwork(const std::string& after_sample) {
   core::DemSystem& s = system_;
   s.remember_contacts();  // wall contacts are keyed by wall gid: the removed walls' are never looked up
-  std::erase_if(s.walls, [](const core::Wall& w) { return w.formwork; });
+  const std::size_t before = s.walls.size();
+  std::erase_if(s.walls, [&](const core::Wall& w) { return w.formwork && w.removed_after == after_sample; });
+  const auto removed = static_cast<int>(before - s.walls.size());
+  if (removed == 0) return 0;  // the same on every rank: every rank holds every wall
   has_servo_ = std::any_of(s.walls.begin(), s.walls.end(),
                            [](const core::Wall& w) { return w.motion == core::WallMotion::servo; });
   rebuild_in_place(nullptr);
+  return removed;
+}
+
+int ParallelSystem::lay_sheets(const std::string& after_sample) {
+  core::DemSystem& s = system_;
+  int laid = 0;
+  for (core::SheetChain& c : s.sheets.chains)  // every rank holds every chain's metadata
+    if (!c.laid && c.laid_after == after_sample) {
+      c.laid = true;
+      ++laid;
+    }
+  if (laid == 0) return 0;
+  s.remember_contacts();
+  rebuild_in_place(nullptr);
+  return laid;
+}
+
+std::int64_t ParallelSystem::remove_bodies_above(std::int64_t gid_first, std::int64_t gid_last, double level) {
+  core::DemSystem& s = system_;
+  s.remember_contacts();  // contacts are keyed by gids: the removed bodies' are never looked up
+  s.drop_ghosts();
+  std::vector<char> keep(s.bodies.size(), 1);
+  std::int64_t removed = 0;
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
+    const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
+    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
+      if (s.discs.x[d].y() + s.discs.radius[d] > level) keep[k] = 0;
+    removed += keep[k] ? 0 : 1;
+  }
+  std::vector<std::int32_t> order, disc_order;
+  std::vector<char> scratch;
+  core::keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
+  s.owned_bodies = s.bodies.size();
+  rebuild_in_place(nullptr);
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &removed, 1, MPI_INT64_T, MPI_SUM, comm_));
+  return removed;
 }
 
 void ParallelSystem::rebuild_in_place(core::DemSystem* incoming) {

@@ -65,8 +65,17 @@ class ParallelSystem {
   // Collective. Adds the bodies of `incoming` (the same set on every rank, gids new)
   // and rebuilds the lists; each rank keeps those of its cells.
   void add_bodies(core::DemSystem& incoming);
-  // Collective. Takes away the walls marked formwork and rebuilds the lists.
-  void remove_formwork();
+  // Collective. Takes away the formwork walls whose removed_after is `after_sample`
+  // (empty: those removed when every sample is prepared) and rebuilds the lists.
+  // Returns how many went.
+  int remove_formwork(const std::string& after_sample = "");
+  // Collective. Lays the sheets waiting for `after_sample` (SheetChain::laid_after):
+  // from now on they form grain contacts; the lists are rebuilt. Returns how many.
+  int lay_sheets(const std::string& after_sample);
+  // Collective. Removes the bodies with gid in [gid_first, gid_last) that have a disc
+  // reaching above `level` (the top of a disc, y + r, above it): a deposit levelled
+  // off. Rebuilds the lists; returns the global number removed.
+  std::int64_t remove_bodies_above(std::int64_t gid_first, std::int64_t gid_last, double level);
   // Collective reductions for drivers (which never call MPI): an exact sum, a max, a min.
   double global_sum(const core::ExactSum& local) const;
   double global_max(double local) const;

@@ -109,21 +109,6 @@ const char* unpack_body(core::DemSystem& s, Sync mode, const char* cursor) {
   return cursor;
 }
 
-// Keeps the bodies whose keep[k] is true, in their order, with their discs.
-void compact(core::DemSystem& s, const std::vector<char>& keep, std::vector<std::int32_t>& order,
-             std::vector<std::int32_t>& disc_order, std::vector<char>& scratch) {
-  const std::size_t n = s.bodies.size();
-  order.clear();
-  for (std::size_t k = 0; k < n; ++k)
-    if (keep[k]) order.push_back(static_cast<std::int32_t>(k));
-  const std::size_t kept = order.size();
-  for (std::size_t k = 0; k < n; ++k)
-    if (!keep[k]) order.push_back(static_cast<std::int32_t>(k));
-  core::reorder_bodies(s.bodies, s.discs, order, disc_order, scratch);
-  const auto kept_discs = kept < n ? static_cast<std::size_t>(s.bodies.disc_begin[kept]) : s.discs.size();
-  s.bodies.resize(kept);
-  s.discs.resize(kept_discs);
-}
 
 }  // namespace
 
@@ -154,7 +139,7 @@ void HaloExchange::keep_owned(core::DemSystem& s) {
   for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = owner_of(s.bodies.x[k]) == rank_;
   std::vector<std::int32_t> order, disc_order;
   std::vector<char> scratch;
-  compact(s, keep, order, disc_order, scratch);
+  core::keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
   s.owned_bodies = s.bodies.size();
 }
 
@@ -253,7 +238,7 @@ void HaloExchange::migrate(core::DemSystem& s) {
   for (std::size_t k = 0; k < n; ++k) keep[k] = dest[k] == rank_;
   std::vector<std::int32_t> order, disc_order;
   std::vector<char> scratch;
-  compact(s, keep, order, disc_order, scratch);
+  core::keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
   auto& remembered = s.pair_builder().remembered();
   for (std::size_t r = 0; r < incoming.size(); ++r) {
     if (incoming[r].empty()) continue;

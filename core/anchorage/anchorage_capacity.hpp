@@ -1,0 +1,38 @@
+// Limit-equilibrium estimates of an anchorage's pull-out capacity, of the frictional
+// type (failure by slippage along every face of the sheet; the cohesive-soil mechanism
+// of Villard & Chareyre, Can. Geotech. J. 41:1193–1205, 2004, whose own formulas we
+// do not have). Assumptions: the soil stresses are those of its self-weight and the
+// surcharge at rest, σv = γ·z + q at depth z below the cover's top, the lateral stress
+// σh = K0·σv with Jaky's K0 = 1 − sin φ; every face slides (friction tan δ on both
+// faces of every leg); no gain at the bends (no capstan effect) and no passive
+// resistance of the backfill block; the head force has a horizontal component
+// T·cos β and the normal stresses do not change with it.
+//   run-out (both faces, z = H):       T_R = 2·(γ·H + q)·L·tan δ
+//   L-shaped leg (vertical, depth D):  T_L = 2·K0·(γ·(H + D/2) + q)·D·tan δ
+//   V-shaped legs (two, length ℓ = √(D² + B²/4), inclined θ = atan(2D/B)):
+//                                      T_V = 2·2·ℓ·σn·tan δ,
+//                                      σn = (γ·(H + D/2) + q)·(cos²θ + K0·sin²θ)
+//   T = (T_R + T_legs) / cos β
+#pragma once
+
+#include "core/anchorage/trench_geometry.hpp"
+
+namespace geospar::core {
+
+struct SoilStresses {
+  double unit_weight = 0.0;    // γ, N/m³
+  double surcharge = 0.0;      // q, Pa
+  double soil_friction = 0.0;  // φ, rad (K0 = 1 − sin φ)
+};
+
+struct AnchorageCapacity {
+  double runout = 0.0;  // T_R, N/m
+  double legs = 0.0;    // T_L or T_V, N/m (0 for a run-out)
+  double total = 0.0;   // (T_R + legs)/cos β, N/m
+};
+
+// tan_delta: the soil–sheet friction; head_angle: β, rad, |β| < π/2.
+AnchorageCapacity anchorage_capacity(const AnchorageGeometry& g, const SoilStresses& soil, double tan_delta,
+                                     double head_angle);
+
+}  // namespace geospar::core

@@ -1,0 +1,167 @@
+// geospar pullout DECK (deck kind "pullout"; the paper's §3): the anchorage geometry
+// expanded into box, soil and sheet (io/deck/pullout_deck.hpp) → foundation deposited in
+// layers and levelled → sheet laid → backfill and cover deposited and levelled →
+// formwork out, sheet released, equilibrium → cohesion → head pulled at constant speed to
+// the displacement limit. Reports the tension–displacement curve, T_max and the
+// frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp).
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "core/anchorage/anchorage_capacity.hpp"
+#include "core/sheets/element_forces.hpp"
+#include "drivers/commands.hpp"
+#include "drivers/run_support.hpp"
+#include "io/deck/pullout_deck.hpp"
+#include "io/log/progress.hpp"
+#include "io/output/output_file.hpp"
+#include "io/output/system_snapshot.hpp"
+#include "parallel/mpi/errors.hpp"
+
+namespace geospar::drivers {
+
+namespace {
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+const PreparationReport& report_of(const PreparedRun& run, const char* name) {
+  for (const PreparationReport& r : run.prepared)
+    if (r.name == name) return r;
+  throw std::logic_error(std::string("pull-out: no sample '") + name + "'");
+}
+
+}  // namespace
+
+int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
+  io::PulloutSpec spec;
+  std::int64_t equilibrium_steps = 0;
+  bool equilibrium_reached = false;
+  RunHooks hooks;
+  hooks.expand_deck = [&spec](io::Deck& deck) { spec = io::expand_pullout(deck); };
+  // The formwork is out: the sheet takes its place under the soil, the head held.
+  hooks.after_preparation = [&](PreparedRun& run) {
+    core::release_held_nodes(run.system.sheets);
+    const Settled settled = settle(*run.domain, spec.equilibrium);
+    equilibrium_steps = settled.steps;
+    equilibrium_reached = settled.settled;
+  };
+  PreparedRun run;
+  if (const int status = prepare_run(options, mpi, "pullout", hooks, run); status != 0) return status;
+  core::DemSystem& system = run.system;
+  parallel::ParallelSystem& domain = *run.domain;
+  const bool talk = mpi.rank() == 0 && !options.quiet;
+
+  // ---- the analytic estimate, from the backfill's unit weight and the interface friction ----
+  const PreparationReport& backfill = report_of(run, io::pullout_backfill);
+  const int soil = run.samples.back().fill.material;
+  const int sheet_material = system.sheets.chains.front().material;
+  const double tan_delta = system.table(soil, sheet_material).tan_friction;
+  const core::SoilStresses stresses{backfill.unit_weight, 0.0, spec.soil_friction.value_or(0.0)};
+  const core::AnchorageCapacity analytic =
+      core::anchorage_capacity(spec.geometry, stresses, tan_delta, spec.head_angle);
+
+  const double dt = system.params.dt;
+  const auto pull_steps = static_cast<std::int64_t>(std::ceil(spec.max_displacement / (spec.speed * dt)));
+  const std::int64_t last_step = run.prepare_steps + (options.steps ? *options.steps : pull_steps);
+  print_banner(run, mpi, talk);
+  if (talk)
+    std::printf("geospar pullout: %s anchorage, L = %.3g m, H = %.3g m, D = %.3g m, B = %.3g m; equilibrium %s "
+                "after %lld steps; pull at %.4g m/s to %.4g m (%lld steps)\n",
+                core::anchorage_keyword(spec.geometry.shape).c_str(), spec.geometry.runout_length,
+                spec.geometry.cover_height, spec.geometry.has_trench() ? spec.geometry.trench_depth : 0.0,
+                spec.geometry.has_trench() ? spec.geometry.trench_width : 0.0, equilibrium_reached ? "reached" : "NOT reached", static_cast<long long>(equilibrium_steps), spec.speed,
+                spec.max_displacement, static_cast<long long>(pull_steps));
+
+  // ---- output ----
+  io::RunMetadata meta = run_metadata(options, mpi, run, "pullout");
+  std::string profiles;
+  for (const double u : spec.profile_displacements) {
+    if (!profiles.empty()) profiles.append(",");
+    profiles.append(number(u));
+  }
+  meta.extra.insert(meta.extra.end(),
+                    {{"pullout.shape", core::anchorage_keyword(spec.geometry.shape)},
+                     {"pullout.analytic_N_per_m", number(analytic.total)},
+                     {"pullout.analytic_runout_N_per_m", number(analytic.runout)},
+                     {"pullout.analytic_legs_N_per_m", number(analytic.legs)},
+                     {"pullout.analytic_source", "frictional limit equilibrium, K0 = 1 - sin(phi) on the legs"},
+                     {"pullout.unit_weight_N_per_m3", number(backfill.unit_weight)},
+                     {"pullout.tan_delta", number(tan_delta)},
+                     {"pullout.profile_displacements", profiles},
+                     {"pullout.column_width", number(spec.geometry.box_length() / 24.0)},
+                     {"pullout.zone_x0", number(spec.zone_lower.x())},
+                     {"pullout.zone_y0", number(spec.zone_lower.y())},
+                     {"pullout.zone_x1", number(spec.zone_upper.x())},
+                     {"pullout.zone_y1", number(spec.zone_upper.y())},
+                     {"pullout.equilibrium_steps", std::to_string(equilibrium_steps)}});
+  io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
+  out.define_timeseries(io::series_names(system), io::series_units(system));
+  io::SystemSnapshot snapshot;
+  std::vector<double> row;
+  core::Diagnostics last;  // of the last time-series row: the same on every rank
+  core::Vec2 head0 = core::Vec2::Zero();
+  double t_max = 0.0, u_at_t_max = 0.0, u = 0.0;
+  auto record_series = [&] {
+    last = domain.diagnostics();
+    io::series_row(system, last, row);
+    if (!std::isfinite(last.kinetic_energy))
+      parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
+    out.append_timeseries(row);
+    const core::SheetReadout& head = last.sheets.front();
+    u = (core::Vec2(head.head_x, head.head_y) - head0).norm();
+    if (head.pull_tension > t_max) {
+      t_max = head.pull_tension;
+      u_at_t_max = u;
+    }
+  };
+  {
+    const core::Diagnostics d = domain.diagnostics();
+    head0 = core::Vec2(d.sheets.front().head_x, d.sheets.front().head_y);
+  }
+  snapshot.write(out, system);
+  record_series();
+
+  // ---- the pull ----
+  io::Progress progress(run.prepare_steps, last_step, talk);
+  std::int64_t snapshots = 1;
+  std::size_t next_profile = 0;
+  while (system.step_index() < last_step) {
+    domain.step();
+    const std::int64_t step = system.step_index();
+    bool profile = false;
+    if (step % run.control.series_every == 0) {
+      record_series();
+      profile = next_profile < spec.profile_displacements.size() && u >= spec.profile_displacements[next_profile];
+      if (profile) ++next_profile;
+    }
+    const bool periodic = run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0;
+    if ((profile || periodic) && step < last_step) {
+      snapshot.write(out, system);
+      ++snapshots;
+    }
+    if (progress.due(step)) progress.print(step, system.time(), "T (N/m)", last.sheets.front().pull_tension);
+  }
+  if (system.step_index() % run.control.series_every != 0) record_series();
+  snapshot.write(out, system);
+  ++snapshots;
+  out.close();
+
+  // ---- report: the last line is the result ----
+  if (mpi.rank() == 0) {
+    std::printf("geospar pullout: steps=%lld head_displacement_m=%.5g analytic_runout_kN_per_m=%.4f "
+                "analytic_legs_kN_per_m=%.4f tan_delta=%.4f snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+                static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3, tan_delta,
+                static_cast<long long>(snapshots), progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(),
+                out.csv_path().c_str());
+    std::printf("T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
+                "unit_weight_kN_per_m3=%.3f\n",
+                t_max * 1e-3, u_at_t_max, analytic.total * 1e-3, backfill.unit_weight * 1e-3);
+  }
+  return 0;
+}
+
+}  // namespace geospar::drivers

@@ -1,0 +1,51 @@
+// The geometry of a pull-out deck (kind "pullout", drivers/pullout.cpp), expanded into the
+// ordinary tables: the box walls and the trench's formwork ([[walls]]), the foundation and
+// the backfill ([[sample]], deposited in layers and levelled off), the sheet ([[sheets]],
+// laid on the levelled foundation). Every key is documented in README.md ("Pull-out decks").
+//
+//   [anchorage]  shape (runout | L | V), runout_length, cover_height, soil_friction_deg
+//   [trench]     depth, width
+//   [box]        back_length, base_depth, wall_material
+//   [pull]       speed, angle_deg, max_displacement, profile_displacements,
+//                [pull.equilibrium] unbalanced_force, max_steps
+//   [sheet]      what a [[sheets]] table takes but points and pull (copied in)
+//   [soil]       layer_thickness, and what a [[sample]] table takes but name, region and
+//                the deposition's method, layers, fill_height, trim_above (copied into both samples;
+//                the backfill's seed is the foundation's + 1)
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/anchorage/trench_geometry.hpp"
+#include "io/deck/deck_reader.hpp"
+#include "io/deck/sample_deck.hpp"
+
+namespace geospar::io {
+
+struct PulloutSpec {
+  core::AnchorageGeometry geometry;
+  std::optional<double> soil_friction;        // φ, rad, for K0 in the estimate (trenches)
+  double speed = 0.0;                         // m/s
+  double head_angle = 0.0;                    // β, rad: the pull direction (−cos β, sin β)
+  double max_displacement = 0.0;              // m
+  std::vector<double> profile_displacements;  // m: snapshots when the head passes them
+  SettleCriterion equilibrium;                // before the pull
+  double sheet_offset = 0.0;                  // m: the sheet's line above the levelled foundation
+  // The soil whose displacement measures the mobilised mass: the trench, or the cover
+  // over the run-out for a simple run-out.
+  core::Vec2 zone_lower = core::Vec2::Zero(), zone_upper = core::Vec2::Zero();
+};
+
+// The names of what the expansion makes.
+inline constexpr const char* pullout_sheet = "sheet";
+inline constexpr const char* pullout_foundation = "foundation";
+inline constexpr const char* pullout_backfill = "backfill";
+
+// Reads the pull-out tables of `deck` and appends the walls, samples and sheet they
+// describe (Deck::append_table). A deck with its own [[walls]], [[sample]], [[sheets]]
+// or [[lattice]] is refused. Throws DeckError.
+PulloutSpec expand_pullout(Deck& deck);
+
+}  // namespace geospar::io

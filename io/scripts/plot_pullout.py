@@ -1,0 +1,189 @@
+#!/usr/bin/python3
+"""Plot a geosynthetic pull-out run (the sheet named "sheet") in three figures:
+PREFIX-tension.png, the pull-out tension against the head displacement, with the
+analytic estimate when the run gives one; PREFIX-profile.png, the tension along the
+sheet at several head displacements; PREFIX-columns.png, the soil of the first and
+last snapshots with its clusters coloured by the vertical column they start in.
+Prints the soil displacement in the anchoring zone as a fraction of the head's.
+Root attributes read when present (strings, metres or N/m): pullout.analytic_N_per_m,
+pullout.analytic_source, pullout.profile_displacements (comma-separated),
+pullout.column_width, pullout.zone_x0, pullout.zone_x1, pullout.zone_y0, pullout.zone_y1.
+Usage: plot_pullout.py RUN.h5 PREFIX"""
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
+import numpy as np  # noqa: E402
+
+SHEET = "sheet"
+COLUMN_COLOURS = ("#e8c170", "#6b4423")  # sand, dark brown
+FALLBACK_PROFILES = 6
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def snapshot_groups(f, entity):
+    group = f["snapshots"][entity]
+    return [group[name] for name in sorted(group.keys())]
+
+
+def discs(snap):
+    return snap["position"][...], snap["radius"][...], snap["body"][...]
+
+
+def head_chain(nodes):
+    """The chain gid of the sheet: the chain holding the lowest node gid, its head."""
+    return nodes["chain"][...][np.argmin(nodes["gid"][...])]
+
+
+def sheet_nodes(snap):
+    """Positions of the sheet's nodes, by gid from the head."""
+    mine = snap["chain"][...] == head_chain(snap)
+    return snap["position"][...][mine][np.argsort(snap["gid"][...][mine])]
+
+
+def sheet_elements(snap, chain_gid):
+    """Midpoints and tensions of one chain's elements, ordered by gid from the head."""
+    mine = snap["chain"][...] == chain_gid
+    order = np.argsort(snap["gid"][...][mine])
+    return snap["position"][...][mine][order], snap["tension"][...][mine][order]
+
+
+def centroids(x, body):
+    """Body gids and the mean position of each body's discs."""
+    bodies, index = np.unique(body, return_inverse=True)
+    count = np.bincount(index)
+    centre = np.column_stack([np.bincount(index, weights=x[:, k]) / count for k in range(2)])
+    return bodies, centre
+
+
+def plot_tension(f, out):
+    series = f["timeseries"]
+    tension = series[f"{SHEET}.pull_tension"][...] / 1e3
+    head = np.column_stack([series[f"{SHEET}.head_x"][...], series[f"{SHEET}.head_y"][...]])
+    u = np.linalg.norm(head - head[0], axis=1) * 1e3
+    fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+    ax.plot(u, tension, color="tab:blue", label="DEM")
+    peak = np.argmax(tension)
+    ax.plot(u[peak], tension[peak], "o", color="tab:red")
+    inward = -1 if u[peak] > 0.5 * u.max() else 1  # the label leans toward the middle of the plot
+    ax.annotate(f"T_max = {tension[peak]:.2f} kN/m\nat u = {u[peak]:.2f} mm", (u[peak], tension[peak]),
+                xytext=(40 * inward, -50), textcoords="offset points", ha="right" if inward < 0 else "left",
+                fontsize=9, arrowprops={"arrowstyle": "-", "color": "tab:red"})
+    if "pullout.analytic_N_per_m" in f.attrs:
+        analytic = float(text(f.attrs["pullout.analytic_N_per_m"])) / 1e3
+        label = text(f.attrs.get("pullout.analytic_source", "analytic"))
+        ax.axhline(analytic, color="black", linestyle="--", linewidth=1, label=f"{label}: {analytic:.2f} kN/m")
+    ax.set_xlabel("head displacement u (mm)")
+    ax.set_ylabel("pull-out tension T (kN/m)")
+    ax.set_ylim(bottom=0)
+    ax.legend(loc="lower right")
+    ax.set_title(text(f.attrs.get("title", "")), fontsize=9)
+    fig.savefig(out, dpi=150)
+    plt.close(fig)
+
+
+def profile_choice(f, displacement):
+    """Indices of the snapshots to draw: the closest to each requested displacement, and the last."""
+    if "pullout.profile_displacements" in f.attrs:
+        wanted = [float(d) for d in text(f.attrs["pullout.profile_displacements"]).split(",")]
+        chosen = {int(np.argmin(np.abs(displacement - d))) for d in wanted}
+    else:
+        count = min(FALLBACK_PROFILES, len(displacement))
+        chosen = set(np.linspace(0, len(displacement) - 1, count).round().astype(int))
+    return sorted(chosen | {len(displacement) - 1})
+
+
+def plot_profile(f, nodes, displacement, out):
+    elements = snapshot_groups(f, "sheet_elements")
+    chain_gid = head_chain(nodes[0])
+    chosen = profile_choice(f, displacement)
+    colours = plt.cm.viridis(np.linspace(0, 0.9, len(chosen)))
+    fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+    for colour, i in zip(colours, chosen):
+        middle, tension = sheet_elements(elements[i], chain_gid)
+        head = sheet_nodes(nodes[i])[0]
+        steps = np.linalg.norm(np.diff(np.vstack([head, middle]), axis=0), axis=1)
+        ax.plot(np.cumsum(steps), tension / 1e3, color=colour, marker=".",
+                label=f"u = {displacement[i] * 1e3:.2f} mm (step {int(elements[i].attrs['step'])})")
+    ax.set_xlabel("distance along the sheet from the head (m)")
+    ax.set_ylabel("tension (kN/m)")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=8)
+    ax.set_title("tension along the sheet", fontsize=9)
+    fig.savefig(out, dpi=150)
+    plt.close(fig)
+
+
+def plot_columns(f, first, last, nodes, displacement, out):
+    x0, r0, body0 = discs(first)
+    left, right = (x0[:, 0] - r0).min(), (x0[:, 0] + r0).max()
+    bottom, top = (x0[:, 1] - r0).min(), (x0[:, 1] + r0).max()
+    width = float(text(f.attrs.get("pullout.column_width", (right - left) / 20)))
+    bodies, centre = centroids(x0, body0)
+    colour_of = dict(zip(bodies, np.floor((centre[:, 0] - left) / width).astype(int) % 2))
+    sheets = [sheet_nodes(nodes[0]), sheet_nodes(nodes[-1])]
+    xmin = min(left, *(s[:, 0].min() for s in sheets))
+    xmax = max(right, *(s[:, 0].max() for s in sheets))
+
+    # Panels stacked, 10 inches wide, when the box is wide; side by side otherwise.
+    aspect = (top - bottom) / (xmax - xmin)
+    wide = aspect < 1 / 1.5
+    fig, axes = plt.subplots(2 if wide else 1, 1 if wide else 2, constrained_layout=True,
+                             figsize=(10, 2 * (10 * aspect + 0.8)) if wide else (12, 6 * aspect + 1))
+    titles = ["initial", f"after pull-out, u = {displacement[-1] * 1e3:.2f} mm"]
+    for ax, snap, sheet, title in zip(axes, (first, last), sheets, titles):
+        x, r, body = discs(snap)
+        colours = [COLUMN_COLOURS[colour_of[b]] for b in body]
+        ax.add_collection(EllipseCollection(2 * r, 2 * r, 0, units="xy", offsets=x, offset_transform=ax.transData,
+                                            facecolors=colours, edgecolors="#4a3520", linewidths=0.1))
+        ax.plot(sheet[:, 0], sheet[:, 1], color="tab:blue", linewidth=2.5, solid_capstyle="butt")
+        ax.set_xlim(xmin, xmax)
+        ax.set_ylim(bottom, top)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title(f"{title} (step {int(snap.attrs['step'])})", fontsize=9)
+    fig.savefig(out, dpi=150)
+    plt.close(fig)
+
+
+def zone_ratio(f, first, last, head_displacement):
+    """Mean displacement of the bodies starting in the anchoring zone over the head's."""
+    bodies0, centre0 = centroids(first["position"][...], first["body"][...])
+    bodies1, centre1 = centroids(last["position"][...], last["body"][...])
+    _, i0, i1 = np.intersect1d(bodies0, bodies1, return_indices=True)
+    start = centre0[i0]
+    moved = np.linalg.norm(centre1[i1] - start, axis=1)
+    if "pullout.zone_x0" in f.attrs:
+        x0, x1, y0, y1 = (float(text(f.attrs[f"pullout.zone_{k}"])) for k in ("x0", "x1", "y0", "y1"))
+        inside = (start[:, 0] >= x0) & (start[:, 0] <= x1) & (start[:, 1] >= y0) & (start[:, 1] <= y1)
+        moved = moved[inside]
+    return moved.mean() / head_displacement if head_displacement > 0 and len(moved) else float("nan")
+
+
+def main(path, prefix):
+    outs = {name: f"{prefix}-{name}.png" for name in ("tension", "profile", "columns")}
+    with h5py.File(path, "r") as f:
+        disc_snaps = snapshot_groups(f, "discs")
+        nodes = snapshot_groups(f, "sheet_nodes")
+        head0 = sheet_nodes(nodes[0])[0]
+        displacement = np.array([np.linalg.norm(sheet_nodes(n)[0] - head0) for n in nodes])
+        plot_tension(f, outs["tension"])
+        plot_profile(f, nodes, displacement, outs["profile"])
+        plot_columns(f, disc_snaps[0], disc_snaps[-1], nodes, displacement, outs["columns"])
+        ratio = zone_ratio(f, disc_snaps[0], disc_snaps[-1], displacement[-1])
+    print(f"trench_soil_displacement_ratio={ratio:.6g} head_displacement_m={displacement[-1]:.6g} "
+          f"tension_png={outs['tension']} profile_png={outs['profile']} columns_png={outs['columns']}")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])

@@ -1,0 +1,130 @@
+// The anchorage geometry (core/anchorage/trench_geometry.hpp): regions that tile the box,
+// a sheet path at the stated distance from the soil, formwork on the trench's faces.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/anchorage/trench_geometry.hpp"
+#include "core/bodies/polygon.hpp"
+
+using namespace geospar::core;
+
+namespace {
+
+AnchorageGeometry geometry(AnchorageShape shape) {
+  AnchorageGeometry g;
+  g.shape = shape;
+  g.runout_length = 1.0;
+  g.trench_depth = 0.5;
+  g.trench_width = 0.3;
+  g.cover_height = 0.3;
+  g.back_length = 0.2;
+  g.base_depth = 0.2;
+  return g;
+}
+
+double trench_area(const AnchorageGeometry& g) {
+  switch (g.shape) {
+    case AnchorageShape::runout: return 0.0;
+    case AnchorageShape::l_shaped: return g.trench_depth * g.trench_width;
+    case AnchorageShape::v_shaped: return 0.5 * g.trench_depth * g.trench_width;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("the foundation and the backfill tile the box below the cover's top", "[anchorage]") {
+  for (const AnchorageShape shape : {AnchorageShape::runout, AnchorageShape::l_shaped, AnchorageShape::v_shaped}) {
+    const AnchorageGeometry g = geometry(shape);
+    INFO(anchorage_keyword(shape));
+    REQUIRE(geometry_problem(g).empty());
+    const double s = g.surface(), W = g.box_length(), top = g.cover_top();
+    CHECK(W == Approx(g.has_trench() ? 1.5 : 1.2));
+    const Polygon foundation = foundation_region(g, s);
+    const Polygon backfill = backfill_region(g, top, 0.0);
+    REQUIRE(polygon_problem(foundation).empty());
+    REQUIRE(polygon_problem(backfill).empty());
+    CHECK(polygon_area(foundation) == Approx(W * s - trench_area(g)));
+    CHECK(polygon_area(backfill) == Approx(W * g.cover_height + trench_area(g)));
+    CHECK(polygon_area(foundation) + polygon_area(backfill) == Approx(W * top));
+    // Deposited above s, the foundation keeps out of the trench's columns.
+    const Polygon tall = foundation_region(g, s + 0.1);
+    REQUIRE(polygon_problem(tall).empty());
+    const double columns = g.has_trench() ? 0.1 * g.trench_width : 0.0;
+    CHECK(polygon_area(tall) == Approx(polygon_area(foundation) + 0.1 * W - columns));
+    if (g.has_trench()) CHECK_FALSE(polygon_contains(tall, {g.runout_length + 0.5 * g.trench_width, s + 0.05}));
+  }
+}
+
+TEST_CASE("the backfill's clearance moves its bottom off the soil by that distance", "[anchorage]") {
+  const AnchorageGeometry g = geometry(AnchorageShape::l_shaped);
+  const double c = 0.004;
+  const Polygon backfill = backfill_region(g, g.cover_top(), c);
+  REQUIRE(polygon_problem(backfill).empty());
+  // The cover band loses c of its height, the trench c on three sides.
+  const double B = g.trench_width, D = g.trench_depth, W = g.box_length();
+  const double expected = W * (g.cover_height - c) + (B - 2.0 * c) * D;
+  CHECK(polygon_area(backfill) == Approx(expected).epsilon(1e-12));
+}
+
+TEST_CASE("the sheet follows the run-out and the trench's faces at the offset", "[anchorage]") {
+  const double o = 0.002;
+  SECTION("run-out: one segment from the front wall, o above the surface") {
+    const AnchorageGeometry g = geometry(AnchorageShape::runout);
+    const auto path = sheet_path(g, o);
+    REQUIRE(path.size() == 2);
+    CHECK(path[0].x() == 0.0);
+    CHECK(path[0].y() == Approx(g.surface() + o));
+    CHECK(path[1].x() == Approx(g.runout_length));
+  }
+  SECTION("L: along the near face, o inside the trench, ending o above its bottom") {
+    const AnchorageGeometry g = geometry(AnchorageShape::l_shaped);
+    const auto path = sheet_path(g, o);
+    REQUIRE(path.size() == 3);
+    CHECK(path[1].x() == Approx(g.runout_length + o));
+    CHECK(path[1].y() == Approx(g.surface() + o));
+    CHECK(path[2].x() == Approx(g.runout_length + o));
+    CHECK(path[2].y() == Approx(g.surface() - g.trench_depth + o));
+  }
+  SECTION("V: every vertex at distance o from both faces it joins") {
+    const AnchorageGeometry g = geometry(AnchorageShape::v_shaped);
+    const auto path = sheet_path(g, o);
+    REQUIRE(path.size() == 4);
+    const auto outline = trench_outline(g);
+    const Vec2 apex = outline[1];
+    // The apex vertex lies on the trench's axis, o / sin(half opening) above the apex.
+    const double half_opening = std::atan2(0.5 * g.trench_width, g.trench_depth);
+    CHECK(path[2].x() == Approx(apex.x()));
+    CHECK(path[2].y() - apex.y() == Approx(o / std::sin(half_opening)));
+    // Every moved segment lies at distance o from the face it follows.
+    const std::vector<Vec2> faces = {{0.0, g.surface()}, outline[0], outline[1], outline[2]};
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const Vec2 d = (faces[k + 1] - faces[k]).normalized();
+      const Vec2 mid = 0.5 * (path[k] + path[k + 1]);
+      const Vec2 r = mid - faces[k];
+      CHECK(std::abs(d.x() * r.y() - d.y() * r.x()) == Approx(o));
+    }
+  }
+}
+
+TEST_CASE("formwork lines the trench below the surface and its columns above", "[anchorage]") {
+  const AnchorageGeometry g = geometry(AnchorageShape::l_shaped);
+  const auto below = trench_formwork(g, true, g.surface() + 0.1);
+  REQUIRE(below.size() == 3);  // near face, bottom, far face
+  CHECK(below[1].first.y() == Approx(g.surface() - g.trench_depth));
+  const auto above = trench_formwork(g, false, g.surface() + 0.1);
+  REQUIRE(above.size() == 2);
+  CHECK(above[0].second.y() == Approx(g.surface() + 0.1));
+  CHECK(trench_formwork(geometry(AnchorageShape::runout), true, 1.0).empty());
+}
+
+TEST_CASE("shapes and dimensions are checked", "[anchorage]") {
+  CHECK(anchorage_shape("V") == AnchorageShape::v_shaped);
+  CHECK_THROWS_AS(anchorage_shape("U"), std::invalid_argument);
+  AnchorageGeometry g = geometry(AnchorageShape::l_shaped);
+  g.trench_depth = 0.0;
+  CHECK_FALSE(geometry_problem(g).empty());
+  g.shape = AnchorageShape::runout;  // a run-out has no trench to check
+  CHECK(geometry_problem(g).empty());
+}
