@@ -20,6 +20,9 @@ struct RunOptions {
   std::string command_line;
 };
 
+// geospar run DECK: the deck's `kind` chooses the driver ("simulation": run_deck;
+// "pullout", "biaxial", "calibration": as their own commands).
+int run_any(const RunOptions& options, const parallel::Communicator& mpi);
 int run_deck(const RunOptions& options, const parallel::Communicator& mpi);
 
 // geospar biaxial DECK (deck kind "biaxial"): options.steps is not used (the test

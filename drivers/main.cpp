@@ -1,6 +1,7 @@
 // geospar: the command line. Each subcommand is a thin driver (commands.hpp).
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <sstream>
 
 #include "drivers/commands.hpp"
@@ -12,6 +13,7 @@
 int main(int argc, char** argv) {
   const geospar::parallel::MpiSession session(argc, argv);
   const geospar::parallel::Communicator mpi = geospar::parallel::Communicator::world();
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // whole lines, also into a batch job's log file
   geospar::parallel::configure_threads(mpi.comm());
   std::string command_line;
   for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
@@ -87,7 +89,7 @@ int main(int argc, char** argv) {
   // An exception that escapes a driver was raised on some ranks only (collective
   // errors are handled inside the drivers): abort them all rather than hang.
   try {
-    if (*run_cmd) return geospar::drivers::run_deck(run, mpi);
+    if (*run_cmd) return geospar::drivers::run_any(run, mpi);
     if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);
     if (*pullout_cmd) return geospar::drivers::pullout(pull, mpi);
     if (*calibrate_cmd) return geospar::drivers::calibrate(calibration, mpi);

@@ -88,7 +88,8 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
                      {"pullout.analytic_N_per_m", number(analytic.total)},
                      {"pullout.analytic_runout_N_per_m", number(analytic.runout)},
                      {"pullout.analytic_legs_N_per_m", number(analytic.legs)},
-                     {"pullout.analytic_source", "frictional limit equilibrium, K0 = 1 - sin(phi) on the legs"},
+                     {"pullout.analytic_with_bend_gain_N_per_m", number(analytic.with_bend_gain)},
+                     {"pullout.analytic_source", "frictional limit equilibrium (no gain at the bends)"},
                      {"pullout.unit_weight_N_per_m3", number(backfill.unit_weight)},
                      {"pullout.tan_delta", number(tan_delta)},
                      {"pullout.profile_displacements", profiles},
@@ -153,8 +154,10 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
   // ---- report: the last line is the result ----
   if (mpi.rank() == 0) {
     std::printf("geospar pullout: steps=%lld head_displacement_m=%.5g analytic_runout_kN_per_m=%.4f "
-                "analytic_legs_kN_per_m=%.4f tan_delta=%.4f snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
-                static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3, tan_delta,
+                "analytic_legs_kN_per_m=%.4f analytic_with_bend_gain_kN_per_m=%.4f tan_delta=%.4f snapshots=%lld "
+                "wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+                static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3,
+                analytic.with_bend_gain * 1e-3, tan_delta,
                 static_cast<long long>(snapshots), progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(),
                 out.csv_path().c_str());
     std::printf("T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "

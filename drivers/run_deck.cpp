@@ -6,12 +6,30 @@
 
 #include "drivers/commands.hpp"
 #include "drivers/run_support.hpp"
+#include "io/deck/deck_reader.hpp"
 #include "io/log/progress.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
 #include "parallel/mpi/errors.hpp"
 
 namespace geospar::drivers {
+
+int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
+  std::string kind;
+  try {
+    io::Deck deck = io::Deck::from_file(options.deck);
+    for (const std::string& s : options.sets) deck.set(s);
+    kind = deck.root().choice("kind", {"simulation", "pullout", "biaxial", "calibration"}, "",
+                              "the kind of run: simulation, pullout, biaxial or calibration");
+  } catch (const io::DeckError& e) {
+    parallel::report_collective_error(mpi.comm(), e.what());
+    return 2;
+  }
+  if (kind == "pullout") return pullout(options, mpi);
+  if (kind == "biaxial") return biaxial_test(options, mpi);
+  if (kind == "calibration") return calibrate(options, mpi);
+  return run_deck(options, mpi);
+}
 
 int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
   // ---- read deck, materials, geometry, solver, sample preparation ----

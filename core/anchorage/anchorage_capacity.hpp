@@ -13,6 +13,12 @@
 //                                      T_V = 2·2·ℓ·σn·tan δ,
 //                                      σn = (γ·(H + D/2) + q)·(cos²θ + K0·sin²θ)
 //   T = (T_R + T_legs) / cos β
+// A second, upper estimate adds the belt-friction (capstan, Euler–Eytelwein) gain of
+// the bends: the tension coming from the tail side is multiplied by e^(tan δ·θ) at
+// every bend of angle θ (L: θ = π/2 at the trench's top corner; V: 2·θ_V at the apex,
+// θ_V at the top corner), as if the bends were rigid:
+//   L: T = (T_R + e^(tan δ·π/2)·T_L) / cos β
+//   V: T = (T_R + e^(tan δ·θ)·(F + e^(tan δ·2θ)·F)) / cos β,  F = T_V / 2 (one leg)
 #pragma once
 
 #include "core/anchorage/trench_geometry.hpp"
@@ -29,6 +35,7 @@ struct AnchorageCapacity {
   double runout = 0.0;  // T_R, N/m
   double legs = 0.0;    // T_L or T_V, N/m (0 for a run-out)
   double total = 0.0;   // (T_R + legs)/cos β, N/m
+  double with_bend_gain = 0.0;  // the capstan estimate, N/m (= total for a run-out)
 };
 
 // tan_delta: the soil–sheet friction; head_angle: β, rad, |β| < π/2.

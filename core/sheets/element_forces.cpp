@@ -45,8 +45,10 @@ void sum_node_forces(SheetStore& s, const Vec2& gravity) {
       s.force[q] += pull;
       s.force[q + 1] -= pull;
     }
+    // The weight is the true mass's: the mass scale slows the nodes, it does not load the soil.
+    const Vec2 weight_per_mass = gravity / c.mass_scale;
     for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
-      s.force[q] = s.force[q] + s.contact_force[q] + s.mass[q] * gravity;
+      s.force[q] = s.force[q] + s.contact_force[q] + s.mass[q] * weight_per_mass;
   }
 }
 

@@ -13,9 +13,9 @@ namespace geospar::core {
 // Strain and tension of every element held (ghost pieces too) at the current node positions.
 void update_element_tensions(SheetStore& sheets);
 
-// force_q = T_q·e_q − T_{q−1}·e_{q−1} + contact_force_q + m_q·g for every node of the
+// force_q = T_q·e_q − T_{q−1}·e_{q−1} + contact_force_q + (m_q/s)·g for every node of the
 // owned chains (the element before first, then the element after: one fixed order
-// per node).
+// per node); m_q/s is the true mass: the chain's mass scale s adds inertia, not weight.
 void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 
 // Leap-frog of the owned chains' nodes from `time` to time + dt with Cundall's local damping α (as

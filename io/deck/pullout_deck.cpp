@@ -138,10 +138,11 @@ PulloutSpec expand_pullout(Deck& deck) {
   deck.append_table("walls", wall_line("floor", wall_material, {0.0, 0.0}, {0.0, 1.0}, W), origin);
   deck.append_table("walls", wall_line("front", wall_material, {0.0, 0.0}, {1.0, 0.0}, top), origin);
   deck.append_table("walls", wall_line("back", wall_material, {W, 0.0}, {-1.0, 0.0}, top), origin);
-  // Deposits fill half a layer above their level, then are levelled off at it; grains are
-  // inserted up to two layers above that.
-  const double foundation_fill = s + 0.5 * layer, foundation_top = foundation_fill + 2.0 * layer;
-  const double backfill_fill = top + 0.5 * layer, backfill_top = backfill_fill + 2.0 * layer;
+  // Deposits fill a layer above their level, then are levelled off at it (so that a
+  // deposit somewhat looser than the porosity estimate still reaches it); grains are
+  // inserted up to four layers above that.
+  const double foundation_fill = s + layer, foundation_top = foundation_fill + 4.0 * layer;
+  const double backfill_fill = top + layer, backfill_top = backfill_fill + 4.0 * layer;
   int k = 0;
   for (const auto& [a, b] : core::trench_formwork(g, false, foundation_top))
     deck.append_table("walls", formwork("formwork.upper" + std::to_string(k++), wall_material, a, b, pullout_foundation),

@@ -6,7 +6,7 @@ sheet at several head displacements; PREFIX-columns.png, the soil of the first a
 last snapshots with its clusters coloured by the vertical column they start in.
 Prints the soil displacement in the anchoring zone as a fraction of the head's.
 Root attributes read when present (strings, metres or N/m): pullout.analytic_N_per_m,
-pullout.analytic_source, pullout.profile_displacements (comma-separated),
+pullout.analytic_source, pullout.analytic_with_bend_gain_N_per_m, pullout.profile_displacements (comma-separated),
 pullout.column_width, pullout.zone_x0, pullout.zone_x1, pullout.zone_y0, pullout.zone_y1.
 Usage: plot_pullout.py RUN.h5 PREFIX"""
 import sys
@@ -80,6 +80,9 @@ def plot_tension(f, out):
         analytic = float(text(f.attrs["pullout.analytic_N_per_m"])) / 1e3
         label = text(f.attrs.get("pullout.analytic_source", "analytic"))
         ax.axhline(analytic, color="black", linestyle="--", linewidth=1, label=f"{label}: {analytic:.2f} kN/m")
+    bent = float(text(f.attrs.get("pullout.analytic_with_bend_gain_N_per_m", "nan"))) / 1e3
+    if np.isfinite(bent) and bent != analytic:
+        ax.axhline(bent, color="black", linestyle=":", linewidth=1, label=f"with the bends' capstan gain: {bent:.2f} kN/m")
     ax.set_xlabel("head displacement u (mm)")
     ax.set_ylabel("pull-out tension T (kN/m)")
     ax.set_ylim(bottom=0)

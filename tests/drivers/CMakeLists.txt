@@ -20,6 +20,11 @@ geospar_add_driver_test(test_sample_preparation)
 geospar_add_driver_test(test_biaxial)
 geospar_add_driver_test(test_calibrate)
 geospar_add_driver_test(test_sheet_pullout)
+geospar_add_driver_test(test_pullout)
+geospar_add_driver_test(test_pullout_ranks)
+# Physics runs long enough to need the optimised build: the sanitizer pass of
+# cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
+set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
 
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;

@@ -1,4 +1,4 @@
-// `geospar diff` as a user meets it: two runs of the demo deck compare bitwise equal, on
+// `geospar diff` as a user meets it: two runs of the disc-deposition deck compare bitwise equal, on
 // one rank and on two; a changed deck is a difference (status 1) or, with another snapshot
 // count, a structural one (status 2, with the sentence).
 #include <cstdio>
@@ -18,12 +18,12 @@ using Result = geospar::test::CommandResult;
 Result one_rank(const std::string& args) { return geospar::test::run_geospar(args); }
 Result mpirun2(const std::string& args) { return geospar::test::run_geospar(args, 2); }
 
-// `geospar run` of the demo deck for 50 steps into dir/name.h5; returns the path.
-std::string run_demo(const fs::path& dir, const std::string& name, const std::string& extra = "",
+// `geospar run` of the disc-deposition deck for 50 steps into dir/name.h5; returns the path.
+std::string run_deposition(const fs::path& dir, const std::string& name, const std::string& extra = "",
                      bool two_ranks = false) {
   const std::string out = (dir / (name + ".h5")).string();
   const std::string args =
-      "run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + out + " --steps 50 --quiet " + extra;
+      "run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " + out + " --steps 50 --quiet " + extra;
   const Result r = two_ranks ? mpirun2(args) : one_rank(args);
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -32,11 +32,11 @@ std::string run_demo(const fs::path& dir, const std::string& name, const std::st
 
 }  // namespace
 
-TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal", "[drivers][diff]") {
+TEST_CASE("two runs of the disc-deposition deck, on one rank and on two, are bitwise equal", "[drivers][diff]") {
   const fs::path dir = geospar::test::fresh_dir("diff");
-  const std::string first = run_demo(dir, "first");
-  const std::string second = run_demo(dir, "second");
-  const std::string two_ranks = run_demo(dir, "two_ranks", "", true);
+  const std::string first = run_deposition(dir, "first");
+  const std::string second = run_deposition(dir, "second");
+  const std::string two_ranks = run_deposition(dir, "two_ranks", "", true);
 
   const Result same = one_rank("diff " + first + " " + second);
   INFO(same.output);
@@ -58,16 +58,16 @@ TEST_CASE("two runs of the demo deck, on one rank and on two, are bitwise equal"
 
 TEST_CASE("a changed deck is a difference, another snapshot count a structural one", "[drivers][diff]") {
   const fs::path dir = geospar::test::fresh_dir("diff");
-  const std::string base = run_demo(dir, "base");
+  const std::string base = run_deposition(dir, "base");
 
-  const std::string gravity = run_demo(dir, "gravity", "--set 'physics.gravity=[0.0, -9.0]'");
+  const std::string gravity = run_deposition(dir, "gravity", "--set 'physics.gravity=[0.0, -9.0]'");
   const Result changed = one_rank("diff " + base + " " + gravity);
   INFO(changed.output);
   CHECK(changed.status == 1);
   CHECK_THAT(changed.output, Catch::Matchers::Contains("within_tol=no"));
   CHECK(one_rank("diff " + base + " " + gravity + " --tol 1e3").status == 0);
 
-  const std::string more = run_demo(dir, "more_snapshots", "--set run.snapshot_every=25");
+  const std::string more = run_deposition(dir, "more_snapshots", "--set run.snapshot_every=25");
   const Result structural = mpirun2("diff " + base + " " + more);
   INFO(structural.output);
   CHECK(structural.status == 2);

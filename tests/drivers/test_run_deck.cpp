@@ -25,10 +25,10 @@ std::string read_file(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The demo deck with one line replaced (or removed, when `replacement` is empty),
+// The disc-deposition deck with one line replaced (or removed, when `replacement` is empty),
 // written to a fresh folder; returns the deck path.
-fs::path edited_demo(const std::string& name, const std::string& line, const std::string& replacement) {
-  std::string deck = read_file(fs::path(GEOSPAR_DECKS) / "demo.toml");
+fs::path edited_deck(const std::string& name, const std::string& line, const std::string& replacement) {
+  std::string deck = read_file(fs::path(GEOSPAR_DECKS) / "disc-deposition.toml");
   const auto at = deck.find(line);
   REQUIRE(at != std::string::npos);
   deck.replace(at, line.size(), replacement);
@@ -60,14 +60,14 @@ void check_rejected(const fs::path& deck, const std::string& expected) {
 }  // namespace
 
 TEST_CASE("an unknown key names file, line and key and suggests the right one", "[drivers]") {
-  const fs::path deck = edited_demo("unknown", "series_every = 200", "series_evry = 200");
+  const fs::path deck = edited_deck("unknown", "series_every = 200", "series_evry = 200");
   check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "series_evry")) +
                            ": key 'run.series_evry': unknown key");
   check_rejected(deck, "did you mean 'series_every'?");
 }
 
 TEST_CASE("on two ranks a bad deck is reported once and both ranks exit with status 2", "[drivers]") {
-  const fs::path deck = edited_demo("collective", "series_every = 200", "series_evry = 200");
+  const fs::path deck = edited_deck("collective", "series_every = 200", "series_evry = 200");
   const Result r = run("run " + deck.string() + " -o " + (deck.parent_path() / "out.h5").string() + " --quiet", 2);
   INFO(r.output);
   CHECK(r.status == 2);
@@ -80,24 +80,24 @@ TEST_CASE("on two ranks a bad deck is reported once and both ranks exit with sta
 }
 
 TEST_CASE("a value of the wrong type is refused", "[drivers]") {
-  const fs::path deck = edited_demo("type", "skin = 0.0015", "skin = \"thin\"");
+  const fs::path deck = edited_deck("type", "skin = 0.0015", "skin = \"thin\"");
   check_rejected(deck,
                  deck.string() + ":" + std::to_string(line_of(deck, "skin =")) + ": key 'physics.skin': expected");
 }
 
 TEST_CASE("an out-of-range value is refused with its range", "[drivers]") {
-  const fs::path deck = edited_demo("range", "friction_deg = 38.7", "friction_deg = 95.0");
+  const fs::path deck = edited_deck("range", "friction_deg = 38.7", "friction_deg = 95.0");
   check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "friction_deg = 95")) +
                            ": key 'contacts[0].friction_deg': expected a number in [0, 90)");
 }
 
 TEST_CASE("a missing required key is named", "[drivers]") {
-  const fs::path deck = edited_demo("missing", "skin = 0.0015", "");
+  const fs::path deck = edited_deck("missing", "skin = 0.0015", "");
   check_rejected(deck, "key 'physics.skin': missing required key");
 }
 
 TEST_CASE("a time step above the critical estimate is refused with both numbers", "[drivers]") {
-  const fs::path deck = edited_demo("dt", "safety = 0.3", "dt = 1.0e-3");
+  const fs::path deck = edited_deck("dt", "safety = 0.3", "dt = 1.0e-3");
   const fs::path out = deck.parent_path() / "out.h5";
   const Result r = run("run " + deck.string() + " -o " + out.string() + " --quiet");
   INFO(r.output);
@@ -111,11 +111,11 @@ TEST_CASE("a time step above the critical estimate is refused with both numbers"
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("the demo deck writes HDF5, XDMF and CSV", "[drivers]") {
+TEST_CASE("the disc-deposition deck writes HDF5, XDMF and CSV", "[drivers]") {
   const fs::path dir = fs::temp_directory_path() / "geospar-test-demo";
   fs::remove_all(dir);
   const fs::path out = dir / "demo.h5";
-  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + out.string() +
+  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " + out.string() +
                        " --steps 400 --quiet --set run.snapshot_every=200");
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -137,7 +137,7 @@ TEST_CASE("the demo deck writes HDF5, XDMF and CSV", "[drivers]") {
 TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid, never a hang", "[drivers]") {
   const fs::path dir = fs::temp_directory_path() / "geospar-test-local-error";
   fs::remove_all(dir);
-  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "demo.toml").string() + " -o " + (dir / "out.h5").string() +
+  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " + (dir / "out.h5").string() +
                            " --quiet --set physics.skin=2e-6",
                        2);
   INFO(r.output);

@@ -23,6 +23,7 @@ TEST_CASE("a run-out holds T = 2·(γH + q)·L·tan δ", "[anchorage]") {
   CHECK(c.runout == Approx(2.0 * 16.7e3 * 0.3 * 1.0 * tan_delta));  // 6.758 kN/m
   CHECK(c.legs == 0.0);
   CHECK(c.total == Approx(6758.2).epsilon(1e-4));
+  CHECK(c.with_bend_gain == c.total);  // no bend
   // A surcharge adds 2·q·L·tan δ; a head angle divides by cos β.
   const AnchorageCapacity q = anchorage_capacity(g, {16.7e3, 10.0e3, 41.0 * degree}, tan_delta, 20.0 * degree);
   CHECK(q.runout == Approx(c.runout + 2.0 * 10.0e3 * tan_delta));
@@ -37,6 +38,9 @@ TEST_CASE("an L-shaped leg adds friction on both faces under the at-rest lateral
   const double k0 = 1.0 - std::sin(phi);  // 0.3439
   CHECK(c.legs == Approx(2.0 * k0 * gamma * (0.3 + 0.25) * 0.5 * tan_delta));  // 2.131 kN/m
   CHECK(c.total == Approx(c.runout + c.legs));
+  // The capstan estimate multiplies the leg's tension by e^(tan δ·π/2) at the corner: 2.886×.
+  CHECK(c.with_bend_gain == Approx(c.runout + std::exp(tan_delta * std::numbers::pi / 2.0) * c.legs));
+  CHECK(std::exp(tan_delta * std::numbers::pi / 2.0) == Approx(2.886).epsilon(1e-3));
 }
 
 TEST_CASE("V-shaped legs: normal stress from σv and σh on the inclined faces", "[anchorage]") {
@@ -50,6 +54,10 @@ TEST_CASE("V-shaped legs: normal stress from σv and σh on the inclined faces",
   const double sigma_v = gamma * (0.3 + 0.25);
   const double sigma_n = sigma_v * std::cos(theta) * std::cos(theta) + k0 * sigma_v * std::sin(theta) * std::sin(theta);
   CHECK(c.legs == Approx(4.0 * leg * sigma_n * tan_delta));
+  // Bends of θ at the top corner and 2θ at the apex.
+  const double one = 0.5 * c.legs;
+  CHECK(c.with_bend_gain ==
+        Approx(c.runout + std::exp(tan_delta * theta) * (one + std::exp(2.0 * tan_delta * theta) * one)));
   // Vertical faces (B → 0) carry the lateral stress only: twice an L's leg of the same depth.
   g.trench_width = 1e-9;
   AnchorageGeometry l = g;

@@ -54,6 +54,17 @@ TEST_CASE("a spar element carries J·ε in tension and nothing in compression", 
   CHECK(s.force[1] == Vec2::Zero());
 }
 
+TEST_CASE("a mass scale adds inertia, not weight", "[sheets]") {
+  core::SheetStore s;
+  core::SheetSpec scaled = spec(2.0e5, 0.5, 0.1);
+  scaled.mass_scale = 10.0;
+  core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.1, 0.0)}, scaled, 0, 0);
+  CHECK(s.mass[0] == Approx(10.0 * 0.5 * 0.5 * 0.1));  // ten times the lumped mass
+  core::update_element_tensions(s);
+  core::sum_node_forces(s, Vec2(0.0, -9.81));
+  CHECK(s.force[0].y() == Approx(-0.5 * 0.5 * 0.1 * 9.81).epsilon(1e-12));  // the true weight
+}
+
 TEST_CASE("a polyline is split into equal elements no longer than asked", "[sheets]") {
   core::SheetStore s;
   core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(1.0, -0.25)}, spec(1e5, 1.0, 0.3), 7, 100);

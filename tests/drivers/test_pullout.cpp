@@ -1,0 +1,87 @@
+// A coarse simple run-out pulled out (issue A1; tests/drivers/decks/pullout-runout-coarse.toml):
+// 480 clusters of the paper's sand, H = 0.15 m of cover over L = 0.5 m, δ = 34°. Its
+// anchoring capacity T_max against the frictional estimate T = 2·γ·H·L·tan δ
+// (1.69 kN/m) within 15 %; the tension in the sheet never negative; the head force equal
+// to the tension of the head's element (the head is driven at constant velocity, so it
+// is in equilibrium with its element: no inertia term) within 2 % plus the head node's
+// weight. A physics run: the optimised build only (label "physics").
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "tests/drivers/run_geospar.hpp"
+#include "tests/drivers/timeseries_column.hpp"
+
+using geospar::test::timeseries_column;
+
+namespace {
+
+// Every snapshot's element tensions.
+std::vector<double> all_element_tensions(const std::filesystem::path& h5) {
+  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  std::vector<double> all;
+  REQUIRE(H5Lexists(file, "/snapshots/sheet_elements", H5P_DEFAULT) > 0);
+  for (int index = 0;; ++index) {
+    char group[64], path[96];
+    std::snprintf(group, sizeof group, "/snapshots/sheet_elements/%06d", index);
+    if (H5Lexists(file, group, H5P_DEFAULT) <= 0) break;
+    std::snprintf(path, sizeof path, "%s/tension", group);
+    const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
+    REQUIRE(set >= 0);
+    const hid_t space = H5Dget_space(set);
+    std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    REQUIRE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+    H5Sclose(space);
+    H5Dclose(set);
+    all.insert(all.end(), values.begin(), values.end());
+  }
+  H5Fclose(file);
+  return all;
+}
+
+double field(const std::string& line, const std::string& key) {
+  const std::size_t at = line.find(key + "=");
+  REQUIRE(at != std::string::npos);
+  return std::stod(line.substr(at + key.size() + 1));
+}
+
+}  // namespace
+
+TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullout]") {
+  const auto dir = geospar::test::fresh_dir("pullout-runout");
+  const auto h5 = dir / "runout.h5";
+  const geospar::test::CommandResult run = geospar::test::run_geospar(
+      "pullout " + std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-coarse.toml -o " + h5.string() + " --quiet");
+  INFO(run.output);
+  REQUIRE(run.status == 0);
+  const std::string result = geospar::test::last_line(run.output);
+  const double t_max = field(result, "T_max_kN_per_m"), analytic = field(result, "analytic_kN_per_m");
+  const double gamma = field(result, "unit_weight_kN_per_m3");
+  CHECK(gamma == Approx(16.7).epsilon(1e-3));  // the deposits' densities were set for it
+  CHECK(analytic == Approx(2.0 * 16.7 * 0.15 * 0.5 * std::tan(34.0 * 3.14159265358979 / 180.0)).epsilon(1e-3));
+  INFO("T_max / T_analytic = " << t_max / analytic);
+  CHECK(std::abs(t_max / analytic - 1.0) < 0.15);
+
+  const std::vector<double> tensions = all_element_tensions(h5);
+  REQUIRE(tensions.size() >= 4 * 25);  // start, the two profile displacements, end × 25 elements
+  CHECK(*std::min_element(tensions.begin(), tensions.end()) >= 0.0);
+  for (const double t : timeseries_column(h5, "sheet.max_tension")) CHECK(t >= 0.0);
+
+  const std::vector<double> head = timeseries_column(h5, "sheet.pull_tension");
+  const std::vector<double> element = timeseries_column(h5, "sheet.head_element_tension");
+  REQUIRE(head.size() == element.size());
+  const double node_weight = 10.0 * 0.5 * 0.02 / 2.0 * 9.81;  // mass scale · ρA · l0/2 · g, N/m
+  int compared = 0;
+  for (std::size_t k = 1; k < head.size(); ++k) {  // row 0: the head still held, before the pull
+    CHECK(std::abs(head[k] - element[k]) <= 0.02 * element[k] + node_weight);
+    ++compared;
+  }
+  CHECK(compared > 100);
+}

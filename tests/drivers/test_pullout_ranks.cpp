@@ -1,0 +1,77 @@
+// Pull-out runs on one rank and on two are bitwise identical (issue A1): the coarse run-out
+// deck made small by --set (0.2 m run-out under 6 cm of cover, 2 mm of pull), and the same
+// with an L-shaped trench, which exercises the formwork, the levelling and the sheet laid
+// down the trench face. Short enough for the sanitizer build. Also: `geospar run` runs a
+// pull-out deck, and a pull-out deck with its own walls is refused.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "tests/drivers/run_geospar.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-coarse.toml";
+const std::string small =
+    " --set anchorage.runout_length=0.2 --set anchorage.cover_height=0.06 --set box.base_depth=0.06"
+    " --set box.back_length=0.05 --set soil.layer_thickness=0.06 --set pull.max_displacement=0.002"
+    " --set 'pull.profile_displacements=[0.001]' --quiet";
+
+std::string run(const std::string& args, int ranks) {
+  const geospar::test::CommandResult r = geospar::test::run_geospar(args, ranks);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  return r.output;
+}
+
+}  // namespace
+
+TEST_CASE("a run-out pull-out is bitwise the same on one rank and on two", "[pullout][ranks]") {
+  const fs::path dir = geospar::test::fresh_dir("pullout-ranks-runout");
+  const std::string one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
+  const std::string out1 = run("run " + deck + " -o " + one + small, 0);  // `run` picks the pull-out driver
+  CHECK_THAT(geospar::test::last_line(out1), Catch::Matchers::StartsWith("T_max_kN_per_m="));
+  const std::string out2 = run("pullout " + deck + " -o " + two + small, 2);
+  CHECK(geospar::test::last_line(out1) == geospar::test::last_line(out2));
+  const geospar::test::CommandResult diff = geospar::test::run_geospar("diff " + one + " " + two);
+  INFO(diff.output);
+  CHECK(diff.status == 0);
+}
+
+TEST_CASE("an L-shaped pull-out is bitwise the same on one rank and on two", "[pullout][ranks]") {
+  const fs::path dir = geospar::test::fresh_dir("pullout-ranks-L");
+  const std::string l_shape = small +
+                              " --set anchorage.shape='\"L\"' --set trench.depth=0.06 --set trench.width=0.08"
+                              " --set box.back_length=0.1 --set anchorage.soil_friction_deg=40.8";
+  const std::string one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
+  const std::string out1 = run("pullout " + deck + " -o " + one + l_shape, 0);
+  const std::string out2 = run("pullout " + deck + " -o " + two + l_shape, 2);
+  CHECK(geospar::test::last_line(out1) == geospar::test::last_line(out2));
+  CHECK_THAT(out1, Catch::Matchers::Contains("analytic_legs_kN_per_m=0.") ||
+                       Catch::Matchers::Contains("analytic_legs_kN_per_m=1."));
+  const geospar::test::CommandResult diff = geospar::test::run_geospar("diff " + one + " " + two);
+  INFO(diff.output);
+  CHECK(diff.status == 0);
+}
+
+TEST_CASE("a pull-out deck makes its own walls and refuses the deck's", "[pullout]") {
+  const fs::path dir = geospar::test::fresh_dir("pullout-walls");
+  std::ifstream in(deck);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "\n[[walls]]\nname = \"extra\"\nmaterial = \"steel\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n";
+  const fs::path edited = dir / "walls.toml";
+  std::ofstream(edited) << text;
+  const geospar::test::CommandResult r = geospar::test::run_geospar("pullout " + edited.string() + small);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("no [[walls]]"));
+  // A key the geometry sets itself is refused where the user wrote it.
+  const geospar::test::CommandResult layers =
+      geospar::test::run_geospar("pullout " + deck + small + " --set soil.preparation.layers=3");
+  CHECK(layers.status == 2);
+  CHECK_THAT(layers.output, Catch::Matchers::Contains("soil.preparation.layers"));
+}
