@@ -11,14 +11,19 @@ cmake --build build -j"$(nproc)"
 
 mkdir -p out
 ranks=$(( $(nproc) < 2 ? 1 : 2 ))
-mpirun --allow-run-as-root --oversubscribe -np "$ranks" build/drivers/geospar run drivers/decks/demo.toml -o out/demo.h5
-/usr/bin/python3 io/scripts/plot_run.py out/demo.h5 out/demo.png
+# The pull-out demo: an L-shaped anchorage in sand, coarse grains (drivers/decks/demo.toml).
+mpirun --allow-run-as-root --oversubscribe -np "$ranks" build/drivers/geospar run drivers/decks/demo.toml -o out/demo.h5 |
+  tee out/demo.log
+/usr/bin/python3 io/scripts/plot_pullout.py out/demo.h5 out/demo
 
 cat <<MSG
 
-Results of the demo run:
-  out/demo.h5     time series and snapshots (h5ls -r out/demo.h5)
-  out/demo.xdmf   open in ParaView (Point Gaussian representation, radius column)
-  out/demo.csv    time series for spreadsheets
-  out/demo.png    final state and kinetic energy
+Results of the pull-out demo (the T_max line above is the result):
+  out/demo.h5            time series and snapshots (h5ls -r out/demo.h5)
+  out/demo.xdmf          open in ParaView (Point Gaussian representation, radius column; the sheet as lines)
+  out/demo.csv           time series for spreadsheets (sheet.pull_tension, sheet.head_x, ...)
+  out/demo-tension.png   pull-out tension against head displacement, with the analytic estimates
+  out/demo-profile.png   tension along the sheet at several head displacements
+  out/demo-columns.png   coloured soil columns before and after the pull-out (the paper's Fig. 8/9)
+  out/demo.log           the run's log
 MSG

@@ -2,7 +2,9 @@
 # Quick start, tests: install what is missing, then build and run the whole test
 # suite through ctest twice: an optimised build with warnings as errors, and a build
 # with -fsanitize=address,undefined (leak checking off: Open MPI's own allocations
-# are reported as leaks). CTEST_ARGS (environment) is passed to both ctest runs.
+# are reported as leaks). The sanitizer pass skips the tests labelled "physics" (long
+# physics runs; their code runs there in shorter tests). CTEST_ARGS (environment) is
+# passed to both ctest runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -10,15 +12,15 @@ bash cluster-scripts/setup-debian.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 run_suite() {
-  local dir=$1
-  shift
+  local dir=$1 select=$2
+  shift 2
   cmake -S . -B "$dir" -DGEOSPAR_WARNINGS_AS_ERRORS=ON -DGEOSPAR_BUILD_TESTS=ON "$@" >/dev/null
   cmake --build "$dir" -j"$(nproc)"
-  (cd "$dir" && ctest --output-on-failure --timeout 900 ${CTEST_ARGS:-})
+  (cd "$dir" && ctest --output-on-failure --timeout 900 $select ${CTEST_ARGS:-})
 }
 
 echo "== optimised build"
-run_suite build-tests -DCMAKE_BUILD_TYPE=Release
+run_suite build-tests "" -DCMAKE_BUILD_TYPE=Release
 echo "== sanitizer build (address, undefined)"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  run_suite build-tests-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF
+  run_suite build-tests-sanitize "-LE physics" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF

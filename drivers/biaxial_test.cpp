@@ -161,10 +161,7 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
   core::Diagnostics last;
   auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
   auto record_series = [&] {
-    last = domain.diagnostics();
-    io::series_row(system, last, row);
-    if (!std::isfinite(last.kinetic_energy))
-      parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
+    last = series_diagnostics(domain, row);
     const BoxState now = box_state(system, b);
     const double box = now.width * now.height;
     row.insert(row.end(), {axial_strain(now), 1.0 - box / (start.width * start.height), now.sigma1, now.sigma3,
@@ -197,8 +194,7 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
     }
     const std::int64_t step = system.step_index();
     if (step % run.control.series_every == 0) record_series();
-    if (run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0)
-      snapshot.write(out, system);
+    if (run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0) snapshot.write(out, system);
     if (progress.due(step)) progress.print(step, system.time(), "axial strain", strain);
   }
   if (system.step_index() % run.control.series_every != 0) record_series();

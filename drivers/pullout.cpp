@@ -69,12 +69,14 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
   const std::int64_t last_step = run.prepare_steps + (options.steps ? *options.steps : pull_steps);
   print_banner(run, mpi, talk);
   if (talk)
-    std::printf("geospar pullout: %s anchorage, L = %.3g m, H = %.3g m, D = %.3g m, B = %.3g m; equilibrium %s "
-                "after %lld steps; pull at %.4g m/s to %.4g m (%lld steps)\n",
-                core::anchorage_keyword(spec.geometry.shape).c_str(), spec.geometry.runout_length,
-                spec.geometry.cover_height, spec.geometry.has_trench() ? spec.geometry.trench_depth : 0.0,
-                spec.geometry.has_trench() ? spec.geometry.trench_width : 0.0, equilibrium_reached ? "reached" : "NOT reached", static_cast<long long>(equilibrium_steps), spec.speed,
-                spec.max_displacement, static_cast<long long>(pull_steps));
+    std::printf(
+        "geospar pullout: %s anchorage, L = %.3g m, H = %.3g m, D = %.3g m, B = %.3g m; equilibrium %s "
+        "after %lld steps; pull at %.4g m/s to %.4g m (%lld steps)\n",
+        core::anchorage_keyword(spec.geometry.shape).c_str(), spec.geometry.runout_length, spec.geometry.cover_height,
+        spec.geometry.has_trench() ? spec.geometry.trench_depth : 0.0,
+        spec.geometry.has_trench() ? spec.geometry.trench_width : 0.0, equilibrium_reached ? "reached" : "NOT reached",
+        static_cast<long long>(equilibrium_steps), spec.speed, spec.max_displacement,
+        static_cast<long long>(pull_steps));
 
   // ---- output ----
   io::RunMetadata meta = run_metadata(options, mpi, run, "pullout");
@@ -107,10 +109,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
   core::Vec2 head0 = core::Vec2::Zero();
   double t_max = 0.0, u_at_t_max = 0.0, u = 0.0;
   auto record_series = [&] {
-    last = domain.diagnostics();
-    io::series_row(system, last, row);
-    if (!std::isfinite(last.kinetic_energy))
-      parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
+    last = series_diagnostics(domain, row);
     out.append_timeseries(row);
     const core::SheetReadout& head = last.sheets.front();
     u = (core::Vec2(head.head_x, head.head_y) - head0).norm();
@@ -153,16 +152,17 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
 
   // ---- report: the last line is the result ----
   if (mpi.rank() == 0) {
-    std::printf("geospar pullout: steps=%lld head_displacement_m=%.5g analytic_runout_kN_per_m=%.4f "
-                "analytic_legs_kN_per_m=%.4f analytic_with_bend_gain_kN_per_m=%.4f tan_delta=%.4f snapshots=%lld "
-                "wall_s=%.1f output=%s xdmf=%s csv=%s\n",
-                static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3,
-                analytic.with_bend_gain * 1e-3, tan_delta,
-                static_cast<long long>(snapshots), progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(),
-                out.csv_path().c_str());
-    std::printf("T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
-                "unit_weight_kN_per_m3=%.3f\n",
-                t_max * 1e-3, u_at_t_max, analytic.total * 1e-3, backfill.unit_weight * 1e-3);
+    std::printf(
+        "geospar pullout: steps=%lld head_displacement_m=%.5g analytic_runout_kN_per_m=%.4f "
+        "analytic_legs_kN_per_m=%.4f analytic_with_bend_gain_kN_per_m=%.4f tan_delta=%.4f snapshots=%lld "
+        "wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+        static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3,
+        analytic.with_bend_gain * 1e-3, tan_delta, static_cast<long long>(snapshots), progress.elapsed_s(),
+        out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
+    std::printf(
+        "T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
+        "unit_weight_kN_per_m3=%.3f\n",
+        t_max * 1e-3, u_at_t_max, analytic.total * 1e-3, backfill.unit_weight * 1e-3);
   }
   return 0;
 }

@@ -49,10 +49,7 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
   std::vector<double> row;
   core::Diagnostics last;  // of the last time-series row: the same on every rank
   auto record_series = [&] {
-    last = domain.diagnostics();
-    io::series_row(system, last, row);
-    if (!std::isfinite(last.kinetic_energy))
-      parallel::local_fatal("kinetic energy is not finite (the run diverged)", system.step_index());
+    last = series_diagnostics(domain, row);
     out.append_timeseries(row);
   };
   snapshot.write(out, system);

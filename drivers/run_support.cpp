@@ -3,6 +3,7 @@
 #include "drivers/run_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -10,6 +11,7 @@
 #include "core/sheets/element_forces.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/output/system_snapshot.hpp"
 #include "parallel/mpi/errors.hpp"
 
 #ifdef _OPENMP
@@ -53,6 +55,14 @@ double time_step(const io::RunControl& control, double dt_critical, const io::De
 }
 
 }  // namespace
+
+core::Diagnostics series_diagnostics(parallel::ParallelSystem& domain, std::vector<double>& row) {
+  const core::Diagnostics d = domain.diagnostics();
+  io::series_row(domain.system(), d, row);
+  if (!std::isfinite(d.kinetic_energy))
+    parallel::local_fatal("kinetic energy is not finite (the run diverged)", domain.system().step_index());
+  return d;
+}
 
 int thread_count() {
 #ifdef _OPENMP
@@ -118,8 +128,8 @@ void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, boo
                 std::string(core::bond_model_name(cohesive_pair(s.table)->bond_holds)).c_str());
   std::printf("\n");
   for (const core::SheetChain& c : s.sheets.chains)
-    std::printf("sheet '%s': %d nodes, %d elements, J = %.4g N/m, node mass scale %g\n", c.name.c_str(),
-                c.node_count, c.node_count - 1, c.stiffness, c.mass_scale);
+    std::printf("sheet '%s': %d nodes, %d elements, J = %.4g N/m, node mass scale %g\n", c.name.c_str(), c.node_count,
+                c.node_count - 1, c.stiffness, c.mass_scale);
 }
 
 std::string output_path(const RunOptions& options, const parallel::Communicator& mpi) {

@@ -126,8 +126,8 @@ std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
   for (int layer = first; layer < sample.layers; ++layer) {
     // No deposit of its own yet: from the region's bottom.
     const double top = layer == 0 ? lo.y() : domain.top_of_bodies(sample.gid_first, sample.gid_last);
-    const double bottom = layer == 0 ? -std::numeric_limits<double>::infinity()
-                                     : top + 0.25 * sample.fill.mix.radius * sample.fill.scale;
+    const double bottom =
+        layer == 0 ? -std::numeric_limits<double>::infinity() : top + 0.25 * sample.fill.mix.radius * sample.fill.scale;
     core::DemSystem incoming;
     incoming.table = domain.system().table;
     const std::int64_t wanted = io::layer_count(sample, layer);

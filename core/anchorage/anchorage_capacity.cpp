@@ -16,7 +16,8 @@ AnchorageCapacity anchorage_capacity(const AnchorageGeometry& g, const SoilStres
   c.runout = 2.0 * (soil.unit_weight * H + soil.surcharge) * L * tan_delta;
   double bent = 0.0;  // the legs' contribution with the bends' gain
   switch (g.shape) {
-    case AnchorageShape::runout: break;
+    case AnchorageShape::runout:
+      break;
     case AnchorageShape::l_shaped:
       c.legs = 2.0 * k0 * sigma_mid * D * tan_delta;
       bent = gain(0.5 * std::numbers::pi) * c.legs;

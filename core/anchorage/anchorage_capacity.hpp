@@ -32,9 +32,9 @@ struct SoilStresses {
 };
 
 struct AnchorageCapacity {
-  double runout = 0.0;  // T_R, N/m
-  double legs = 0.0;    // T_L or T_V, N/m (0 for a run-out)
-  double total = 0.0;   // (T_R + legs)/cos β, N/m
+  double runout = 0.0;          // T_R, N/m
+  double legs = 0.0;            // T_L or T_V, N/m (0 for a run-out)
+  double total = 0.0;           // (T_R + legs)/cos β, N/m
   double with_bend_gain = 0.0;  // the capstan estimate, N/m (= total for a run-out)
 };
 

@@ -15,9 +15,12 @@ AnchorageShape anchorage_shape(const std::string& keyword) {
 
 std::string anchorage_keyword(AnchorageShape shape) {
   switch (shape) {
-    case AnchorageShape::runout: return "runout";
-    case AnchorageShape::l_shaped: return "L";
-    case AnchorageShape::v_shaped: return "V";
+    case AnchorageShape::runout:
+      return "runout";
+    case AnchorageShape::l_shaped:
+      return "L";
+    case AnchorageShape::v_shaped:
+      return "V";
   }
   return "";
 }
@@ -36,9 +39,12 @@ std::string geometry_problem(const AnchorageGeometry& g) {
 std::vector<Vec2> trench_outline(const AnchorageGeometry& g) {
   const double L = g.runout_length, B = g.trench_width, D = g.trench_depth, s = g.surface();
   switch (g.shape) {
-    case AnchorageShape::runout: return {};
-    case AnchorageShape::l_shaped: return {{L, s}, {L, s - D}, {L + B, s - D}, {L + B, s}};
-    case AnchorageShape::v_shaped: return {{L, s}, {L + 0.5 * B, s - D}, {L + B, s}};
+    case AnchorageShape::runout:
+      return {};
+    case AnchorageShape::l_shaped:
+      return {{L, s}, {L, s - D}, {L + B, s - D}, {L + B, s}};
+    case AnchorageShape::v_shaped:
+      return {{L, s}, {L + 0.5 * B, s - D}, {L + B, s}};
   }
   return {};
 }
@@ -101,8 +107,9 @@ std::vector<Vec2> offset_polyline(const std::vector<Vec2>& line, double offset) 
   std::vector<Vec2> moved = {line[0] + shift[0]};
   for (std::size_t k = 1; k + 1 < n; ++k) {
     const double cross = dir[k - 1].x() * dir[k].y() - dir[k - 1].y() * dir[k].x();
-    moved.push_back(std::abs(cross) < 1e-12 ? Vec2(line[k] + shift[k])
-                                            : intersect(line[k - 1] + shift[k - 1], dir[k - 1], line[k] + shift[k], dir[k]));
+    moved.push_back(std::abs(cross) < 1e-12
+                        ? Vec2(line[k] + shift[k])
+                        : intersect(line[k - 1] + shift[k - 1], dir[k - 1], line[k] + shift[k], dir[k]));
   }
   moved.push_back(line[n - 1] + shift[n - 2]);
   return moved;

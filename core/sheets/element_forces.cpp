@@ -140,7 +140,8 @@ SheetReadout read_sheet(const SheetStore& s, std::size_t chain) {
   for (auto e = static_cast<std::size_t>(c.element_begin); e < static_cast<std::size_t>(c.element_end); ++e)
     r.max_tension = std::max(r.max_tension, s.tension[e]);
   // The head's element: the one it starts, or for the chain's last node the one it ends.
-  const std::size_t head_element = static_cast<std::size_t>(c.element_begin) + (head - static_cast<std::size_t>(c.node_begin)) -
+  const std::size_t head_element = static_cast<std::size_t>(c.element_begin) +
+                                   (head - static_cast<std::size_t>(c.node_begin)) -
                                    (head + 1 == static_cast<std::size_t>(c.node_end) ? 1 : 0);
   r.head_element_tension = s.tension[head_element];
   return r;

@@ -41,7 +41,7 @@ struct Wall {
   WallMotion motion = WallMotion::fixed;
   Vec2 velocity = Vec2::Zero();  // m/s (kinematic: prescribed; servo: set by the servo)
   ServoParams servo;
-  bool formwork = false;  // removed during sample preparation (a support taken away)
+  bool formwork = false;      // removed during sample preparation (a support taken away)
   std::string removed_after;  // formwork: the sample whose preparation ends it; empty: when all are prepared
   // When ≥ 0: the gids of two walls whose distance along this wall's tangent is its
   // length, updated as they move (the side of a biaxial box spans bottom to top).

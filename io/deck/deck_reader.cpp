@@ -262,9 +262,9 @@ struct Deck::Impl {
   toml::table doc;
   std::string name;                                    // file name used in messages
   std::map<std::string, std::set<std::string>> asked;  // table path -> keys any getter asked for
-  std::map<std::string, std::string> overrides;        // key path -> where it came from: "set 'a=b'", or a driver's table
+  std::map<std::string, std::string> overrides;  // key path -> where it came from: "set 'a=b'", or a driver's table
 
-  std::set<std::string> templates;                     // root tables copied into generated ones (Deck::append_table)
+  std::set<std::string> templates;  // root tables copied into generated ones (Deck::append_table)
   void mark(const std::string& table_path, const std::string& key) { asked[table_path].insert(key); }
 
   // The header line of a table; 1 for the root and for tables that set() created.

@@ -74,14 +74,16 @@ std::string formwork(const std::string& name, const std::string& material, const
                      const std::string& removed_after) {
   std::string text = "name = \"" + name + "\"\nmaterial = " + material + "\nshape = \"segment\"\nfrom = " + point(a) +
                      "\nto = " + point(b) + "\n";
-  return text + (removed_after.empty() ? "remove_after_preparation = true\n" : "remove_after = \"" + removed_after + "\"\n");
+  return text +
+         (removed_after.empty() ? "remove_after_preparation = true\n" : "remove_after = \"" + removed_after + "\"\n");
 }
 
 // One deposited, levelled sample: its region, seed and the deposition's layers.
 std::string sample(const std::string& name, const core::Polygon& region, std::int64_t seed, int layers,
                    double fill_height, double trim_above) {
-  return "name = \"" + name + "\"\nregion = " + points(region.vertices) + "\nedge_walls = false\n[clusters]\nseed = " +
-         std::to_string(seed) + "\n[preparation]\nmethod = \"deposition\"\nlayers = " + std::to_string(layers) +
+  return "name = \"" + name + "\"\nregion = " + points(region.vertices) +
+         "\nedge_walls = false\n[clusters]\nseed = " + std::to_string(seed) +
+         "\n[preparation]\nmethod = \"deposition\"\nlayers = " + std::to_string(layers) +
          "\nfill_height = " + number(fill_height) + "\ntrim_above = " + number(trim_above) + "\n";
 }
 
@@ -91,8 +93,10 @@ PulloutSpec expand_pullout(Deck& deck) {
   DeckTable root = deck.root();
   for (const char* own : {"walls", "sample", "sheets", "lattice"})
     if (root.has(own))
-      throw root.error(own, "a pull-out deck makes its box, soil and sheet from [anchorage], [trench], [box], "
-                            "[soil] and [sheet]: no [[" + std::string(own) + "]]");
+      throw root.error(own,
+                       "a pull-out deck makes its box, soil and sheet from [anchorage], [trench], [box], "
+                       "[soil] and [sheet]: no [[" +
+                           std::string(own) + "]]");
   PulloutSpec spec;
   core::AnchorageGeometry& g = spec.geometry;
   g = read_geometry(root);
@@ -107,7 +111,8 @@ PulloutSpec expand_pullout(Deck& deck) {
   spec.head_angle = pull.real_unit_opt("angle", "deg", degree, {-90.0 * degree, 90.0 * degree, true, true},
                                        "the pull's angle β above the horizontal")
                         .value_or(0.0);
-  spec.max_displacement = pull.real("max_displacement", Range::positive(), "the head displacement in m the test ends at");
+  spec.max_displacement =
+      pull.real("max_displacement", Range::positive(), "the head displacement in m the test ends at");
   if (pull.has("profile_displacements"))
     spec.profile_displacements =
         pull.reals("profile_displacements", "head displacements in m at which the tension along the sheet is saved");
@@ -119,7 +124,8 @@ PulloutSpec expand_pullout(Deck& deck) {
   }
 
   const DeckTable box = root.table("box", "");
-  const std::string wall_material = quoted(box, "wall_material", box.string("wall_material", "the box's wall material"));
+  const std::string wall_material =
+      quoted(box, "wall_material", box.string("wall_material", "the box's wall material"));
   const DeckTable soil = root.table("soil", "the soil of the foundation and the backfill");
   const double layer = soil.real("layer_thickness", Range::positive(), "the thickness of a deposition layer in m");
   const std::int64_t seed =
@@ -145,8 +151,8 @@ PulloutSpec expand_pullout(Deck& deck) {
   const double backfill_fill = top + layer, backfill_top = backfill_fill + 4.0 * layer;
   int k = 0;
   for (const auto& [a, b] : core::trench_formwork(g, false, foundation_top))
-    deck.append_table("walls", formwork("formwork.upper" + std::to_string(k++), wall_material, a, b, pullout_foundation),
-                      origin);
+    deck.append_table(
+        "walls", formwork("formwork.upper" + std::to_string(k++), wall_material, a, b, pullout_foundation), origin);
   k = 0;
   for (const auto& [a, b] : core::trench_formwork(g, true, foundation_top))
     deck.append_table("walls", formwork("formwork.trench" + std::to_string(k++), wall_material, a, b, ""), origin);
@@ -155,8 +161,8 @@ PulloutSpec expand_pullout(Deck& deck) {
   const auto layers = [layer](double height) { return std::max(1, static_cast<int>(std::ceil(height / layer))); };
   const double trench_bottom = g.has_trench() ? s - g.trench_depth : s;
   deck.append_table("sample",
-                    sample(pullout_foundation, core::foundation_region(g, foundation_top), seed, layers(foundation_fill),
-                           foundation_fill, s),
+                    sample(pullout_foundation, core::foundation_region(g, foundation_top), seed,
+                           layers(foundation_fill), foundation_fill, s),
                     origin, "soil");
   deck.append_table("sample",
                     sample(pullout_backfill, core::backfill_region(g, backfill_top, 2.0 * thickness), seed + 1,
@@ -166,7 +172,8 @@ PulloutSpec expand_pullout(Deck& deck) {
   // ---- the sheet: laid on the levelled foundation, its head pulled out through the front wall ----
   const core::Vec2 velocity = spec.speed * core::Vec2(-std::cos(spec.head_angle), std::sin(spec.head_angle));
   deck.append_table("sheets",
-                    "name = \"" + std::string(pullout_sheet) + "\"\npoints = " + points(core::sheet_path(g, spec.sheet_offset)) +
+                    "name = \"" + std::string(pullout_sheet) +
+                        "\"\npoints = " + points(core::sheet_path(g, spec.sheet_offset)) +
                         "\nthickness = " + number(thickness) + "\nlaid_after = \"" + pullout_foundation +
                         "\"\n[pull]\nnode = 0\nvelocity = " + point(velocity) + "\nstart_after = 0.0\n",
                     origin, "sheet");

@@ -164,7 +164,8 @@ std::vector<std::string> series_names(const core::DemSystem& s) {
     for (const char* field : {".fx", ".fy", ".stress", ".x", ".y"}) names.push_back(w.name + field);
   if (!s.sheets.chains.empty()) names.push_back("sheet_contacts");
   for (const core::SheetChain& c : s.sheets.chains)
-    for (const char* field : {".pull_tension", ".head_x", ".head_y", ".max_tension", ".head_element_tension"}) names.push_back(c.name + field);
+    for (const char* field : {".pull_tension", ".head_x", ".head_y", ".max_tension", ".head_element_tension"})
+      names.push_back(c.name + field);
   return names;
 }
 

@@ -9,6 +9,7 @@ Root attributes read when present (strings, metres or N/m): pullout.analytic_N_p
 pullout.analytic_source, pullout.analytic_with_bend_gain_N_per_m, pullout.profile_displacements (comma-separated),
 pullout.column_width, pullout.zone_x0, pullout.zone_x1, pullout.zone_y0, pullout.zone_y1.
 Usage: plot_pullout.py RUN.h5 PREFIX"""
+import io
 import sys
 
 import h5py
@@ -18,6 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 import numpy as np  # noqa: E402
+from PIL import Image  # noqa: E402
 
 SHEET = "sheet"
 COLUMN_COLOURS = ("#e8c170", "#6b4423")  # sand, dark brown
@@ -145,7 +147,7 @@ def plot_columns(f, first, last, nodes, displacement, out):
         x, r, body = discs(snap)
         colours = [COLUMN_COLOURS[colour_of[b]] for b in body]
         ax.add_collection(EllipseCollection(2 * r, 2 * r, 0, units="xy", offsets=x, offset_transform=ax.transData,
-                                            facecolors=colours, edgecolors="#4a3520", linewidths=0.1))
+                                            facecolors=colours, edgecolors="none"))
         ax.plot(sheet[:, 0], sheet[:, 1], color="tab:blue", linewidth=2.5, solid_capstyle="butt")
         ax.set_xlim(xmin, xmax)
         ax.set_ylim(bottom, top)
@@ -153,8 +155,11 @@ def plot_columns(f, first, last, nodes, displacement, out):
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
         ax.set_title(f"{title} (step {int(snap.attrs['step'])})", fontsize=9)
-    fig.savefig(out, dpi=150)
+    # Thousands of discs in two colours: a small raster with a 32-colour palette (octree: the sheet keeps its colour) keeps the file small.
+    raster = io.BytesIO()
+    fig.savefig(raster, dpi=90, format="png")
     plt.close(fig)
+    Image.open(raster).convert("RGB").quantize(colors=32, method=Image.Quantize.FASTOCTREE).save(out, optimize=True)
 
 
 def zone_ratio(f, first, last, head_displacement):

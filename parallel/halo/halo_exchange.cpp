@@ -109,7 +109,6 @@ const char* unpack_body(core::DemSystem& s, Sync mode, const char* cursor) {
   return cursor;
 }
 
-
 }  // namespace
 
 HaloExchange::HaloExchange(MPI_Comm comm, const DecompositionGrid& grid, const CellPartition& partition)

@@ -20,10 +20,10 @@ Result mpirun2(const std::string& args) { return geospar::test::run_geospar(args
 
 // `geospar run` of the disc-deposition deck for 50 steps into dir/name.h5; returns the path.
 std::string run_deposition(const fs::path& dir, const std::string& name, const std::string& extra = "",
-                     bool two_ranks = false) {
+                           bool two_ranks = false) {
   const std::string out = (dir / (name + ".h5")).string();
-  const std::string args =
-      "run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " + out + " --steps 50 --quiet " + extra;
+  const std::string args = "run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " + out +
+                           " --steps 50 --quiet " + extra;
   const Result r = two_ranks ? mpirun2(args) : one_rank(args);
   INFO(r.output);
   REQUIRE(r.status == 0);

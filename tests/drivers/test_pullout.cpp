@@ -5,8 +5,6 @@
 // to the tension of the head's element (the head is driven at constant velocity, so it
 // is in equilibrium with its element: no inertia term) within 2 % plus the head node's
 // weight. A physics run: the optimised build only (label "physics").
-#include <hdf5.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,27 +20,16 @@ using geospar::test::timeseries_column;
 
 namespace {
 
-// Every snapshot's element tensions.
+// Every snapshot's element tensions (snapshots 000000, 000001, … until one is missing).
 std::vector<double> all_element_tensions(const std::filesystem::path& h5) {
-  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  REQUIRE(file >= 0);
   std::vector<double> all;
-  REQUIRE(H5Lexists(file, "/snapshots/sheet_elements", H5P_DEFAULT) > 0);
   for (int index = 0;; ++index) {
-    char group[64], path[96];
-    std::snprintf(group, sizeof group, "/snapshots/sheet_elements/%06d", index);
-    if (H5Lexists(file, group, H5P_DEFAULT) <= 0) break;
-    std::snprintf(path, sizeof path, "%s/tension", group);
-    const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
-    REQUIRE(set >= 0);
-    const hid_t space = H5Dget_space(set);
-    std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-    REQUIRE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
-    H5Sclose(space);
-    H5Dclose(set);
+    char path[96];
+    std::snprintf(path, sizeof path, "/snapshots/sheet_elements/%06d/tension", index);
+    const std::vector<double> values = geospar::test::dataset_values(h5, path);
+    if (values.empty()) break;
     all.insert(all.end(), values.begin(), values.end());
   }
-  H5Fclose(file);
   return all;
 }
 

@@ -137,8 +137,8 @@ TEST_CASE("the disc-deposition deck writes HDF5, XDMF and CSV", "[drivers]") {
 TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid, never a hang", "[drivers]") {
   const fs::path dir = fs::temp_directory_path() / "geospar-test-local-error";
   fs::remove_all(dir);
-  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " + (dir / "out.h5").string() +
-                           " --quiet --set physics.skin=2e-6",
+  const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " +
+                           (dir / "out.h5").string() + " --quiet --set physics.skin=2e-6",
                        2);
   INFO(r.output);
   CHECK(r.status != 0);  // MPI_Abort ended both ranks

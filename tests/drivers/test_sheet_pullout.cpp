@@ -20,11 +20,20 @@
 
 using geospar::test::timeseries_column;
 
-TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L·tan δ", "[sheets][pullout]") {
-  const auto dir = geospar::test::fresh_dir("sheet-pullout");
+namespace {
+
+// The sliding mean and peak of T/T_analytic over head displacements 2–5 mm of one run
+// of the shipped deck with the two layers' seeds given.
+struct Sliding {
+  double mean = 0.0, peak = 0.0;
+};
+Sliding slide(const std::string& name, int seed_below, int seed_above) {
+  const auto dir = geospar::test::fresh_dir("sheet-pullout-" + name);
   const auto h5 = dir / "pullout.h5";
   const geospar::test::CommandResult run = geospar::test::run_geospar(
-      "run " + std::string(GEOSPAR_DECKS) + "/sheet-pullout-check.toml -o " + h5.string() + " --quiet");
+      "run " + std::string(GEOSPAR_DECKS) + "/sheet-pullout-check.toml -o " + h5.string() +
+      " --quiet --set 'sample[0].clusters.seed=" + std::to_string(seed_below) +
+      "' --set 'sample[1].clusters.seed=" + std::to_string(seed_above) + "'");
   INFO(run.output);
   REQUIRE(run.status == 0);
   const std::vector<double> tension = timeseries_column(h5, "sheet.pull_tension");
@@ -43,8 +52,21 @@ TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L
     CHECK(std::abs(sigma_v[k] - sigma) < 0.02 * sigma);  // the servo holds σv within 2 %
   }
   REQUIRE(rows > 100);  // the run reached 5 mm
-  const double mean = sum / rows;
-  INFO("mean T / T_analytic = " << mean / analytic << ", peak " << peak / analytic);
-  CHECK(std::abs(mean / analytic - 1.0) < 0.10);
-  CHECK(peak / analytic < 1.2);  // fluctuations, not a second resistance
+  return {sum / rows / analytic, peak / analytic};
+}
+
+}  // namespace
+
+TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L·tan δ", "[sheets][pullout]") {
+  double sum = 0.0;
+  const int packings[3][2] = {{1, 2}, {3, 4}, {5, 6}};
+  for (const auto& seeds : packings) {
+    const Sliding s = slide("seed" + std::to_string(seeds[0]), seeds[0], seeds[1]);
+    INFO("seeds " << seeds[0] << ", " << seeds[1] << ": mean T / T_analytic = " << s.mean << ", peak " << s.peak);
+    CHECK(std::abs(s.mean - 1.0) < 0.10);  // one packing: stick-slip scatter
+    CHECK(s.peak < 1.2);                   // fluctuations, not a second resistance
+    sum += s.mean;
+  }
+  INFO("mean over the three packings: " << sum / 3.0);
+  CHECK(std::abs(sum / 3.0 - 1.0) < 0.05);  // D1's 5 %
 }

@@ -35,7 +35,7 @@ TEST_CASE("an L-shaped leg adds friction on both faces under the at-rest lateral
   g.shape = AnchorageShape::l_shaped;
   const double phi = 41.0 * degree, tan_delta = std::tan(34.0 * degree), gamma = 16.7e3;
   const AnchorageCapacity c = anchorage_capacity(g, {gamma, 0.0, phi}, tan_delta, 0.0);
-  const double k0 = 1.0 - std::sin(phi);  // 0.3439
+  const double k0 = 1.0 - std::sin(phi);                                       // 0.3439
   CHECK(c.legs == Approx(2.0 * k0 * gamma * (0.3 + 0.25) * 0.5 * tan_delta));  // 2.131 kN/m
   CHECK(c.total == Approx(c.runout + c.legs));
   // The capstan estimate multiplies the leg's tension by e^(tan δ·π/2) at the corner: 2.886×.

@@ -25,9 +25,12 @@ AnchorageGeometry geometry(AnchorageShape shape) {
 
 double trench_area(const AnchorageGeometry& g) {
   switch (g.shape) {
-    case AnchorageShape::runout: return 0.0;
-    case AnchorageShape::l_shaped: return g.trench_depth * g.trench_width;
-    case AnchorageShape::v_shaped: return 0.5 * g.trench_depth * g.trench_width;
+    case AnchorageShape::runout:
+      return 0.0;
+    case AnchorageShape::l_shaped:
+      return g.trench_depth * g.trench_width;
+    case AnchorageShape::v_shaped:
+      return 0.5 * g.trench_depth * g.trench_width;
   }
   return 0.0;
 }
