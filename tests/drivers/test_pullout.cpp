@@ -2,9 +2,10 @@
 // 480 clusters of the paper's sand, H = 0.15 m of cover over L = 0.5 m, δ = 34°. Its
 // anchoring capacity T_max against the frictional estimate T = 2·γ·H·L·tan δ
 // (1.69 kN/m) within 15 %; the tension in the sheet never negative; the head force equal
-// to the tension of the head's element (the head is driven at constant velocity, so it
-// is in equilibrium with its element: no inertia term) within 2 % plus the head node's
-// weight. A physics run: the optimised build only (label "physics").
+// to the tension of the head's element once that element is out of the box (the head
+// is driven at constant velocity, so it is in equilibrium with its element alone: no
+// inertia term) within 2 % plus the head node's weight. A physics run: the optimised
+// build only (label "physics").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -61,12 +62,17 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   CHECK(*std::min_element(tensions.begin(), tensions.end()) >= 0.0);
   for (const double t : timeseries_column(h5, "sheet.max_tension")) CHECK(t >= 0.0);
 
+  // Once the head's element is out of the box (head x < −l0) no grain touches it and the
+  // driven head is held by that element alone: head force = its tension (its direction
+  // is within a few degrees of the pull's) within 2 %, plus the head node's weight.
   const std::vector<double> head = timeseries_column(h5, "sheet.pull_tension");
   const std::vector<double> element = timeseries_column(h5, "sheet.head_element_tension");
+  const std::vector<double> head_x = timeseries_column(h5, "sheet.head_x");
   REQUIRE(head.size() == element.size());
-  const double node_weight = 10.0 * 0.5 * 0.02 / 2.0 * 9.81;  // mass scale · ρA · l0/2 · g, N/m
+  const double element_length = 0.02, node_weight = 0.5 * element_length / 2.0 * 9.81;  // ρA · l0/2 · g, N/m
   int compared = 0;
-  for (std::size_t k = 1; k < head.size(); ++k) {  // row 0: the head still held, before the pull
+  for (std::size_t k = 0; k < head.size(); ++k) {
+    if (head_x[k] > -element_length - 1e-3) continue;
     CHECK(std::abs(head[k] - element[k]) <= 0.02 * element[k] + node_weight);
     ++compared;
   }
