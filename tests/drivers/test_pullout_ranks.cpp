@@ -1,8 +1,9 @@
 // Pull-out runs on one rank and on two are bitwise identical (issue A1): the coarse run-out
-// deck made small by --set (0.2 m run-out under 6 cm of cover, 2 mm of pull), and the same
-// with an L-shaped trench, which exercises the formwork, the levelling and the sheet laid
-// down the trench face. Short enough for the sanitizer build. Also: `geospar run` runs a
-// pull-out deck, and a pull-out deck with its own walls is refused.
+// deck made small by --set (0.2 m run-out under 6 cm of cover, 2 mm of pull) with an
+// L-shaped trench, which exercises the formwork, the levelling and the sheet laid down the
+// trench face. Short enough for the sanitizer build (the full run-out's 1 vs 2 ranks
+// comparison is in test_pullout.cpp). Also: `geospar run` runs a pull-out deck, and a
+// pull-out deck with its own walls is refused.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -30,25 +31,14 @@ std::string run(const std::string& args, int ranks) {
 
 }  // namespace
 
-TEST_CASE("a run-out pull-out is bitwise the same on one rank and on two", "[pullout][ranks]") {
-  const fs::path dir = geospar::test::fresh_dir("pullout-ranks-runout");
-  const std::string one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
-  const std::string out1 = run("run " + deck + " -o " + one + small, 0);  // `run` picks the pull-out driver
-  CHECK_THAT(geospar::test::last_line(out1), Catch::Matchers::StartsWith("T_max_kN_per_m="));
-  const std::string out2 = run("pullout " + deck + " -o " + two + small, 2);
-  CHECK(geospar::test::last_line(out1) == geospar::test::last_line(out2));
-  const geospar::test::CommandResult diff = geospar::test::run_geospar("diff " + one + " " + two);
-  INFO(diff.output);
-  CHECK(diff.status == 0);
-}
-
 TEST_CASE("an L-shaped pull-out is bitwise the same on one rank and on two", "[pullout][ranks]") {
   const fs::path dir = geospar::test::fresh_dir("pullout-ranks-L");
   const std::string l_shape = small +
                               " --set anchorage.shape='\"L\"' --set trench.depth=0.06 --set trench.width=0.08"
                               " --set box.back_length=0.1 --set anchorage.soil_friction_deg=40.8";
   const std::string one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
-  const std::string out1 = run("pullout " + deck + " -o " + one + l_shape, 0);
+  const std::string out1 = run("run " + deck + " -o " + one + l_shape, 0);  // `run` picks the pull-out driver
+  CHECK_THAT(geospar::test::last_line(out1), Catch::Matchers::StartsWith("T_max_kN_per_m="));
   const std::string out2 = run("pullout " + deck + " -o " + two + l_shape, 2);
   CHECK(geospar::test::last_line(out1) == geospar::test::last_line(out2));
   CHECK_THAT(out1, Catch::Matchers::Contains("analytic_legs_kN_per_m=0.") ||
