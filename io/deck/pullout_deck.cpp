@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/storage/units.hpp"
+#include "io/deck/servo_deck.hpp"
 #include "io/output/exact_number.hpp"
 
 namespace geospar::io {
@@ -14,8 +15,7 @@ namespace geospar::io {
 namespace {
 
 using units::degree;
-using units::kPa;
-constexpr const char* origin = "the pull-out geometry ([anchorage], [trench], [box], [soil], [sheet])";
+constexpr const char* origin = "the pull-out geometry ([anchorage], [trench], [box], [soil], [sheet], [surcharge])";
 
 std::string point(const core::Vec2& p) {
   char text[80];
@@ -123,15 +123,8 @@ PulloutSpec expand_pullout(Deck& deck) {
                                                 "the most steps of the equilibrium before the pull");
   }
 
-  if (const auto q = root.table_opt("surcharge")) {
-    core::ServoParams servo;
-    servo.target_stress = q->real_unit("stress", "kPa", kPa, Range::positive(), "the surcharge on the cover in Pa");
-    servo.gain = q->real_or("gain", 0.3, {0.0, 1.0, true, false}, "the surcharge plate's servo gain in (0, 1]");
-    servo.integral_gain = q->real_or("integral_gain", 0.0, {0.0, 0.1, false, false},
-                                     "the surcharge plate's servo integral gain in [0, 0.1]");
-    servo.max_speed = q->real_or("max_speed", 0.1, Range::positive(), "the surcharge plate's largest speed in m/s");
-    spec.surcharge = servo;
-  }
+  if (const auto q = root.table_opt("surcharge"))
+    spec.surcharge = read_servo(*q, "stress", ServoDefaults{0.3, 0.0, 0.1}, "the surcharge plate on the cover");
 
   const DeckTable box = root.table("box", "");
   const std::string wall_material =

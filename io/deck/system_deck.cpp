@@ -8,6 +8,7 @@
 #include "core/storage/units.hpp"
 #include "core/bodies/lattice_fill.hpp"
 #include "core/contact/bond_models.hpp"
+#include "io/deck/servo_deck.hpp"
 #include "io/deck/sheet_deck.hpp"
 
 namespace geospar::io {
@@ -110,11 +111,8 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
       w.velocity = t.vec2("velocity", "the prescribed velocity [vx, vy] in m/s");
     } else if (motion == "servo") {
       w.motion = core::WallMotion::servo;
-      const DeckTable servo = t.table("servo", "the servo control of the wall's normal stress");
-      w.servo.target_stress =
-          servo.real_unit("target_stress", "kPa", kPa, Range::positive(), "the target normal stress in Pa");
-      w.servo.gain = servo.real_or("gain", 0.5, {0.0, 1.0, true, false}, "the servo gain in (0, 1]");
-      w.servo.max_speed = servo.real("max_speed", Range::positive(), "the largest wall speed in m/s");
+      w.servo = read_servo(t.table("servo", "the servo control of the wall's normal stress"), "target_stress",
+                           ServoDefaults{}, "the wall");
     }
     w.formwork = t.boolean_or("remove_after_preparation", false,
                               "true to take the wall away when sample preparation ends (formwork)");
