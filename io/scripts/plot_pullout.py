@@ -73,11 +73,9 @@ def plot_tension(f, out):
     fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
     ax.plot(u, tension, color="tab:blue", label="DEM")
     peak = np.argmax(tension)
-    ax.plot(u[peak], tension[peak], "o", color="tab:red")
-    inward = -1 if u[peak] > 0.5 * u.max() else 1  # the label leans toward the middle of the plot
-    ax.annotate(f"T_max = {tension[peak]:.2f} kN/m\nat u = {u[peak]:.2f} mm", (u[peak], tension[peak]),
-                xytext=(40 * inward, -50), textcoords="offset points", ha="right" if inward < 0 else "left",
-                fontsize=9, arrowprops={"arrowstyle": "-", "color": "tab:red"})
+    ax.plot(u[peak], tension[peak], "o", color="tab:red",
+            label=f"T_max = {tension[peak]:.2f} kN/m at u = {u[peak]:.2f} mm")
+    analytic = float("nan")
     if "pullout.analytic_N_per_m" in f.attrs:
         analytic = float(text(f.attrs["pullout.analytic_N_per_m"])) / 1e3
         label = text(f.attrs.get("pullout.analytic_source", "analytic"))
@@ -88,7 +86,8 @@ def plot_tension(f, out):
     ax.set_xlabel("head displacement u (mm)")
     ax.set_ylabel("pull-out tension T (kN/m)")
     ax.set_ylim(bottom=0)
-    ax.legend(loc="lower right")
+    # Below the axes: inside, it can hide the curve (a peak at the end of a pull).
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), fontsize=8, frameon=False)
     ax.set_title(text(f.attrs.get("title", "")), fontsize=9)
     fig.savefig(out, dpi=150)
     plt.close(fig)
