@@ -129,8 +129,9 @@ void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, boo
                 std::string(core::bond_model_name(cohesive_pair(s.table)->bond_holds)).c_str());
   std::printf("\n");
   for (const core::SheetChain& c : s.sheets.chains)
-    std::printf("sheet '%s': %d nodes, %d elements, J = %.4g N/m, node mass scale %g\n", c.name.c_str(), c.node_count,
-                c.node_count - 1, c.stiffness, c.mass_scale);
+    std::printf("sheet '%s': %d nodes, %d elements, J = %.4g N/m, node mass scale %g, node local damping %g%s\n",
+                c.name.c_str(), c.node_count, c.node_count - 1, c.stiffness, c.mass_scale,
+                c.local_damping.value_or(s.params.local_damping), c.local_damping ? " (its own)" : " (the run's)");
 }
 
 std::string output_path(const RunOptions& options, const parallel::Communicator& mpi) {

@@ -52,11 +52,13 @@ void sum_node_forces(SheetStore& s, const Vec2& gravity) {
   }
 }
 
-void integrate_nodes(SheetStore& s, double alpha, double dt, double time) {
+void integrate_nodes(SheetStore& s, double run_alpha, double dt, double time) {
   for (std::size_t q = 0; q < s.nodes(); ++q) {
-    if (!s.chains[static_cast<std::size_t>(s.node_chain[q])].owned) continue;
+    const SheetChain& chain = s.chains[static_cast<std::size_t>(s.node_chain[q])];
+    if (!chain.owned) continue;
     switch (s.motion[q]) {
       case NodeMotion::free: {
+        const double alpha = chain.local_damping.value_or(run_alpha);
         const Vec2 f = s.force[q];
         const Vec2 v_at_t = s.v[q] + 0.5 * dt * f / s.mass[q];
         const Vec2 fd(damped(f.x(), v_at_t.x(), alpha), damped(f.y(), v_at_t.y(), alpha));
@@ -144,6 +146,12 @@ SheetReadout read_sheet(const SheetStore& s, std::size_t chain) {
                                    (head - static_cast<std::size_t>(c.node_begin)) -
                                    (head + 1 == static_cast<std::size_t>(c.node_end) ? 1 : 0);
   r.head_element_tension = s.tension[head_element];
+  const double speed = s.drive_velocity[head].norm();
+  if (speed > 0.0) {
+    const Vec2 along = s.drive_velocity[head] / speed;
+    for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
+      r.interface_resistance -= s.contact_force[q].dot(along);
+  }
   return r;
 }
 

@@ -19,11 +19,12 @@ void update_element_tensions(SheetStore& sheets);
 void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 
 // Leap-frog of the owned chains' nodes from `time` to time + dt with Cundall's local damping α (as
-// the bodies, leapfrog.hpp): free nodes move under their force; fixed and held nodes stay;
-// driven nodes move at their prescribed velocity once time ≥ drive_start and stay
-// before. Fixed, held and driven nodes get reaction = −force, the force that holds them to
-// their motion (a driven node moves at constant velocity: no inertial term).
-void integrate_nodes(SheetStore& sheets, double local_damping, double dt, double time);
+// the bodies, leapfrog.hpp), the chain's own α if it has one, else run_alpha: free nodes
+// move under their force; fixed and held nodes stay; driven nodes move at their
+// prescribed velocity once time ≥ drive_start and stay before. Fixed, held and driven
+// nodes get reaction = −force, the force that holds them to their motion (a driven node
+// moves at constant velocity: no inertial term).
+void integrate_nodes(SheetStore& sheets, double run_alpha, double dt, double time);
 
 // Ends the preparation of the sheets at `time` (decks hold a pulled node fixed while
 // the samples are prepared, with its delay in drive_start): on the owned chains every
@@ -54,6 +55,10 @@ struct SheetReadout {
   double head_x = 0.0, head_y = 0.0;  // m
   double max_tension = 0.0;           // N/m
   double head_element_tension = 0.0;  // N/m
+  // −Σ_q contact_force_q·û over the chain's nodes, û the pull direction: the grains'
+  // resistance to the pull, N/m (0 without a pull). The pull tension less it is the
+  // sheet's inertia and its nodes' local damping: equal to it in a slow undamped pull.
+  double interface_resistance = 0.0;
 };
 SheetReadout read_sheet(const SheetStore& sheets, std::size_t c);
 

@@ -16,6 +16,8 @@ void check_spec(const SheetSpec& s) {
   if (!(s.thickness >= 0.0)) throw std::invalid_argument(who + "the thickness must be ≥ 0");
   if (!(s.element_length > 0.0)) throw std::invalid_argument(who + "the element length must be > 0");
   if (!(s.mass_scale >= 1.0)) throw std::invalid_argument(who + "the mass scale must be ≥ 1");
+  if (s.local_damping && !(*s.local_damping >= 0.0 && *s.local_damping < 1.0))
+    throw std::invalid_argument(who + "the local damping must be in [0, 1)");
 }
 
 }  // namespace
@@ -49,6 +51,7 @@ std::size_t add_sheet(SheetStore& sheets, const std::vector<Vec2>& polyline, con
   chain.stiffness = spec.stiffness;
   chain.half_thickness = 0.5 * spec.thickness;
   chain.mass_scale = spec.mass_scale;
+  chain.local_damping = spec.local_damping;
   const auto index = static_cast<std::int32_t>(sheets.chains.size());
 
   for (std::size_t q = 0; q < points.size(); ++q) {

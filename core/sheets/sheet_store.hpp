@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@ struct SheetChain {
   double stiffness = 0.0;                           // J, N/m (tension per unit width per unit strain)
   double half_thickness = 0.0;                      // t/2, m: grains touch the sheet at this distance from its line
   double mass_scale = 1.0;                          // s ≥ 1 applied to every node mass
+  std::optional<double> local_damping;              // Cundall α of its nodes; none: the run's α
   // A sheet laid during the preparation: until the sample named `laid_after` is prepared
   // it forms no grain contacts (the soil below it is deposited through it) and its
   // nodes are held; then it is laid (the same on every rank).
@@ -122,11 +124,12 @@ std::size_t node_index(const SheetStore& sheets, std::size_t c, std::int64_t gid
 struct SheetSpec {
   std::string name;
   int material = 0;
-  double stiffness = 0.0;       // J, N/m (> 0)
-  double areal_mass = 0.0;      // ρ_A, kg/m² (> 0)
-  double thickness = 0.0;       // t, m (≥ 0)
-  double element_length = 0.0;  // largest element length, m (> 0)
-  double mass_scale = 1.0;      // ≥ 1
+  double stiffness = 0.0;               // J, N/m (> 0)
+  double areal_mass = 0.0;              // ρ_A, kg/m² (> 0)
+  double thickness = 0.0;               // t, m (≥ 0)
+  double element_length = 0.0;          // largest element length, m (> 0)
+  double mass_scale = 1.0;              // ≥ 1
+  std::optional<double> local_damping;  // α of the nodes in [0, 1); none: the run's
 };
 
 // Lays a chain along `polyline` (two or more distinct vertices): each polyline

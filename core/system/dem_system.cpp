@@ -293,7 +293,7 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
     add_elastic(c, sheet_pairs_.geometry[p].overlap, sheet_pairs_.history[p]);
   }
   constexpr double none = -std::numeric_limits<double>::infinity();
-  d.sheets.assign(sheets.chains.size(), SheetReadout{none, none, none, none, none});
+  d.sheets.assign(sheets.chains.size(), SheetReadout{none, none, none, none, none, none});
   for (std::size_t c = 0; c < sheets.chains.size(); ++c) {
     const SheetChain& chain = sheets.chains[c];
     if (!chain.owned) continue;

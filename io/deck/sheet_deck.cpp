@@ -36,6 +36,8 @@ void read_sheets(const DeckTable& root, core::DemSystem& s) {
     spec.areal_mass = t.real("areal_mass", Range::positive(), "the sheet's mass per unit area in kg/m²");
     spec.thickness = t.real_or("thickness", 0.0, Range::non_negative(), "the sheet's thickness in m");
     spec.mass_scale = t.real_or("mass_scale", 1.0, {1.0, 1e308, false, false}, "the node mass scale factor, ≥ 1");
+    spec.local_damping = t.real_opt("local_damping", {0.0, 1.0, false, true},
+                                    "Cundall's α on the sheet's nodes in [0, 1) (default: the run's)");
     std::size_t chain = 0;
     try {
       chain = core::add_sheet(s.sheets, points, spec, static_cast<std::int64_t>(s.sheets.chains.size()), next_node_gid);

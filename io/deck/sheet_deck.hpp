@@ -10,6 +10,7 @@
 //   areal_mass = 0.5               kg/m²
 //   thickness = 0.002              m (default 0): grains touch at half of it from the line
 //   mass_scale = 1.0               ≥ 1: node masses × this (dynamic relaxation; logged)
+//   local_damping = 0.0            Cundall's α on its nodes, [0, 1) (default: the run's α, logged)
 //   fixed_nodes = [0, -1]          node indices along the chain held fixed (negative: from the end)
 //   held_while_preparing = false   true: every other node too is held in place while the
 //                                  samples are prepared (the sheet keeps its laid shape), then free

@@ -167,9 +167,10 @@ core::Diagnostics ParallelSystem::diagnostics() {
   sums.bodies = counts[4];
   sums.bonds_intact = counts[5];
   // Each chain is read by its owner, −∞ elsewhere: the max is the owner's value.
-  static_assert(sizeof(core::SheetReadout) == 5 * sizeof(double));
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.sheets.data(), static_cast<int>(5 * sums.sheets.size()), MPI_DOUBLE,
-                            MPI_MAX, comm_));
+  constexpr int readout_doubles = sizeof(core::SheetReadout) / sizeof(double);
+  static_assert(sizeof(core::SheetReadout) == readout_doubles * sizeof(double));
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.sheets.data(), readout_doubles * static_cast<int>(sums.sheets.size()),
+                            MPI_DOUBLE, MPI_MAX, comm_));
   return core::finish_diagnostics(sums, system_.bonds_created);
 }
 

@@ -6,7 +6,10 @@
 // its mean over head displacements 2–5 mm. One packing is one realisation of a chaotic
 // system (1.019, 1.009 and 1.095·T for the three below, peaks up to 1.227), so the test
 // checks the mean over three packings (1.041: D1's 5 % holds here) within 7.5 %, each
-// packing within 10 %. A physics run: the optimised build only (label "physics").
+// packing within 10 %. Of each mean, the grains' resistance (sheet.interface_resistance)
+// is 0.999, 0.999 and 1.091·T_analytic: the rest, 0.3–2 %, is the drag of the nodes' local
+// damping (their inertia averages out), which can only resist the pull: checked ≥ 0 and
+// < 5 %. A physics run: the optimised build only (label "physics").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,34 +29,36 @@ namespace {
 // The sliding mean and peak of T/T_analytic over head displacements 2–5 mm of one run
 // of the shipped deck with the two layers' seeds given.
 struct Sliding {
-  double mean = 0.0, peak = 0.0;
+  double mean = 0.0, peak = 0.0, interface = 0.0;  // interface: the mean grains' resistance
 };
 Sliding slide(const std::string& name, int seed_below, int seed_above) {
   const auto dir = geospar::test::fresh_dir("sheet-pullout-" + name);
   const auto h5 = dir / "pullout.h5";
-  const geospar::test::CommandResult run = geospar::test::run_geospar(
-      "run " + std::string(GEOSPAR_DECKS) + "/sheet-pullout-check.toml -o " + h5.string() +
-      " --quiet --set 'sample[0].clusters.seed=" + std::to_string(seed_below) +
-      "' --set 'sample[1].clusters.seed=" + std::to_string(seed_above) + "'");
+  const geospar::test::CommandResult run =
+      geospar::test::run_geospar("run " + std::string(GEOSPAR_DECKS) + "/sheet-pullout-check.toml -o " + h5.string() +
+                                 " --quiet --set 'sample[0].clusters.seed=" + std::to_string(seed_below) +
+                                 "' --set 'sample[1].clusters.seed=" + std::to_string(seed_above) + "'");
   INFO(run.output);
   REQUIRE(run.status == 0);
   const std::vector<double> tension = timeseries_column(h5, "sheet.pull_tension");
+  const std::vector<double> resistance = timeseries_column(h5, "sheet.interface_resistance");
   const std::vector<double> head_x = timeseries_column(h5, "sheet.head_x");
   const std::vector<double> sigma_v = timeseries_column(h5, "top.stress");
   const double sigma = 20.0e3, length = 0.4, delta = 30.0 * std::numbers::pi / 180.0;
   const double analytic = 2.0 * sigma * length * std::tan(delta);
-  double sum = 0.0, peak = 0.0;
+  double sum = 0.0, peak = 0.0, interface = 0.0;
   int rows = 0;
   for (std::size_t k = 0; k < tension.size(); ++k) {
     const double u = -head_x[k];  // the head starts at x = 0 and moves to −x
     if (u < 2e-3 || u > 5e-3) continue;
     sum += tension[k];
+    interface += resistance[k];
     peak = std::max(peak, tension[k]);
     ++rows;
     CHECK(std::abs(sigma_v[k] - sigma) < 0.02 * sigma);  // the servo holds σv within 2 %
   }
   REQUIRE(rows > 100);  // the run reached 5 mm
-  return {sum / rows / analytic, peak / analytic};
+  return {sum / rows / analytic, peak / analytic, interface / rows / analytic};
 }
 
 }  // namespace
@@ -63,10 +68,14 @@ TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L
   const int packings[3][2] = {{1, 2}, {3, 4}, {5, 6}};
   for (const auto& seeds : packings) {
     const Sliding s = slide("seed" + std::to_string(seeds[0]), seeds[0], seeds[1]);
-    std::printf("seeds %d, %d: mean T / T_analytic = %.4f, peak %.4f\n", seeds[0], seeds[1], s.mean, s.peak);
-    INFO("seeds " << seeds[0] << ", " << seeds[1] << ": mean T / T_analytic = " << s.mean << ", peak " << s.peak);
+    std::printf("seeds %d, %d: mean T / T_analytic = %.4f, peak %.4f, interface resistance %.4f\n", seeds[0], seeds[1],
+                s.mean, s.peak, s.interface);
+    INFO("seeds " << seeds[0] << ", " << seeds[1] << ": mean T / T_analytic = " << s.mean << ", peak " << s.peak
+                  << ", interface resistance " << s.interface);
     CHECK(std::abs(s.mean - 1.0) < 0.10);  // one packing: stick-slip scatter
     CHECK(s.peak < 1.25);                  // stick-slip peaks, not a second resistance
+    CHECK(s.mean - s.interface >= 0.0);    // the nodes' damping resists the pull ...
+    CHECK(s.mean - s.interface < 0.05);    // ... by a few per cent
     sum += s.mean;
   }
   std::printf("mean over the three packings: %.4f\n", sum / 3.0);

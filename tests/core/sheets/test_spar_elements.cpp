@@ -1,6 +1,7 @@
 // Spar elements on their own (DESIGN §2.6, eq. 1–3): tension only, T = J·ε exact at
 // rest and in tension, zero in compression; a free chain keeps its momentum; a chain
-// hanging between two fixed points settles to the catenary.
+// hanging between two fixed points settles to the catenary; a chain's own local damping
+// replaces the run's; the interface resistance is the grains' pull on the nodes.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -63,6 +64,44 @@ TEST_CASE("a mass scale adds inertia, not weight", "[sheets]") {
   core::update_element_tensions(s);
   core::sum_node_forces(s, Vec2(0.0, -9.81));
   CHECK(s.force[0].y() == Approx(-0.5 * 0.5 * 0.1 * 9.81).epsilon(1e-12));  // the true weight
+}
+
+TEST_CASE("a chain's own local damping replaces the run's", "[sheets]") {
+  // One leap-frog step of a free node under a constant force f from rest: v = dt·(1 − α)·f/m
+  // (Cundall, F − α·|F|·sign(v)).
+  for (const double own : {0.0, 0.5}) {
+    core::SheetStore s;
+    core::SheetSpec damped = spec(2.0e5, 0.5, 0.1);
+    damped.local_damping = own;
+    core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.1, 0.0)}, damped, 0, 0);
+    core::update_element_tensions(s);
+    core::sum_node_forces(s, Vec2(0.0, -9.81));
+    const double dt = 1e-4, run_alpha = 0.7;
+    core::integrate_nodes(s, run_alpha, dt, 0.0);
+    CHECK(s.v[0].y() == Approx(-dt * (1.0 - own) * 9.81).epsilon(1e-12));
+  }
+  core::SheetStore s;
+  core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.1, 0.0)}, spec(2.0e5, 0.5, 0.1), 0, 0);
+  core::update_element_tensions(s);
+  core::sum_node_forces(s, Vec2(0.0, -9.81));
+  core::integrate_nodes(s, 0.7, 1e-4, 0.0);
+  CHECK(s.v[0].y() == Approx(-1e-4 * 0.3 * 9.81).epsilon(1e-12));  // none of its own: the run's
+  core::SheetSpec bad = spec(2.0e5, 0.5, 0.1);
+  bad.local_damping = 1.0;
+  CHECK_THROWS_WITH(core::add_sheet(s, {Vec2(0.0, 1.0), Vec2(0.1, 1.0)}, bad, 1, 2),
+                    Catch::Matchers::Contains("local damping must be in [0, 1)"));
+}
+
+TEST_CASE("the interface resistance is the grains' pull on the nodes along the pull", "[sheets]") {
+  core::SheetStore s;
+  core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.3, 0.0)}, spec(2.0e5, 0.5, 0.1), 0, 0);
+  REQUIRE(s.nodes() == 4);
+  CHECK(core::read_sheet(s, 0).interface_resistance == 0.0);  // no pull
+  s.motion[0] = core::NodeMotion::driven;
+  s.drive_velocity[0] = Vec2(-0.003, -0.004);  // û = (−0.6, −0.8)
+  s.contact_force = {Vec2(1.0, 0.0), Vec2(2.0, 5.0), Vec2(0.0, -1.0), Vec2(4.0, 2.0)};
+  // −Σ f·û = 0.6·Σfx + 0.8·Σfy = 0.6·7 + 0.8·6
+  CHECK(core::read_sheet(s, 0).interface_resistance == Approx(0.6 * 7.0 + 0.8 * 6.0).epsilon(1e-14));
 }
 
 TEST_CASE("a polyline is split into equal elements no longer than asked", "[sheets]") {

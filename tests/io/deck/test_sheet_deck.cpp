@@ -43,6 +43,7 @@ stiffness_kN_m = 500.0
 areal_mass = 0.4
 thickness = 0.002
 mass_scale = 10.0
+local_damping = 0.0
 fixed_nodes = [-1]
 [sheets.pull]
 node = 0
@@ -57,6 +58,7 @@ start_after = 0.5
   CHECK(sh.chains[0].stiffness == Approx(5.0e5));
   CHECK(sh.chains[0].half_thickness == Approx(0.001));
   CHECK(sh.mass[1] == Approx(10.0 * 0.4 * 0.1));
+  CHECK(sh.chains[0].local_damping == 0.0);  // its own α, whatever the run's
   CHECK(sh.motion.back() == core::NodeMotion::fixed);
   CHECK(sh.motion.front() == core::NodeMotion::fixed);  // held until the pulls are armed
   CHECK(sh.drive_velocity.front() == core::Vec2(-0.001, 0.0));
@@ -86,6 +88,7 @@ velocity = [-0.001, 0.0]
   core::SheetStore& sh = s.sheets;
   REQUIRE(sh.nodes() == 5);
   CHECK(sh.motion[2] == core::NodeMotion::held);
+  CHECK_FALSE(sh.chains[0].local_damping);  // the run's α
   const core::Vec2 laid = sh.x[2];
   core::update_element_tensions(sh);
   core::sum_node_forces(sh, core::Vec2(0.0, -9.81));
@@ -117,6 +120,9 @@ fixed_nodes = [3])",
 node = 0
 velocity = [0.0, 0.0])",
        "must not be zero"},
+      {R"(material = "geotextile"
+local_damping = 1.0)",
+       "key 'sheets[0].local_damping'"},
   };
   for (const Case& c : cases) {
     core::DemSystem s;
