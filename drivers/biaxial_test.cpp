@@ -117,7 +117,7 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
     consolidated = c.settled;
   };
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, "biaxial", hooks, run); status != 0) return status;
+  if (const int status = prepare_run(options, mpi, "biaxial", hooks, run); status != 0 || options.check) return status;
   core::DemSystem& system = run.system;
   parallel::ParallelSystem& domain = *run.domain;
   const bool talk = mpi.rank() == 0 && !options.quiet;

@@ -32,8 +32,8 @@ namespace geospar::drivers {
 
 namespace {
 
-using units::kPa;
 using units::degree;
+using units::kPa;
 
 // The tuned parameters of one [[contacts]] entry.
 struct ContactParameters {
@@ -239,6 +239,7 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi) {
     parallel::report_collective_error(mpi.comm(), e.what());
     return 2;
   }
+  if (options.check) return check_calibration_plan(deck.plan, options, mpi);
   const bool talk = mpi.rank() == 0;
   const std::filesystem::path folder = output_folder(options);
   if (talk) {

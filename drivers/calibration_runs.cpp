@@ -14,12 +14,12 @@ namespace geospar::drivers {
 
 namespace {
 
-using units::kPa;
 using units::degree;
+using units::kPa;
 
-// The biaxial test of one row, on `part`; its HDF5 file goes to `folder`.
-int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
-             const parallel::Communicator& part, CalibrationTest& test) {
+// The options of one row's biaxial test; its HDF5 file goes to `folder`.
+RunOptions test_options(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
+                        const CalibrationTest& test) {
   RunOptions run;
   run.deck = plan.biaxial_deck;
   run.quiet = true;
@@ -31,7 +31,14 @@ int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::
   run.sets.push_back("sample[0].clusters.seed=" + std::to_string(test.seed));
   std::snprintf(text, sizeof text, "sigma3-%g-seed-%lld.h5", test.sigma3_kPa, static_cast<long long>(test.seed));
   run.output = (folder / text).string();
-  return biaxial_test(run, part, &test.result);
+  run.check = options.check;
+  return run;
+}
+
+// The biaxial test of one row, on `part`.
+int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
+             const parallel::Communicator& part, CalibrationTest& test) {
+  return biaxial_test(test_options(plan, options, folder, test), part, &test.result);
 }
 
 // BiaxialResult as a flat row of doubles for the reduction, and back.
@@ -48,6 +55,15 @@ void print_fit(const char* state, const core::MohrCoulombFit& fit) {
 }
 
 }  // namespace
+
+int check_calibration_plan(const CalibrationPlan& plan, const RunOptions& options, const parallel::Communicator& mpi) {
+  for (const double s3 : plan.sigma3_kPa)
+    for (const std::int64_t seed : plan.seeds) {
+      const CalibrationTest test{s3, seed, {}};
+      if (const int status = biaxial_test(test_options(plan, options, {}, test), mpi); status != 0) return status;
+    }
+  return 0;
+}
 
 int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
                          const parallel::Communicator& mpi, CalibrationPass& pass) {

@@ -42,6 +42,11 @@ struct CalibrationPass {
 int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
                          const parallel::Communicator& mpi, CalibrationPass& pass);
 
+// `geospar calibrate --check`: checks the biaxial deck of every test of the plan (its
+// overrides, stress and seed applied) on all ranks. Returns 0, or the first failing
+// test's status (2, reported).
+int check_calibration_plan(const CalibrationPlan& plan, const RunOptions& options, const parallel::Communicator& mpi);
+
 // Rank 0's report of a pass: the table of states, the mean peak σ1 per stress, both
 // fits; and `folder`/states.csv.
 void report_calibration_pass(const CalibrationPlan& plan, const CalibrationPass& pass,

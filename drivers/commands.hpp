@@ -17,6 +17,9 @@ struct RunOptions {
   std::optional<std::int64_t> steps;  // stop when the step counter reaches this
   std::vector<std::string> sets;      // "key.path=value" deck overrides
   bool quiet = false;
+  // --check: read and check the deck (every key, the geometry, the time step), then
+  // stop before the samples are prepared; nothing is written. Status 0 or 2 as a run's.
+  bool check = false;
   std::string command_line;
 };
 

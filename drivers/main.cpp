@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       "--version", std::string("geospar ") + geospar::build_info::version + " (" + geospar::build_info::git_sha + ")");
   app.require_subcommand(1);
 
+  const char* check_help = "Read and check the deck, then stop before preparing the samples (nothing written)";
   geospar::drivers::RunOptions run;
   run.command_line = command_line;
   auto* run_cmd = app.add_subcommand("run", "Run a deck (its `kind` says which test)");
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--set", run.sets, "Override a deck key: --set run.steps=1000 (repeatable)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
+  run_cmd->add_flag("--check", run.check, check_help);
 
   geospar::drivers::RunOptions biaxial;
   biaxial.command_line = command_line;
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
                           "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)");
   biaxial_cmd->add_option("--set", biaxial.sets, "Override a deck key: --set biaxial.confining_stress_kPa=100");
   biaxial_cmd->add_flag("-q,--quiet", biaxial.quiet, "No progress lines");
+  biaxial_cmd->add_flag("--check", biaxial.check, check_help);
 
   geospar::drivers::RunOptions calibration;
   calibration.command_line = command_line;
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   calibrate_cmd->add_option("-o,--output", calibration.output, "Folder of the runs (default out/<deck stem>/)");
   calibrate_cmd->add_option("--set", calibration.sets, "Override a key of the calibration deck");
+  calibrate_cmd->add_flag("--check", calibration.check, check_help);
 
   geospar::drivers::RunOptions pull;
   pull.command_line = command_line;
@@ -63,6 +67,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   pullout_cmd->add_option("--set", pull.sets, "Override a deck key: --set trench.depth=0.4 (repeatable)");
   pullout_cmd->add_flag("-q,--quiet", pull.quiet, "No progress lines");
+  pullout_cmd->add_flag("--check", pull.check, check_help);
 
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");

@@ -69,7 +69,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
     if (spec.pull_damping) run.system.params.local_damping = *spec.pull_damping;
   };
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, "pullout", hooks, run); status != 0) return status;
+  if (const int status = prepare_run(options, mpi, "pullout", hooks, run); status != 0 || options.check) return status;
   core::DemSystem& system = run.system;
   parallel::ParallelSystem& domain = *run.domain;
   const bool talk = mpi.rank() == 0 && !options.quiet;

@@ -34,7 +34,7 @@ int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
 int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
   // ---- read deck, materials, geometry, solver, sample preparation ----
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, "simulation", {}, run); status != 0) return status;
+  if (const int status = prepare_run(options, mpi, "simulation", {}, run); status != 0 || options.check) return status;
   core::DemSystem& system = run.system;
   parallel::ParallelSystem& domain = *run.domain;
   const io::RunControl& control = run.control;

@@ -94,6 +94,13 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     run.domain = std::make_unique<parallel::ParallelSystem>(mpi.comm(), system, decomposition);
     run.domain->prepare();
     system.params.dt = time_step(run.control, run.domain->critical_time_step(), root, "(initial state)");
+    if (options.check) {
+      if (mpi.rank() == 0)
+        std::printf("geospar check: %s: kind %s, %zu sample(s), %zu wall(s), %zu sheet(s), dt %.4g s: ok\n",
+                    options.deck.c_str(), kind.c_str(), run.samples.size(), system.walls.size(),
+                    system.sheets.chains.size(), system.params.dt);
+      return 0;
+    }
     // ---- sample preparation, then local cohesion and the time step of the run ----
     run.prepared = prepare_samples(*run.domain, run.samples, mpi.rank() == 0 && !options.quiet);
     run.domain->remove_formwork();  // what is left of it

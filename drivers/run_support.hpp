@@ -42,7 +42,9 @@ struct RunHooks {
 };
 
 // Reads, validates and prepares; returns 0, or 2 after reporting a collective error
-// (bad deck, set-up) once. `kind`: the deck's required `kind`.
+// (bad deck, set-up) once. `kind`: the deck's required `kind`. With options.check it
+// stops (0, "geospar check: … ok" on rank 0) before the samples are prepared, and the
+// driver then returns too.
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const std::string& kind,
                 const RunHooks& hooks, PreparedRun& run);
 

@@ -156,3 +156,32 @@ TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid
   CHECK(step > 0);
   CHECK(gid > 0);
 }
+
+TEST_CASE("every shipped deck passes --check, which writes nothing", "[drivers]") {
+  const fs::path dir = fs::temp_directory_path() / "geospar-test-check";
+  fs::remove_all(dir);
+  int decks = 0;
+  for (const char* folder : {GEOSPAR_DECKS, GEOSPAR_TEST_DECKS})
+    for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".toml") continue;
+      ++decks;
+      // The kind picks the driver; a calibration checks each of its biaxial tests.
+      const Result r = run("run " + entry.path().string() + " -o " + (dir / "out").string() + " --check");
+      INFO(entry.path().string() << "\n" << r.output);
+      CHECK(r.status == 0);
+      CHECK_THAT(r.output, Catch::Matchers::Contains("geospar check: ") && Catch::Matchers::EndsWith(": ok\n"));
+    }
+  CHECK(decks > 10);
+  CHECK_FALSE(fs::exists(dir));  // no output file, no output folder
+}
+
+TEST_CASE("--check refuses a misspelt key as a run does, on two ranks too", "[drivers]") {
+  const fs::path deck = edited_deck("check-typo", "series_every = 200", "series_evry = 200");
+  for (const int ranks : {0, 2}) {
+    const Result r = run("run " + deck.string() + " --check", ranks);
+    INFO(r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Matchers::Contains("key 'run.series_evry': unknown key"));
+    CHECK_THAT(r.output, !Catch::Matchers::Contains("geospar check: "));
+  }
+}
