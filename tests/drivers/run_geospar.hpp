@@ -6,8 +6,12 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -31,6 +35,29 @@ inline CommandResult run_geospar(const std::string& args, int ranks = 0) {
   while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
   const int raw = pclose(pipe);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
+}
+
+// Several `geospar ARGS` side by side, one thread each, their outputs in `scratch` (which
+// exists): a driver test holds two cores, and independent small serial runs end sooner
+// together than one after the other (results do not depend on the thread count).
+inline std::vector<CommandResult> run_geospar_side_by_side(const std::vector<std::string>& args,
+                                                           const std::filesystem::path& scratch) {
+  auto log = [&](std::size_t k) { return scratch / ("run" + std::to_string(k) + ".log"); };
+  auto status = [&](std::size_t k) { return scratch / ("run" + std::to_string(k) + ".status"); };
+  std::string command;
+  for (std::size_t k = 0; k < args.size(); ++k)
+    command += "(OMP_NUM_THREADS=1 " + std::string(GEOSPAR_EXE) + " " + args[k] + " > '" + log(k).string() +
+               "' 2>&1; echo $? > '" + status(k).string() + "') & ";
+  command += "wait";
+  REQUIRE(std::system(command.c_str()) == 0);
+  std::vector<CommandResult> results;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    std::ifstream code(status(k)), text(log(k));
+    CommandResult r{-1, {std::istreambuf_iterator<char>(text), std::istreambuf_iterator<char>()}};
+    code >> r.status;
+    results.push_back(r);
+  }
+  return results;
 }
 
 // An empty folder <tmp>/geospar-test-NAME.

@@ -157,21 +157,22 @@ TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid
   CHECK(gid > 0);
 }
 
+// The shipped decks (drivers/decks): most are too long to run in CI; the test decks
+// are each run by their own test.
 TEST_CASE("every shipped deck passes --check, which writes nothing", "[drivers]") {
   const fs::path dir = fs::temp_directory_path() / "geospar-test-check";
   fs::remove_all(dir);
   int decks = 0;
-  for (const char* folder : {GEOSPAR_DECKS, GEOSPAR_TEST_DECKS})
-    for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
-      if (entry.path().extension() != ".toml") continue;
-      ++decks;
-      // The kind picks the driver; a calibration checks each of its biaxial tests.
-      const Result r = run("run " + entry.path().string() + " -o " + (dir / "out").string() + " --check");
-      INFO(entry.path().string() << "\n" << r.output);
-      CHECK(r.status == 0);
-      CHECK_THAT(r.output, Catch::Matchers::Contains("geospar check: ") && Catch::Matchers::EndsWith(": ok\n"));
-    }
-  CHECK(decks > 10);
+  for (const fs::directory_entry& entry : fs::directory_iterator(GEOSPAR_DECKS)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++decks;
+    // The kind picks the driver; a calibration checks each of its biaxial tests.
+    const Result r = run("run " + entry.path().string() + " -o " + (dir / "out").string() + " --check");
+    INFO(entry.path().string() << "\n" << r.output);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.output, Catch::Matchers::Contains("geospar check: ") && Catch::Matchers::EndsWith(": ok\n"));
+  }
+  CHECK(decks >= 14);
   CHECK_FALSE(fs::exists(dir));  // no output file, no output folder
 }
 

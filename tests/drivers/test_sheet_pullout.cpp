@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -26,20 +27,18 @@ using geospar::test::timeseries_column;
 
 namespace {
 
-// The sliding mean and peak of T/T_analytic over head displacements 2–5 mm of one run
-// of the shipped deck with the two layers' seeds given.
+// The arguments of one run of the shipped deck with the two layers' seeds given.
+std::string pullout_run(const std::filesystem::path& h5, int seed_below, int seed_above) {
+  return "run " + std::string(GEOSPAR_DECKS) + "/sheet-pullout-check.toml -o " + h5.string() +
+         " --quiet --set 'sample[0].clusters.seed=" + std::to_string(seed_below) +
+         "' --set 'sample[1].clusters.seed=" + std::to_string(seed_above) + "'";
+}
+
+// The sliding mean and peak of T/T_analytic over head displacements 2–5 mm of one run.
 struct Sliding {
   double mean = 0.0, peak = 0.0, interface = 0.0;  // interface: the mean grains' resistance
 };
-Sliding slide(const std::string& name, int seed_below, int seed_above) {
-  const auto dir = geospar::test::fresh_dir("sheet-pullout-" + name);
-  const auto h5 = dir / "pullout.h5";
-  const geospar::test::CommandResult run =
-      geospar::test::run_geospar("run " + std::string(GEOSPAR_DECKS) + "/sheet-pullout-check.toml -o " + h5.string() +
-                                 " --quiet --set 'sample[0].clusters.seed=" + std::to_string(seed_below) +
-                                 "' --set 'sample[1].clusters.seed=" + std::to_string(seed_above) + "'");
-  INFO(run.output);
-  REQUIRE(run.status == 0);
+Sliding slide(const std::filesystem::path& h5) {
   const std::vector<double> tension = timeseries_column(h5, "sheet.pull_tension");
   const std::vector<double> resistance = timeseries_column(h5, "sheet.interface_resistance");
   const std::vector<double> head_x = timeseries_column(h5, "sheet.head_x");
@@ -64,10 +63,18 @@ Sliding slide(const std::string& name, int seed_below, int seed_above) {
 }  // namespace
 
 TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L·tan δ", "[sheets][pullout]") {
-  double sum = 0.0;
   const int packings[3][2] = {{1, 2}, {3, 4}, {5, 6}};
-  for (const auto& seeds : packings) {
-    const Sliding s = slide("seed" + std::to_string(seeds[0]), seeds[0], seeds[1]);
+  const auto dir = geospar::test::fresh_dir("sheet-pullout");
+  auto h5 = [&](int k) { return dir / ("packing" + std::to_string(k) + ".h5"); };
+  std::vector<std::string> runs;
+  for (int k = 0; k < 3; ++k) runs.push_back(pullout_run(h5(k), packings[k][0], packings[k][1]));
+  const std::vector<geospar::test::CommandResult> results = geospar::test::run_geospar_side_by_side(runs, dir);
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const int* seeds = packings[k];
+    INFO(results[static_cast<std::size_t>(k)].output);
+    REQUIRE(results[static_cast<std::size_t>(k)].status == 0);
+    const Sliding s = slide(h5(k));
     std::printf("seeds %d, %d: mean T / T_analytic = %.4f, peak %.4f, interface resistance %.4f\n", seeds[0], seeds[1],
                 s.mean, s.peak, s.interface);
     INFO("seeds " << seeds[0] << ", " << seeds[1] << ": mean T / T_analytic = " << s.mean << ", peak " << s.peak
