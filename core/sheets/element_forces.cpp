@@ -103,11 +103,12 @@ int start_pulls(SheetStore& s, double time) {
   return armed;
 }
 
-double pull_tension(const SheetStore& s, std::size_t q) {
+Vec2 pull_direction(const SheetStore& s, std::size_t q) {
   const double speed = s.drive_velocity[q].norm();
-  if (!(speed > 0.0)) return 0.0;
-  return s.reaction[q].dot(s.drive_velocity[q]) / speed;
+  return speed > 0.0 ? Vec2(s.drive_velocity[q] / speed) : Vec2(Vec2::Zero());
 }
+
+double pull_tension(const SheetStore& s, std::size_t q) { return s.reaction[q].dot(pull_direction(s, q)); }
 
 double node_critical_time_step(const SheetStore& s, std::size_t chain, double contact_kn) {
   double dt = std::numeric_limits<double>::infinity();
@@ -146,12 +147,9 @@ SheetReadout read_sheet(const SheetStore& s, std::size_t chain) {
                                    (head - static_cast<std::size_t>(c.node_begin)) -
                                    (head + 1 == static_cast<std::size_t>(c.node_end) ? 1 : 0);
   r.head_element_tension = s.tension[head_element];
-  const double speed = s.drive_velocity[head].norm();
-  if (speed > 0.0) {
-    const Vec2 along = s.drive_velocity[head] / speed;
-    for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
-      r.interface_resistance -= s.contact_force[q].dot(along);
-  }
+  const Vec2 along = pull_direction(s, head);
+  for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
+    r.interface_resistance -= s.contact_force[q].dot(along);
   return r;
 }
 

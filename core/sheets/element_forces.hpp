@@ -36,6 +36,10 @@ int start_pulls(SheetStore& sheets, double time);
 // pulls start). Returns how many.
 int release_held_nodes(SheetStore& sheets);
 
+// The unit drive direction of node q: its drive velocity over its speed; zero for a
+// node without a drive velocity.
+Vec2 pull_direction(const SheetStore& sheets, std::size_t node);
+
 // The pull-out tension at a driven node: its reaction along the drive direction
 // (positive when it pulls the sheet that way), also while it is held before its
 // start; 0 for a node without a drive velocity.
