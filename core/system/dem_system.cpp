@@ -55,6 +55,13 @@ Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_cr
   d.bonds_intact = sums.bonds_intact;
   d.bonds_broken = bonds_created - sums.bonds_intact;
   d.sheets = sums.sheets;
+  d.interfaces.resize(sums.interface_normal.size());
+  for (std::size_t c = 0; c < d.interfaces.size(); ++c) {
+    d.interfaces[c].normal_force = sums.interface_normal[c].value();
+    const std::int64_t n = sums.interface_contacts[c];
+    d.interfaces[c].sliding_fraction =
+        n ? static_cast<double>(sums.interface_sliding[c]) / static_cast<double>(n) : 0.0;
+  }
   return d;
 }
 
@@ -283,14 +290,26 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
     const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
     add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p]);
   }
+  const std::size_t chains = sheets.chains.size();
+  d.interface_normal.assign(chains, ExactSum{});
+  d.interface_contacts.assign(chains, 0);
+  d.interface_sliding.assign(chains, 0);
   for (std::size_t p = 0; p < sheet_pairs_.size(); ++p) {
     if (!sheet_pairs_.touching[p]) continue;
     const auto e = static_cast<std::size_t>(sheet_pairs_.element[p]);
     ++d.sheet_contacts;
-    d.contact_force.add(sheet_pairs_.force[p].norm());
+    const Vec2& f = sheet_pairs_.force[p];
+    d.contact_force.add(f.norm());
     const ContactParams& c =
         table(sheets.chain_of_element(e).material, discs.material[static_cast<std::size_t>(sheet_pairs_.disc[p])]);
     add_elastic(c, sheet_pairs_.geometry[p].overlap, sheet_pairs_.history[p]);
+    // Fn = f·n, Ft = f − Fn·n (the law's split; f is the force on the disc).
+    const auto chain = static_cast<std::size_t>(sheets.element_chain[e]);
+    const double fn = f.dot(sheet_pairs_.geometry[p].normal);
+    const double ft = (f - fn * sheet_pairs_.geometry[p].normal).norm();
+    d.interface_normal[chain].add(fn);
+    ++d.interface_contacts[chain];
+    d.interface_sliding[chain] += fn > 0.0 && ft >= (1.0 - 1e-9) * c.tan_friction * fn;
   }
   constexpr double none = -std::numeric_limits<double>::infinity();
   d.sheets.assign(sheets.chains.size(), SheetReadout{none, none, none, none, none, none});

@@ -33,6 +33,16 @@ struct SystemParams {
 };
 
 // Global measures of the state; sums are exact (order-independent).
+// How a chain's interface with the grains is loaded: the sum of the normal forces of
+// its grain contacts (both faces) and the share of them that slide (at the Coulomb
+// limit |Ft| = tan δ·Fn, within 10⁻⁹). Under an overburden σv on both faces of a flat
+// sheet of length L the normal sum is 2·σv·L; the pull-out tension reaches
+// tan δ·(that sum) only when every contact slides (DESIGN §2.6).
+struct SheetInterface {
+  double normal_force = 0.0;      // N/m
+  double sliding_fraction = 0.0;  // of the touching contacts; 0 without contacts
+};
+
 struct Diagnostics {
   double kinetic_energy = 0.0;      // translational + rotational, J/m
   double elastic_energy = 0.0;      // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
@@ -48,8 +58,9 @@ struct Diagnostics {
   // → 0 at static equilibrium; +∞ when there is no contact.
   double unbalanced_force = 0.0;
   std::int64_t bonds_intact = 0;
-  std::int64_t bonds_broken = 0;  // bonds made at activation that are no longer intact
-  std::vector<SheetReadout> sheets;  // one per chain
+  std::int64_t bonds_broken = 0;           // bonds made at activation that are no longer intact
+  std::vector<SheetReadout> sheets;        // one per chain
+  std::vector<SheetInterface> interfaces;  // one per chain
 };
 
 // One rank's share of the diagnostics: every body and contact counted on exactly one
@@ -67,6 +78,11 @@ struct DiagnosticSums {
   std::int64_t bodies = 0;
   std::int64_t bonds_intact = 0;
   std::vector<SheetReadout> sheets;  // one per chain: the owner's, all fields −∞ on other ranks (combine by max)
+  // One per chain, over this rank's grain–element contacts (each on its disc's owner):
+  // combine by sums.
+  std::vector<ExactSum> interface_normal;        // Σ Fn, N/m
+  std::vector<std::int64_t> interface_contacts;  // touching contacts
+  std::vector<std::int64_t> interface_sliding;   // of them, at the Coulomb limit
 };
 // bonds_created: the global number of bonds made at activation.
 Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_created);

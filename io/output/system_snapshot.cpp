@@ -164,8 +164,8 @@ std::vector<std::string> series_names(const core::DemSystem& s) {
     for (const char* field : {".fx", ".fy", ".stress", ".x", ".y"}) names.push_back(w.name + field);
   if (!s.sheets.chains.empty()) names.push_back("sheet_contacts");
   for (const core::SheetChain& c : s.sheets.chains)
-    for (const char* field :
-         {".pull_tension", ".head_x", ".head_y", ".max_tension", ".head_element_tension", ".interface_resistance"})
+    for (const char* field : {".pull_tension", ".head_x", ".head_y", ".max_tension", ".head_element_tension",
+                              ".interface_resistance", ".interface_normal", ".sliding_fraction"})
       names.push_back(c.name + field);
   return names;
 }
@@ -176,7 +176,7 @@ std::vector<std::string> series_units(const core::DemSystem& s) {
     for (const char* unit : {"N/m", "N/m", "Pa", "m", "m"}) units.push_back(unit);
   if (!s.sheets.chains.empty()) units.push_back("1");
   for (std::size_t c = 0; c < s.sheets.chains.size(); ++c)
-    for (const char* unit : {"N/m", "m", "m", "N/m", "N/m", "N/m"}) units.push_back(unit);
+    for (const char* unit : {"N/m", "m", "m", "N/m", "N/m", "N/m", "N/m", "1"}) units.push_back(unit);
   return units;
 }
 
@@ -200,13 +200,16 @@ void series_row(const core::DemSystem& s, const core::Diagnostics& d, std::vecto
     row.push_back(w.a.y());
   }
   if (!s.sheets.chains.empty()) row.push_back(static_cast<double>(d.sheet_contacts));
-  for (const core::SheetReadout& r : d.sheets) {
+  for (std::size_t c = 0; c < d.sheets.size(); ++c) {
+    const core::SheetReadout& r = d.sheets[c];
     row.push_back(r.pull_tension);
     row.push_back(r.head_x);
     row.push_back(r.head_y);
     row.push_back(r.max_tension);
     row.push_back(r.head_element_tension);
     row.push_back(r.interface_resistance);
+    row.push_back(d.interfaces[c].normal_force);
+    row.push_back(d.interfaces[c].sliding_fraction);
   }
 }
 

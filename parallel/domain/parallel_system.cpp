@@ -166,6 +166,11 @@ core::Diagnostics ParallelSystem::diagnostics() {
   sums.discs = counts[3];
   sums.bodies = counts[4];
   sums.bonds_intact = counts[5];
+  exact_allreduce(comm_, sums.interface_normal);
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.interface_contacts.data(),
+                            static_cast<int>(sums.interface_contacts.size()), MPI_INT64_T, MPI_SUM, comm_));
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.interface_sliding.data(),
+                            static_cast<int>(sums.interface_sliding.size()), MPI_INT64_T, MPI_SUM, comm_));
   // Each chain is read by its owner, −∞ elsewhere: the max is the owner's value.
   constexpr int readout_doubles = sizeof(core::SheetReadout) / sizeof(double);
   static_assert(sizeof(core::SheetReadout) == readout_doubles * sizeof(double));

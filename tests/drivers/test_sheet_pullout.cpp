@@ -9,7 +9,10 @@
 // packing within 10 %. Of each mean, the grains' resistance (sheet.interface_resistance)
 // is 0.999, 0.999 and 1.091·T_analytic: the rest, 0.3–2 %, is the drag of the nodes' local
 // damping (their inertia averages out), which can only resist the pull: checked ≥ 0 and
-// < 5 %. A physics run: the optimised build only (label "physics").
+// < 5 %. The sheet's contacts carry Σ Fn = 1.026, 1.034 and 1.080·2·σv·L (vertical
+// equilibrium gives 2·σv·L on a flat sheet; the waves of a sheet without bending
+// stiffness tilt the normals) and 65–76 % of them slide: checked within 10 % and
+// above half. A physics run: the optimised build only (label "physics").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -37,27 +40,34 @@ std::string pullout_run(const std::filesystem::path& h5, int seed_below, int see
 // The sliding mean and peak of T/T_analytic over head displacements 2–5 mm of one run.
 struct Sliding {
   double mean = 0.0, peak = 0.0, interface = 0.0;  // interface: the mean grains' resistance
+  double normal = 0.0;                             // mean Σ Fn of the sheet's contacts over 2·σv·L
+  double sliding = 0.0;                            // mean share of them at the Coulomb limit
 };
 Sliding slide(const std::filesystem::path& h5) {
   const std::vector<double> tension = timeseries_column(h5, "sheet.pull_tension");
   const std::vector<double> resistance = timeseries_column(h5, "sheet.interface_resistance");
   const std::vector<double> head_x = timeseries_column(h5, "sheet.head_x");
   const std::vector<double> sigma_v = timeseries_column(h5, "top.stress");
+  const std::vector<double> normal = timeseries_column(h5, "sheet.interface_normal");
+  const std::vector<double> sliding = timeseries_column(h5, "sheet.sliding_fraction");
   const double sigma = 20.0e3, length = 0.4, delta = 30.0 * std::numbers::pi / 180.0;
   const double analytic = 2.0 * sigma * length * std::tan(delta);
-  double sum = 0.0, peak = 0.0, interface = 0.0;
+  double sum = 0.0, peak = 0.0, interface = 0.0, normal_sum = 0.0, sliding_sum = 0.0;
   int rows = 0;
   for (std::size_t k = 0; k < tension.size(); ++k) {
     const double u = -head_x[k];  // the head starts at x = 0 and moves to −x
     if (u < 2e-3 || u > 5e-3) continue;
     sum += tension[k];
     interface += resistance[k];
+    normal_sum += normal[k];
+    sliding_sum += sliding[k];
     peak = std::max(peak, tension[k]);
     ++rows;
     CHECK(std::abs(sigma_v[k] - sigma) < 0.02 * sigma);  // the servo holds σv within 2 %
   }
   REQUIRE(rows > 100);  // the run reached 5 mm
-  return {sum / rows / analytic, peak / analytic, interface / rows / analytic};
+  return {sum / rows / analytic, peak / analytic, interface / rows / analytic,
+          normal_sum / rows / (2.0 * sigma * length), sliding_sum / rows};
 }
 
 }  // namespace
@@ -75,14 +85,18 @@ TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L
     INFO(results[static_cast<std::size_t>(k)].output);
     REQUIRE(results[static_cast<std::size_t>(k)].status == 0);
     const Sliding s = slide(h5(k));
-    std::printf("seeds %d, %d: mean T / T_analytic = %.4f, peak %.4f, interface resistance %.4f\n", seeds[0], seeds[1],
-                s.mean, s.peak, s.interface);
+    std::printf(
+        "seeds %d, %d: mean T / T_analytic = %.4f, peak %.4f, interface resistance %.4f, normal force / 2σvL %.4f, "
+        "sliding %.3f\n",
+        seeds[0], seeds[1], s.mean, s.peak, s.interface, s.normal, s.sliding);
     INFO("seeds " << seeds[0] << ", " << seeds[1] << ": mean T / T_analytic = " << s.mean << ", peak " << s.peak
                   << ", interface resistance " << s.interface);
-    CHECK(std::abs(s.mean - 1.0) < 0.10);  // one packing: stick-slip scatter
-    CHECK(s.peak < 1.25);                  // stick-slip peaks, not a second resistance
-    CHECK(s.mean - s.interface >= 0.0);    // the nodes' damping resists the pull ...
-    CHECK(s.mean - s.interface < 0.05);    // ... by a few per cent
+    CHECK(std::abs(s.mean - 1.0) < 0.10);    // one packing: stick-slip scatter
+    CHECK(s.peak < 1.25);                    // stick-slip peaks, not a second resistance
+    CHECK(s.mean - s.interface >= 0.0);      // the nodes' damping resists the pull ...
+    CHECK(s.mean - s.interface < 0.05);      // ... by a few per cent
+    CHECK(std::abs(s.normal - 1.0) < 0.10);  // the overburden reaches the sheet: Σ Fn ≈ 2·σv·L (tilted normals add)
+    CHECK(s.sliding > 0.5);                  // most of its contacts slide
     sum += s.mean;
   }
   std::printf("mean over the three packings: %.4f\n", sum / 3.0);

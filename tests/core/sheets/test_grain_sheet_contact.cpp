@@ -97,7 +97,8 @@ TEST_CASE("a disc sliding along a straight sheet keeps one contact and a steady 
     REQUIRE(touching_pairs(b.s) == 1);
     const auto& pairs = b.s.sheet_pairs();
     for (std::size_t p = 0; p < pairs.size(); ++p)
-      if (pairs.touching[p]) largest_deviation = std::max(largest_deviation, std::abs(pairs.force[p].y() / weight - 1.0));
+      if (pairs.touching[p])
+        largest_deviation = std::max(largest_deviation, std::abs(pairs.force[p].y() / weight - 1.0));
     const double x = b.s.bodies.x[k].x();
     nodes_crossed += std::floor(x / 0.1) != std::floor(x_before / 0.1);
     x_before = x;
@@ -131,8 +132,38 @@ TEST_CASE("a disc thrown at a sheet of zero thickness does not pass through it",
       lowest = std::min(lowest, b.s.bodies.x[k].y());
     }
     INFO("x0 = " << x0 << ": lowest centre " << lowest << " m");
-    CHECK(lowest < 0.0);  // the centre did cross the line…
-    CHECK(b.s.bodies.x[k].y() > 2.0 * r);  // …and the disc went back up
+    CHECK(lowest < 0.0);                                     // the centre did cross the line…
+    CHECK(b.s.bodies.x[k].y() > 2.0 * r);                    // …and the disc went back up
     CHECK(b.s.bodies.v[k].y() == Approx(v0).epsilon(1e-3));  // elastic rebound
   }
+}
+
+TEST_CASE("a sheet's interface sums its contacts' normal forces and counts those that slide", "[sheets][contact]") {
+  Bench b;
+  const double kn = 1.0e6, tan_delta = 0.5;
+  add_sheet_materials(b, core::ContactParams{kn, 0.5 * kn, tan_delta, 0.0, 0.0});
+  const double r = 0.01, h = 0.0005, g = 9.81;
+  add_fixed_sheet(b, {Vec2(0.0, 0.0), Vec2(1.0, 0.0)}, 0.1, 2.0 * h);
+  const double mass = 2650.0 * std::numbers::pi * r * r;
+  const double weight = mass * g;
+  // Two discs resting on the sheet under their weight: one still, one thrown along it.
+  test::add_disc(b.s, 1, Vec2(0.2, r + h - weight / kn), r, b.grain);
+  test::add_disc(b.s, 2, Vec2(0.6, r + h - weight / kn), r, b.grain, Vec2(0.3, 0.0));
+  b.s.params.gravity = Vec2(0.0, -g);
+  b.s.params.skin = 0.2 * r;
+  b.s.params.dt = 0.05 * std::sqrt(mass / kn);
+  b.s.prepare();
+  for (int k = 0; k < 200; ++k) b.s.step();  // the thrown disc's shear spring reaches tan δ·Fn in a few steps
+  const core::Diagnostics d = b.s.diagnostics();
+  REQUIRE(d.interfaces.size() == 1);
+  const auto& pairs = b.s.sheet_pairs();
+  double normal = 0.0;
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    if (pairs.touching[p]) normal += pairs.force[p].dot(pairs.geometry[p].normal);
+  CHECK(d.sheet_contacts == 2);
+  CHECK(d.interfaces[0].normal_force == Approx(normal).epsilon(1e-14));
+  CHECK(d.interfaces[0].normal_force == Approx(2.0 * weight).epsilon(0.01));  // at rest vertically: Fn = m·g each
+  CHECK(d.interfaces[0].sliding_fraction == 0.5);                             // the thrown one slides, the other sticks
+  CHECK(b.s.bodies.v[test::body_index(b.s, 2)].x() < 0.3);                    // friction slows it ...
+  CHECK(b.s.bodies.v[test::body_index(b.s, 2)].x() > 0.0);                    // ... not yet to rest
 }
