@@ -32,17 +32,17 @@ struct SystemParams {
   double dt = 0.0;                  // time step, s
 };
 
-// Global measures of the state; sums are exact (order-independent).
 // How a chain's interface with the grains is loaded: the sum of the normal forces of
 // its grain contacts (both faces) and the share of them that slide (at the Coulomb
 // limit |Ft| = tan δ·Fn, within 10⁻⁹). Under an overburden σv on both faces of a flat
-// sheet of length L the normal sum is 2·σv·L; the pull-out tension reaches
-// tan δ·(that sum) only when every contact slides (DESIGN §2.6).
+// sheet of length L the normal sum is 2·σv·L, and the grains resist a pull along it
+// with tan δ·(that sum) when every contact slides (DESIGN §2.6).
 struct SheetInterface {
   double normal_force = 0.0;      // N/m
   double sliding_fraction = 0.0;  // of the touching contacts; 0 without contacts
 };
 
+// Global measures of the state; sums are exact (order-independent).
 struct Diagnostics {
   double kinetic_energy = 0.0;      // translational + rotational, J/m
   double elastic_energy = 0.0;      // Σ ½kn·δ² + |Fs|²/(2ks) over contacts at the current positions, J/m
