@@ -12,6 +12,7 @@
 #include "core/storage/units.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/run_support.hpp"
+#include "io/deck/servo_deck.hpp"
 #include "io/log/progress.hpp"
 #include "io/output/exact_number.hpp"
 #include "io/output/output_file.hpp"
@@ -39,11 +40,8 @@ void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b)
   b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
-  const double gain = t.real_or("servo_gain", 0.5, {0.0, 1.0, true, false}, "the walls' servo gain in (0, 1]");
-  const double integral_gain =
-      t.real_or("servo_integral_gain", 0.02, {0.0, 0.1, false, false}, "the walls' servo integral gain in [0, 0.1]");
-  const double max_speed =
-      t.real_or("servo_max_speed", 0.5, io::Range::positive(), "the largest speed of a servo wall in m/s");
+  core::ServoParams servo = io::read_servo_control(t, "servo_", io::ServoDefaults{0.5, 0.02, 0.5}, "the four walls");
+  servo.target_stress = b.sigma3;
   core::DemSystem& s = run.system;
   const std::string wall_name = t.string("wall_material", "the material of the four walls (frictionless contacts)");
   const int material = s.table.find(wall_name);
@@ -69,7 +67,7 @@ void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b)
     w.normal = normal;
     w.material = material;
     w.motion = sample.method == "compaction" ? core::WallMotion::servo : core::WallMotion::fixed;
-    w.servo = {b.sigma3, gain, integral_gain, max_speed, 0.0};
+    w.servo = servo;
     s.walls.push_back(w);
     return s.walls.size() - 1;
   };

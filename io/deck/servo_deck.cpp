@@ -4,17 +4,28 @@
 
 namespace geospar::io {
 
+core::ServoParams read_servo_control(const DeckTable& t, const std::string& prefix, const ServoDefaults& defaults,
+                                     const std::string& wall) {
+  core::ServoParams servo;
+  servo.gain =
+      t.real_or(prefix + "gain", defaults.gain, {0.0, 1.0, true, false}, "the servo gain of " + wall + " in (0, 1]");
+  servo.integral_gain = t.real_or(prefix + "integral_gain", defaults.integral_gain, {0.0, 0.1, false, false},
+                                  "the servo integral gain of " + wall + " in [0, 0.1]");
+  const std::string speed = "the largest speed of " + wall + " in m/s";
+  servo.max_speed = defaults.max_speed ? t.real_or(prefix + "max_speed", *defaults.max_speed, Range::positive(), speed)
+                                       : t.real(prefix + "max_speed", Range::positive(), speed);
+  return servo;
+}
+
 core::ServoParams read_servo(const DeckTable& t, const std::string& stress_key, const ServoDefaults& defaults,
                              const std::string& wall) {
   core::ServoParams servo;
-  servo.target_stress = t.real_unit(stress_key, "kPa", units::kPa, Range::positive(),
-                                    "the target normal stress of " + wall + " in Pa");
-  servo.gain = t.real_or("gain", defaults.gain, {0.0, 1.0, true, false}, "the servo gain of " + wall + " in (0, 1]");
-  servo.integral_gain = t.real_or("integral_gain", defaults.integral_gain, {0.0, 0.1, false, false},
-                                  "the servo integral gain of " + wall + " in [0, 0.1]");
-  const std::string speed = "the largest speed of " + wall + " in m/s";
-  servo.max_speed = defaults.max_speed ? t.real_or("max_speed", *defaults.max_speed, Range::positive(), speed)
-                                       : t.real("max_speed", Range::positive(), speed);
+  servo.target_stress =
+      t.real_unit(stress_key, "kPa", units::kPa, Range::positive(), "the target normal stress of " + wall + " in Pa");
+  const core::ServoParams control = read_servo_control(t, "", defaults, wall);
+  servo.gain = control.gain;
+  servo.integral_gain = control.integral_gain;
+  servo.max_speed = control.max_speed;
   return servo;
 }
 

@@ -1,6 +1,7 @@
-// The servo keys (io/deck/servo_deck.hpp), read alike by [walls.servo] and a pull-out's
-// [surcharge]: the target stress in Pa or kPa, the gains and the speed cap with the
-// defaults of each kind of wall, and a clear error for a missing or out-of-range key.
+// The servo keys (io/deck/servo_deck.hpp), read alike by [walls.servo], a pull-out's
+// [surcharge] and (with the prefix "servo_") the biaxial test's [biaxial]: the target
+// stress in Pa or kPa, the gains and the speed cap with the defaults of each kind of
+// wall, and a clear error for a missing or out-of-range key.
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -50,6 +51,25 @@ max_speed = 0.2
                     Contains("max_speed") && Contains("missing"));
   CHECK_THROWS_WITH(io::read_servo(deck.root().table("wild", ""), "target_stress", {}, "the wall"),
                     Contains("integral_gain") && Contains("[0, 0.1]") && Contains("got 0.5"));
+}
+
+TEST_CASE("a table whose servo keys carry a prefix gives the same gains", "[deck]") {
+  io::Deck deck = io::Deck::from_string(R"(
+[biaxial]
+servo_gain = 0.9
+servo_max_speed = 0.3
+[wild]
+servo_gain = 1.5
+)",
+                                        "servo.toml");
+  const core::ServoParams walls = io::read_servo_control(deck.root().table("biaxial", ""), "servo_",
+                                                         io::ServoDefaults{0.5, 0.02, 0.5}, "the walls");
+  CHECK(walls.target_stress == 0.0);
+  CHECK(walls.gain == 0.9);
+  CHECK(walls.integral_gain == 0.02);  // the default
+  CHECK(walls.max_speed == 0.3);
+  CHECK_THROWS_WITH(io::read_servo_control(deck.root().table("wild", ""), "servo_", {}, "the walls"),
+                    Contains("servo_gain") && Contains("(0, 1]") && Contains("got 1.5"));
 }
 
 TEST_CASE("a [[walls]] servo takes the integral gain README documents", "[deck]") {
