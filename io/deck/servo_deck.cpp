@@ -19,13 +19,10 @@ core::ServoParams read_servo_control(const DeckTable& t, const std::string& pref
 
 core::ServoParams read_servo(const DeckTable& t, const std::string& stress_key, const ServoDefaults& defaults,
                              const std::string& wall) {
-  core::ServoParams servo;
-  servo.target_stress =
+  const double target =
       t.real_unit(stress_key, "kPa", units::kPa, Range::positive(), "the target normal stress of " + wall + " in Pa");
-  const core::ServoParams control = read_servo_control(t, "", defaults, wall);
-  servo.gain = control.gain;
-  servo.integral_gain = control.integral_gain;
-  servo.max_speed = control.max_speed;
+  core::ServoParams servo = read_servo_control(t, "", defaults, wall);
+  servo.target_stress = target;
   return servo;
 }
 
