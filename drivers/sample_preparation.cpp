@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -34,6 +35,31 @@ bool servos_on_target(const core::DemSystem& s, double tolerance) {
       return false;
   return true;
 }
+
+// Holds every servo wall still for its lifetime, then gives it back its servo. A servo
+// wall without contact advances at its max_speed (DESIGN §2.5): while an earlier sample
+// is prepared it would sweep through the regions of the samples still to come, whose
+// clusters are already placed, small, before any of them grows.
+class HeldServoWalls {
+ public:
+  explicit HeldServoWalls(core::WallStore& walls) : walls_(walls) {
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      if (walls_[w].motion == core::WallMotion::servo) {
+        held_.push_back(w);
+        walls_[w].motion = core::WallMotion::fixed;
+        walls_[w].velocity = core::Vec2::Zero();
+      }
+  }
+  ~HeldServoWalls() {
+    for (std::size_t w : held_) walls_[w].motion = core::WallMotion::servo;
+  }
+  HeldServoWalls(const HeldServoWalls&) = delete;
+  HeldServoWalls& operator=(const HeldServoWalls&) = delete;
+
+ private:
+  core::WallStore& walls_;
+  std::vector<std::size_t> held_;
+};
 
 }  // namespace
 
@@ -230,6 +256,9 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
   core::DemSystem& s = domain.system();
   const double g = s.params.gravity.norm() > 0.0 ? s.params.gravity.norm() : standard_gravity;
   for (io::SampleSpec& sample : samples) {
+    // Servo walls load the last sample's preparation only (and the run after it).
+    std::optional<HeldServoWalls> held;
+    if (&sample != &samples.back()) held.emplace(s.walls);
     PreparationReport r;
     r.name = sample.name;
     r.method = sample.method;

@@ -137,6 +137,13 @@ std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& s, 
     if (tables[i].boolean_or("edge_walls", walls_by_default, "segment walls along the region's edges"))
       add_edge_walls(tables[i], samples.back(), s, next_gid);
   }
+  // Servo walls are held while any sample but the last is prepared (they would sweep
+  // through the later samples' regions), so only the last can be compacted by them.
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i)
+    if (samples[i].method == "compaction")
+      throw tables[i].table("preparation", "how the sample is made").error(
+          "method", "compaction by the servo walls must be the last [[sample]]: they are held still while the "
+                    "samples before it are prepared");
   return samples;
 }
 

@@ -187,6 +187,49 @@ TEST_CASE("radius growth reaches the requested porosity in a box and in a trench
   check_growth("growth-trench.toml", "", trench, 0.20);
 }
 
+TEST_CASE("a servo lid waits while the layers below it are grown one after the other", "[preparation]") {
+  const fs::path dir = fresh_dir("layers-under-servo");
+  const std::string deck = (fs::path(GEOSPAR_TEST_DECKS) / "layers-under-servo.toml").string();
+  const double lid_start = 0.1;
+  {
+    // The upper layer inserted and not densified, one settling step: had the lid servoed
+    // while the lower layer grew, it would have advanced at its 0.5 m/s through the
+    // upper layer's region (to y = 0.066 before this change).
+    const fs::path out = dir / "held.h5";
+    run("run " + deck + " -o " + out.string() +
+            " --quiet --set sample[1].preparation.method='\"none\"' --set sample[1].clusters.count=30 --set "
+            "sample[1].preparation.settle.max_steps=1",
+        2);
+    CHECK(last_value(out, "lid.y") == Approx(lid_start).margin(1e-4));  // one step at 0.5 m/s: < 10 µm
+  }
+  // Both layers grown: the lid then rests on the upper one at its stress, and each layer
+  // fills its own region at the porosity asked.
+  const fs::path out = dir / "grown.h5";
+  const std::string log = run("run " + deck + " -o " + out.string(), 2);
+  CHECK_THAT(log, Catch::Matchers::Contains("sample=lower method=radius-growth clusters=96 porosity=0.2000"));
+  CHECK_THAT(log, Catch::Matchers::Contains("settled=yes"));
+  const double lid = last_value(out, "lid.y");
+  CHECK(last_value(out, "lid.stress") == Approx(20.0e3).epsilon(0.02));
+  const Polygon lower{{Vec2(0.0, 0.0), Vec2(0.2, 0.0), Vec2(0.2, 0.049), Vec2(0.0, 0.049)}};
+  const Polygon upper{{Vec2(0.0, 0.051), Vec2(0.2, 0.051), Vec2(0.2, lid), Vec2(0.0, lid)}};
+  const Discs discs = read_discs(out, 0);
+  for (const auto& [gid, x] : discs.position) REQUIRE((x.y() > 0.0 && x.y() < lid));
+  const double h = 0.05 * discs.radius.begin()->second;
+  const double sampled_lower = sampled_porosity(lower, discs, h), sampled_upper = sampled_porosity(upper, discs, h);
+  INFO("sampled porosity: lower " << sampled_lower << ", upper " << sampled_upper);
+  CHECK(std::abs(sampled_lower - 0.2) < 0.01);
+  CHECK(std::abs(sampled_upper - 0.2) < 0.01);
+  // So the servo walls cannot compact any sample but the last: such a deck is refused.
+  const geospar::test::CommandResult refused = geospar::test::run_geospar(
+      "run " + deck + " -o " + (dir / "refused.h5").string() + " --set sample[0].preparation.method='\"compaction\"'",
+      1);
+  INFO(refused.output);
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.output, Catch::Matchers::Contains("key 'sample[0].preparation.method'"));
+  CHECK_THAT(refused.output, Catch::Matchers::Contains("must be the last [[sample]]"));
+  CHECK_FALSE(fs::exists(dir / "refused.h5"));
+}
+
 TEST_CASE("wall compaction reaches its stress; a lower preparation friction gives a denser sample", "[preparation]") {
   const fs::path dir = fresh_dir("compaction");
   const std::string deck = (fs::path(GEOSPAR_TEST_DECKS) / "compaction-box.toml").string();
