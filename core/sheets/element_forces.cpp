@@ -71,10 +71,23 @@ void integrate_nodes(SheetStore& s, double run_alpha, double dt, double time) {
         s.v[q] = Vec2::Zero();
         s.reaction[q] = -s.force[q];
         break;
-      case NodeMotion::driven:
-        s.v[q] = time >= s.drive_start[q] ? s.drive_velocity[q] : Vec2(Vec2::Zero());
-        s.reaction[q] = -s.force[q];
+      case NodeMotion::driven: {
+        const Vec2 prescribed = time >= s.drive_start[q] ? s.drive_velocity[q] : Vec2(Vec2::Zero());
+        if (!chain.pull_free_across) {
+          s.v[q] = prescribed;
+          s.reaction[q] = -s.force[q];
+          break;
+        }
+        const Vec2 e = pull_direction(s, q);
+        const Vec2 n(-e.y(), e.x());
+        const double f_across = s.force[q].dot(n);
+        double v_across = s.v[q].dot(n);
+        const double v_at_t = v_across + 0.5 * dt * f_across / s.mass[q];
+        v_across += dt * damped(f_across, v_at_t, chain.local_damping.value_or(run_alpha)) / s.mass[q];
+        s.v[q] = prescribed + v_across * n;
+        s.reaction[q] = -s.force[q].dot(e) * e;
         break;
+      }
     }
     s.x[q] += dt * s.v[q];
   }
@@ -116,7 +129,7 @@ double node_critical_time_step(const SheetStore& s, std::size_t chain, double co
   if (c.owned)
     for (std::int32_t n = c.node_begin; n < c.node_end; ++n) {
       const auto q = static_cast<std::size_t>(n);
-      if (s.motion[q] == NodeMotion::fixed || s.motion[q] == NodeMotion::driven) continue;
+      if (s.motion[q] == NodeMotion::fixed || (s.motion[q] == NodeMotion::driven && !c.pull_free_across)) continue;
       double k = std::max(s.contact_stiffness[q], contact_kn);
       if (n > c.node_begin)
         k += c.stiffness / s.rest_length[static_cast<std::size_t>(c.element_begin + n - 1 - c.node_begin)];

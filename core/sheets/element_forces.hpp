@@ -23,7 +23,10 @@ void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 // move under their force; fixed and held nodes stay; driven nodes move at their
 // prescribed velocity once time ≥ drive_start and stay before. Fixed, held and driven
 // nodes get reaction = −force, the force that holds them to their motion (a driven node
-// moves at constant velocity: no inertial term).
+// moves at constant velocity: no inertial term). On a chain with pull_free_across the
+// driven node is guided only: its velocity along the pull direction e is prescribed,
+// across it (n ⟂ e) it moves under f·n, damped like a free node, and its reaction is
+// −(f·e)·e.
 void integrate_nodes(SheetStore& sheets, double run_alpha, double dt, double time);
 
 // Ends the preparation of the sheets at `time` (decks hold a pulled node fixed while

@@ -45,6 +45,7 @@ struct SheetChain {
   double half_thickness = 0.0;                      // t/2, m: grains touch the sheet at this distance from its line
   double mass_scale = 1.0;                          // s ≥ 1 applied to every node mass
   std::optional<double> local_damping;              // Cundall α of its nodes; none: the run's α
+  bool pull_free_across = false;                    // its driven node moves freely across the pull (guided along it)
   // A sheet laid during the preparation: until the sample named `laid_after` is prepared
   // it forms no grain contacts (the soil below it is deposited through it) and its
   // nodes are held; then it is laid (the same on every rank).

@@ -60,6 +60,8 @@ void read_sheets(const DeckTable& root, core::DemSystem& s) {
       s.sheets.drive_velocity[q] = v;
       s.sheets.drive_start[q] = pull->real_or("start_after", 0.0, Range::non_negative(),
                                               "the time in s from the end of sample preparation to the pull's start");
+      s.sheets.chains[chain].pull_free_across =
+          pull->boolean_or("free_across", false, "the pulled node follows the soil across the pull direction");
     }
     if (t.has("laid_after")) {
       core::SheetChain& laid = s.sheets.chains[chain];

@@ -1,7 +1,8 @@
 // Spar elements on their own (DESIGN §2.6, eq. 1–3): tension only, T = J·ε exact at
 // rest and in tension, zero in compression; a free chain keeps its momentum; a chain
 // hanging between two fixed points settles to the catenary; a chain's own local damping
-// replaces the run's; the interface resistance is the grains' pull on the nodes.
+// replaces the run's; the interface resistance is the grains' pull on the nodes; a
+// guided pull holds the head along the pull only.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -102,6 +103,45 @@ TEST_CASE("the interface resistance is the grains' pull on the nodes along the p
   s.contact_force = {Vec2(1.0, 0.0), Vec2(2.0, 5.0), Vec2(0.0, -1.0), Vec2(4.0, 2.0)};
   // −Σ f·û = 0.6·Σfx + 0.8·Σfy = 0.6·7 + 0.8·6
   CHECK(core::read_sheet(s, 0).interface_resistance == Approx(0.6 * 7.0 + 0.8 * 6.0).epsilon(1e-14));
+}
+
+TEST_CASE("a guided pull prescribes the head's motion along the pull, not across it", "[sheets]") {
+  // Two free-falling nodes 0.1 m apart along x (gravity across the pull, no damping),
+  // the head (node 0) pulled at v along −x: the element stretches and pulls the other
+  // node along x only, so with a guided head both fall alike, exactly as leap-frog
+  // integrates a constant force: y_n = −g·dt²·n(n+1)/2. Held across, the head stays at
+  // y = 0 and carries its weight (within the tilted element's share, 5e-4 of it). Either
+  // way x = −v·t and the pull tension is J·ε (a soft J: the other node barely moves).
+  const double J = 20.0, v = 0.01, g = 9.81, dt = 1e-4;
+  const int n = 50;
+  for (const bool free_across : {false, true}) {
+    core::SheetStore s;
+    core::SheetSpec undamped = spec(J, 0.5, 0.1);
+    undamped.local_damping = 0.0;
+    core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.1, 0.0)}, undamped, 0, 0);
+    s.chains[0].pull_free_across = free_across;
+    s.motion[0] = core::NodeMotion::driven;
+    s.drive_velocity[0] = Vec2(-v, 0.0);
+    for (int k = 0; k < n; ++k) {
+      core::update_element_tensions(s);
+      core::sum_node_forces(s, Vec2(0.0, -g));
+      core::integrate_nodes(s, 0.0, dt, k * dt);
+    }
+    INFO("free across: " << free_across);
+    const double fallen = -g * dt * dt * n * (n + 1) / 2.0;
+    CHECK(s.x[0].x() == Approx(-v * n * dt).epsilon(1e-12));
+    REQUIRE(s.tension[0] > 0.0);
+    // Held, the element tilts by θ ≈ 1e-3: T·cos θ along the pull.
+    CHECK(core::pull_tension(s, 0) == Approx(s.tension[0]).epsilon(free_across ? 1e-12 : 1e-5));
+    if (free_across) {
+      CHECK(s.x[0].y() == Approx(fallen).epsilon(1e-12));
+      CHECK(s.x[1].y() == Approx(fallen).epsilon(1e-12));
+      CHECK(s.reaction[0].y() == 0.0);
+    } else {
+      CHECK(s.x[0].y() == 0.0);
+      CHECK(s.reaction[0].y() == Approx(s.mass[0] * g).epsilon(1e-3));
+    }
+  }
 }
 
 TEST_CASE("a polyline is split into equal elements no longer than asked", "[sheets]") {
