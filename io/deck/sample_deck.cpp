@@ -140,10 +140,12 @@ std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& s, 
   // Servo walls are held while any sample but the last is prepared (they would sweep
   // through the later samples' regions), so only the last can be compacted by them.
   for (std::size_t i = 0; i + 1 < samples.size(); ++i)
-    if (samples[i].method == "compaction")
-      throw tables[i].table("preparation", "how the sample is made").error(
-          "method", "compaction by the servo walls must be the last [[sample]]: they are held still while the "
-                    "samples before it are prepared");
+    if (samples[i].method == "compaction") {
+      const DeckTable preparation = tables[i].table("preparation", "how the sample is made");
+      throw preparation.error("method",
+                              "compaction by the servo walls must be the last [[sample]]: they are held "
+                              "still while the samples before it are prepared");
+    }
   return samples;
 }
 

@@ -66,7 +66,7 @@ Sliding slide(const std::filesystem::path& h5) {
     ++rows;
     CHECK(std::abs(sigma_v[k] - sigma) < 0.05 * sigma);  // through the slips (measured: 4.6 % at most) ...
   }
-  REQUIRE(-head_x.back() > 20e-3);                       // the run reached 20 mm
+  REQUIRE(-head_x.back() > 20e-3);                            // the run reached 20 mm
   CHECK(std::abs(sigma_sum / rows - sigma) < 0.005 * sigma);  // ... and the servo holds σv on average
   return {sum / rows / analytic, peak / analytic, interface / rows / analytic,
           normal_sum / rows / (2.0 * sigma * length), sliding_sum / rows};
