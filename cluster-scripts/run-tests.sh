@@ -4,7 +4,9 @@
 # with -fsanitize=address,undefined (leak checking off: Open MPI's own allocations
 # are reported as leaks; line tables only, -g1: the reports keep file:line and the
 # build takes half the time of full debug info). The sanitizer pass skips the tests labelled "physics" (long
-# physics runs; their code runs there in shorter tests). ctest runs tests side by side,
+# physics runs; their code runs there in shorter tests), and its decomposition-invariance
+# test compares 1 rank × 1 thread with 2 × 2 and 4 × 1 only (the optimised pass runs all
+# five rank × thread pairs; under the sanitizers the full set took 4½ of its 12 minutes). ctest runs tests side by side,
 # one per core (a test of N ranks counts N). CTEST_ARGS (environment) is passed to
 # both ctest runs.
 set -euo pipefail
@@ -24,6 +26,6 @@ run_suite() {
 echo "== optimised build"
 run_suite build-tests "" -DCMAKE_BUILD_TYPE=Release
 echo "== sanitizer build (address, undefined)"
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="2x2 4x1" \
   run_suite build-tests-sanitize "-LE physics" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF

@@ -29,7 +29,7 @@ set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;
 # clusters deposited in layers whose bonds break as the column slumps; discs falling
-# on a pulled sheet that crosses every rank boundary.
+# on a pulled sheet (guided head) that crosses every rank boundary.
 add_test(NAME decomposition_invariance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decomposition_invariance.sh $<TARGET_FILE:geospar>
                  ${CMAKE_CURRENT_BINARY_DIR}/invariance

@@ -2,10 +2,13 @@
 # Decomposition invariance (DESIGN §4): each deck on 1, 2 and 4 ranks with 1 or 2
 # threads per rank must give bitwise identical output (geospar diff, tolerance 0).
 # Usage: decomposition_invariance.sh GEOSPAR WORKDIR DECK...
+# GEOSPAR_INVARIANCE_CONFIGS (environment) lists the RANKSxTHREADS compared with
+# 1x1, default all five: "1x2 2x1 2x2 4x1 4x2".
 set -euo pipefail
 geospar=$1
 work=$2
 shift 2
+configs=${GEOSPAR_INVARIANCE_CONFIGS:-1x2 2x1 2x2 4x1 4x2}
 rm -rf "$work"
 mkdir -p "$work"
 status=0
@@ -16,18 +19,17 @@ for deck in "$@"; do
       "$geospar" run "$deck" -o "$work/$name-r$1t$2.h5" --quiet
   }
   run 1 1
-  for ranks in 1 2 4; do
-    for threads in 1 2; do
-      [ "$ranks$threads" = "11" ] && continue
-      run "$ranks" "$threads"
-      if "$geospar" diff "$work/$name-r1t1.h5" "$work/$name-r${ranks}t${threads}.h5" > "$work/$name-diff-r${ranks}t${threads}.txt"; then
-        echo "$name: ranks=$ranks threads=$threads: bitwise identical to 1 rank × 1 thread"
-      else
-        echo "$name: ranks=$ranks threads=$threads: DIFFERS from 1 rank × 1 thread:"
-        cat "$work/$name-diff-r${ranks}t${threads}.txt"
-        status=1
-      fi
-    done
+  for config in $configs; do
+    ranks=${config%x*}
+    threads=${config#*x}
+    run "$ranks" "$threads"
+    if "$geospar" diff "$work/$name-r1t1.h5" "$work/$name-r${ranks}t${threads}.h5" > "$work/$name-diff-r${ranks}t${threads}.txt"; then
+      echo "$name: ranks=$ranks threads=$threads: bitwise identical to 1 rank × 1 thread"
+    else
+      echo "$name: ranks=$ranks threads=$threads: DIFFERS from 1 rank × 1 thread:"
+      cat "$work/$name-diff-r${ranks}t${threads}.txt"
+      status=1
+    fi
   done
 done
 exit $status
