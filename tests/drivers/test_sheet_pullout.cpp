@@ -4,9 +4,10 @@
 // guided along the pull. Once the whole interface slides the pull tension is
 // T = 2·σv·L·tan δ = 5.823 kN/m; the measured tension fluctuates about it (stick-slip of
 // the grain layers), so the test compares its mean over head displacements 8–20 mm,
-// where the contacts have reached their Coulomb limit (before, the tension overshoots by
-// up to 11 %). Each of two packings must be within D1's 5 % (measured 1.0048 and
-// 1.0166·T; 1.000–1.024 over ten packings, README). Of each mean, the grains'
+// where the contacts have reached their Coulomb limit (before, the tension overshoots:
+// up to 17 % over 2–5 mm). Each of two packings must be within D1's 5 % (measured 1.0048
+// and 1.0166·T; 1.000–1.021 over ten packings, README). The guided head carries none of
+// the overburden: the floor bears σv (measured within 0.11 %; checked within 1 %). Of each mean, the grains'
 // resistance (sheet.interface_resistance) is all but 0.4–0.5 %, the drag of the nodes'
 // local damping (their inertia averages out), which can only resist the pull: checked
 // ≥ 0 and < 2 %. The sheet's contacts carry Σ Fn = 1.006 and 1.011·2·σv·L (vertical
@@ -48,11 +49,13 @@ Sliding slide(const std::filesystem::path& h5) {
   const std::vector<double> resistance = timeseries_column(h5, "sheet.interface_resistance");
   const std::vector<double> head_x = timeseries_column(h5, "sheet.head_x");
   const std::vector<double> sigma_v = timeseries_column(h5, "top.stress");
+  const std::vector<double> floor = timeseries_column(h5, "floor.stress");
   const std::vector<double> normal = timeseries_column(h5, "sheet.interface_normal");
   const std::vector<double> sliding = timeseries_column(h5, "sheet.sliding_fraction");
   const double sigma = 20.0e3, length = 0.4, delta = 20.0 * std::numbers::pi / 180.0;
   const double analytic = 2.0 * sigma * length * std::tan(delta);
   double sum = 0.0, peak = 0.0, interface = 0.0, normal_sum = 0.0, sliding_sum = 0.0, sigma_sum = 0.0;
+  double floor_sum = 0.0;
   int rows = 0;
   for (std::size_t k = 0; k < tension.size(); ++k) {
     const double u = -head_x[k];  // the head starts at x = 0 and moves to −x
@@ -63,11 +66,13 @@ Sliding slide(const std::filesystem::path& h5) {
     sliding_sum += sliding[k];
     peak = std::max(peak, tension[k]);
     sigma_sum += sigma_v[k];
+    floor_sum += floor[k];
     ++rows;
     CHECK(std::abs(sigma_v[k] - sigma) < 0.05 * sigma);  // through the slips (measured: 4.6 % at most) ...
   }
   REQUIRE(-head_x.back() > 20e-3);                            // the run reached 20 mm
   CHECK(std::abs(sigma_sum / rows - sigma) < 0.005 * sigma);  // ... and the servo holds σv on average
+  CHECK(std::abs(floor_sum / rows - sigma) < 0.01 * sigma);   // the floor bears it: the head does not
   return {sum / rows / analytic, peak / analytic, interface / rows / analytic,
           normal_sum / rows / (2.0 * sigma * length), sliding_sum / rows};
 }
