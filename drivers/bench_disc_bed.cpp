@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "core/bodies/lattice_fill.hpp"
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "drivers/commands.hpp"
-#include "parallel/domain/parallel_system.hpp"
+#include "parallel/domain/mpi_domain.hpp"
 
 namespace geospar::drivers {
 
 int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   // ---- materials and contact table ----
-  core::DemSystem s;
+  core::SystemState s;
   const int grain = s.table.add_material("disc", 4.0 / std::numbers::pi);
   const int wall = s.table.add_material("wall", 0.0);
   const double kn = 2000.0;
@@ -62,27 +62,28 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   s.params.dt = 0.001;
 
   // ---- solver ----
-  parallel::ParallelSystem domain(mpi.comm(), s, parallel::DecompositionParams{});
-  domain.prepare();
-  const double dt_critical = domain.critical_time_step();
-  const auto n = static_cast<std::size_t>(domain.total_bodies());
+  const double dt = s.params.dt;
+  core::Engine engine = parallel::mpi_engine(mpi.comm(), std::move(s));
+  engine.prepare();
+  const double dt_critical = engine.critical_time_step();
+  const auto n = static_cast<std::size_t>(engine.total_bodies());
   if (mpi.rank() == 0)
     std::printf("disc bed: %zu discs, %d × %d lattice, dt = %g (critical estimate %.4g), skin %g, %d rank(s)\n", n,
-                o.nx - 1, o.ny, s.params.dt, dt_critical, o.skin, mpi.size());
+                o.nx - 1, o.ny, dt, dt_critical, o.skin, mpi.size());
 
   // ---- run: settle, then time ----
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < o.settle; ++k) domain.step();
+  for (std::int64_t k = 0; k < o.settle; ++k) engine.step();
   MPI_Barrier(mpi.comm());
   const auto t1 = std::chrono::steady_clock::now();
-  const std::int64_t builds_before = s.list_builds();
+  const std::int64_t builds_before = engine.state().list_builds();
   // Ten equal segments: the spread shows how noisy the machine was.
   std::vector<double> segment_rates;
   const std::int64_t segment = std::max<std::int64_t>(1, o.steps / 10);
   for (std::int64_t done = 0; done < o.steps;) {
     const std::int64_t count = std::min(segment, o.steps - done);
     const auto start = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < count; ++k) domain.step();
+    for (std::int64_t k = 0; k < count; ++k) engine.step();
     MPI_Barrier(mpi.comm());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     segment_rates.push_back(static_cast<double>(n) * static_cast<double>(count) / seconds);
@@ -92,20 +93,20 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   std::sort(segment_rates.begin(), segment_rates.end());
 
   // ---- report ----
-  const core::Diagnostics d = domain.diagnostics();
-  const double imbalance = domain.imbalance();
+  const core::Diagnostics d = engine.diagnostics();
+  const double imbalance = engine.imbalance();
   if (mpi.rank() != 0) return 0;
   const double settle_s = std::chrono::duration<double>(t1 - t0).count();
   const double timed_s = std::chrono::duration<double>(t2 - t1).count();
   const double rate = static_cast<double>(n) * static_cast<double>(o.steps) / timed_s;
   std::printf("settled %lld steps in %.1f s; timed %lld steps in %.2f s; list builds while timed: %lld\n",
               static_cast<long long>(o.settle), settle_s, static_cast<long long>(o.steps), timed_s,
-              static_cast<long long>(s.list_builds() - builds_before));
+              static_cast<long long>(engine.state().list_builds() - builds_before));
   std::printf("segments of %lld steps: particle-steps/s min %.4g median %.4g max %.4g\n",
               static_cast<long long>(segment), segment_rates.front(), segment_rates[segment_rates.size() / 2],
               segment_rates.back());
   std::printf("kinetic_energy_per_particle=%.4g load_imbalance=%.3f repartitions=%d\n",
-              d.kinetic_energy / static_cast<double>(n), imbalance, domain.repartitions());
+              d.kinetic_energy / static_cast<double>(n), imbalance, engine.domain().repartitions());
   std::printf("particle_steps_per_s=%.4g contacts_per_particle=%.3f particles=%zu steps=%lld\n", rate,
               d.contacts_per_disc, n, static_cast<long long>(o.steps));
   return 0;

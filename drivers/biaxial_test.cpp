@@ -11,9 +11,9 @@
 
 #include "core/storage/units.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
 #include "io/deck/servo_deck.hpp"
-#include "io/log/progress.hpp"
 #include "io/output/exact_number.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
@@ -42,7 +42,7 @@ void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b)
                                    "the axial strain at which the test stops, in (0, 0.5]");
   core::ServoParams servo = io::read_servo_control(t, "servo_", io::ServoDefaults{0.5, 0.02, 0.5}, "the four walls");
   servo.target_stress = b.sigma3;
-  core::DemSystem& s = run.system;
+  core::SystemState& s = run.setup;
   const std::string wall_name = t.string("wall_material", "the material of the four walls (frictionless contacts)");
   const int material = s.table.find(wall_name);
   if (material < 0 || s.table.density(material) != 0.0)
@@ -92,7 +92,7 @@ struct BoxState {
   double sigma1 = 0.0, sigma3 = 0.0;  // Pa: top wall; mean of the side walls
 };
 
-BoxState box_state(const core::DemSystem& s, const BiaxialParams& b) {
+BoxState box_state(const core::SystemState& s, const BiaxialParams& b) {
   const core::WallStore& w = s.walls;
   return {w[b.right].a.x() - w[b.left].a.x(), w[b.top].a.y() - w[b.bottom].a.y(), w[b.top].normal_stress(),
           0.5 * (w[b.left].normal_stress() + w[b.right].normal_stress())};
@@ -109,30 +109,34 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
   hooks.read_deck = [&](const io::DeckTable& root, PreparedRun& run) { read_biaxial(root, run, b); };
   hooks.after_preparation = [&](PreparedRun& run) {
     // Isotropic consolidation to σ3 with the contact friction of the table.
-    for (const std::size_t w : {b.left, b.right, b.bottom, b.top}) run.system.walls[w].motion = core::WallMotion::servo;
-    const Settled c = settle(*run.domain, run.samples.front().settle);
+    run.engine->edit_walls([&](core::WallStore& walls) {
+      for (const std::size_t w : {b.left, b.right, b.bottom, b.top}) walls[w].motion = core::WallMotion::servo;
+    });
+    const Settled c = settle(*run.engine, run.samples.front().settle);
     consolidation_steps = c.steps;
     consolidated = c.settled;
   };
   PreparedRun run;
   if (const int status = prepare_run(options, mpi, "biaxial", hooks, run); status != 0 || options.check) return status;
-  core::DemSystem& system = run.system;
-  parallel::ParallelSystem& domain = *run.domain;
+  core::Engine& engine = *run.engine;
+  const core::SystemState& system = engine.state();
   const bool talk = mpi.rank() == 0 && !options.quiet;
   print_banner(run, mpi, talk);
 
   // ---- shear: top wall at constant axial strain rate, bottom fixed, sides at σ3 ----
   const BoxState start = box_state(system, b);
-  const double area_solid = solid_area(domain, run.samples.front());  // the one sample: every body
+  const double area_solid = solid_area(engine, run.samples.front());  // the one sample: every body
   const double porosity0 = 1.0 - area_solid / (start.width * start.height);
-  system.walls[b.bottom].motion = core::WallMotion::fixed;
-  system.walls[b.top].motion = core::WallMotion::kinematic;
-  system.walls[b.top].velocity = core::Vec2(0.0, -b.strain_rate * start.height);
+  engine.edit_walls([&](core::WallStore& walls) {
+    walls[b.bottom].motion = core::WallMotion::fixed;
+    walls[b.top].motion = core::WallMotion::kinematic;
+    walls[b.top].velocity = core::Vec2(0.0, -b.strain_rate * start.height);
+  });
   // Inertial number I = ε̇·d·√(ρs/σ3), d the mean disc diameter.
   const io::SampleSpec& sample = run.samples.front();
   core::ExactSum diameters;
   for (std::size_t i = 0; i < system.owned_discs(); ++i) diameters.add(2.0 * system.discs.radius[i]);
-  const double d = domain.global_sum(diameters) / static_cast<double>(domain.diagnostics().discs);
+  const double d = engine.global_sum(diameters) / static_cast<double>(engine.diagnostics().discs);
   const double inertial = b.strain_rate * d * std::sqrt(system.table.density(sample.fill.material) / b.sigma3);
   if (talk)
     std::printf(
@@ -153,32 +157,24 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
     names.emplace_back(n);
   for (const char* u : {"1", "1", "Pa", "Pa", "Pa", "1", "1"}) units.emplace_back(u);
   out.define_timeseries(names, units);
-  io::SystemSnapshot snapshot;
-  std::vector<double> row;
-  core::Diagnostics last;
-  auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
-  auto record_series = [&] {
-    last = series_diagnostics(domain, row);
-    const BoxState now = box_state(system, b);
-    const double box = now.width * now.height;
-    row.insert(row.end(), {axial_strain(now), 1.0 - box / (start.width * start.height), now.sigma1, now.sigma3,
-                           now.sigma1 - now.sigma3, now.sigma1 / now.sigma3, 1.0 - area_solid / box});
-    out.append_timeseries(row);
-  };
-  snapshot.write(out, system);
-  record_series();
 
   // ---- run: the peak deviator is followed every step ----
+  auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
   const auto shear_steps =
       static_cast<std::int64_t>(std::ceil(b.axial_strain_limit / (b.strain_rate * system.params.dt)));
-  io::Progress progress(system.step_index(), system.step_index() + shear_steps, talk);
   double peak_q = -std::numeric_limits<double>::infinity();
   double peak_strain = 0.0;
   double strain = 0.0;
   double end_q_sum = 0.0;  // over the steps of the last tenth of the axial strain
   std::int64_t end_steps = 0;
-  while (strain < b.axial_strain_limit) {
-    domain.step();
+  LoopSettings loop;
+  loop.progress_end = system.step_index() + shear_steps;
+  loop.series_every = run.control.series_every;
+  loop.snapshot_every = run.control.snapshot_every;
+  loop.progress_label = "axial strain";
+  loop.talk = talk;
+  LoopHooks loop_hooks;
+  loop_hooks.after_step = [&] {
     const BoxState now = box_state(system, b);
     strain = axial_strain(now);
     if (now.sigma1 - now.sigma3 > peak_q) {
@@ -189,14 +185,17 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
       end_q_sum += now.sigma1 - now.sigma3;
       ++end_steps;
     }
-    const std::int64_t step = system.step_index();
-    if (step % run.control.series_every == 0) record_series();
-    if (run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0) snapshot.write(out, system);
-    if (progress.due(step)) progress.print(step, system.time(), "axial strain", strain);
-  }
-  if (system.step_index() % run.control.series_every != 0) record_series();
-  snapshot.write(out, system);
-  out.close();
+    return strain >= b.axial_strain_limit;
+  };
+  loop_hooks.extra_columns = [&](std::vector<double>& row) {
+    const BoxState now = box_state(system, b);
+    const double box = now.width * now.height;
+    row.insert(row.end(), {axial_strain(now), 1.0 - box / (start.width * start.height), now.sigma1, now.sigma3,
+                           now.sigma1 - now.sigma3, now.sigma1 / now.sigma3, 1.0 - area_solid / box});
+  };
+  loop_hooks.progress_value = [&](const core::Diagnostics&) { return strain; };
+  const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
+  const core::Diagnostics& last = summary.last_row;
 
   // ---- report ----
   if (result)
@@ -206,7 +205,7 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
         "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "
         "csv=%s\n",
         static_cast<long long>(system.step_index()), system.time(), static_cast<long long>(last.bonds_broken), inertial,
-        progress.elapsed_s(), out.path().c_str(), out.csv_path().c_str());
+        summary.elapsed_s, out.path().c_str(), out.csv_path().c_str());
     std::printf("sigma3_kPa=%.6g peak_q_kPa=%.6g peak_axial_strain=%.6g porosity=%.6g\n", b.sigma3 / kPa, peak_q / kPa,
                 peak_strain, porosity0);
   }

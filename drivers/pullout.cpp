@@ -14,9 +14,9 @@
 #include "core/anchorage/anchorage_capacity.hpp"
 #include "core/sheets/element_forces.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
 #include "io/deck/pullout_deck.hpp"
-#include "io/log/progress.hpp"
 #include "io/output/exact_number.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
@@ -35,18 +35,22 @@ const PreparationReport& report_of(const PreparedRun& run, const char* name) {
 // Lowers the surcharge plate onto the highest grain of the cover and sets it to hold q
 // by its servo from then on. Collective (the height is a global maximum).
 void lower_surcharge_plate(PreparedRun& run, const core::ServoParams& servo) {
-  core::DemSystem& s = run.system;
+  core::Engine& engine = *run.engine;
+  const core::SystemState& s = engine.state();
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.owned_discs(); ++i) top = std::max(top, s.discs.x[i].y() + s.discs.radius[i]);
-  top = run.domain->global_max(top);
-  for (core::Wall& w : s.walls)
-    if (w.name == io::pullout_surcharge) {
-      w.a = core::Vec2(w.a.x(), top);
-      w.motion = core::WallMotion::servo;
-      w.servo = servo;
-      return;
-    }
-  throw std::logic_error("pull-out: no surcharge wall");
+  top = engine.global_max(top);
+  bool found = false;
+  engine.edit_walls([&](core::WallStore& walls) {
+    for (core::Wall& w : walls)
+      if (w.name == io::pullout_surcharge && !found) {
+        w.a = core::Vec2(w.a.x(), top);
+        w.motion = core::WallMotion::servo;
+        w.servo = servo;
+        found = true;
+      }
+  });
+  if (!found) throw std::logic_error("pull-out: no surcharge wall");
 }
 
 }  // namespace
@@ -60,18 +64,18 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
   hooks.expand_deck = [&spec](io::Deck& deck) { spec = io::expand_pullout(deck); };
   // The formwork is out: the sheet takes its place under the soil, the head held.
   hooks.after_preparation = [&](PreparedRun& run) {
-    core::release_held_nodes(run.system.sheets);
+    run.engine->release_held_nodes();
     if (spec.surcharge) lower_surcharge_plate(run, *spec.surcharge);
-    const Settled settled = settle(*run.domain, spec.equilibrium);
+    const Settled settled = settle(*run.engine, spec.equilibrium);
     equilibrium_steps = settled.steps;
     equilibrium_reached = settled.settled;
-    preparation_damping = run.system.params.local_damping;
-    if (spec.pull_damping) run.system.params.local_damping = *spec.pull_damping;
+    preparation_damping = run.engine->state().params.local_damping;
+    if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
   PreparedRun run;
   if (const int status = prepare_run(options, mpi, "pullout", hooks, run); status != 0 || options.check) return status;
-  core::DemSystem& system = run.system;
-  parallel::ParallelSystem& domain = *run.domain;
+  core::Engine& engine = *run.engine;
+  const core::SystemState& system = engine.state();
   const bool talk = mpi.rank() == 0 && !options.quiet;
 
   // ---- the analytic estimate, from the backfill's unit weight and the interface friction ----
@@ -125,15 +129,20 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
                      {"pullout.preparation_local_damping", io::exact_number(preparation_damping)}});
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
   out.define_timeseries(io::series_names(system), io::series_units(system));
-  io::SystemSnapshot snapshot;
-  std::vector<double> row;
-  core::Diagnostics last;           // of the last time-series row: the same on every rank
+
+  // ---- the pull: T_max and the head displacement u followed at every row ----
   std::optional<core::Vec2> head0;  // the head's position at the first row, where u = 0
   double t_max = 0.0, u_at_t_max = 0.0, u = 0.0;
-  auto record_series = [&] {
-    last = series_diagnostics(domain, row);
-    out.append_timeseries(row);
-    const core::SheetReadout& head = last.sheets.front();
+  std::size_t next_profile = 0;
+  LoopSettings loop;
+  loop.last_step = last_step;
+  loop.series_every = run.control.series_every;
+  loop.snapshot_every = run.control.snapshot_every;
+  loop.progress_label = "T (N/m)";
+  loop.talk = talk;
+  LoopHooks loop_hooks;
+  loop_hooks.on_row = [&](const core::Diagnostics& row) {
+    const core::SheetReadout& head = row.sheets.front();
     const core::Vec2 head_position(head.head_x, head.head_y);
     if (!head0) head0 = head_position;
     u = (head_position - *head0).norm();
@@ -141,34 +150,14 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
       t_max = head.pull_tension;
       u_at_t_max = u;
     }
+    // A snapshot at each profile displacement (the soil's displacement field, paper Fig. 8).
+    RowAction action;
+    action.snapshot = next_profile < spec.profile_displacements.size() && u >= spec.profile_displacements[next_profile];
+    if (action.snapshot && engine.step_index() > run.prepare_steps) ++next_profile;
+    return action;
   };
-  snapshot.write(out, system);
-  record_series();
-
-  // ---- the pull ----
-  io::Progress progress(run.prepare_steps, last_step, talk);
-  std::int64_t snapshots = 1;
-  std::size_t next_profile = 0;
-  while (system.step_index() < last_step) {
-    domain.step();
-    const std::int64_t step = system.step_index();
-    bool profile = false;
-    if (step % run.control.series_every == 0) {
-      record_series();
-      profile = next_profile < spec.profile_displacements.size() && u >= spec.profile_displacements[next_profile];
-      if (profile) ++next_profile;
-    }
-    const bool periodic = run.control.snapshot_every > 0 && step % run.control.snapshot_every == 0;
-    if ((profile || periodic) && step < last_step) {
-      snapshot.write(out, system);
-      ++snapshots;
-    }
-    if (progress.due(step)) progress.print(step, system.time(), "T (N/m)", last.sheets.front().pull_tension);
-  }
-  if (system.step_index() % run.control.series_every != 0) record_series();
-  snapshot.write(out, system);
-  ++snapshots;
-  out.close();
+  loop_hooks.progress_value = [](const core::Diagnostics& row) { return row.sheets.front().pull_tension; };
+  const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
 
   // ---- report: the last line is the result ----
   if (mpi.rank() == 0) {
@@ -177,8 +166,8 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
         "analytic_legs_kN_per_m=%.4f analytic_with_bend_gain_kN_per_m=%.4f tan_delta=%.4f surcharge_kPa=%.4g "
         "snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
         static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3,
-        analytic.with_bend_gain * 1e-3, tan_delta, surcharge * 1e-3, static_cast<long long>(snapshots),
-        progress.elapsed_s(), out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
+        analytic.with_bend_gain * 1e-3, tan_delta, surcharge * 1e-3, static_cast<long long>(summary.snapshots),
+        summary.elapsed_s, out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
     std::printf(
         "T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
         "unit_weight_kN_per_m3=%.3f\n",

@@ -57,11 +57,11 @@ double time_step(const io::RunControl& control, double dt_critical, const io::De
 
 }  // namespace
 
-core::Diagnostics series_diagnostics(parallel::ParallelSystem& domain, std::vector<double>& row) {
-  const core::Diagnostics d = domain.diagnostics();
-  io::series_row(domain.system(), d, row);
+core::Diagnostics series_diagnostics(core::Engine& engine, std::vector<double>& row) {
+  const core::Diagnostics d = engine.diagnostics();
+  io::series_row(engine.state(), d, row);
   if (!std::isfinite(d.kinetic_energy))
-    parallel::local_fatal("kinetic energy is not finite (the run diverged)", domain.system().step_index());
+    parallel::local_fatal("kinetic energy is not finite (the run diverged)", engine.step_index());
   return d;
 }
 
@@ -75,7 +75,6 @@ int thread_count() {
 
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const std::string& kind,
                 const RunHooks& hooks, PreparedRun& run) {
-  core::DemSystem& system = run.system;
   try {
     io::Deck deck = io::Deck::from_file(options.deck);
     for (const std::string& s : options.sets) deck.set(s);
@@ -85,30 +84,31 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     run.title = root.string_or("title", "", "a one-line description of the run");
     run.control = io::read_run_control(root, kind == "simulation");  // other kinds end by their own criterion
     // ---- materials and contact table, geometry ----
-    io::read_system(root, system, run.samples);
+    io::read_system(root, run.setup, run.samples);
     if (hooks.read_deck) hooks.read_deck(root, run);
     parallel::DecompositionParams decomposition = io::read_decomposition(root);
-    size_for_samples(run.samples, system.params.skin, decomposition);
+    size_for_samples(run.samples, run.setup.params.skin, decomposition);
     deck.check_all_keys_used();
     // ---- solver: decomposition, contacts of the initial state, then the time step ----
-    run.domain = std::make_unique<parallel::ParallelSystem>(mpi.comm(), system, decomposition);
-    run.domain->prepare();
-    system.params.dt = time_step(run.control, run.domain->critical_time_step(), root, "(initial state)");
+    run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(run.setup), decomposition));
+    core::Engine& engine = *run.engine;
+    engine.prepare();
+    engine.set_time_step(time_step(run.control, engine.critical_time_step(), root, "(initial state)"));
     if (options.check) {
       if (mpi.rank() == 0)
         std::printf("geospar check: %s: kind %s, %zu sample(s), %zu wall(s), %zu sheet(s), dt %.4g s: ok\n",
-                    options.deck.c_str(), kind.c_str(), run.samples.size(), system.walls.size(),
-                    system.sheets.chains.size(), system.params.dt);
+                    options.deck.c_str(), kind.c_str(), run.samples.size(), engine.state().walls.size(),
+                    engine.state().sheets.chains.size(), engine.state().params.dt);
       return 0;
     }
     // ---- sample preparation, then local cohesion and the time step of the run ----
-    run.prepared = prepare_samples(*run.domain, run.samples, mpi.rank() == 0 && !options.quiet);
-    run.domain->remove_formwork();  // what is left of it
+    run.prepared = prepare_samples(engine, run.samples, mpi.rank() == 0 && !options.quiet);
+    engine.remove_formwork();  // what is left of it
     if (hooks.after_preparation) hooks.after_preparation(run);
-    if (cohesive_pair(system.table)) run.domain->activate_cohesion();
-    core::start_pulls(system.sheets, system.time());  // each owner its chains
-    run.dt_critical = run.domain->critical_time_step();
-    system.params.dt = time_step(run.control, run.dt_critical, root, "(after preparation)");
+    if (cohesive_pair(engine.state().table)) engine.activate_cohesion();
+    engine.start_pulls();  // each owner its chains
+    run.dt_critical = engine.critical_time_step();
+    engine.set_time_step(time_step(run.control, run.dt_critical, root, "(after preparation)"));
     run.resolved = deck.resolved_toml();
   } catch (const io::DeckError& e) {
     parallel::report_collective_error(mpi.comm(), e.what());
@@ -117,14 +117,14 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     parallel::report_collective_error(mpi.comm(), options.deck + ": " + e.what());
     return 2;
   }
-  run.prepare_steps = system.step_index();
+  run.prepare_steps = run.engine->step_index();
   return 0;
 }
 
 void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, bool talk) {
-  const std::int64_t bodies = run.domain->total_bodies();  // collective: before the rank test
+  const std::int64_t bodies = run.engine->total_bodies();  // collective: before the rank test
   if (!talk) return;
-  const core::DemSystem& s = run.system;
+  const core::SystemState& s = run.engine->state();
   std::printf("geospar %s (%s), %d rank(s) × %d thread(s)\n", build_info::version, build_info::git_sha, mpi.size(),
               thread_count());
   if (!run.title.empty()) std::printf("%s\n", run.title.c_str());
@@ -164,10 +164,11 @@ io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communic
   meta.git_sha = build_info::git_sha;
   meta.ranks = mpi.size();
   meta.threads = thread_count();
-  meta.extra = {{"dt", io::exact_number(run.system.params.dt)}, {"title", run.title}};
-  meta.extra.emplace_back("local_damping", io::exact_number(run.system.params.local_damping));
-  meta.extra.emplace_back("bonds_created", std::to_string(run.system.bonds_created));
-  if (const core::ContactParams* c = cohesive_pair(run.system.table))
+  const core::SystemState& s = run.engine->state();
+  meta.extra = {{"dt", io::exact_number(s.params.dt)}, {"title", run.title}};
+  meta.extra.emplace_back("local_damping", io::exact_number(s.params.local_damping));
+  meta.extra.emplace_back("bonds_created", std::to_string(s.bonds_created));
+  if (const core::ContactParams* c = cohesive_pair(s.table))
     meta.extra.emplace_back("bond_model", std::string(core::bond_model_name(c->bond_holds)));
   for (const PreparationReport& r : run.prepared) {
     char text[256];

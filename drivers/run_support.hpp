@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,13 @@
 #include "drivers/sample_preparation.hpp"
 #include "io/deck/system_deck.hpp"
 #include "io/output/output_file.hpp"
-#include "parallel/domain/parallel_system.hpp"
+#include "parallel/domain/mpi_domain.hpp"
 
 namespace geospar::drivers {
 
 struct PreparedRun {
-  core::DemSystem system;
+  core::SystemState setup;  // what the deck builds; the engine takes it over
+  std::optional<core::Engine> engine;  // from the decomposition on
   std::vector<io::SampleSpec> samples;
   std::vector<PreparationReport> prepared;
   io::RunControl control;
@@ -26,7 +28,6 @@ struct PreparedRun {
   std::string title;
   double dt_critical = 0.0;  // s, after preparation
   std::int64_t prepare_steps = 0;
-  std::unique_ptr<parallel::ParallelSystem> domain;  // refers to `system`: a PreparedRun never moves
 };
 
 struct RunHooks {
@@ -34,7 +35,7 @@ struct RunHooks {
   // pull-out geometry) appends them. Throws DeckError.
   std::function<void(io::Deck& deck)> expand_deck;
   // After the shared sections are read (before any check of unused keys): the
-  // driver's own tables, walls around its samples. Throws DeckError.
+  // driver's own tables, walls around its samples (into run.setup). Throws DeckError.
   std::function<void(const io::DeckTable& root, PreparedRun& run)> read_deck;
   // After the samples are prepared and the formwork removed, before cohesion is
   // activated (e.g. a consolidation). Throws std::invalid_argument for a collective error.
@@ -59,7 +60,7 @@ io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communic
 
 // The diagnostics of now (the same on every rank) and the time-series row they give;
 // a non-finite kinetic energy is a local fatal error (the run diverged). Collective.
-core::Diagnostics series_diagnostics(parallel::ParallelSystem& domain, std::vector<double>& row);
+core::Diagnostics series_diagnostics(core::Engine& engine, std::vector<double>& row);
 
 int thread_count();
 

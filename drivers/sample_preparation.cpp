@@ -21,14 +21,14 @@ bool in_sample(const io::SampleSpec& sample, std::int64_t gid) {
 }
 
 // Area of body k (union of its discs) from its mass and its material's density, m².
-double body_area(const core::DemSystem& s, std::size_t k) {
+double body_area(const core::SystemState& s, std::size_t k) {
   const auto d = static_cast<std::size_t>(s.bodies.disc_begin[k]);
   return s.bodies.mass[k] / s.table.density(s.discs.material[d]);
 }
 
 // Whether every servo wall's stress is within the tolerance of its target (the wall
 // resultants are those of the last diagnostics: global, the same on every rank).
-bool servos_on_target(const core::DemSystem& s, double tolerance) {
+bool servos_on_target(const core::SystemState& s, double tolerance) {
   for (const core::Wall& w : s.walls)
     if (w.motion == core::WallMotion::servo &&
         !(std::abs(w.normal_stress() - w.servo.target_stress) <= tolerance * w.servo.target_stress))
@@ -42,44 +42,49 @@ bool servos_on_target(const core::DemSystem& s, double tolerance) {
 // clusters are already placed, small, before any of them grows.
 class HeldServoWalls {
  public:
-  explicit HeldServoWalls(core::WallStore& walls) : walls_(walls) {
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-      if (walls_[w].motion == core::WallMotion::servo) {
-        held_.push_back(w);
-        walls_[w].motion = core::WallMotion::fixed;
-        walls_[w].velocity = core::Vec2::Zero();
-      }
+  explicit HeldServoWalls(core::Engine& engine) : engine_(engine) {
+    engine_.edit_walls([this](core::WallStore& walls) {
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        if (walls[w].motion == core::WallMotion::servo) {
+          held_.push_back(walls[w].gid);
+          walls[w].motion = core::WallMotion::fixed;
+          walls[w].velocity = core::Vec2::Zero();
+        }
+    });
   }
   ~HeldServoWalls() {
-    for (std::size_t w : held_) walls_[w].motion = core::WallMotion::servo;
+    engine_.edit_walls([this](core::WallStore& walls) {
+      for (core::Wall& w : walls)
+        if (std::find(held_.begin(), held_.end(), w.gid) != held_.end()) w.motion = core::WallMotion::servo;
+    });
   }
   HeldServoWalls(const HeldServoWalls&) = delete;
   HeldServoWalls& operator=(const HeldServoWalls&) = delete;
 
  private:
-  core::WallStore& walls_;
-  std::vector<std::size_t> held_;
+  core::Engine& engine_;
+  std::vector<std::int64_t> held_;  // wall gids (formwork may go while they are held)
 };
 
 }  // namespace
 
-double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double level) {
-  const core::DemSystem& s = domain.system();
+double solid_area(core::Engine& engine, const io::SampleSpec& sample, double level) {
+  const core::SystemState& s = engine.state();
   core::ExactSum area;
   for (std::size_t k = 0; k < s.owned_bodies; ++k)
     if (in_sample(sample, s.bodies.gid[k]) && s.bodies.x[k].y() <= level) area.add(body_area(s, k));
-  return domain.global_sum(area);
+  return engine.global_sum(area);
 }
 
-Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& c, std::int64_t min_steps) {
+Settled settle(core::Engine& engine, const io::SettleCriterion& c, std::int64_t min_steps) {
   Settled r;
   auto met = [&] {
-    r.unbalanced_force = domain.diagnostics().unbalanced_force;
-    return r.unbalanced_force < c.unbalanced_force && servos_on_target(domain.system(), c.stress_tolerance);
+    r.unbalanced_force = engine.diagnostics().unbalanced_force;
+    return r.unbalanced_force < c.unbalanced_force && servos_on_target(engine.state(), c.stress_tolerance);
   };
   r.settled = met();
   while ((!r.settled || r.steps < min_steps) && r.steps < c.max_steps) {
-    for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) domain.step();
+    for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) engine.step();
     r.settled = met();
   }
   return r;
@@ -89,8 +94,8 @@ namespace {
 
 // The lowest point of the deposit's free surface: the minimum over columns of width
 // `column` of the highest disc point in each (columns with no disc are skipped).
-double lowest_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double column) {
-  const core::DemSystem& s = domain.system();
+double lowest_surface(core::Engine& engine, const io::SampleSpec& sample, double column) {
+  const core::SystemState& s = engine.state();
   core::Vec2 lo, hi;
   core::polygon_bounds(sample.fill.region, lo, hi);
   const auto columns = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / column));
@@ -101,7 +106,7 @@ double lowest_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sa
     double& t = top[static_cast<std::size_t>(c)];
     t = std::max(t, s.discs.x[d].y() + s.discs.radius[d]);
   }
-  domain.global_max(top);
+  engine.global_max(top);
   double lowest = std::numeric_limits<double>::infinity();
   for (const double t : top)
     if (t > -std::numeric_limits<double>::infinity()) lowest = std::min(lowest, t);
@@ -110,18 +115,18 @@ double lowest_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sa
 
 // ---- procedures ----
 
-std::int64_t grow(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
+std::int64_t grow(core::Engine& engine, io::SampleSpec& sample) {
   // The factor F on every length that brings the placed solid area A to (1 − n)·region:
   // A·F² = (1 − n)·A_region; f = F^(1/N) per step, the last step taking the remainder.
-  const double area = solid_area(domain, sample);
+  const double area = solid_area(engine, sample);
   const double total = std::sqrt((1.0 - sample.porosity) * core::polygon_area(sample.fill.region) / area);
   const double per_step = std::pow(total, 1.0 / static_cast<double>(sample.growth_steps));
   double grown = 1.0;
   for (std::int64_t k = 0; k < sample.growth_steps; ++k) {
     const double f = k + 1 < sample.growth_steps ? per_step : total / grown;
-    domain.system().scale_bodies(f, sample.gid_first, sample.gid_last);
+    engine.scale_bodies(f, sample.gid_first, sample.gid_last);
     grown *= f;
-    domain.step();
+    engine.step();
   }
   return sample.growth_steps;
 }
@@ -129,13 +134,13 @@ std::int64_t grow(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
 // Steps a grain needs to fall from `height` onto the deposit under gravity, × 1.5:
 // the unbalanced-force ratio alone can be small while a few grains are in the air
 // above a deep deposit with large contact forces.
-std::int64_t fall_steps(const core::DemSystem& s, double height) {
+std::int64_t fall_steps(const core::SystemState& s, double height) {
   const double g = s.params.gravity.norm();
   if (!(g > 0.0) || !(height > 0.0)) return 0;
   return static_cast<std::int64_t>(std::ceil(1.5 * std::sqrt(2.0 * height / g) / s.params.dt));
 }
 
-std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
+std::int64_t deposit(core::Engine& engine, io::SampleSpec& sample) {
   // Layer 0 was placed with the deck (unless the sample waited for others); each further
   // layer goes into a band starting a quarter of the small radius above the deposit's
   // top, once the deposit has settled.
@@ -144,18 +149,18 @@ std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
   std::int64_t steps = 0, placed = 0;
   int first = 0;
   if (sample.first_layer_placed) {
-    const double layer0_top = domain.top_of_bodies(sample.gid_first, sample.gid_last);
-    steps = settle(domain, sample.settle, fall_steps(domain.system(), layer0_top - lo.y())).steps;
+    const double layer0_top = engine.top_of_bodies(sample.gid_first, sample.gid_last);
+    steps = settle(engine, sample.settle, fall_steps(engine.state(), layer0_top - lo.y())).steps;
     placed = io::layer_count(sample, 0);
     first = 1;
   }
   for (int layer = first; layer < sample.layers; ++layer) {
     // No deposit of its own yet: from the region's bottom.
-    const double top = layer == 0 ? lo.y() : domain.top_of_bodies(sample.gid_first, sample.gid_last);
+    const double top = layer == 0 ? lo.y() : engine.top_of_bodies(sample.gid_first, sample.gid_last);
     const double bottom =
         layer == 0 ? -std::numeric_limits<double>::infinity() : top + 0.25 * sample.fill.mix.radius * sample.fill.scale;
-    core::DemSystem incoming;
-    incoming.table = domain.system().table;
+    core::SystemState incoming;
+    incoming.table = engine.state().table;
     const std::int64_t wanted = io::layer_count(sample, layer);
     const io::LayerFill filled =
         io::fill_layer(sample, layer, bottom, placed, incoming.table, incoming.bodies, incoming.discs);
@@ -168,14 +173,14 @@ std::int64_t deposit(parallel::ParallelSystem& domain, io::SampleSpec& sample) {
                     sample.path.c_str(), layer, static_cast<long long>(got), static_cast<long long>(wanted), top);
       throw std::invalid_argument(msg);
     }
-    domain.add_bodies(incoming);
+    engine.add_bodies(incoming);
     placed += wanted;
-    steps += settle(domain, sample.settle, fall_steps(domain.system(), filled.band_top - top)).steps;
+    steps += settle(engine, sample.settle, fall_steps(engine.state(), filled.band_top - top)).steps;
   }
   return steps;
 }
 
-std::int64_t no_densification(parallel::ParallelSystem&, io::SampleSpec&) { return 0; }
+std::int64_t no_densification(core::Engine&, io::SampleSpec&) { return 0; }
 
 // ---- measuring windows of the porosity (area, and the solid area of the bodies in it) ----
 
@@ -184,23 +189,23 @@ struct Window {
   double solid = 0.0;  // m²
 };
 
-Window whole_region(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
-  return {core::polygon_area(sample.fill.region), solid_area(domain, sample)};
+Window whole_region(core::Engine& engine, const io::SampleSpec& sample) {
+  return {core::polygon_area(sample.fill.region), solid_area(engine, sample)};
 }
 
 // Below the lowest point of the free surface minus two large-cluster diameters; a
 // levelled deposit (trim_above): all of it in the region below its level.
-Window below_surface(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
+Window below_surface(core::Engine& engine, const io::SampleSpec& sample) {
   if (sample.trim_above)
-    return {core::polygon_area_below(sample.fill.region, *sample.trim_above), solid_area(domain, sample)};
+    return {core::polygon_area_below(sample.fill.region, *sample.trim_above), solid_area(engine, sample)};
   const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
-  const double level = lowest_surface(domain, sample, 4.0 * large.r1) - 4.0 * large.r1;
-  return {core::polygon_area_below(sample.fill.region, level), solid_area(domain, sample, level)};
+  const double level = lowest_surface(engine, sample, 4.0 * large.r1) - 4.0 * large.r1;
+  return {core::polygon_area_below(sample.fill.region, level), solid_area(engine, sample, level)};
 }
 
 // The bounding box of the sample's discs (the box its walls closed to).
-Window disc_bounds(parallel::ParallelSystem& domain, const io::SampleSpec& sample) {
-  const core::DemSystem& s = domain.system();
+Window disc_bounds(core::Engine& engine, const io::SampleSpec& sample) {
+  const core::SystemState& s = engine.state();
   core::Vec2 lo = core::Vec2::Constant(std::numeric_limits<double>::infinity());
   core::Vec2 hi = -lo;
   for (std::size_t d = 0; d < s.owned_discs(); ++d) {
@@ -209,14 +214,14 @@ Window disc_bounds(parallel::ParallelSystem& domain, const io::SampleSpec& sampl
     hi = hi.cwiseMax(s.discs.x[d] + core::Vec2::Constant(s.discs.radius[d]));
   }
   const double area =
-      (domain.global_max(hi.x()) - domain.global_min(lo.x())) * (domain.global_max(hi.y()) - domain.global_min(lo.y()));
-  return {area, solid_area(domain, sample)};
+      (engine.global_max(hi.x()) - engine.global_min(lo.x())) * (engine.global_max(hi.y()) - engine.global_min(lo.y()));
+  return {area, solid_area(engine, sample)};
 }
 
 struct Procedure {
   std::string_view keyword;
-  std::int64_t (*densify)(parallel::ParallelSystem&, io::SampleSpec&);  // returns the steps it took
-  Window (*window)(parallel::ParallelSystem&, const io::SampleSpec&);   // where its porosity is measured
+  std::int64_t (*densify)(core::Engine&, io::SampleSpec&);  // returns the steps it took
+  Window (*window)(core::Engine&, const io::SampleSpec&);   // where its porosity is measured
 };
 
 constexpr std::array<Procedure, 4> procedures = {{{"radius-growth", grow, whole_region},
@@ -244,40 +249,40 @@ core::ContactTable with_friction(const core::ContactTable& table, int material, 
   return changed;
 }
 
-double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area) {
-  const Window w = procedure(sample.method).window(domain, sample);
+double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, double* window_area) {
+  const Window w = procedure(sample.method).window(engine, sample);
   if (window_area) *window_area = w.area;
   return w.area > 0.0 ? 1.0 - w.solid / w.area : 1.0;
 }
 
-std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
+std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples,
                                                bool talk) {
   std::vector<PreparationReport> reports;
-  core::DemSystem& s = domain.system();
+  const core::SystemState& s = engine.state();
   const double g = s.params.gravity.norm() > 0.0 ? s.params.gravity.norm() : standard_gravity;
   for (io::SampleSpec& sample : samples) {
     // Servo walls load the last sample's preparation only (and the run after it).
     std::optional<HeldServoWalls> held;
-    if (&sample != &samples.back()) held.emplace(s.walls);
+    if (&sample != &samples.back()) held.emplace(engine);
     PreparationReport r;
     r.name = sample.name;
     r.method = sample.method;
     r.clusters = sample.count;
     const int material = sample.fill.material;
     const core::ContactTable table = s.table;
-    if (sample.tan_friction) s.table = with_friction(table, material, *sample.tan_friction);
-    r.steps = procedure(sample.method).densify(domain, sample);
-    Settled settled = settle(domain, sample.settle);
+    if (sample.tan_friction) engine.set_contact_table(with_friction(table, material, *sample.tan_friction));
+    r.steps = procedure(sample.method).densify(engine, sample);
+    Settled settled = settle(engine, sample.settle);
     r.steps += settled.steps;
     if (sample.trim_above) {  // level off the deposit, then let it settle again
-      r.clusters -= domain.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
-      settled = settle(domain, sample.settle);
+      r.clusters -= engine.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
+      settled = settle(engine, sample.settle);
       r.steps += settled.steps;
     }
-    s.table = table;
+    engine.set_contact_table(table);
     r.unbalanced_force = settled.unbalanced_force;
     r.settled = settled.settled;
-    r.porosity = measure_porosity(domain, sample, &r.window_area);
+    r.porosity = measure_porosity(engine, sample, &r.window_area);
     if (!(r.porosity < 1.0))  // the same on every rank: the sums are global
       throw std::invalid_argument(sample.path + ": no clusters in the window that measures the porosity (area " +
                                   std::to_string(r.window_area) + " m²): the sample is too thin for its clusters");
@@ -285,8 +290,7 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
     r.density = s.table.density(material);
     if (sample.unit_weight) {
       const double density = *sample.unit_weight / (g * (1.0 - r.porosity));
-      s.scale_density(density / r.density, sample.gid_first, sample.gid_last);
-      s.table.set_density(material, density);
+      engine.set_density(material, density, sample.gid_first, sample.gid_last);
       r.density = density;
     }
     r.unit_weight = r.density * g * (1.0 - r.porosity);
@@ -298,8 +302,8 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
           r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
     reports.push_back(r);
     // What waited for this sample: its formwork goes, the sheets laid on it are laid.
-    domain.remove_formwork(sample.name);
-    domain.lay_sheets(sample.name);
+    engine.remove_formwork(sample.name);
+    engine.lay_sheets(sample.name);
   }
   return reports;
 }

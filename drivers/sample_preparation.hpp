@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "io/deck/sample_deck.hpp"
-#include "parallel/domain/parallel_system.hpp"
+#include "core/system/engine.hpp"
 
 namespace geospar::drivers {
 
@@ -45,15 +45,15 @@ struct Settled {
 
 // Steps until the unbalanced-force ratio is below the criterion and every servo wall
 // is on target (checked every check_every steps) after at least min_steps, or max_steps.
-Settled settle(parallel::ParallelSystem& domain, const io::SettleCriterion& criterion, std::int64_t min_steps = 0);
+Settled settle(core::Engine& engine, const io::SettleCriterion& criterion, std::int64_t min_steps = 0);
 
 // Global Σ of the areas (mass over density) of the sample's bodies whose centroid is
 // at or below `level`, m². Collective.
-double solid_area(parallel::ParallelSystem& domain, const io::SampleSpec& sample,
+double solid_area(core::Engine& engine, const io::SampleSpec& sample,
                   double level = std::numeric_limits<double>::infinity());
 
 // Prepares the samples in deck order. `talk`: print one line per sample.
-std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain, std::vector<io::SampleSpec>& samples,
+std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples,
                                                bool talk);
 
 // Porosity of a sample now: its bodies in the measuring window (the region for
@@ -62,7 +62,7 @@ std::vector<PreparationReport> prepare_samples(parallel::ParallelSystem& domain,
 // diameters, by body centroid, or for a levelled deposition all its bodies in the
 // region below its level; the bounding box of its discs for compaction).
 // Collective.
-double measure_porosity(parallel::ParallelSystem& domain, const io::SampleSpec& sample, double* window_area = nullptr);
+double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, double* window_area = nullptr);
 
 // The contact table with tan μ replaced for the pairs of `material` with disc
 // materials (preparation friction; wall pairs keep theirs).

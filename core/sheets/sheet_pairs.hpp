@@ -84,7 +84,7 @@ class SheetPairBuilder {
 
 // Evaluates every pair (joint rule, side, hand-over, linear law) and adds each
 // touching pair's node shares into node_sums (3 per node: fx, fy, Σ ξ·kn), which the
-// caller clears first and turns into SheetStore::contact_force (DemSystem::set_sheet_sums).
+// caller clears first and turns into SheetStore::contact_force (SystemState::set_sheet_sums).
 void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, const SheetStore& sheets,
                                const ContactTable& table, double dt, SheetPairs& pairs,
                                std::vector<ExactSum>& node_sums);

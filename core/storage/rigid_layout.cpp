@@ -33,4 +33,33 @@ void keep_bodies(BodyStore& bodies, DiscStore& discs, const std::vector<char>& k
   discs.resize(kept_discs);
 }
 
+void append_body(BodyStore& bodies, DiscStore& discs, const BodyStore& from_bodies, const DiscStore& from_discs,
+                 std::size_t k) {
+  const std::size_t b = bodies.size();
+  bodies.resize(b + 1);
+  bodies.gid[b] = from_bodies.gid[k];
+  bodies.x[b] = from_bodies.x[k];
+  bodies.theta[b] = from_bodies.theta[k];
+  bodies.v[b] = from_bodies.v[k];
+  bodies.omega[b] = from_bodies.omega[k];
+  bodies.mass[b] = from_bodies.mass[k];
+  bodies.inertia[b] = from_bodies.inertia[k];
+  bodies.force[b] = Vec2::Zero();
+  bodies.torque[b] = 0.0;
+  bodies.disc_count[b] = from_bodies.disc_count[k];
+  const std::size_t first = discs.size();
+  bodies.disc_begin[b] = static_cast<std::int32_t>(first);
+  const auto from_first = static_cast<std::size_t>(from_bodies.disc_begin[k]);
+  discs.resize(first + static_cast<std::size_t>(from_bodies.disc_count[k]));
+  for (std::size_t d = first; d < discs.size(); ++d) {
+    const std::size_t f = from_first + (d - first);
+    discs.gid[d] = from_discs.gid[f];
+    discs.body[d] = static_cast<std::int32_t>(b);
+    discs.offset[d] = from_discs.offset[f];
+    discs.radius[d] = from_discs.radius[f];
+    discs.material[d] = from_discs.material[f];
+    discs.x[d] = disc_world_position(bodies, discs, d);
+  }
+}
+
 }  // namespace geospar::core

@@ -32,4 +32,9 @@ void reorder_bodies(BodyStore& bodies, DiscStore& discs, std::span<const std::in
 void keep_bodies(BodyStore& bodies, DiscStore& discs, const std::vector<char>& keep, std::vector<std::int32_t>& order,
                  std::vector<std::int32_t>& disc_order, std::vector<char>& scratch);
 
+// Appends body k of (from_bodies, from_discs) with its discs: every stored field, no
+// force yet, disc positions derived from the body (as a migrated body arrives).
+void append_body(BodyStore& bodies, DiscStore& discs, const BodyStore& from_bodies, const DiscStore& from_discs,
+                 std::size_t k);
+
 }  // namespace geospar::core

@@ -1,1 +1,1 @@
-target_sources(geospar_core PRIVATE dem_system.cpp)
+target_sources(geospar_core PRIVATE system_state.cpp engine.cpp serial_domain.cpp)

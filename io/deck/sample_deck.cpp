@@ -35,7 +35,7 @@ core::ClusterMix read_mix(const DeckTable& c) {
   return m;
 }
 
-void add_edge_walls(const DeckTable& t, const SampleSpec& sample, core::DemSystem& s, std::int64_t& next_gid) {
+void add_edge_walls(const DeckTable& t, const SampleSpec& sample, core::SystemState& s, std::int64_t& next_gid) {
   const std::string name = t.string("wall_material", "the material of the walls along the region's edges");
   const int material = s.table.find(name);
   if (material < 0) throw t.error("wall_material", "unknown material '" + name + "'");
@@ -60,7 +60,7 @@ void add_edge_walls(const DeckTable& t, const SampleSpec& sample, core::DemSyste
   }
 }
 
-SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s) {
+SampleSpec read_sample(const DeckTable& t, std::size_t index, core::SystemState& s) {
   SampleSpec sample;
   sample.path = t.path();
   sample.name = t.string_or("name", "sample" + std::to_string(index), "the sample's name in outputs");
@@ -128,7 +128,7 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::DemSystem& s
 
 }  // namespace
 
-std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
+std::vector<SampleSpec> read_samples(const DeckTable& root, core::SystemState& s, std::int64_t& next_gid) {
   std::vector<SampleSpec> samples;
   const auto tables = root.array_of_tables("sample");
   for (std::size_t i = 0; i < tables.size(); ++i) {
@@ -196,7 +196,7 @@ LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::in
   }
 }
 
-void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& s,
+void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::SystemState& s,
                    std::int64_t& next_gid) {
   const auto tables = root.array_of_tables("sample");
   for (std::size_t i = 0; i < samples.size(); ++i) {

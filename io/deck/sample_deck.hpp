@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/bodies/cluster_fill.hpp"
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "io/deck/deck_reader.hpp"
 
 namespace geospar::io {
@@ -54,13 +54,13 @@ struct SampleSpec {
 
 // Reads every [[sample]]; creates their edge walls (segments along the region's
 // edges) in `system`, gids from next_gid.
-std::vector<SampleSpec> read_samples(const DeckTable& root, core::DemSystem& system, std::int64_t& next_gid);
+std::vector<SampleSpec> read_samples(const DeckTable& root, core::SystemState& system, std::int64_t& next_gid);
 
 // Reserves the samples' gids from next_gid and inserts their first clusters (all of
 // them, or the first layer of a deposition; a deposition after the first sample inserts
 // its first layer when its preparation starts, on what is prepared before it). Throws
 // DeckError when they do not fit.
-void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::DemSystem& system,
+void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::SystemState& system,
                    std::int64_t& next_gid);
 
 // Clusters of deposition layer `layer` (of samples.layers): an even split of count.

@@ -20,7 +20,7 @@ std::size_t node_index(const DeckTable& t, const std::string& key, double k, std
 
 }  // namespace
 
-void read_sheets(const DeckTable& root, core::DemSystem& s) {
+void read_sheets(const DeckTable& root, core::SystemState& s) {
   std::int64_t next_node_gid = 0;
   for (const DeckTable& t : root.array_of_tables("sheets")) {
     core::SheetSpec spec;

@@ -21,12 +21,12 @@
 // Node gids start at 0 in deck order, one gid space for every sheet.
 #pragma once
 
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "io/deck/deck_reader.hpp"
 
 namespace geospar::io {
 
 // Adds every [[sheets]] entry to system.sheets. Throws DeckError naming file, line and key.
-void read_sheets(const DeckTable& root, core::DemSystem& system);
+void read_sheets(const DeckTable& root, core::SystemState& system);
 
 }  // namespace geospar::io

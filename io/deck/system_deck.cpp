@@ -18,7 +18,7 @@ namespace {
 using units::kPa;
 using units::degree;
 
-void read_materials(const DeckTable& root, core::DemSystem& s) {
+void read_materials(const DeckTable& root, core::SystemState& s) {
   const auto materials = root.array_of_tables("materials");
   if (materials.empty()) throw root.error("materials", "missing required key (at least one [[materials]] table)");
   for (const DeckTable& m : materials) {
@@ -30,14 +30,14 @@ void read_materials(const DeckTable& root, core::DemSystem& s) {
   }
 }
 
-int material_of(const DeckTable& t, const std::string& key, const core::DemSystem& s, const std::string& what) {
+int material_of(const DeckTable& t, const std::string& key, const core::SystemState& s, const std::string& what) {
   const std::string name = t.string(key, what);
   const int m = s.table.find(name);
   if (m < 0) throw t.error(key, "unknown material '" + name + "' (define it in a [[materials]] table)");
   return m;
 }
 
-void read_contacts(const DeckTable& root, core::DemSystem& s) {
+void read_contacts(const DeckTable& root, core::SystemState& s) {
   core::BondCriterion model = core::bond_holds_strength;
   if (const auto cohesion = root.table_opt("cohesion")) {
     std::vector<std::string> names;
@@ -76,7 +76,7 @@ void read_contacts(const DeckTable& root, core::DemSystem& s) {
   }
 }
 
-void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
+void read_walls(const DeckTable& root, core::SystemState& s, std::int64_t& next_gid) {
   const auto tables = root.array_of_tables("walls");
   for (const DeckTable& t : tables) {
     core::Wall w;
@@ -143,7 +143,7 @@ void read_walls(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gi
   core::update_spanned_lengths(s.walls);
 }
 
-void read_lattices(const DeckTable& root, core::DemSystem& s, std::int64_t& next_gid) {
+void read_lattices(const DeckTable& root, core::SystemState& s, std::int64_t& next_gid) {
   for (const DeckTable& t : root.array_of_tables("lattice")) {
     core::LatticeFill f;
     f.material = material_of(t, "material", s, "the discs' material");
@@ -190,7 +190,7 @@ parallel::DecompositionParams read_decomposition(const DeckTable& root) {
 }
 
 // Walls removed after a sample and sheets laid after one must name a sample of the deck.
-void check_sample_names(const DeckTable& root, const core::DemSystem& s, const std::vector<SampleSpec>& samples) {
+void check_sample_names(const DeckTable& root, const core::SystemState& s, const std::vector<SampleSpec>& samples) {
   const auto known = [&](const std::string& name) {
     return std::any_of(samples.begin(), samples.end(), [&](const SampleSpec& p) { return p.name == name; });
   };
@@ -202,7 +202,7 @@ void check_sample_names(const DeckTable& root, const core::DemSystem& s, const s
       throw root.error("sheets", "sheet '" + c.name + "': laid_after names no sample ('" + c.laid_after + "')");
 }
 
-void read_system(const DeckTable& root, core::DemSystem& s, std::vector<SampleSpec>& samples) {
+void read_system(const DeckTable& root, core::SystemState& s, std::vector<SampleSpec>& samples) {
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
   s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),

@@ -1,4 +1,4 @@
-// The deck sections every kind of run shares, read into a core::DemSystem:
+// The deck sections every kind of run shares, read into a core::SystemState:
 //   [run]           steps, dt or safety, output intervals
 //   [physics]       gravity, local damping, Verlet skin
 //   [[materials]]   name, density (discs) or wall = true
@@ -16,10 +16,10 @@
 #include <optional>
 #include <string>
 
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/deck/sample_deck.hpp"
-#include "parallel/domain/parallel_system.hpp"
+#include "parallel/domain/mpi_domain.hpp"
 
 namespace geospar::io {
 
@@ -45,6 +45,6 @@ parallel::DecompositionParams read_decomposition(const DeckTable& root);
 // except dt; the samples' first clusters are placed (their preparation is the
 // driver's). Gids: walls (the deck's, then the samples' edges), lattices, samples.
 // Throws DeckError for any bad value, naming file, line and key.
-void read_system(const DeckTable& root, core::DemSystem& system, std::vector<SampleSpec>& samples);
+void read_system(const DeckTable& root, core::SystemState& system, std::vector<SampleSpec>& samples);
 
 }  // namespace geospar::io

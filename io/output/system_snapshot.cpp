@@ -1,4 +1,4 @@
-// Filling snapshot and time-series columns from the state of a DemSystem.
+// Filling snapshot and time-series columns from the state of a SystemState.
 #include "io/output/system_snapshot.hpp"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 
 namespace geospar::io {
 
-const SnapshotTable& SystemSnapshot::discs(const core::DemSystem& s) {
+const SnapshotTable& SystemSnapshot::discs(const core::SystemState& s) {
   const std::size_t n = s.owned_discs();
   gid_.resize(n);
   body_gid_.resize(n);
@@ -73,7 +73,7 @@ void put2(std::vector<double>& out, const core::Vec2& v) {
 
 }  // namespace
 
-const SnapshotTable& SystemSnapshot::sheet_nodes(const core::DemSystem& s) {
+const SnapshotTable& SystemSnapshot::sheet_nodes(const core::SystemState& s) {
   const core::SheetStore& sh = s.sheets;
   node_gid_.clear();
   node_chain_.clear();
@@ -113,7 +113,7 @@ const SnapshotTable& SystemSnapshot::sheet_nodes(const core::DemSystem& s) {
   return table_;
 }
 
-const SnapshotTable& SystemSnapshot::sheet_elements(const core::DemSystem& s) {
+const SnapshotTable& SystemSnapshot::sheet_elements(const core::SystemState& s) {
   const core::SheetStore& sh = s.sheets;
   element_gid_.clear();
   element_chain_.clear();
@@ -141,14 +141,14 @@ const SnapshotTable& SystemSnapshot::sheet_elements(const core::DemSystem& s) {
   return table_;
 }
 
-void SystemSnapshot::write(OutputFile& out, const core::DemSystem& s) {
+void SystemSnapshot::write(OutputFile& out, const core::SystemState& s) {
   out.write_snapshot(s.step_index(), s.time(), discs(s));
   if (s.sheets.chains.empty()) return;
   out.write_snapshot(s.step_index(), s.time(), sheet_nodes(s));
   out.write_snapshot(s.step_index(), s.time(), sheet_elements(s));
 }
 
-std::vector<std::string> series_names(const core::DemSystem& s) {
+std::vector<std::string> series_names(const core::SystemState& s) {
   std::vector<std::string> names = {"time",
                                     "step",
                                     "kinetic_energy",
@@ -170,7 +170,7 @@ std::vector<std::string> series_names(const core::DemSystem& s) {
   return names;
 }
 
-std::vector<std::string> series_units(const core::DemSystem& s) {
+std::vector<std::string> series_units(const core::SystemState& s) {
   std::vector<std::string> units = {"s", "1", "J/m", "J/m", "1", "1", "1", "1", "1", "1", "1"};
   for (std::size_t w = 0; w < s.walls.size(); ++w)
     for (const char* unit : {"N/m", "N/m", "Pa", "m", "m"}) units.push_back(unit);
@@ -180,7 +180,7 @@ std::vector<std::string> series_units(const core::DemSystem& s) {
   return units;
 }
 
-void series_row(const core::DemSystem& s, const core::Diagnostics& d, std::vector<double>& row) {
+void series_row(const core::SystemState& s, const core::Diagnostics& d, std::vector<double>& row) {
   row = {s.time(),
          static_cast<double>(s.step_index()),
          d.kinetic_energy,

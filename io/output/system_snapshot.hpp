@@ -1,11 +1,11 @@
-// The columns of a disc snapshot and of the time series, taken from a DemSystem.
+// The columns of a disc snapshot and of the time series, taken from a SystemState.
 // Owns its buffers so repeated snapshots allocate nothing after the first.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "io/output/output_file.hpp"
 
 namespace geospar::io {
@@ -15,16 +15,16 @@ class SystemSnapshot {
   // Rows of the owned discs: gid, body gid, position, velocity (of the disc centre),
   // radius, material, force and torque of its body, coordination (touching contacts),
   // and its contacts whose bond is intact and broken (a broken one while it still touches).
-  const SnapshotTable& discs(const core::DemSystem& system);
+  const SnapshotTable& discs(const core::SystemState& system);
   // Rows of the sheet nodes (gid, chain, position, velocity, contact force, reaction;
   // in the XDMF the elements as lines between them, with their tension and strain)
   // and elements (gid, chain, midpoint position, tension, strain) of the chains this
   // rank owns.
-  const SnapshotTable& sheet_nodes(const core::DemSystem& system);
-  const SnapshotTable& sheet_elements(const core::DemSystem& system);
+  const SnapshotTable& sheet_nodes(const core::SystemState& system);
+  const SnapshotTable& sheet_elements(const core::SystemState& system);
 
   // Collective: the discs' snapshot, and the sheets' when the system has sheets.
-  void write(OutputFile& out, const core::DemSystem& system);
+  void write(OutputFile& out, const core::SystemState& system);
 
  private:
   SnapshotTable table_;
@@ -39,8 +39,8 @@ class SystemSnapshot {
 // into the diagnostics). Per sheet: the
 // pull tension at its pulled node (0 without one), that node's position (the first
 // node's without one) and the largest element tension.
-std::vector<std::string> series_names(const core::DemSystem& system);
-std::vector<std::string> series_units(const core::DemSystem& system);
-void series_row(const core::DemSystem& system, const core::Diagnostics& global, std::vector<double>& row);
+std::vector<std::string> series_names(const core::SystemState& system);
+std::vector<std::string> series_units(const core::SystemState& system);
+void series_row(const core::SystemState& system, const core::Diagnostics& global, std::vector<double>& row);
 
 }  // namespace geospar::io

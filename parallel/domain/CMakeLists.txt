@@ -1,1 +1,1 @@
-target_sources(geospar_parallel PRIVATE parallel_system.cpp)
+target_sources(geospar_parallel PRIVATE mpi_domain.cpp)

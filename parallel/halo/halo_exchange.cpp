@@ -84,7 +84,7 @@ core::KeyedSheetHistory take_sheet_history(const char*& cursor) {
 }
 
 // Packs body k and its discs with the fields of `mode`.
-void pack_body(core::DemSystem& s, std::size_t k, Sync mode, std::vector<char>& buffer) {
+void pack_body(core::SystemState& s, std::size_t k, Sync mode, std::vector<char>& buffer) {
   pack(body_fields, mode, s.bodies, k, buffer);
   const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
   for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
@@ -92,7 +92,7 @@ void pack_body(core::DemSystem& s, std::size_t k, Sync mode, std::vector<char>& 
 }
 
 // Appends one body (and its discs) read at `cursor`; returns the new cursor.
-const char* unpack_body(core::DemSystem& s, Sync mode, const char* cursor) {
+const char* unpack_body(core::SystemState& s, Sync mode, const char* cursor) {
   const std::size_t k = s.bodies.size();
   s.bodies.resize(k + 1);
   cursor = unpack(body_fields, mode, s.bodies, k, cursor);
@@ -133,7 +133,7 @@ std::size_t HaloExchange::ghost_count(int source) const {
   return it == neighbours_.end() ? 0 : recv_count_[static_cast<std::size_t>(it - neighbours_.begin())];
 }
 
-void HaloExchange::keep_owned(core::DemSystem& s) {
+void HaloExchange::keep_owned(core::SystemState& s) {
   std::vector<char> keep(s.bodies.size());
   for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = owner_of(s.bodies.x[k]) == rank_;
   std::vector<std::int32_t> order, disc_order;
@@ -142,7 +142,7 @@ void HaloExchange::keep_owned(core::DemSystem& s) {
   s.owned_bodies = s.bodies.size();
 }
 
-void HaloExchange::insert_owned(core::DemSystem& s, core::DemSystem& incoming) {
+void HaloExchange::insert_owned(core::SystemState& s, core::SystemState& incoming) {
   if (s.bodies.size() != s.owned_bodies) throw std::logic_error("insert_owned: drop the ghosts first");
   std::vector<char> buffer;
   for (std::size_t k = 0; k < incoming.bodies.size(); ++k) {
@@ -154,7 +154,7 @@ void HaloExchange::insert_owned(core::DemSystem& s, core::DemSystem& incoming) {
   s.owned_bodies = s.bodies.size();
 }
 
-void HaloExchange::migrate(core::DemSystem& s) {
+void HaloExchange::migrate(core::SystemState& s) {
   if (s.bodies.size() != s.owned_bodies) throw std::logic_error("migrate: drop the ghosts first");
   const std::size_t n = s.bodies.size();
   // Destination of every owned body, and of every disc gid (for the histories).
@@ -276,7 +276,7 @@ void HaloExchange::exchange(std::vector<std::vector<char>>& send, std::vector<st
   GEOSPAR_MPI(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE));
 }
 
-void HaloExchange::build_halo(core::DemSystem& s) {
+void HaloExchange::build_halo(core::SystemState& s) {
   if (s.bodies.size() != s.owned_bodies) throw std::logic_error("build_halo: drop the ghosts first");
   const std::size_t m = neighbours_.size();
   std::vector<int> index_of(static_cast<std::size_t>(size_), -1);
@@ -311,7 +311,7 @@ void HaloExchange::build_halo(core::DemSystem& s) {
   }
 }
 
-void HaloExchange::start_update(core::DemSystem& s) {
+void HaloExchange::start_update(core::SystemState& s) {
   const std::size_t m = neighbours_.size();
   const std::size_t bytes = entry_bytes(body_fields, on_forward);
   requests_.assign(2 * m, MPI_REQUEST_NULL);
@@ -327,7 +327,7 @@ void HaloExchange::start_update(core::DemSystem& s) {
   }
 }
 
-void HaloExchange::finish_update(core::DemSystem& s) {
+void HaloExchange::finish_update(core::SystemState& s) {
   GEOSPAR_MPI(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE));
   for (std::size_t q = 0; q < neighbours_.size(); ++q) {
     const char* cursor = recv_buffers_[q].data();
@@ -337,7 +337,7 @@ void HaloExchange::finish_update(core::DemSystem& s) {
   s.place_ghost_discs();
 }
 
-void HaloExchange::reverse_halo(core::DemSystem& s) {
+void HaloExchange::reverse_halo(core::SystemState& s) {
   // Ghost values go back to their owners, which add them (fields of doubles only).
   const std::size_t m = neighbours_.size();
   for (std::size_t q = 0; q < m; ++q) {

@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "parallel/decomposition/cell_partition.hpp"
 
 namespace geospar::parallel {
@@ -38,23 +38,23 @@ class HaloExchange {
 
   // Local. Drops every body this rank does not own: the initial distribution, when
   // every rank built the same complete set of bodies from the deck.
-  void keep_owned(core::DemSystem& s);
+  void keep_owned(core::SystemState& s);
   // Local. Appends to the owned bodies of `s` those bodies of `incoming` (the same set
   // on every rank, e.g. a new deposition layer) whose cell this rank owns. Ghosts
   // must have been dropped.
-  void insert_owned(core::DemSystem& s, core::DemSystem& incoming);
+  void insert_owned(core::SystemState& s, core::SystemState& incoming);
   // Collective. Ghosts must have been dropped and contacts remembered.
-  void migrate(core::DemSystem& s);
+  void migrate(core::SystemState& s);
   // Collective over neighbours. Owned bodies must be final (sorted) for this build.
-  void build_halo(core::DemSystem& s);
+  void build_halo(core::SystemState& s);
   // Forward in two halves so interior work overlaps the messages.
-  void start_update(core::DemSystem& s);
-  void finish_update(core::DemSystem& s);
-  void update_halo(core::DemSystem& s) {
+  void start_update(core::SystemState& s);
+  void finish_update(core::SystemState& s);
+  void update_halo(core::SystemState& s) {
     start_update(s);
     finish_update(s);
   }
-  void reverse_halo(core::DemSystem& s);
+  void reverse_halo(core::SystemState& s);
 
   int owner_of(const core::Vec2& x) const { return partition_.owner(grid_.cell_of(x)); }
   const std::vector<int>& neighbours() const { return neighbours_; }

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <array>
 
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "parallel/mpi/mpi_check.hpp"
 
 namespace geospar::parallel {
@@ -15,7 +15,7 @@ constexpr int tag_sheet_build = 111;
 constexpr int tag_sheet_reverse = 112;
 constexpr int tag_sheet_forward = 113;
 constexpr std::size_t state_doubles = 4;  // x, y, vx, vy
-constexpr std::size_t sums_per_node = core::DemSystem::node_sum_count;
+constexpr std::size_t sums_per_node = core::SystemState::node_sum_count;
 
 // Posts a receive for every `in` buffer from its link's rank and a send of every
 // `out` buffer to its link's rank, then waits for all.

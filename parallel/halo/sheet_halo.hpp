@@ -37,7 +37,7 @@ class SheetHalo {
   void assign_owners(core::SheetStore& sheets, const CellPartition& partition);
   // Collective. Replaces this rank's ghost pieces; `margin` = body reach + skin, m.
   void build(core::SheetStore& sheets, const CellPartition& partition, double margin);
-  // Collective over the ranks sharing chains. node_sums: DemSystem::sheet_node_sums().
+  // Collective over the ranks sharing chains. node_sums: SystemState::sheet_node_sums().
   void reverse(std::vector<core::ExactSum>& node_sums);
   // Collective over the ranks sharing chains.
   void forward(core::SheetStore& sheets);

@@ -1,6 +1,6 @@
-// The step of one rank's DEM state, its list rebuild with spatial sorting, and
-// its diagnostics.
-#include "core/system/dem_system.hpp"
+// The physics phases of one rank's DEM state: list builds with spatial sorting,
+// contact forces, integration, and this rank's share of the diagnostics.
+#include "core/system/system_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,45 +75,15 @@ void check_bond_gap(double max_break_gap, double skin) {
   throw std::invalid_argument(msg);
 }
 
-double DemSystem::max_disc_radius() const {
+double SystemState::max_disc_radius() const {
   double r = 0.0;
   for (const double ri : discs.radius) r = std::max(r, ri);
   return r;
 }
 
-void DemSystem::prepare() {
-  if (!(params.skin > 0.0)) throw std::invalid_argument("the Verlet skin must be > 0");
-  table.check_complete();
-  owned_bodies = bodies.size();
-  rebuild_lists();
-  evaluate_contacts();
-}
+double SystemState::max_disc_move() const { return std::sqrt(max_disc_move2_) + growth_move_; }
 
-void DemSystem::step() {
-  if (lists_stale(max_disc_move(), max_wall_move())) rebuild_lists();
-  evaluate_contacts();
-  integrate_owned();
-  move_walls();
-  advance_clock();
-}
-
-void DemSystem::rebuild_lists() {
-  remember_contacts();
-  sort_owned_bodies();
-  build_lists();
-}
-
-void DemSystem::evaluate_contacts() {
-  compute_interior_forces();
-  compute_ghost_forces();
-  wall_partial_sums(wall_sums_);
-  set_wall_sums(wall_sums_);
-  set_sheet_sums(node_sums_);
-}
-
-double DemSystem::max_disc_move() const { return std::sqrt(max_disc_move2_) + growth_move_; }
-
-std::int64_t DemSystem::farthest_moved_disc() const {
+std::int64_t SystemState::farthest_moved_disc() const {
   std::int64_t gid = -1;
   double farthest = -1.0;
   for (std::size_t i = 0; i < owned_discs() && i < disc_at_build_.size(); ++i) {
@@ -126,7 +96,7 @@ std::int64_t DemSystem::farthest_moved_disc() const {
   return gid;
 }
 
-double DemSystem::max_wall_move() const {
+double SystemState::max_wall_move() const {
   double move = 0.0;
   for (std::size_t w = 0; w < walls.size() && w < wall_at_build_.size(); ++w)
     move = std::max(move, (walls[w].a - wall_at_build_[w]).norm());
@@ -135,18 +105,18 @@ double DemSystem::max_wall_move() const {
   return move;
 }
 
-void DemSystem::remember_contacts() {
+void SystemState::remember_contacts() {
   builder_.remember_touching(discs, walls, pairs_, wall_pairs_);
   sheet_builder_.remember(discs, sheets, sheet_pairs_);
 }
 
-void DemSystem::drop_ghosts() {
+void SystemState::drop_ghosts() {
   const std::size_t owned = owned_discs();
   bodies.resize(owned_bodies);
   discs.resize(owned);
 }
 
-void DemSystem::sort_owned_bodies() {
+void SystemState::sort_owned_bodies() {
   // Counting sort of owned bodies by the cell of their centroid: neighbours in space
   // become neighbours in memory. Discs follow their bodies.
   if (bodies.size() != owned_bodies) throw std::logic_error("sort_owned_bodies: drop the ghosts first");
@@ -165,7 +135,7 @@ void DemSystem::sort_owned_bodies() {
   reorder_bodies(bodies, discs, order_, disc_order_, scratch_);
 }
 
-void DemSystem::build_lists() {
+void SystemState::build_lists() {
   Vec2 lo, hi;
   disc_bounds(discs, lo, hi);
   grid_.cover(lo, hi, 2.0 * max_disc_radius() + params.skin);
@@ -183,18 +153,18 @@ void DemSystem::build_lists() {
   ++builds_;
 }
 
-void DemSystem::compute_interior_forces() {
+void SystemState::compute_interior_forces() {
   compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, 0, pairs_.interior);
   compute_wall_pair_forces(bodies, discs, walls, table, params.dt, wall_pairs_);
   node_sums_.assign(node_sum_count * sheets.nodes(), ExactSum{});
   compute_sheet_pair_forces(bodies, discs, sheets, table, params.dt, sheet_pairs_, node_sums_);
 }
 
-void DemSystem::compute_ghost_forces() {
+void SystemState::compute_ghost_forces() {
   compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, pairs_.interior, pairs_.size());
 }
 
-void DemSystem::wall_partial_sums(std::vector<ExactSum>& sums) const {
+void SystemState::wall_partial_sums(std::vector<ExactSum>& sums) const {
   sums.assign(wall_sum_count * walls.size(), ExactSum{});
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     if (!wall_pairs_.touching[p]) continue;
@@ -206,7 +176,7 @@ void DemSystem::wall_partial_sums(std::vector<ExactSum>& sums) const {
   }
 }
 
-void DemSystem::set_wall_sums(std::span<const ExactSum> sums) {
+void SystemState::set_wall_sums(std::span<const ExactSum> sums) {
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const ExactSum* wall = &sums[wall_sum_count * w];
     walls[w].force = Vec2(wall[0].value(), wall[1].value());
@@ -215,7 +185,7 @@ void DemSystem::set_wall_sums(std::span<const ExactSum> sums) {
   }
 }
 
-void DemSystem::set_sheet_sums(std::span<const ExactSum> sums) {
+void SystemState::set_sheet_sums(std::span<const ExactSum> sums) {
   for (std::size_t q = 0; q < sheets.nodes(); ++q) {
     const ExactSum* node = &sums[node_sum_count * q];
     sheets.contact_force[q] = Vec2(node[0].value(), node[1].value());
@@ -223,7 +193,7 @@ void DemSystem::set_sheet_sums(std::span<const ExactSum> sums) {
   }
 }
 
-void DemSystem::integrate_owned() {
+void SystemState::integrate_owned() {
   sum_body_forces(bodies, pairs_, wall_pairs_, sheet_pairs_, params.gravity, params.local_damping, params.dt,
                   owned_bodies);
   integrate_bodies(bodies, params.dt, owned_bodies);
@@ -234,9 +204,9 @@ void DemSystem::integrate_owned() {
   integrate_nodes(sheets, params.local_damping, params.dt, time_);
 }
 
-void DemSystem::place_ghost_discs() { place_discs(bodies, discs, {}, owned_discs(), discs.size()); }
+void SystemState::place_ghost_discs() { place_discs(bodies, discs, {}, owned_discs(), discs.size()); }
 
-void DemSystem::move_walls() {
+void SystemState::move_walls() {
   for (Wall& wall : walls) {
     if (wall.motion == WallMotion::fixed) continue;
     if (wall.motion == WallMotion::servo) update_servo_velocity(wall, params.dt);
@@ -245,12 +215,12 @@ void DemSystem::move_walls() {
   update_spanned_lengths(walls);
 }
 
-void DemSystem::advance_clock() {
+void SystemState::advance_clock() {
   ++step_;
   time_ += params.dt;
 }
 
-double DemSystem::critical_time_step() const {
+double SystemState::critical_time_step() const {
   double dt = core::critical_time_step(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, table, owned_bodies);
   for (std::size_t c = 0; c < sheets.chains.size(); ++c) {
     const int material = sheets.chains[c].material;
@@ -262,7 +232,7 @@ double DemSystem::critical_time_step() const {
   return dt;
 }
 
-DiagnosticSums DemSystem::diagnostic_sums() const {
+DiagnosticSums SystemState::diagnostic_sums() const {
   DiagnosticSums d;
   for (std::size_t k = 0; k < owned_bodies; ++k) {
     d.kinetic_energy.add(0.5 * bodies.mass[k] * bodies.v[k].squaredNorm());
@@ -333,7 +303,7 @@ DiagnosticSums DemSystem::diagnostic_sums() const {
   return d;
 }
 
-BondActivation DemSystem::mark_bonds() {
+BondActivation SystemState::mark_bonds() {
   // Every rank holding a pair marks it (owned–ghost pairs on both sides, identically);
   // the count is this rank's share: pairs whose lower-gid disc is owned.
   BondActivation made;
@@ -353,13 +323,7 @@ BondActivation DemSystem::mark_bonds() {
   return made;
 }
 
-void DemSystem::activate_cohesion() {
-  const BondActivation made = mark_bonds();
-  check_bond_gap(made.max_break_gap, params.skin);
-  bonds_created += made.bonds;
-}
-
-void DemSystem::scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last) {
+void SystemState::scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last) {
   if (!(factor > 0.0)) throw std::invalid_argument("scale_bodies: the factor must be > 0");
   double growth = 0.0;
   for (std::size_t k = 0; k < bodies.size(); ++k) {
@@ -378,7 +342,7 @@ void DemSystem::scale_bodies(double factor, std::int64_t gid_first, std::int64_t
   growth_move_ += growth;
 }
 
-void DemSystem::scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last) {
+void SystemState::scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last) {
   if (!(factor > 0.0)) throw std::invalid_argument("scale_density: the factor must be > 0");
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     if (bodies.gid[k] < gid_first || bodies.gid[k] >= gid_last) continue;

@@ -1,11 +1,14 @@
-// One rank's DEM state and its time step: bodies, discs, walls, sheets, the contact
-// table and the Verlet lists, advanced by the leap-frog scheme. Knows nothing of
-// ranks: bodies [0, owned_bodies) are owned, the rest are ghosts that the parallel
-// layer appends and keeps up to date (forward). Sheets: a rank advances the chains
-// it owns and holds ghost pieces of the others near its cells (sheet_store.hpp); it
-// adds its owned discs' contacts into exact per-node sums, the parallel layer adds
-// the ghost nodes' sums into their owners' (set_sheet_sums) and sends the advanced
-// nodes back to the ghosts. Serial runs own everything and call step().
+// One rank's DEM state and the physics phases of its step: bodies, discs, walls,
+// sheets, the contact table and the Verlet lists. Knows nothing of ranks: bodies
+// [0, owned_bodies) are owned, the rest are ghosts that a Domain appends and keeps up
+// to date (forward). Sheets: a rank advances the chains it owns and holds ghost pieces
+// of the others near its cells (sheet_store.hpp); it adds its owned discs' contacts
+// into exact per-node sums, the Domain adds the ghost nodes' sums into their owners'
+// and sends the advanced nodes back to the ghosts.
+//
+// Before a run a SystemState is the set-up (a deck reader fills it); core::Engine
+// (engine.hpp) then owns it, calls the phases in the one order of its step, and is
+// the only writer: drivers read it through Engine::state().
 #pragma once
 
 #include <cstdint>
@@ -98,7 +101,7 @@ struct BondActivation {
 // breaking: the Verlet lists would then lose an intact bond.
 void check_bond_gap(double max_break_gap, double skin);
 
-class DemSystem {
+class SystemState {
  public:
   BodyStore bodies;
   DiscStore discs;
@@ -106,20 +109,8 @@ class DemSystem {
   SheetStore sheets;
   ContactTable table;
   SystemParams params;
-  std::size_t owned_bodies = 0;    // bodies [0, owned_bodies) are owned; set by prepare() in serial runs
+  std::size_t owned_bodies = 0;    // bodies [0, owned_bodies) are owned (the Domain keeps it)
   std::int64_t bonds_created = 0;  // global number of bonds made by cohesion activations
-
-  // ---- serial use ----
-  // Owns every body, builds the first lists and evaluates the contacts of the
-  // initial state (no motion), so critical_time_step() sees them.
-  void prepare();
-  // One leap-frog step: rebuild lists when a disc (or wall) may have closed the skin
-  // → contact forces → body forces → integrate → place discs → walls.
-  void step();
-  Diagnostics diagnostics() const { return finish_diagnostics(diagnostic_sums(), bonds_created); }
-  // Local cohesion (DESIGN §2.3): a bond on every touching disc pair of cohesive
-  // materials (contact table Cn or Cs > 0); later contacts are purely frictional.
-  void activate_cohesion();
 
   // ---- changes of state between steps (sample preparation); owned and ghost bodies alike ----
   // Bodies with gid in [gid_first, gid_last) grow by `factor` in every length about
@@ -129,7 +120,7 @@ class DemSystem {
   // Mass and inertia × factor (a new solid density) for gids in [gid_first, gid_last).
   void scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last);
 
-  // ---- phases, in the order step() calls them (the parallel layer interleaves its verbs) ----
+  // ---- phases, in the order Engine::step calls them (the Domain's verbs between them) ----
   // Largest displacement of an owned disc, and of a wall or sheet node, since the last
   // build: the lists are stale when 2·disc ≥ skin or disc + wall ≥ skin.
   double max_disc_move() const;
@@ -186,8 +177,6 @@ class DemSystem {
   double max_disc_radius() const;  // over the discs this rank holds
 
  private:
-  void rebuild_lists();      // serial: remember, sort, build
-  void evaluate_contacts();  // serial: all contact forces and the wall resultants
   CellGrid grid_;
   ContactPairBuilder builder_;
   DiscPairs pairs_;

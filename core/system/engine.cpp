@@ -1,0 +1,283 @@
+// The step, written once: the physics phases of SystemState in a fixed order around
+// the verbs of the Domain; and the changes of state a driver may ask for between steps.
+#include "core/system/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+
+#include "core/sheets/element_forces.hpp"
+#include "core/storage/rigid_layout.hpp"
+
+namespace geospar::core {
+
+Engine::Engine(SystemState setup, std::unique_ptr<Domain> domain)
+    : state_(std::move(setup)), domain_(std::move(domain)) {
+  if (!domain_) throw std::invalid_argument("Engine: no domain");
+}
+
+void Engine::prepare() {
+  SystemState& s = state_;
+  if (!(s.params.skin > 0.0)) throw std::invalid_argument("the Verlet skin must be > 0");
+  s.table.check_complete();
+  s.owned_bodies = s.bodies.size();
+  domain_->decompose(s);
+  s.remember_contacts();
+  s.sort_owned_bodies();
+  domain_->build_halo(s);
+  s.build_lists();
+  compute_forces(false);
+  refresh_walls();
+  refresh_sheets();
+}
+
+void Engine::step() {
+  SystemState& s = state_;
+  // A disc that moved a whole skin since the build may have missed a partner, and a
+  // NaN compares false: both are local errors naming the disc.
+  const double local_move = s.max_disc_move();
+  if (!(local_move < s.params.skin))
+    domain_->fatal(
+        std::isfinite(local_move)
+            ? "a disc moved more than the Verlet skin between list builds (time step too large or skin too small)"
+            : "a disc position is not finite (the run diverged)",
+        s.step_index(), s.farthest_moved_disc());
+  // Walls are the same everywhere; sheet nodes are not (each rank holds its own).
+  double moves[2] = {local_move, s.max_wall_move()};
+  domain_->max(moves);
+  const bool stale = s.lists_stale(moves[0], moves[1]);
+  if (stale) rebuild();
+  compute_forces(!stale);
+  // Servo walls need this step's global resultants; otherwise they are summed only
+  // when someone looks (diagnostics, outputs). Asked every step: a driver may switch a
+  // wall to servo between steps (a consolidation, the pull-out's surcharge plate).
+  if (std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.motion == WallMotion::servo; }))
+    refresh_walls();
+  refresh_sheets();
+  s.integrate_owned();
+  if (!s.sheets.chains.empty()) domain_->forward_sheet_nodes(s);
+  s.move_walls();
+  s.advance_clock();
+}
+
+void Engine::rebuild() {
+  SystemState& s = state_;
+  s.remember_contacts();
+  s.drop_ghosts();
+  domain_->migrate(s);
+  s.sort_owned_bodies();
+  domain_->build_halo(s);
+  s.build_lists();
+}
+
+void Engine::rebuild_in_place(SystemState* incoming) {
+  SystemState& s = state_;
+  s.drop_ghosts();
+  if (incoming) domain_->insert_owned(s, *incoming);
+  s.sort_owned_bodies();
+  domain_->build_halo(s);
+  s.build_lists();
+  compute_forces(false);
+  refresh_walls();
+  refresh_sheets();
+}
+
+void Engine::compute_forces(bool forward_ghosts) {
+  SystemState& s = state_;
+  try {
+    if (forward_ghosts) domain_->start_forward(s);
+    s.compute_interior_forces();
+    if (forward_ghosts) domain_->finish_forward(s);
+    s.compute_ghost_forces();
+  } catch (const MissingSheetNode& missing) {
+    domain_->fatal(missing.what(), s.step_index(), missing.node_gid());
+  }
+}
+
+void Engine::refresh_walls() {
+  state_.wall_partial_sums(wall_sums_);
+  domain_->sum(wall_sums_);
+  state_.set_wall_sums(wall_sums_);
+}
+
+void Engine::refresh_sheets() {
+  if (state_.sheets.chains.empty()) return;
+  domain_->reverse_sheet_sums(state_);
+  state_.set_sheet_sums(state_.sheet_node_sums());
+}
+
+Diagnostics Engine::diagnostics() {
+  SystemState& s = state_;
+  domain_->start_forward(s);
+  domain_->finish_forward(s);
+  refresh_walls();
+  DiagnosticSums sums = s.diagnostic_sums();
+  ExactSum exact[4] = {sums.kinetic_energy, sums.elastic_energy, sums.body_unbalance, sums.contact_force};
+  domain_->sum(exact);
+  sums.kinetic_energy = exact[0];
+  sums.elastic_energy = exact[1];
+  sums.body_unbalance = exact[2];
+  sums.contact_force = exact[3];
+  std::int64_t counts[6] = {sums.disc_contacts, sums.wall_contacts, sums.sheet_contacts,
+                            sums.discs,         sums.bodies,        sums.bonds_intact};
+  domain_->sum(counts);
+  sums.disc_contacts = counts[0];
+  sums.wall_contacts = counts[1];
+  sums.sheet_contacts = counts[2];
+  sums.discs = counts[3];
+  sums.bodies = counts[4];
+  sums.bonds_intact = counts[5];
+  domain_->sum(sums.interface_normal);
+  domain_->sum(sums.interface_contacts);
+  domain_->sum(sums.interface_sliding);
+  // Each chain is read by its owner, −∞ elsewhere: the max is the owner's value.
+  constexpr double SheetReadout::*readout_fields[] = {
+      &SheetReadout::pull_tension, &SheetReadout::head_x,               &SheetReadout::head_y,
+      &SheetReadout::max_tension,  &SheetReadout::head_element_tension, &SheetReadout::interface_resistance};
+  static_assert(sizeof(SheetReadout) == std::size(readout_fields) * sizeof(double), "a readout field is not reduced");
+  std::vector<double> readouts;
+  for (const SheetReadout& r : sums.sheets)
+    for (const auto field : readout_fields) readouts.push_back(r.*field);
+  domain_->max(readouts);
+  auto next = readouts.begin();
+  for (SheetReadout& r : sums.sheets)
+    for (const auto field : readout_fields) r.*field = *next++;
+  return finish_diagnostics(sums, s.bonds_created);
+}
+
+void Engine::activate_cohesion() {
+  BondActivation made = state_.mark_bonds();
+  domain_->sum(std::span(&made.bonds, 1));
+  made.max_break_gap = domain_->max(made.max_break_gap);
+  check_bond_gap(made.max_break_gap, state_.params.skin);
+  state_.bonds_created += made.bonds;
+}
+
+void Engine::add_bodies(SystemState& incoming) {
+  state_.remember_contacts();
+  rebuild_in_place(&incoming);
+}
+
+int Engine::remove_formwork(const std::string& after_sample) {
+  SystemState& s = state_;
+  s.remember_contacts();  // wall contacts are keyed by wall gid: the removed walls' are never looked up
+  const std::size_t before = s.walls.size();
+  std::erase_if(s.walls, [&](const Wall& w) { return w.formwork && w.removed_after == after_sample; });
+  const auto removed = static_cast<int>(before - s.walls.size());
+  if (removed == 0) return 0;  // the same on every rank: every rank holds every wall
+  rebuild_in_place(nullptr);
+  return removed;
+}
+
+int Engine::lay_sheets(const std::string& after_sample) {
+  SystemState& s = state_;
+  int laid = 0;
+  for (SheetChain& c : s.sheets.chains)  // every rank holds every chain's metadata
+    if (!c.laid && c.laid_after == after_sample) {
+      c.laid = true;
+      ++laid;
+    }
+  if (laid == 0) return 0;
+  s.remember_contacts();
+  rebuild_in_place(nullptr);
+  return laid;
+}
+
+std::int64_t Engine::remove_bodies_above(std::int64_t gid_first, std::int64_t gid_last, double level) {
+  SystemState& s = state_;
+  s.remember_contacts();  // contacts are keyed by gids: the removed bodies' are never looked up
+  s.drop_ghosts();
+  std::vector<char> keep(s.bodies.size(), 1);
+  std::int64_t removed = 0;
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
+    const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
+    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
+      if (s.discs.x[d].y() + s.discs.radius[d] > level) keep[k] = 0;
+    removed += keep[k] ? 0 : 1;
+  }
+  std::vector<std::int32_t> order, disc_order;
+  std::vector<char> scratch;
+  keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
+  s.owned_bodies = s.bodies.size();
+  rebuild_in_place(nullptr);
+  domain_->sum(std::span(&removed, 1));
+  return removed;
+}
+
+void Engine::scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last) {
+  state_.scale_bodies(factor, gid_first, gid_last);
+}
+
+void Engine::set_density(int material, double density, std::int64_t gid_first, std::int64_t gid_last) {
+  if (!(density > 0.0)) throw std::invalid_argument("set_density: the density must be > 0");
+  state_.scale_density(density / state_.table.density(material), gid_first, gid_last);
+  state_.table.set_density(material, density);
+}
+
+void Engine::edit_walls(const std::function<void(WallStore&)>& edit) {
+  const std::size_t count = state_.walls.size();
+  edit(state_.walls);
+  if (state_.walls.size() != count)
+    throw std::logic_error("Engine::edit_walls: walls are added by the set-up and removed as formwork only");
+  update_spanned_lengths(state_.walls);
+}
+
+void Engine::set_contact_table(const ContactTable& table) {
+  table.check_complete();
+  state_.table = table;
+}
+
+void Engine::set_time_step(double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("the time step must be > 0");
+  state_.params.dt = dt;
+}
+
+void Engine::set_local_damping(double alpha) {
+  if (!(alpha >= 0.0 && alpha < 1.0)) throw std::invalid_argument("local damping must lie in [0, 1)");
+  state_.params.local_damping = alpha;
+}
+
+void Engine::release_held_nodes() { core::release_held_nodes(state_.sheets); }
+
+void Engine::start_pulls() { core::start_pulls(state_.sheets, state_.time()); }
+
+double Engine::critical_time_step() const {
+  // +∞ on a rank with no body and no free sheet node
+  return -domain_->max(-state_.critical_time_step());
+}
+
+std::int64_t Engine::total_bodies() const {
+  auto n = static_cast<std::int64_t>(state_.owned_bodies);
+  domain_->sum(std::span(&n, 1));
+  return n;
+}
+
+double Engine::imbalance() const {
+  const double mine = static_cast<double>(state_.owned_bodies);
+  const double most = domain_->max(mine);
+  const auto total = static_cast<double>(total_bodies());
+  return total > 0.0 ? most * domain_->ranks() / total : 1.0;
+}
+
+double Engine::global_sum(const ExactSum& local) const {
+  ExactSum sum = local;
+  domain_->sum(std::span(&sum, 1));
+  return sum.value();
+}
+
+double Engine::top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const {
+  const SystemState& s = state_;
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < s.owned_bodies; ++k) {
+    if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
+    const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
+    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
+      top = std::max(top, s.discs.x[d].y() + s.discs.radius[d]);
+  }
+  return global_max(top);
+}
+
+}  // namespace geospar::core

@@ -1,0 +1,107 @@
+// The engine: the one owner of a run's state (a SystemState) and the one step. A
+// single-rank run and a decomposed run are the same engine on another Domain
+// (core::SerialDomain, parallel::MpiDomain). Drivers read the state through state()
+// and change it only through the verbs below, between steps, identically on every
+// rank; each verb re-establishes what the step relies on (lists, ghosts, wall lengths).
+// Results do not depend on the number of ranks or threads (DESIGN §4).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/system/domain.hpp"
+#include "core/system/system_state.hpp"
+
+namespace geospar::core {
+
+class Engine {
+ public:
+  // Takes the set-up (the same complete set of bodies, walls and chains on every rank).
+  Engine(SystemState setup, std::unique_ptr<Domain> domain);
+
+  // Collective: decompose, build halos and lists, evaluate the initial contacts (no
+  // motion), so critical_time_step() sees them. Throws std::invalid_argument (every
+  // rank alike) for a skin ≤ 0 or an incomplete contact table.
+  void prepare();
+
+  // One step. The verbs, in this order:
+  //   1. rebuild check: the largest displacement of discs, walls and sheet nodes since
+  //      the last build, over the ranks; a disc that moved a whole skin or is not
+  //      finite is a local fatal error naming it;
+  //      stale → remember contacts, drop ghosts, migrate, sort owned bodies,
+  //              build_halo (bodies, then the sheets' ghost pieces), build lists,
+  //              then every contact force;
+  //      else  → forward started; interior forces (owned–owned, walls, sheets) while
+  //              the messages fly; forward finished; forces of the pairs with a ghost;
+  //   2. wall resultants summed over the ranks (this step only when a servo needs them);
+  //      reverse: the ghost sheet nodes' contact sums into their owners;
+  //   3. integrate owned bodies and owned chains; forward: the advanced sheet nodes to
+  //      their ghosts; walls move; the clock advances.
+  // Disc pairs need no reverse: each pair with an owned disc is computed on every rank
+  // that holds it, in canonical orientation. A missing ghost sheet node is a local fatal
+  // error naming the chain, the node gid, the rank and the step.
+  void step();
+
+  // Global, exact. Refreshes the ghosts (the elastic energy of a pair with a ghost
+  // needs its current position) and the wall resultants first. Collective.
+  Diagnostics diagnostics();
+
+  // ---- changes of state between steps (collective; the same arguments on every rank) ----
+  // Local cohesion on every touching cohesive pair (DESIGN §2.3); a bond that could
+  // outstretch half the skin is std::invalid_argument on every rank.
+  void activate_cohesion();
+  // Adds the bodies of `incoming` (the same set on every rank, gids new); rebuilds.
+  void add_bodies(SystemState& incoming);
+  // Takes away the formwork walls whose removed_after is `after_sample` (empty: those
+  // removed when every sample is prepared); rebuilds. Returns how many went.
+  int remove_formwork(const std::string& after_sample = "");
+  // Lays the sheets waiting for `after_sample` (SheetChain::laid_after); rebuilds.
+  int lay_sheets(const std::string& after_sample);
+  // Removes the bodies with gid in [gid_first, gid_last) with a disc reaching above
+  // `level` (a deposit levelled off); rebuilds. Returns the global number removed.
+  std::int64_t remove_bodies_above(std::int64_t gid_first, std::int64_t gid_last, double level);
+  // Growth of the bodies with gid in [gid_first, gid_last) by `factor` in every length
+  // (SystemState::scale_bodies); the lists are rebuilt when the growth closes the skin.
+  void scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last);
+  // A new solid density of `material`: the table's density and the mass and inertia of
+  // the bodies with gid in [gid_first, gid_last) scale by density / old density.
+  void set_density(int material, double density, std::int64_t gid_first, std::int64_t gid_last);
+  // Walls edited by `edit` (motion, velocity, servo, position); their spanned lengths
+  // are updated after it. Walls may not be added or removed here.
+  void edit_walls(const std::function<void(WallStore&)>& edit);
+  // A new contact table (e.g. a preparation friction); checked complete.
+  void set_contact_table(const ContactTable& table);
+  void set_time_step(double dt);           // s, > 0
+  void set_local_damping(double alpha);    // Cundall α ∈ [0, 1)
+  void release_held_nodes();               // sheet nodes held until the preparation ends go free
+  void start_pulls();                      // the driven sheet nodes' pull clocks start now
+
+  // ---- reads ----
+  const SystemState& state() const { return state_; }
+  const Domain& domain() const { return *domain_; }
+  std::int64_t step_index() const { return state_.step_index(); }
+  double time() const { return state_.time(); }
+  double critical_time_step() const;  // global minimum, s
+  std::int64_t total_bodies() const;
+  double imbalance() const;  // max/mean owned bodies per rank
+  // Collective reductions for drivers (which never see a rank): an exact sum, a max, a min.
+  double global_sum(const ExactSum& local) const;
+  double global_max(double local) const { return domain_->max(local); }
+  void global_max(std::span<double> local) const { domain_->max(local); }
+  double global_min(double local) const { return -domain_->max(-local); }
+  // The largest y of a disc surface of the bodies with gid in [first, last) (−∞ if none).
+  double top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const;
+
+ private:
+  void rebuild();                                 // migrate and build everything
+  void rebuild_in_place(SystemState* incoming);   // bodies where they are (+ incoming), then the forces
+  void compute_forces(bool forward_ghosts);       // the contact phase
+  void refresh_walls();                           // wall resultants summed over the ranks
+  void refresh_sheets();                          // sheet node sums, ghosts into owners
+  SystemState state_;
+  std::unique_ptr<Domain> domain_;
+  std::vector<ExactSum> wall_sums_;  // scratch: SystemState::wall_sum_count per wall
+};
+
+}  // namespace geospar::core

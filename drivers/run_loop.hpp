@@ -1,0 +1,58 @@
+// The run loop every kind of run shares (simulation, biaxial shear, pull-out): step,
+// time-series rows, snapshots, progress with ETA, stop conditions. A driver adds what
+// is its own through hooks; the loop is where checkpoints plug in.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/system/engine.hpp"
+#include "io/output/output_file.hpp"
+
+namespace geospar::drivers {
+
+struct LoopSettings {
+  std::int64_t last_step = std::numeric_limits<std::int64_t>::max();  // stop at this step at the latest
+  std::int64_t progress_end = 0;  // the step the ETA aims at (default: last_step)
+  std::int64_t series_every = 1;  // steps between time-series rows
+  std::int64_t snapshot_every = 0;  // steps between periodic snapshots (0: none)
+  std::string progress_label;       // the monitored value's name in progress lines
+  bool talk = false;                // progress lines (rank 0, not quiet)
+};
+
+// What a row asks of the loop.
+struct RowAction {
+  bool stop = false;      // end the run after this step
+  bool snapshot = false;  // a snapshot of this step
+};
+
+struct LoopHooks {
+  // Appended to each row after the diagnostics' columns (the driver's own columns).
+  std::function<void(std::vector<double>& row)> extra_columns;
+  // After every row, the first and the closing one included; the action is taken only
+  // for the rows of the loop (not for the first and the closing row).
+  std::function<RowAction(const core::Diagnostics& row)> on_row;
+  // After every step, before its row: true ends the run after this step.
+  std::function<bool()> after_step;
+  // The monitored value of a progress line (default: kinetic energy of the last row).
+  std::function<double(const core::Diagnostics& last_row)> progress_value;
+};
+
+struct LoopSummary {
+  std::int64_t snapshots = 0;
+  core::Diagnostics last_row;  // the diagnostics of the closing row (the same on every rank)
+  double elapsed_s = 0.0;      // wall time of the loop
+};
+
+// Writes a snapshot and a row of the state now, then steps until last_step or a hook
+// stops it: a row every series_every steps, a snapshot every snapshot_every steps
+// (before the last step) and when a row asks for one; then a closing row (unless this
+// step had one) and a closing snapshot, and closes `out`. `out` must have its time
+// series defined (io::series_names + the driver's columns). Collective.
+LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
+                     const LoopHooks& hooks = {});
+
+}  // namespace geospar::drivers
