@@ -1,4 +1,14 @@
-# The geospar executable: CLI11 subcommands over thin per-test drivers.
-add_executable(geospar main.cpp run_loop.cpp run_support.cpp run_deck.cpp biaxial_test.cpp calibrate.cpp calibration_runs.cpp sample_preparation.cpp bench_disc_bed.cpp diff_command.cpp pullout.cpp)
-target_link_libraries(geospar PRIVATE geospar::io CLI11::CLI11 geospar_flags)
-target_include_directories(geospar PRIVATE ${PROJECT_SOURCE_DIR})
+# geospar_scenarios: the run loop, sample preparation and the biaxial, pull-out,
+# calibration and benchmark drivers, as a library that tests link; the geospar
+# executable is main.cpp (the command line) over it.
+add_library(geospar_scenarios)
+add_library(geospar::scenarios ALIAS geospar_scenarios)
+target_sources(geospar_scenarios PRIVATE
+  run_loop.cpp run_support.cpp run_deck.cpp sample_preparation.cpp
+  biaxial_test.cpp calibrate.cpp calibration_runs.cpp pullout.cpp
+  bench_disc_bed.cpp diff_command.cpp)
+target_link_libraries(geospar_scenarios PUBLIC geospar::io geospar_flags)
+target_include_directories(geospar_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_executable(geospar main.cpp)
+target_link_libraries(geospar PRIVATE geospar::scenarios CLI11::CLI11 geospar_flags)

@@ -150,13 +150,6 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
   meta.extra.emplace_back("sigma3", io::exact_number(b.sigma3));
   meta.extra.emplace_back("inertial_number", io::exact_number(inertial));
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
-  std::vector<std::string> names = io::series_names(system);
-  std::vector<std::string> units = io::series_units(system);
-  for (const char* n :
-       {"axial_strain", "volumetric_strain", "sigma1", "sigma3", "deviator", "stress_ratio", "porosity"})
-    names.emplace_back(n);
-  for (const char* u : {"1", "1", "Pa", "Pa", "Pa", "1", "1"}) units.emplace_back(u);
-  out.define_timeseries(names, units);
 
   // ---- run: the peak deviator is followed every step ----
   auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
@@ -187,12 +180,27 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
     }
     return strain >= b.axial_strain_limit;
   };
-  loop_hooks.extra_columns = [&](std::vector<double>& row) {
-    const BoxState now = box_state(system, b);
-    const double box = now.width * now.height;
-    row.insert(row.end(), {axial_strain(now), 1.0 - box / (start.width * start.height), now.sigma1, now.sigma3,
-                           now.sigma1 - now.sigma3, now.sigma1 / now.sigma3, 1.0 - area_solid / box});
+  // The box's columns, from the wall positions and stresses (the same on every rank).
+  struct BoxColumn {
+    const char* name;
+    const char* unit;
+    std::function<double(const BoxState&)> read;
   };
+  const BoxColumn box_columns[] = {
+      {"axial_strain", "1", [&](const BoxState& now) { return axial_strain(now); }},
+      {"volumetric_strain", "1",
+       [&](const BoxState& now) { return 1.0 - now.width * now.height / (start.width * start.height); }},
+      {"sigma1", "Pa", [](const BoxState& now) { return now.sigma1; }},
+      {"sigma3", "Pa", [](const BoxState& now) { return now.sigma3; }},
+      {"deviator", "Pa", [](const BoxState& now) { return now.sigma1 - now.sigma3; }},
+      {"stress_ratio", "1", [](const BoxState& now) { return now.sigma1 / now.sigma3; }},
+      {"porosity", "1", [&](const BoxState& now) { return 1.0 - area_solid / (now.width * now.height); }},
+  };
+  for (const BoxColumn& c : box_columns)
+    loop_hooks.extra_columns.push_back(
+        {c.name, c.unit, [&b, read = c.read](const core::SystemState& s, const core::Diagnostics&) {
+           return read(box_state(s, b));
+         }});
   loop_hooks.progress_value = [&](const core::Diagnostics&) { return strain; };
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
   const core::Diagnostics& last = summary.last_row;

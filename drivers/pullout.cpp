@@ -128,7 +128,6 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
                      {"pullout.equilibrium_steps", std::to_string(equilibrium_steps)},
                      {"pullout.preparation_local_damping", io::exact_number(preparation_damping)}});
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
-  out.define_timeseries(io::series_names(system), io::series_units(system));
 
   // ---- the pull: T_max and the head displacement u followed at every row ----
   std::optional<core::Vec2> head0;  // the head's position at the first row, where u = 0

@@ -44,7 +44,6 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
 
   // ---- output, run ----
   io::OutputFile out(mpi.comm(), output_path(options, mpi), run_metadata(options, mpi, run, "simulation"));
-  out.define_timeseries(io::series_names(system), io::series_units(system));
   LoopSettings loop;
   loop.last_step = last_step;
   loop.series_every = control.series_every;

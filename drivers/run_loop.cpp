@@ -1,20 +1,27 @@
 // The shared run loop: rows, snapshots, progress and stops around Engine::step.
 #include "drivers/run_loop.hpp"
 
-#include "drivers/run_support.hpp"
+#include <cmath>
+
 #include "io/log/progress.hpp"
 #include "io/output/system_snapshot.hpp"
+#include "parallel/mpi/errors.hpp"
 
 namespace geospar::drivers {
 
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
                      const LoopHooks& hooks) {
   LoopSummary summary;
+  std::vector<io::SeriesColumn> columns = io::series_columns(engine.state());
+  columns.insert(columns.end(), hooks.extra_columns.begin(), hooks.extra_columns.end());
+  out.define_timeseries(io::column_names(columns), io::column_units(columns));
   io::SystemSnapshot snapshot;
   std::vector<double> row;
   auto record_row = [&] {
-    summary.last_row = series_diagnostics(engine, row);
-    if (hooks.extra_columns) hooks.extra_columns(row);
+    summary.last_row = engine.diagnostics();
+    if (!std::isfinite(summary.last_row.kinetic_energy))
+      parallel::local_fatal("kinetic energy is not finite (the run diverged)", engine.step_index());
+    io::column_row(columns, engine.state(), summary.last_row, row);
     out.append_timeseries(row);
     return hooks.on_row ? hooks.on_row(summary.last_row) : RowAction{};
   };

@@ -11,6 +11,7 @@
 
 #include "core/system/engine.hpp"
 #include "io/output/output_file.hpp"
+#include "io/output/series_columns.hpp"
 
 namespace geospar::drivers {
 
@@ -30,8 +31,8 @@ struct RowAction {
 };
 
 struct LoopHooks {
-  // Appended to each row after the diagnostics' columns (the driver's own columns).
-  std::function<void(std::vector<double>& row)> extra_columns;
+  // The driver's own time-series columns, after those of io::series_columns.
+  std::vector<io::SeriesColumn> extra_columns;
   // After every row, the first and the closing one included; the action is taken only
   // for the rows of the loop (not for the first and the closing row).
   std::function<RowAction(const core::Diagnostics& row)> on_row;
@@ -47,11 +48,12 @@ struct LoopSummary {
   double elapsed_s = 0.0;      // wall time of the loop
 };
 
-// Writes a snapshot and a row of the state now, then steps until last_step or a hook
-// stops it: a row every series_every steps, a snapshot every snapshot_every steps
-// (before the last step) and when a row asks for one; then a closing row (unless this
-// step had one) and a closing snapshot, and closes `out`. `out` must have its time
-// series defined (io::series_names + the driver's columns). Collective.
+// Defines the time series of `out` (io::series_columns and the driver's), writes a
+// snapshot and a row of the state now, then steps until last_step or a hook stops it:
+// a row every series_every steps, a snapshot every snapshot_every steps (before the
+// last step) and when a row asks for one; then a closing row (unless this step had
+// one) and a closing snapshot, and closes `out`. A row whose kinetic energy is not
+// finite is a local fatal error (the run diverged). Collective.
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
                      const LoopHooks& hooks = {});
 

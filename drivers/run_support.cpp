@@ -57,14 +57,6 @@ double time_step(const io::RunControl& control, double dt_critical, const io::De
 
 }  // namespace
 
-core::Diagnostics series_diagnostics(core::Engine& engine, std::vector<double>& row) {
-  const core::Diagnostics d = engine.diagnostics();
-  io::series_row(engine.state(), d, row);
-  if (!std::isfinite(d.kinetic_energy))
-    parallel::local_fatal("kinetic energy is not finite (the run diverged)", engine.step_index());
-  return d;
-}
-
 int thread_count() {
 #ifdef _OPENMP
   return omp_get_max_threads();

@@ -58,10 +58,6 @@ std::string output_path(const RunOptions& options, const parallel::Communicator&
 io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communicator& mpi, const PreparedRun& run,
                              const std::string& kind);
 
-// The diagnostics of now (the same on every rank) and the time-series row they give;
-// a non-finite kinetic energy is a local fatal error (the run diverged). Collective.
-core::Diagnostics series_diagnostics(core::Engine& engine, std::vector<double>& row);
-
 int thread_count();
 
 }  // namespace geospar::drivers

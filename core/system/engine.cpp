@@ -114,21 +114,8 @@ Diagnostics Engine::diagnostics() {
   domain_->finish_forward(s);
   refresh_walls();
   DiagnosticSums sums = s.diagnostic_sums();
-  ExactSum exact[4] = {sums.kinetic_energy, sums.elastic_energy, sums.body_unbalance, sums.contact_force};
-  domain_->sum(exact);
-  sums.kinetic_energy = exact[0];
-  sums.elastic_energy = exact[1];
-  sums.body_unbalance = exact[2];
-  sums.contact_force = exact[3];
-  std::int64_t counts[6] = {sums.disc_contacts, sums.wall_contacts, sums.sheet_contacts,
-                            sums.discs,         sums.bodies,        sums.bonds_intact};
-  domain_->sum(counts);
-  sums.disc_contacts = counts[0];
-  sums.wall_contacts = counts[1];
-  sums.sheet_contacts = counts[2];
-  sums.discs = counts[3];
-  sums.bodies = counts[4];
-  sums.bonds_intact = counts[5];
+  domain_->sum(sums.exact);
+  domain_->sum(sums.count);
   domain_->sum(sums.interface_normal);
   domain_->sum(sums.interface_contacts);
   domain_->sum(sums.interface_sliding);

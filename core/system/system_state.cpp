@@ -36,24 +36,26 @@ void disc_bounds(const DiscStore& discs, Vec2& lo, Vec2& hi) {
 }  // namespace
 
 Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_created) {
+  using S = DiagnosticSums;
   Diagnostics d;
-  d.kinetic_energy = sums.kinetic_energy.value();
-  d.elastic_energy = sums.elastic_energy.value();
-  d.disc_contacts = sums.disc_contacts;
-  d.wall_contacts = sums.wall_contacts;
-  d.sheet_contacts = sums.sheet_contacts;
-  d.discs = sums.discs;
-  d.bodies = sums.bodies;
-  const auto contacts = static_cast<double>(2 * sums.disc_contacts);
-  d.contacts_per_disc = sums.discs ? contacts / static_cast<double>(sums.discs) : 0.0;
-  d.coordination = sums.bodies ? contacts / static_cast<double>(sums.bodies) : 0.0;
-  const std::int64_t touching = sums.disc_contacts + sums.wall_contacts + sums.sheet_contacts;
-  const double mean_contact_force = touching ? sums.contact_force.value() / static_cast<double>(touching) : 0.0;
-  const double mean_unbalance = sums.bodies ? sums.body_unbalance.value() / static_cast<double>(sums.bodies) : 0.0;
+  d.kinetic_energy = sums.exact[S::kinetic_energy].value();
+  d.elastic_energy = sums.exact[S::elastic_energy].value();
+  d.disc_contacts = sums.count[S::disc_contacts];
+  d.wall_contacts = sums.count[S::wall_contacts];
+  d.sheet_contacts = sums.count[S::sheet_contacts];
+  d.discs = sums.count[S::discs];
+  d.bodies = sums.count[S::bodies];
+  const auto contacts = static_cast<double>(2 * d.disc_contacts);
+  d.contacts_per_disc = d.discs ? contacts / static_cast<double>(d.discs) : 0.0;
+  d.coordination = d.bodies ? contacts / static_cast<double>(d.bodies) : 0.0;
+  const std::int64_t touching = d.disc_contacts + d.wall_contacts + d.sheet_contacts;
+  const double mean_contact_force =
+      touching ? sums.exact[S::contact_force].value() / static_cast<double>(touching) : 0.0;
+  const double mean_unbalance = d.bodies ? sums.exact[S::body_unbalance].value() / static_cast<double>(d.bodies) : 0.0;
   d.unbalanced_force =
       mean_contact_force > 0.0 ? mean_unbalance / mean_contact_force : std::numeric_limits<double>::infinity();
-  d.bonds_intact = sums.bonds_intact;
-  d.bonds_broken = bonds_created - sums.bonds_intact;
+  d.bonds_intact = sums.count[S::bonds_intact];
+  d.bonds_broken = bonds_created - d.bonds_intact;
   d.sheets = sums.sheets;
   d.interfaces.resize(sums.interface_normal.size());
   for (std::size_t c = 0; c < d.interfaces.size(); ++c) {
@@ -233,30 +235,31 @@ double SystemState::critical_time_step() const {
 }
 
 DiagnosticSums SystemState::diagnostic_sums() const {
+  using S = DiagnosticSums;
   DiagnosticSums d;
   for (std::size_t k = 0; k < owned_bodies; ++k) {
-    d.kinetic_energy.add(0.5 * bodies.mass[k] * bodies.v[k].squaredNorm());
-    d.kinetic_energy.add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
+    d.exact[S::kinetic_energy].add(0.5 * bodies.mass[k] * bodies.v[k].squaredNorm());
+    d.exact[S::kinetic_energy].add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
     Vec2 f;
     double t;
     body_contact_resultant(bodies, pairs_, wall_pairs_, sheet_pairs_, k, f, t);
-    d.body_unbalance.add((f + bodies.mass[k] * params.gravity).norm());
+    d.exact[S::body_unbalance].add((f + bodies.mass[k] * params.gravity).norm());
   }
   const std::size_t owned = owned_discs();
-  d.discs = static_cast<std::int64_t>(owned);
-  d.bodies = static_cast<std::int64_t>(owned_bodies);
+  d.count[S::discs] = static_cast<std::int64_t>(owned);
+  d.count[S::bodies] = static_cast<std::int64_t>(owned_bodies);
   // A bonded pair apart stores ½kn·δ² too (δ < 0: tension).
   auto add_elastic = [&](const ContactParams& c, double overlap, const ContactHistory& h) {
-    if (overlap > 0.0 || h.bond == BondState::intact) d.elastic_energy.add(0.5 * c.kn * overlap * overlap);
-    if (c.ks > 0.0) d.elastic_energy.add(0.5 * h.shear.squaredNorm() / c.ks);
+    if (overlap > 0.0 || h.bond == BondState::intact) d.exact[S::elastic_energy].add(0.5 * c.kn * overlap * overlap);
+    if (c.ks > 0.0) d.exact[S::elastic_energy].add(0.5 * h.shear.squaredNorm() / c.ks);
   };
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(pairs_.a[p]);  // the lower gid: counted where it is owned
     if (i >= owned) continue;
     const auto j = static_cast<std::size_t>(pairs_.b[p]);
-    d.disc_contacts += pairs_.touching[p];
-    d.bonds_intact += pairs_.history[p].bond == BondState::intact;
-    if (pairs_.touching[p]) d.contact_force.add(pairs_.force[p].norm());
+    d.count[S::disc_contacts] += pairs_.touching[p];
+    d.count[S::bonds_intact] += pairs_.history[p].bond == BondState::intact;
+    if (pairs_.touching[p]) d.exact[S::contact_force].add(pairs_.force[p].norm());
     const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
     add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p]);
   }
@@ -267,9 +270,9 @@ DiagnosticSums SystemState::diagnostic_sums() const {
   for (std::size_t p = 0; p < sheet_pairs_.size(); ++p) {
     if (!sheet_pairs_.touching[p]) continue;
     const auto e = static_cast<std::size_t>(sheet_pairs_.element[p]);
-    ++d.sheet_contacts;
+    ++d.count[S::sheet_contacts];
     const Vec2& f = sheet_pairs_.force[p];
-    d.contact_force.add(f.norm());
+    d.exact[S::contact_force].add(f.norm());
     const ContactParams& c =
         table(sheets.chain_of_element(e).material, discs.material[static_cast<std::size_t>(sheet_pairs_.disc[p])]);
     add_elastic(c, sheet_pairs_.geometry[p].overlap, sheet_pairs_.history[p]);
@@ -288,15 +291,15 @@ DiagnosticSums SystemState::diagnostic_sums() const {
     if (!chain.owned) continue;
     d.sheets[c] = read_sheet(sheets, c);
     for (auto q = static_cast<std::size_t>(chain.node_begin); q < static_cast<std::size_t>(chain.node_end); ++q)
-      d.kinetic_energy.add(0.5 * sheets.mass[q] * sheets.v[q].squaredNorm());
+      d.exact[S::kinetic_energy].add(0.5 * sheets.mass[q] * sheets.v[q].squaredNorm());
     for (auto e = static_cast<std::size_t>(chain.element_begin); e < static_cast<std::size_t>(chain.element_end); ++e)
-      d.elastic_energy.add(0.5 * sheets.tension[e] * sheets.strain[e] * sheets.rest_length[e]);  // ½·J·ε²·l0
+      d.exact[S::elastic_energy].add(0.5 * sheets.tension[e] * sheets.strain[e] * sheets.rest_length[e]);  // ½·J·ε²·l0
   }
   for (std::size_t p = 0; p < wall_pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(wall_pairs_.disc[p]);
     const Wall& wall = walls[static_cast<std::size_t>(wall_pairs_.wall[p])];
-    d.wall_contacts += wall_pairs_.touching[p];
-    if (wall_pairs_.touching[p]) d.contact_force.add(wall_pairs_.force[p].norm());
+    d.count[S::wall_contacts] += wall_pairs_.touching[p];
+    if (wall_pairs_.touching[p]) d.exact[S::contact_force].add(wall_pairs_.force[p].norm());
     const double overlap = wall_contact_geometry(wall, discs.x[i], discs.radius[i]).overlap;
     add_elastic(table(wall.material, discs.material[i]), overlap, wall_pairs_.history[p]);
   }

@@ -11,6 +11,7 @@
 // the only writer: drivers read it through Engine::state().
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -67,19 +68,20 @@ struct Diagnostics {
 };
 
 // One rank's share of the diagnostics: every body and contact counted on exactly one
-// rank (a disc pair on the rank owning its lower-gid disc), so the parallel layer
-// sums these over ranks (exactly) and calls finish_diagnostics.
+// rank (a disc pair on the rank owning its lower-gid disc), so a Domain sums these over
+// ranks (exact and count entries element-wise, readouts by max) and finish_diagnostics
+// derives the Diagnostics. A new summed quantity is one more enum entry here.
 struct DiagnosticSums {
-  ExactSum kinetic_energy;
-  ExactSum elastic_energy;
-  ExactSum body_unbalance;  // Σ |contact resultant + m·g| over bodies
-  ExactSum contact_force;   // Σ |f| over touching contacts
-  std::int64_t disc_contacts = 0;
-  std::int64_t wall_contacts = 0;
-  std::int64_t sheet_contacts = 0;
-  std::int64_t discs = 0;
-  std::int64_t bodies = 0;
-  std::int64_t bonds_intact = 0;
+  enum Exact : std::size_t {
+    kinetic_energy,  // J/m
+    elastic_energy,  // J/m
+    body_unbalance,  // Σ |contact resultant + m·g| over bodies, N/m
+    contact_force,   // Σ |f| over touching contacts, N/m
+    exact_entries
+  };
+  enum Count : std::size_t { disc_contacts, wall_contacts, sheet_contacts, discs, bodies, bonds_intact, count_entries };
+  std::array<ExactSum, exact_entries> exact{};
+  std::array<std::int64_t, count_entries> count{};
   std::vector<SheetReadout> sheets;  // one per chain: the owner's, all fields −∞ on other ranks (combine by max)
   // One per chain, over this rank's grain–element contacts (each on its disc's owner):
   // combine by sums.

@@ -1,4 +1,4 @@
-// The columns of a disc snapshot and of the time series, taken from a SystemState.
+// The columns of a disc snapshot (and the sheets' snapshot), taken from a SystemState.
 // Owns its buffers so repeated snapshots allocate nothing after the first.
 #pragma once
 
@@ -33,14 +33,5 @@ class SystemSnapshot {
   std::vector<std::int64_t> gid_, body_gid_, material_, contacts_, bonds_intact_, bonds_broken_;
   std::vector<double> position_, velocity_, radius_, force_, torque_;
 };
-
-// Time-series columns of a system: names, units, and one row of values from the
-// global diagnostics (walls are the same on every rank, sheets read by their owner
-// into the diagnostics). Per sheet: the
-// pull tension at its pulled node (0 without one), that node's position (the first
-// node's without one) and the largest element tension.
-std::vector<std::string> series_names(const core::SystemState& system);
-std::vector<std::string> series_units(const core::SystemState& system);
-void series_row(const core::SystemState& system, const core::Diagnostics& global, std::vector<double>& row);
 
 }  // namespace geospar::io
