@@ -1,28 +1,40 @@
-// Which body and disc fields travel when (MESA-PD's sync modes), as one table that
-// pack and unpack iterate:
+// What travels between ranks, and when (MESA-PD's sync modes), as tables that pack
+// and unpack iterate. Bodies and discs (structure of arrays):
 //
-//   field        migrate  ghost  forward  reverse
+//   field        migrate  ghost  forward
 //   gid             x       x
 //   x, theta        x       x       x
 //   v, omega        x       x       x
 //   mass, inertia   x       x
 //   disc_count      x       x               (disc_begin, disc.body are rebuilt on unpack)
-//   force, torque                             x   (ghost contributions summed into owners)
 //   disc gid, offset, radius, material   x  x
-//   disc x: never (derived from its body on unpack)
+//   force, torque, disc x: never (forces are computed where the body is owned; disc x
+//                  is derived from its body on unpack)
+//
+// Records that travel whole (record_fields below):
+//   disc contact history  migrate, with the lower- or higher-gid disc: key, shear, bond
+//   disc–sheet history    migrate, with its disc: key, shear, bond, side, touching
+//   ghost sheet node      sheet ghost build (sheet_halo.hpp): gid, chain, x, v, mass,
+//                         rest length of the element after it
+// Sheet nodes every step (sheet_halo.hpp): forward x and v of the owned nodes to their
+// ghosts; reverse the ghosts' exact contact sums (fx, fy, Σξ·kn) into their owners.
 #pragma once
 
 #include <cstddef>
 #include <cstring>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/storage/body_store.hpp"
+#include "core/grid/contact_pairs.hpp"
+#include "core/sheets/sheet_pairs.hpp"
+#include "core/sheets/sheet_store.hpp"
 #include "core/storage/disc_store.hpp"
 
 namespace geospar::parallel {
 
-enum Sync : unsigned { on_migrate = 1u, on_ghost = 2u, on_forward = 4u, on_reverse = 8u };
+enum Sync : unsigned { on_migrate = 1u, on_ghost = 2u, on_forward = 4u };
 
 template <class Store>
 struct Field {
@@ -53,8 +65,6 @@ inline const Field<core::BodyStore> body_fields[] = {
     GEOSPAR_FIELD(core::BodyStore, double, mass, all_copies),
     GEOSPAR_FIELD(core::BodyStore, double, inertia, all_copies),
     GEOSPAR_FIELD(core::BodyStore, std::int32_t, disc_count, all_copies),
-    GEOSPAR_FIELD(core::BodyStore, core::Vec2, force, on_reverse),
-    GEOSPAR_FIELD(core::BodyStore, double, torque, on_reverse),
 };
 
 inline const Field<core::DiscStore> disc_fields[] = {
@@ -94,6 +104,75 @@ const char* unpack(const Field<Store> (&fields)[N], Sync mode, Store& store, std
     cursor += f.bytes;
   }
   return cursor;
+}
+
+// A field of a record (a struct that travels whole), reached by a path of members.
+template <class Record>
+struct RecordField {
+  const char* name;
+  std::size_t bytes;
+  char* (*data)(Record&);
+};
+
+#define GEOSPAR_RECORD_FIELD(Record, path)                                       \
+  RecordField<Record> {                                                          \
+    #path, sizeof(std::declval<Record&>().path),                                 \
+        [](Record& r) { return reinterpret_cast<char*>(&r.path); }               \
+  }
+
+inline const RecordField<core::KeyedHistory> history_fields[] = {
+    GEOSPAR_RECORD_FIELD(core::KeyedHistory, first),
+    GEOSPAR_RECORD_FIELD(core::KeyedHistory, second),
+    GEOSPAR_RECORD_FIELD(core::KeyedHistory, history.shear),
+    GEOSPAR_RECORD_FIELD(core::KeyedHistory, history.bond),
+};
+
+inline const RecordField<core::KeyedSheetHistory> sheet_history_fields[] = {
+    GEOSPAR_RECORD_FIELD(core::KeyedSheetHistory, disc_gid),
+    GEOSPAR_RECORD_FIELD(core::KeyedSheetHistory, element_gid),
+    GEOSPAR_RECORD_FIELD(core::KeyedSheetHistory, history.shear),
+    GEOSPAR_RECORD_FIELD(core::KeyedSheetHistory, history.bond),
+    GEOSPAR_RECORD_FIELD(core::KeyedSheetHistory, side),
+    GEOSPAR_RECORD_FIELD(core::KeyedSheetHistory, touching),
+};
+
+inline const RecordField<core::GhostSheetNode> ghost_node_fields[] = {
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, gid),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, chain),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, x),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, v),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, mass),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, next_rest_length),
+};
+
+#undef GEOSPAR_RECORD_FIELD
+
+// Bytes one record takes on the wire.
+template <class Record, std::size_t N>
+constexpr std::size_t record_bytes(const RecordField<Record> (&fields)[N]) {
+  std::size_t bytes = 0;
+  for (const auto& f : fields) bytes += f.bytes;
+  return bytes;
+}
+
+// Appends `record` (its fields in table order, no padding) to `buffer`.
+template <class Record, std::size_t N>
+void pack_record(const RecordField<Record> (&fields)[N], Record record, std::vector<char>& buffer) {
+  for (const auto& f : fields) {
+    const char* src = f.data(record);
+    buffer.insert(buffer.end(), src, src + f.bytes);
+  }
+}
+
+// Reads one record at `cursor`; advances the cursor.
+template <class Record, std::size_t N>
+Record unpack_record(const RecordField<Record> (&fields)[N], const char*& cursor) {
+  Record record;
+  for (const auto& f : fields) {
+    std::memcpy(f.data(record), cursor, f.bytes);
+    cursor += f.bytes;
+  }
+  return record;
 }
 
 }  // namespace geospar::parallel

@@ -1,4 +1,4 @@
-// Migration, ghost creation, forward and reverse exchange of bodies between ranks.
+// Migration, ghost creation and forward exchange of bodies between ranks.
 #include "parallel/halo/halo_exchange.hpp"
 
 #include <algorithm>
@@ -16,7 +16,6 @@ namespace {
 constexpr int tag_size = 101;
 constexpr int tag_halo = 102;
 constexpr int tag_forward = 103;
-constexpr int tag_reverse = 104;
 constexpr int tag_migrate = 105;
 
 template <class T>
@@ -31,56 +30,6 @@ T take(const char*& cursor) {
   std::memcpy(&value, cursor, sizeof(T));
   cursor += sizeof(T);
   return value;
-}
-
-// A contact's state on the wire: its shear force and its bond state.
-void put_contact(std::vector<char>& buffer, const core::ContactHistory& h) {
-  put(buffer, h.shear.x());
-  put(buffer, h.shear.y());
-  put(buffer, static_cast<std::uint8_t>(h.bond));
-}
-
-core::ContactHistory take_contact(const char*& cursor) {
-  core::ContactHistory h;
-  const double sx = take<double>(cursor);
-  const double sy = take<double>(cursor);
-  h.shear = core::Vec2(sx, sy);
-  h.bond = static_cast<core::BondState>(take<std::uint8_t>(cursor));
-  return h;
-}
-
-// A disc contact history travels as its key and its state.
-void put_history(std::vector<char>& buffer, const core::KeyedHistory& h) {
-  put(buffer, h.first);
-  put(buffer, h.second);
-  put_contact(buffer, h.history);
-}
-
-core::KeyedHistory take_history(const char*& cursor) {
-  core::KeyedHistory h;
-  h.first = take<std::int64_t>(cursor);
-  h.second = take<std::int64_t>(cursor);
-  h.history = take_contact(cursor);
-  return h;
-}
-
-// A disc–sheet pair travels with its disc: key, state, side, touching.
-void put_sheet_history(std::vector<char>& buffer, const core::KeyedSheetHistory& h) {
-  put(buffer, h.disc_gid);
-  put(buffer, h.element_gid);
-  put_contact(buffer, h.history);
-  put(buffer, h.side);
-  put(buffer, h.touching);
-}
-
-core::KeyedSheetHistory take_sheet_history(const char*& cursor) {
-  core::KeyedSheetHistory h;
-  h.disc_gid = take<std::int64_t>(cursor);
-  h.element_gid = take<std::int64_t>(cursor);
-  h.history = take_contact(cursor);
-  h.side = take<std::int8_t>(cursor);
-  h.touching = take<std::uint8_t>(cursor);
-  return h;
 }
 
 // Packs body k and its discs with the fields of `mode`.
@@ -189,14 +138,14 @@ void HaloExchange::migrate(core::SystemState& s) {
     const int d2 = h.second >= 0 ? destination_of_disc(h.second) : -1;
     for (const int d : {d1, d2 != d1 ? d2 : -1}) {  // a contact of two leaving discs goes once per destination
       if (d < 0) continue;
-      put_history(histories_out[static_cast<std::size_t>(d)], h);
+      pack_record(history_fields, h, histories_out[static_cast<std::size_t>(d)]);
       ++history_count[static_cast<std::size_t>(d)];
     }
   }
   for (const core::KeyedSheetHistory& h : s.sheet_pair_builder().remembered()) {
     const int d = destination_of_disc(h.disc_gid);
     if (d < 0) continue;
-    put_sheet_history(sheet_out[static_cast<std::size_t>(d)], h);
+    pack_record(sheet_history_fields, h, sheet_out[static_cast<std::size_t>(d)]);
     ++sheet_count[static_cast<std::size_t>(d)];
   }
   // Byte counts by all-to-all, then the payloads by non-blocking point-to-point
@@ -245,10 +194,10 @@ void HaloExchange::migrate(core::SystemState& s) {
     const auto bodies = take<std::int64_t>(cursor);
     for (std::int64_t b = 0; b < bodies; ++b) cursor = unpack_body(s, on_migrate, cursor);
     const auto histories = take<std::int64_t>(cursor);
-    for (std::int64_t h = 0; h < histories; ++h) remembered.push_back(take_history(cursor));
+    for (std::int64_t h = 0; h < histories; ++h) remembered.push_back(unpack_record(history_fields, cursor));
     const auto sheet_histories = take<std::int64_t>(cursor);
     for (std::int64_t h = 0; h < sheet_histories; ++h)
-      s.sheet_pair_builder().remembered().push_back(take_sheet_history(cursor));
+      s.sheet_pair_builder().remembered().push_back(unpack_record(sheet_history_fields, cursor));
   }
   s.pair_builder().sort_remembered();
   s.sheet_pair_builder().sort_remembered();
@@ -335,26 +284,6 @@ void HaloExchange::finish_update(core::SystemState& s) {
       cursor = unpack(body_fields, on_forward, s.bodies, k, cursor);
   }
   s.place_ghost_discs();
-}
-
-void HaloExchange::reverse_halo(core::SystemState& s) {
-  // Ghost values go back to their owners, which add them (fields of doubles only).
-  const std::size_t m = neighbours_.size();
-  for (std::size_t q = 0; q < m; ++q) {
-    recv_buffers_[q].clear();  // used here as the outgoing ghost values
-    for (std::size_t k = recv_first_[q]; k < recv_first_[q] + recv_count_[q]; ++k)
-      pack(body_fields, on_reverse, s.bodies, k, recv_buffers_[q]);
-  }
-  exchange(recv_buffers_, send_buffers_, tag_reverse);
-  for (std::size_t q = 0; q < m; ++q) {
-    const char* cursor = send_buffers_[q].data();
-    for (const std::int32_t k : send_list_[q])
-      for (const auto& f : body_fields) {
-        if (!(f.modes & on_reverse)) continue;
-        double* target = reinterpret_cast<double*>(f.data(s.bodies) + static_cast<std::size_t>(k) * f.bytes);
-        for (std::size_t c = 0; c < f.bytes / sizeof(double); ++c) target[c] += take<double>(cursor);
-      }
-  }
 }
 
 }  // namespace geospar::parallel

@@ -1,12 +1,12 @@
-// The four verbs of the domain decomposition (DESIGN §4, STYLE "Parallel"):
+// The verbs of the domain decomposition over bodies (DESIGN §4, STYLE "Parallel"):
 //   migrate      owned bodies whose centroid cell belongs to another rank move there,
 //                with their discs and the histories of their contacts;
 //   build_halo   every owned body in a cell 8-adjacent to another rank's cell is sent
 //                there as a ghost; ghosts are appended after the owned entries,
 //                grouped by source rank (ascending), in the sender's order;
-//   update_halo  forward: the on_forward fields of every ghost from its owner;
-//   reverse_halo the on_reverse fields of every ghost added into its owner (in
-//                source-rank order).
+//   update_halo  forward: the on_forward fields of every ghost from its owner.
+// No reverse: a disc pair with an owned disc is computed on every rank holding it, so
+// no force of a ghost goes back (the sheets' node sums go back in sheet_halo.hpp).
 // Ownership rules:
 //   who          owns / computes
 //   body         the rank owning the decomposition cell of its centroid integrates it
@@ -54,7 +54,6 @@ class HaloExchange {
     start_update(s);
     finish_update(s);
   }
-  void reverse_halo(core::SystemState& s);
 
   int owner_of(const core::Vec2& x) const { return partition_.owner(grid_.cell_of(x)); }
   const std::vector<int>& neighbours() const { return neighbours_; }

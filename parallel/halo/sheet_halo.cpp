@@ -5,6 +5,7 @@
 #include <array>
 
 #include "core/system/system_state.hpp"
+#include "parallel/halo/field_policy.hpp"
 #include "parallel/mpi/mpi_check.hpp"
 
 namespace geospar::parallel {
@@ -104,27 +105,37 @@ void SheetHalo::build(core::SheetStore& s, const CellPartition& partition, doubl
       }
     }
   }
-  // 2. All to all: the pieces (any rank may own a chain crossing this rank's cells).
+  // 2. All to all: the pieces (any rank may own a chain crossing this rank's cells),
+  //    each node as its record (field_policy.hpp).
+  constexpr std::size_t node_bytes = record_bytes(ghost_node_fields);
+  std::vector<std::vector<char>> out_bytes(outgoing.size()), in_bytes(outgoing.size());
   std::vector<int> send_counts(static_cast<std::size_t>(size_)), recv_counts(static_cast<std::size_t>(size_));
-  for (std::size_t r = 0; r < outgoing.size(); ++r)
-    send_counts[r] = static_cast<int>(outgoing[r].size() * sizeof(core::GhostSheetNode));
+  for (std::size_t r = 0; r < outgoing.size(); ++r) {
+    for (core::GhostSheetNode& g : outgoing[r]) pack_record(ghost_node_fields, g, out_bytes[r]);
+    send_counts[r] = static_cast<int>(out_bytes[r].size());
+  }
   GEOSPAR_MPI(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm_));
-  std::vector<std::vector<core::GhostSheetNode>> incoming(static_cast<std::size_t>(size_));
   requests_.clear();
-  for (std::size_t r = 0; r < incoming.size(); ++r) {
+  for (std::size_t r = 0; r < in_bytes.size(); ++r) {
     if (recv_counts[r] == 0) continue;
-    incoming[r].resize(static_cast<std::size_t>(recv_counts[r]) / sizeof(core::GhostSheetNode));
+    in_bytes[r].resize(static_cast<std::size_t>(recv_counts[r]));
     requests_.emplace_back();
-    GEOSPAR_MPI(MPI_Irecv(incoming[r].data(), recv_counts[r], MPI_BYTE, static_cast<int>(r), tag_sheet_build, comm_,
+    GEOSPAR_MPI(MPI_Irecv(in_bytes[r].data(), recv_counts[r], MPI_BYTE, static_cast<int>(r), tag_sheet_build, comm_,
                           &requests_.back()));
   }
-  for (std::size_t r = 0; r < outgoing.size(); ++r) {
+  for (std::size_t r = 0; r < out_bytes.size(); ++r) {
     if (send_counts[r] == 0) continue;
     requests_.emplace_back();
-    GEOSPAR_MPI(MPI_Isend(outgoing[r].data(), send_counts[r], MPI_BYTE, static_cast<int>(r), tag_sheet_build, comm_,
+    GEOSPAR_MPI(MPI_Isend(out_bytes[r].data(), send_counts[r], MPI_BYTE, static_cast<int>(r), tag_sheet_build, comm_,
                           &requests_.back()));
   }
   GEOSPAR_MPI(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE));
+  std::vector<std::vector<core::GhostSheetNode>> incoming(static_cast<std::size_t>(size_));
+  for (std::size_t r = 0; r < in_bytes.size(); ++r) {
+    const char* cursor = in_bytes[r].data();
+    for (std::size_t k = 0; k < in_bytes[r].size() / node_bytes; ++k)
+      incoming[r].push_back(unpack_record(ghost_node_fields, cursor));
+  }
   // 3. Ghost side: the new pieces, then the links in wire order (owners ascending).
   std::vector<core::GhostSheetNode> pieces;
   for (const auto& from : incoming) pieces.insert(pieces.end(), from.begin(), from.end());

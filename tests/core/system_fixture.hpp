@@ -1,5 +1,6 @@
-// Small helpers for core tests: a DemSystem with one disc material and one wall
-// material, and one-call creation of single-disc bodies and walls.
+// Small helpers for core tests: a SystemState with one disc material and one wall
+// material, and one-call creation of single-disc bodies and walls. A test builds the
+// set-up here, then runs it on core::serial_engine (serial_domain.hpp).
 #pragma once
 
 #include <cmath>
@@ -7,7 +8,8 @@
 #include <random>
 
 #include "core/bodies/add_body.hpp"
-#include "core/system/dem_system.hpp"
+#include "core/system/serial_domain.hpp"
+#include "core/system/system_state.hpp"
 
 namespace geospar::test {
 
@@ -19,7 +21,7 @@ struct Materials {
 };
 
 // kn, ks, friction coefficient, viscous damping γn, γt.
-inline Materials add_materials(core::DemSystem& s, double density, const core::ContactParams& grain_grain,
+inline Materials add_materials(core::SystemState& s, double density, const core::ContactParams& grain_grain,
                                const core::ContactParams& grain_wall) {
   Materials m;
   m.grain = s.table.add_material("grain", density);
@@ -29,7 +31,7 @@ inline Materials add_materials(core::DemSystem& s, double density, const core::C
   return m;
 }
 
-inline std::int32_t add_disc(core::DemSystem& s, std::int64_t gid, const Vec2& x, double r, int material,
+inline std::int32_t add_disc(core::SystemState& s, std::int64_t gid, const Vec2& x, double r, int material,
                              const Vec2& v = Vec2::Zero(), double omega = 0.0) {
   const core::DiscSpec spec{gid, x, r, material};
   const std::int32_t k = core::add_body(s.bodies, s.discs, gid, std::span(&spec, 1), s.table);
@@ -38,7 +40,7 @@ inline std::int32_t add_disc(core::DemSystem& s, std::int64_t gid, const Vec2& x
   return k;
 }
 
-inline void add_line_wall(core::DemSystem& s, std::int64_t gid, const Vec2& point, const Vec2& normal, int material) {
+inline void add_line_wall(core::SystemState& s, std::int64_t gid, const Vec2& point, const Vec2& normal, int material) {
   core::Wall w;
   w.gid = gid;
   w.name = "wall" + std::to_string(gid);
@@ -52,7 +54,7 @@ inline void add_line_wall(core::DemSystem& s, std::int64_t gid, const Vec2& poin
 // The servo tests' packing: 12 rows of 10 discs (radii 8–9.5 mm) in a box 0.2 m wide of
 // four line walls, bottom, left, right and top (1 cm above the packing); bottom and top
 // spread their force over the box width. kn = 10⁷ Pa, friction 0.3, no gravity, α = 0.5.
-inline void add_servo_box(core::DemSystem& s) {
+inline void add_servo_box(core::SystemState& s) {
   const double kn = 1.0e7;
   const core::ContactParams law{kn, 0.5 * kn, 0.3, 0.0, 0.0};
   const Materials m = add_materials(s, 2650.0, law, law);
@@ -75,7 +77,7 @@ inline void add_servo_box(core::DemSystem& s) {
 }
 
 // Index of the body with this gid (storage is reordered by the system).
-inline std::size_t body_index(const core::DemSystem& s, std::int64_t gid) {
+inline std::size_t body_index(const core::SystemState& s, std::int64_t gid) {
   for (std::size_t k = 0; k < s.bodies.size(); ++k)
     if (s.bodies.gid[k] == gid) return k;
   throw std::runtime_error("no body with gid " + std::to_string(gid));

@@ -21,8 +21,8 @@ namespace {
 
 constexpr double density = 2000.0;
 
-core::DemSystem system_with_grain() {
-  core::DemSystem s;
+core::SystemState system_with_grain() {
+  core::SystemState s;
   const core::ContactParams law{1.0e6, 0.5e6, 0.5, 0.0, 0.0};
   test::add_materials(s, density, law, law);
   return s;
@@ -82,7 +82,7 @@ core::BodyMassProperties integrate_union(std::span<const core::DiscSpec> discs, 
 }  // namespace
 
 TEST_CASE("a two-disc body of tangent discs has the parallel-axis mass properties", "[bodies]") {
-  const core::DemSystem s = system_with_grain();
+  const core::SystemState s = system_with_grain();
   const double r = 0.01;
   const double distance = 1.9 * r;
   const auto discs = pair_of_discs(r, distance);
@@ -101,7 +101,7 @@ TEST_CASE("a two-disc body of tangent discs has the parallel-axis mass propertie
 }
 
 TEST_CASE("two equal discs at d = r·√2 lose the lens r²·(π/2 − 1)", "[bodies]") {
-  const core::DemSystem s = system_with_grain();
+  const core::SystemState s = system_with_grain();
   const double r = 0.01;
   const double d = r * std::sqrt(2.0);
   // The chord is the common diameter of the quarter circles: h = c = r/√2, α = π/4.
@@ -118,7 +118,7 @@ TEST_CASE("two equal discs at d = r·√2 lose the lens r²·(π/2 − 1)", "[bo
 // and its error falls 8-fold for 4 times as many strips (h^1.5); 1e-7 leaves a
 // margin and is far below the lens itself (6 % to 65 % of the mass here).
 TEST_CASE("overlapping bodies match a numerical integration of the union", "[bodies]") {
-  core::DemSystem s = system_with_grain();
+  core::SystemState s = system_with_grain();
   const double r = 0.01;
   const Vec2 c1(0.3, 0.2);
   const Vec2 axis(std::cos(0.6), std::sin(0.6));
@@ -158,7 +158,7 @@ TEST_CASE("a thin lens stays positive and close to its asymptote", "[bodies]") {
 }
 
 TEST_CASE("three pairwise overlapping discs with no common point match the integration", "[bodies]") {
-  const core::DemSystem s = system_with_grain();
+  const core::SystemState s = system_with_grain();
   const double r = 0.01;
   // Equilateral triangle of side 1.85·r: the circumradius 1.068·r exceeds r.
   const double side = 1.85 * r;
@@ -173,7 +173,7 @@ TEST_CASE("three pairwise overlapping discs with no common point match the integ
 }
 
 TEST_CASE("mass_properties refuses nested discs, mixed densities in a lens and triple regions", "[bodies]") {
-  core::DemSystem s = system_with_grain();
+  core::SystemState s = system_with_grain();
   const int heavy = s.table.add_material("heavy", 3000.0);
   const double r = 0.01;
   SECTION("a disc inside another") {
@@ -203,7 +203,7 @@ TEST_CASE("mass_properties refuses nested discs, mixed densities in a lens and t
 }
 
 TEST_CASE("a free spinning two-disc body keeps its momenta and its shape", "[bodies]") {
-  core::DemSystem s = system_with_grain();
+  core::SystemState s = system_with_grain();
   const double r = 0.01;
   const auto discs = pair_of_discs(r, 1.9 * r);
   core::add_body(s.bodies, s.discs, 1, discs, s.table);
@@ -212,13 +212,14 @@ TEST_CASE("a free spinning two-disc body keeps its momenta and its shape", "[bod
   s.params.gravity = Vec2::Zero();
   s.params.skin = 0.002;
   s.params.dt = 1e-5;
-  s.prepare();
-  const Vec2 x0 = s.bodies.x[0];
-  for (int k = 0; k < 20000; ++k) s.step();
-  CHECK(s.bodies.v[0] == Vec2(0.05, -0.02));
-  CHECK(s.bodies.omega[0] == 12.0);
-  CHECK((s.bodies.x[0] - (x0 + 0.2 * Vec2(0.05, -0.02))).norm() < 1e-12);
-  CHECK((s.discs.x[1] - s.discs.x[0]).norm() == Approx(1.9 * r).epsilon(1e-12));
-  CHECK(s.bodies.theta[0] == Approx(12.0 * 0.2).epsilon(1e-12));
-  CHECK(s.diagnostics().disc_contacts == 0);  // discs of one body never touch each other
+  core::Engine e = core::serial_engine(std::move(s));
+  const core::SystemState& st = e.state();
+  const Vec2 x0 = st.bodies.x[0];
+  for (int k = 0; k < 20000; ++k) e.step();
+  CHECK(st.bodies.v[0] == Vec2(0.05, -0.02));
+  CHECK(st.bodies.omega[0] == 12.0);
+  CHECK((st.bodies.x[0] - (x0 + 0.2 * Vec2(0.05, -0.02))).norm() < 1e-12);
+  CHECK((st.discs.x[1] - st.discs.x[0]).norm() == Approx(1.9 * r).epsilon(1e-12));
+  CHECK(st.bodies.theta[0] == Approx(12.0 * 0.2).epsilon(1e-12));
+  CHECK(e.diagnostics().disc_contacts == 0);  // discs of one body never touch each other
 }

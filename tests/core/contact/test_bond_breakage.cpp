@@ -21,8 +21,8 @@ constexpr double tan_friction = 0.64;  // tan 32.6°
 
 // A system of the sandy silt's contact law with the bond model `model`, no gravity,
 // and two touching discs (overlap `overlap`, along x).
-core::DemSystem silt_pair(double overlap, const char* model) {
-  core::DemSystem s;
+core::SystemState silt_pair(double overlap, const char* model) {
+  core::SystemState s;
   core::ContactParams law{1.5e7, 0.75e7, tan_friction, 0.0, 0.0};
   law.cohesion_n = cn;
   law.cohesion_s = cs;
@@ -37,14 +37,22 @@ core::DemSystem silt_pair(double overlap, const char* model) {
   return s;
 }
 
-// The pair of silt_pair with its bond made at activation.
-core::DemSystem bonded_pair(double overlap, const char* model) {
-  core::DemSystem s = silt_pair(overlap, model);
-  s.prepare();
-  s.activate_cohesion();
-  REQUIRE(s.bonds_created == 1);
-  REQUIRE(s.disc_pairs().history[0].bond == core::BondState::intact);
-  return s;
+// The pair of silt_pair with its bond made at activation, disc 1 held still and disc 2
+// driven at `velocity`: both made so heavy that the contact force does not change their
+// motion. The engine has no verb that sets bodies' motion between steps, so the drive is
+// part of the set-up (the initial evaluation of prepare() already sees it).
+core::Engine bonded_pair(double overlap, const char* model, const Vec2& velocity) {
+  core::SystemState s = silt_pair(overlap, model);
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    s.bodies.mass[k] = 1.0e12;
+    s.bodies.inertia[k] = 1.0e12;
+  }
+  s.bodies.v[test::body_index(s, 2)] = velocity;
+  core::Engine e = core::serial_engine(std::move(s));
+  e.activate_cohesion();
+  REQUIRE(e.state().bonds_created == 1);
+  REQUIRE(e.state().disc_pairs().history[0].bond == core::BondState::intact);
+  return e;
 }
 
 struct PairRecord {
@@ -53,19 +61,14 @@ struct PairRecord {
   std::vector<int> intact;      // 1 while the bond is intact after the step's evaluation
 };
 
-// Disc 1 held still, disc 2 driven at `velocity` (both made so heavy that the contact
-// force does not change their motion); records the pair after each step.
-PairRecord drive(core::DemSystem& s, const Vec2& velocity, int steps) {
-  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-    s.bodies.mass[k] = 1.0e12;
-    s.bodies.inertia[k] = 1.0e12;
-  }
-  s.bodies.v[test::body_index(s, 2)] = velocity;
+// Runs the driven pair of bonded_pair; records the pair after each step.
+PairRecord drive(core::Engine& e, int steps) {
+  const core::SystemState& s = e.state();
   PairRecord rec;
   for (int k = 0; k < steps; ++k) {
     // The step evaluates the contact at the positions it starts from.
     const Vec2 n = (s.discs.x[1] - s.discs.x[0]).normalized() * (s.discs.gid[1] > s.discs.gid[0] ? 1.0 : -1.0);
-    s.step();
+    e.step();
     const auto& pairs = s.disc_pairs();
     double fn = 0.0;
     double ft = 0.0;
@@ -98,9 +101,9 @@ double largest_increment(const std::vector<double>& f, std::size_t last) {
 }  // namespace
 
 TEST_CASE("a bonded pair pulled apart breaks at Rn and then carries no tension", "[contact][bond]") {
-  core::DemSystem s = bonded_pair(1.0e-7, "strength");
+  core::Engine e = bonded_pair(1.0e-7, "strength", Vec2(0.01, 0.0));
   const double rn = cn * 2.0 * r;
-  const PairRecord rec = drive(s, Vec2(0.01, 0.0), 4000);
+  const PairRecord rec = drive(e, 4000);
   const std::size_t broke = break_step(rec);
   REQUIRE(broke > 10);
   const double tension = -*std::min_element(rec.normal.begin(), rec.normal.begin() + static_cast<long>(broke));
@@ -110,16 +113,16 @@ TEST_CASE("a bonded pair pulled apart breaks at Rn and then carries no tension",
   CHECK(tension >= rn - increment);
   // After the break: no force at all while apart, and the broken bond is counted.
   for (std::size_t k = broke; k < rec.normal.size(); ++k) REQUIRE(rec.normal[k] == 0.0);
-  const core::Diagnostics d = s.diagnostics();
+  const core::Diagnostics d = e.diagnostics();
   CHECK(d.bonds_intact == 0);
   CHECK(d.bonds_broken == 1);
 }
 
 TEST_CASE("a bonded pair sheared apart breaks at Rs and then slides under Coulomb friction", "[contact][bond]") {
   const double overlap = 2.0e-5;
-  core::DemSystem s = bonded_pair(overlap, "strength");
+  core::Engine e = bonded_pair(overlap, "strength", Vec2(0.0, 0.01));
   const double rs = cs * 2.0 * r;
-  const PairRecord rec = drive(s, Vec2(0.0, 0.01), 3000);
+  const PairRecord rec = drive(e, 3000);
   const std::size_t broke = break_step(rec);
   const double peak = *std::max_element(rec.tangent.begin(), rec.tangent.begin() + static_cast<long>(broke));
   const double increment = largest_increment(rec.tangent, broke);
@@ -136,9 +139,9 @@ TEST_CASE("a bonded pair sheared apart breaks at Rs and then slides under Coulom
 
 TEST_CASE("the mohr-coulomb bond model adds the friction of the normal force to Rs", "[contact][bond]") {
   const double overlap = 2.0e-4;  // kn·δ = 3000 N/m of compression
-  core::DemSystem s = bonded_pair(overlap, "mohr-coulomb");
+  core::Engine e = bonded_pair(overlap, "mohr-coulomb", Vec2(0.0, 0.01));
   const double rs = cs * 2.0 * r;
-  const PairRecord rec = drive(s, Vec2(0.0, 0.01), 6000);
+  const PairRecord rec = drive(e, 6000);
   const std::size_t broke = break_step(rec);
   const double limit = rs + tan_friction * rec.normal[broke - 1];
   const double peak = rec.tangent[broke - 1];
@@ -149,15 +152,15 @@ TEST_CASE("the mohr-coulomb bond model adds the friction of the normal force to 
 }
 
 TEST_CASE("contacts made after the activation are purely frictional", "[contact][bond]") {
-  core::DemSystem s = silt_pair(1.0e-7, "strength");
+  core::SystemState s = silt_pair(1.0e-7, "strength");
   test::add_disc(s, 3, Vec2(0.0, 2.0 * r + 1.0e-4), r, s.discs.material[0], Vec2(0.0, -0.05));  // arrives later
-  s.prepare();
-  s.activate_cohesion();
-  REQUIRE(s.bonds_created == 1);
-  core::Diagnostics d = s.diagnostics();
+  core::Engine e = core::serial_engine(std::move(s));
+  e.activate_cohesion();
+  REQUIRE(e.state().bonds_created == 1);
+  core::Diagnostics d = e.diagnostics();
   for (int k = 0; k < 1000 && d.disc_contacts < 2; ++k) {
-    s.step();
-    d = s.diagnostics();
+    e.step();
+    d = e.diagnostics();
   }
   REQUIRE(d.disc_contacts == 2);  // disc 3 has arrived on disc 1
   CHECK(d.bonds_intact == 1);

@@ -15,8 +15,8 @@ using test::Vec2;
 namespace {
 
 // A jammed random cluster with friction, rotation and damping, built in `order`.
-core::DemSystem make_cluster(const std::vector<int>& order, bool with_wall, int steps) {
-  core::DemSystem s;
+core::Engine make_cluster(const std::vector<int>& order, bool with_wall, int steps) {
+  core::SystemState s;
   const core::ContactParams law{1.0e6, 4.0e5, 0.5, 20.0, 5.0};
   const auto m = test::add_materials(s, 2000.0, law, law);
   std::mt19937_64 rng(7);
@@ -36,9 +36,9 @@ core::DemSystem make_cluster(const std::vector<int>& order, bool with_wall, int 
   s.params.skin = 0.002;
   s.params.dt = 1e-6;
   s.params.local_damping = 0.3;
-  s.prepare();
-  for (int k = 0; k < steps; ++k) s.step();
-  return s;
+  core::Engine e = core::serial_engine(std::move(s));
+  for (int k = 0; k < steps; ++k) e.step();
+  return e;
 }
 
 }  // namespace
@@ -46,8 +46,9 @@ core::DemSystem make_cluster(const std::vector<int>& order, bool with_wall, int 
 TEST_CASE("contact forces and torques sum to zero over all bodies", "[contact]") {
   std::vector<int> order(60);
   std::iota(order.begin(), order.end(), 0);
-  core::DemSystem s = make_cluster(order, false, 0);  // prepare() evaluated the contacts, nothing moved
-  REQUIRE(s.diagnostics().disc_contacts > 20);
+  core::Engine e = make_cluster(order, false, 0);  // prepare() evaluated the contacts, nothing moved
+  REQUIRE(e.diagnostics().disc_contacts > 20);
+  core::SystemState s = e.state();  // a copy: the test sums the body forces itself
   core::sum_body_forces(s.bodies, s.disc_pairs(), s.wall_pairs(), s.sheet_pairs(), Vec2::Zero(), 0.0, s.params.dt,
                         s.bodies.size());
   Vec2 total = Vec2::Zero();
@@ -66,10 +67,12 @@ TEST_CASE("contact forces and torques sum to zero over all bodies", "[contact]")
 TEST_CASE("body forces are bitwise unchanged when storage order is shuffled", "[contact]") {
   std::vector<int> order(60);
   std::iota(order.begin(), order.end(), 0);
-  const core::DemSystem reference = make_cluster(order, true, 20);
+  const core::Engine reference_run = make_cluster(order, true, 20);
+  const core::SystemState& reference = reference_run.state();
   std::mt19937 rng(3);
   std::shuffle(order.begin(), order.end(), rng);
-  const core::DemSystem shuffled = make_cluster(order, true, 20);
+  const core::Engine shuffled_run = make_cluster(order, true, 20);
+  const core::SystemState& shuffled = shuffled_run.state();
   for (std::size_t k = 0; k < reference.bodies.size(); ++k) {
     const std::size_t j = test::body_index(shuffled, reference.bodies.gid[k]);
     CHECK(shuffled.bodies.force[j] == reference.bodies.force[k]);

@@ -15,7 +15,7 @@ struct Impact {
 };
 
 Impact collide(double gamma_n) {
-  core::DemSystem s;
+  core::SystemState s;
   const core::ContactParams law{1.0e5, 0.0, 0.0, gamma_n, 0.0};
   const auto m = test::add_materials(s, 1000.0, law, law);
   const double r = 0.01;
@@ -27,19 +27,20 @@ Impact collide(double gamma_n) {
   const double mass = 1000.0 * std::numbers::pi * r * r;
   const double t_contact = std::numbers::pi * std::sqrt(0.5 * mass / law.kn);
   s.params.dt = t_contact / 2000.0;
-  s.prepare();
+  core::Engine e = core::serial_engine(std::move(s));
   double start = -1.0;
   double end = -1.0;
   for (int k = 0; k < 100000 && end < 0.0; ++k) {
-    s.step();
-    const bool touching = s.diagnostics().disc_contacts > 0;
-    if (touching && start < 0.0) start = s.time();
-    if (!touching && start >= 0.0) end = s.time();
+    e.step();
+    const bool touching = e.diagnostics().disc_contacts > 0;
+    if (touching && start < 0.0) start = e.time();
+    if (!touching && start >= 0.0) end = e.time();
   }
   REQUIRE(end > 0.0);
-  const auto a = test::body_index(s, 1);
-  const auto b = test::body_index(s, 2);
-  const double v_after = s.bodies.v[b].x() - s.bodies.v[a].x();
+  const core::SystemState& st = e.state();
+  const auto a = test::body_index(st, 1);
+  const auto b = test::body_index(st, 2);
+  const double v_after = st.bodies.v[b].x() - st.bodies.v[a].x();
   return {end - start, v_after / (2.0 * v0)};
 }
 

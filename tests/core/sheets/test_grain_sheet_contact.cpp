@@ -16,7 +16,7 @@ using test::Vec2;
 namespace {
 
 struct Bench {
-  core::DemSystem s;
+  core::SystemState s;
   int grain = 0, sheet = 0;
 };
 
@@ -41,7 +41,7 @@ void add_fixed_sheet(Bench& b, const std::vector<Vec2>& polyline, double element
   for (auto& m : b.s.sheets.motion) m = core::NodeMotion::fixed;
 }
 
-int touching_pairs(const core::DemSystem& s) {
+int touching_pairs(const core::SystemState& s) {
   int n = 0;
   for (const std::uint8_t t : s.sheet_pairs().touching) n += t;
   return n;
@@ -60,16 +60,17 @@ TEST_CASE("a disc pressed on an element loads its nodes with (1 − s)·f and s�
     b.s.params.gravity = Vec2::Zero();
     b.s.params.skin = 0.2 * r;
     b.s.params.dt = 1e-6;
-    b.s.prepare();
+    core::Engine e = core::serial_engine(std::move(b.s));
+    const core::SystemState& s = e.state();
     INFO("s = " << at);
-    REQUIRE(touching_pairs(b.s) == 1);
-    const Vec2 f = b.s.sheet_pairs().force[0];
+    REQUIRE(touching_pairs(s) == 1);
+    const Vec2 f = s.sheet_pairs().force[0];
     CHECK(f.x() == Approx(0.0).margin(1e-12));
     CHECK(f.y() == Approx(kn * overlap).epsilon(1e-9));
-    CHECK(b.s.sheet_pairs().torque[0] == Approx(0.0).margin(1e-15));
-    CHECK(b.s.sheets.contact_force[0].y() == Approx(-(1.0 - at) * f.y()).epsilon(1e-12).margin(1e-15));
-    CHECK(b.s.sheets.contact_force[1].y() == Approx(-at * f.y()).epsilon(1e-12).margin(1e-15));
-    CHECK((b.s.sheets.contact_force[0] + b.s.sheets.contact_force[1] + f).norm() < 1e-12 * f.norm());
+    CHECK(s.sheet_pairs().torque[0] == Approx(0.0).margin(1e-15));
+    CHECK(s.sheets.contact_force[0].y() == Approx(-(1.0 - at) * f.y()).epsilon(1e-12).margin(1e-15));
+    CHECK(s.sheets.contact_force[1].y() == Approx(-at * f.y()).epsilon(1e-12).margin(1e-15));
+    CHECK((s.sheets.contact_force[0] + s.sheets.contact_force[1] + f).norm() < 1e-12 * f.norm());
   }
 }
 
@@ -86,27 +87,28 @@ TEST_CASE("a disc sliding along a straight sheet keeps one contact and a steady 
   b.s.params.gravity = Vec2(0.0, -g);
   b.s.params.skin = 0.2 * r;
   b.s.params.dt = 0.05 * std::sqrt(mass / kn);
-  b.s.prepare();
-  const std::size_t k = test::body_index(b.s, 1);
+  core::Engine e = core::serial_engine(std::move(b.s));
+  const core::SystemState& s = e.state();
+  const std::size_t k = test::body_index(s, 1);
   double largest_deviation = 0.0;
   int steps = 0, nodes_crossed = 0;
-  double x_before = b.s.bodies.x[k].x();
-  while (b.s.bodies.x[k].x() < 0.85) {
-    b.s.step();
+  double x_before = s.bodies.x[k].x();
+  while (s.bodies.x[k].x() < 0.85) {
+    e.step();
     ++steps;
-    REQUIRE(touching_pairs(b.s) == 1);
-    const auto& pairs = b.s.sheet_pairs();
+    REQUIRE(touching_pairs(s) == 1);
+    const auto& pairs = s.sheet_pairs();
     for (std::size_t p = 0; p < pairs.size(); ++p)
       if (pairs.touching[p])
         largest_deviation = std::max(largest_deviation, std::abs(pairs.force[p].y() / weight - 1.0));
-    const double x = b.s.bodies.x[k].x();
+    const double x = s.bodies.x[k].x();
     nodes_crossed += std::floor(x / 0.1) != std::floor(x_before / 0.1);
     x_before = x;
   }
   INFO(steps << " steps, largest normal-force deviation " << largest_deviation);
   CHECK(nodes_crossed == 8);
   CHECK(largest_deviation < 0.01);
-  CHECK(b.s.bodies.v[k].x() == Approx(0.5).epsilon(1e-9));  // frictionless: no drag at the joints
+  CHECK(s.bodies.v[k].x() == Approx(0.5).epsilon(1e-9));  // frictionless: no drag at the joints
 }
 
 TEST_CASE("a disc thrown at a sheet of zero thickness does not pass through it", "[sheets][contact]") {
@@ -124,17 +126,18 @@ TEST_CASE("a disc thrown at a sheet of zero thickness does not pass through it",
     b.s.params.gravity = Vec2::Zero();
     b.s.params.skin = 0.5 * r;
     b.s.params.dt = 0.02 * std::sqrt(mass / kn);
-    b.s.prepare();
-    const std::size_t k = test::body_index(b.s, 1);
+    core::Engine e = core::serial_engine(std::move(b.s));
+    const core::SystemState& s = e.state();
+    const std::size_t k = test::body_index(s, 1);
     double lowest = 1.0;
     for (int step = 0; step < 400; ++step) {
-      b.s.step();
-      lowest = std::min(lowest, b.s.bodies.x[k].y());
+      e.step();
+      lowest = std::min(lowest, s.bodies.x[k].y());
     }
     INFO("x0 = " << x0 << ": lowest centre " << lowest << " m");
-    CHECK(lowest < 0.0);                                     // the centre did cross the line…
-    CHECK(b.s.bodies.x[k].y() > 2.0 * r);                    // …and the disc went back up
-    CHECK(b.s.bodies.v[k].y() == Approx(v0).epsilon(1e-3));  // elastic rebound
+    CHECK(lowest < 0.0);                                   // the centre did cross the line…
+    CHECK(s.bodies.x[k].y() > 2.0 * r);                    // …and the disc went back up
+    CHECK(s.bodies.v[k].y() == Approx(v0).epsilon(1e-3));  // elastic rebound
   }
 }
 
@@ -152,11 +155,12 @@ TEST_CASE("a sheet's interface sums its contacts' normal forces and counts those
   b.s.params.gravity = Vec2(0.0, -g);
   b.s.params.skin = 0.2 * r;
   b.s.params.dt = 0.05 * std::sqrt(mass / kn);
-  b.s.prepare();
-  for (int k = 0; k < 200; ++k) b.s.step();  // the thrown disc's shear spring reaches tan δ·Fn in a few steps
-  const core::Diagnostics d = b.s.diagnostics();
+  core::Engine e = core::serial_engine(std::move(b.s));
+  const core::SystemState& s = e.state();
+  for (int k = 0; k < 200; ++k) e.step();  // the thrown disc's shear spring reaches tan δ·Fn in a few steps
+  const core::Diagnostics d = e.diagnostics();
   REQUIRE(d.interfaces.size() == 1);
-  const auto& pairs = b.s.sheet_pairs();
+  const auto& pairs = s.sheet_pairs();
   double normal = 0.0;
   for (std::size_t p = 0; p < pairs.size(); ++p)
     if (pairs.touching[p]) normal += pairs.force[p].dot(pairs.geometry[p].normal);
@@ -164,6 +168,6 @@ TEST_CASE("a sheet's interface sums its contacts' normal forces and counts those
   CHECK(d.interfaces[0].normal_force == Approx(normal).epsilon(1e-14));
   CHECK(d.interfaces[0].normal_force == Approx(2.0 * weight).epsilon(0.01));  // at rest vertically: Fn = m·g each
   CHECK(d.interfaces[0].sliding_fraction == 0.5);                             // the thrown one slides, the other sticks
-  CHECK(b.s.bodies.v[test::body_index(b.s, 2)].x() < 0.3);                    // friction slows it ...
-  CHECK(b.s.bodies.v[test::body_index(b.s, 2)].x() > 0.0);                    // ... not yet to rest
+  CHECK(s.bodies.v[test::body_index(s, 2)].x() < 0.3);                        // friction slows it ...
+  CHECK(s.bodies.v[test::body_index(s, 2)].x() > 0.0);                        // ... not yet to rest
 }

@@ -11,7 +11,7 @@ using namespace geospar;
 using test::Vec2;
 
 TEST_CASE("an elastic gas conserves energy over 1e5 steps and free-direction momentum", "[system]") {
-  core::DemSystem s;
+  core::SystemState s;
   const core::ContactParams law{1.0e4, 0.0, 0.0, 0.0, 0.0};
   const auto m = test::add_materials(s, 1000.0, law, law);
   std::mt19937_64 rng(11);
@@ -28,27 +28,28 @@ TEST_CASE("an elastic gas conserves energy over 1e5 steps and free-direction mom
   s.params.skin = 0.3 * r;
   const double mass = 1000.0 * std::numbers::pi * (0.8 * r) * (0.8 * r);
   s.params.dt = 0.02 * std::sqrt(mass / law.kn);
-  s.prepare();
+  core::Engine e = core::serial_engine(std::move(s));
+  const core::SystemState& st = e.state();
   auto momentum_x = [&] {
     core::ExactSum p;
-    for (std::size_t k = 0; k < s.bodies.size(); ++k) p.add(s.bodies.mass[k] * s.bodies.v[k].x());
+    for (std::size_t k = 0; k < st.bodies.size(); ++k) p.add(st.bodies.mass[k] * st.bodies.v[k].x());
     return p.value();
   };
   auto energy = [&] {
-    const auto d = s.diagnostics();
+    const auto d = e.diagnostics();
     return d.kinetic_energy + d.elastic_energy;
   };
   const double e0 = energy();
   const double p0 = momentum_x();
   double scale = 0.0;
-  for (std::size_t k = 0; k < s.bodies.size(); ++k) scale += s.bodies.mass[k] * s.bodies.v[k].norm();
+  for (std::size_t k = 0; k < st.bodies.size(); ++k) scale += st.bodies.mass[k] * st.bodies.v[k].norm();
   double worst = 0.0;
   for (int k = 0; k < 100000; ++k) {
-    s.step();
+    e.step();
     if (k % 1000 == 999) worst = std::max(worst, std::abs(energy() - e0) / e0);
   }
-  REQUIRE(s.diagnostics().kinetic_energy > 0.5 * e0);  // the gas is still moving
-  CHECK(s.list_builds() > 10);                           // particles really moved about
+  REQUIRE(e.diagnostics().kinetic_energy > 0.5 * e0);  // the gas is still moving
+  CHECK(st.list_builds() > 10);                        // particles really moved about
   CHECK(worst < 1e-3);
   CHECK(std::abs(momentum_x() - p0) <= 1e-12 * scale);
 }

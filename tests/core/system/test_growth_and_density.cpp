@@ -20,9 +20,9 @@ std::array<core::DiscSpec, 2> cluster(const Vec2& centre, double r, std::int64_t
 }  // namespace
 
 TEST_CASE("radius growth scales a body like one built at the larger size", "[system]") {
-  core::DemSystem s;
+  core::SystemState s;
   const core::ContactParams law{1.0e6, 0.5e6, 0.5, 0.0, 0.0};
-  test::add_materials(s, 2000.0, law, law);
+  const test::Materials m = test::add_materials(s, 2000.0, law, law);
   const double r = 0.01;
   const Vec2 centre(0.2, 0.3);
   const auto specs = cluster(centre, r, 10);
@@ -31,34 +31,35 @@ TEST_CASE("radius growth scales a body like one built at the larger size", "[sys
   s.params.gravity = Vec2::Zero();
   s.params.skin = 0.5 * r;
   s.params.dt = 1e-5;
-  s.prepare();
-  const core::BodyMassProperties before = core::mass_properties(specs, s.table);
+  core::Engine e = core::serial_engine(std::move(s));
+  const core::SystemState& st = e.state();
+  const core::BodyMassProperties before = core::mass_properties(specs, st.table);
   const double f = 1.25;
-  s.scale_bodies(f, 10, 12);
+  e.scale_bodies(f, 10, 12);
   auto grown_specs = specs;  // about the fixed centroid, every length × f
   for (core::DiscSpec& d : grown_specs) {
     d.centre = before.centroid + f * (d.centre - before.centroid);
     d.radius *= f;
   }
-  const core::BodyMassProperties grown = core::mass_properties(grown_specs, s.table);
-  const std::size_t k = test::body_index(s, 10);
-  CHECK(s.bodies.mass[k] == Approx(grown.mass).epsilon(1e-12));
-  CHECK(s.bodies.inertia[k] == Approx(grown.inertia).epsilon(1e-12));
-  CHECK(s.bodies.mass[k] == Approx(f * f * before.mass).epsilon(1e-14));
+  const core::BodyMassProperties grown = core::mass_properties(grown_specs, st.table);
+  const std::size_t k = test::body_index(st, 10);
+  CHECK(st.bodies.mass[k] == Approx(grown.mass).epsilon(1e-12));
+  CHECK(st.bodies.inertia[k] == Approx(grown.inertia).epsilon(1e-12));
+  CHECK(st.bodies.mass[k] == Approx(f * f * before.mass).epsilon(1e-14));
   // The farthest surface point of a grown disc moved by (f − 1)·(old reach) =
   // (f − 1)/f·(|offset| + radius) now: the rebuild check counts it as motion.
   double surface_move = 0.0;
-  for (std::size_t d = 0; d < s.discs.size(); ++d) {
-    if (s.discs.body[d] != static_cast<std::int32_t>(k)) continue;
-    const core::DiscSpec& spec = grown_specs[static_cast<std::size_t>(s.discs.gid[d] - 10)];
-    CHECK(s.discs.radius[d] == Approx(spec.radius).epsilon(1e-14));
-    CHECK((s.discs.x[d] - spec.centre).norm() < 1e-15);
-    surface_move = std::max(surface_move, (f - 1.0) / f * (s.discs.offset[d].norm() + s.discs.radius[d]));
+  for (std::size_t d = 0; d < st.discs.size(); ++d) {
+    if (st.discs.body[d] != static_cast<std::int32_t>(k)) continue;
+    const core::DiscSpec& spec = grown_specs[static_cast<std::size_t>(st.discs.gid[d] - 10)];
+    CHECK(st.discs.radius[d] == Approx(spec.radius).epsilon(1e-14));
+    CHECK((st.discs.x[d] - spec.centre).norm() < 1e-15);
+    surface_move = std::max(surface_move, (f - 1.0) / f * (st.discs.offset[d].norm() + st.discs.radius[d]));
   }
-  CHECK(s.bodies.mass[test::body_index(s, 20)] == Approx(2000.0 * std::numbers::pi * r * r).epsilon(1e-14));
-  CHECK(s.max_disc_move() == Approx(surface_move).epsilon(1e-12));
+  CHECK(st.bodies.mass[test::body_index(st, 20)] == Approx(2000.0 * std::numbers::pi * r * r).epsilon(1e-14));
+  CHECK(st.max_disc_move() == Approx(surface_move).epsilon(1e-12));
 
-  s.scale_density(1.5, 10, 12);
-  CHECK(s.bodies.mass[k] == Approx(1.5 * grown.mass).epsilon(1e-12));
-  CHECK(s.bodies.inertia[k] == Approx(1.5 * grown.inertia).epsilon(1e-12));
+  e.set_density(m.grain, 1.5 * 2000.0, 10, 12);  // a new solid density: mass and inertia × 1.5
+  CHECK(st.bodies.mass[k] == Approx(1.5 * grown.mass).epsilon(1e-12));
+  CHECK(st.bodies.inertia[k] == Approx(1.5 * grown.inertia).epsilon(1e-12));
 }

@@ -22,8 +22,8 @@ core::Wall segment(std::int64_t gid, const Vec2& from, const Vec2& to, int mater
   return w;
 }
 
-core::DemSystem two_discs_over_a_segment() {
-  core::DemSystem s;
+core::Engine two_discs_over_a_segment() {
+  core::SystemState s;
   const core::ContactParams law{1.0e6, 0.5e6, 0.5, 0.0, 0.0};
   const auto m = test::add_materials(s, 2000.0, law, law);
   const double r = 0.01;
@@ -34,15 +34,17 @@ core::DemSystem two_discs_over_a_segment() {
   s.params.skin = 0.2 * r;
   s.params.local_damping = 0.7;
   s.params.dt = 0.1 * std::sqrt(2000.0 * std::numbers::pi * r * r / law.kn);
-  s.prepare();
-  for (int k = 0; k < 20000; ++k) s.step();
-  return s;
+  core::Engine e = core::serial_engine(std::move(s));
+  for (int k = 0; k < 20000; ++k) e.step();
+  return e;
 }
 
 }  // namespace
 
 TEST_CASE("a segment carries the disc resting on it and not the one beyond its end", "[walls]") {
-  const core::DemSystem s = two_discs_over_a_segment();
+  core::Engine e = two_discs_over_a_segment();
+  e.diagnostics();  // the engine sums the wall resultants when someone looks
+  const core::SystemState& s = e.state();
   const auto on = test::body_index(s, 1);
   const auto off = test::body_index(s, 2);
   CHECK(-s.walls[0].force.y() == Approx(s.bodies.mass[on] * 9.81).epsilon(1e-6));
@@ -51,7 +53,7 @@ TEST_CASE("a segment carries the disc resting on it and not the one beyond its e
 }
 
 TEST_CASE("a kinematic wall moves at its prescribed velocity", "[walls]") {
-  core::DemSystem s;
+  core::SystemState s;
   const core::ContactParams law{1.0e6, 0.5e6, 0.5, 0.0, 0.0};
   const auto m = test::add_materials(s, 2000.0, law, law);
   test::add_disc(s, 1, Vec2(0.0, 0.5), 0.01, m.grain);
@@ -61,7 +63,7 @@ TEST_CASE("a kinematic wall moves at its prescribed velocity", "[walls]") {
   s.params.gravity = Vec2::Zero();
   s.params.skin = 0.002;
   s.params.dt = 1e-4;
-  s.prepare();
-  for (int k = 0; k < 1000; ++k) s.step();
-  CHECK(s.walls[0].a.y() == Approx(0.25 * 0.1).epsilon(1e-9));
+  core::Engine e = core::serial_engine(std::move(s));
+  for (int k = 0; k < 1000; ++k) e.step();
+  CHECK(e.state().walls[0].a.y() == Approx(0.25 * 0.1).epsilon(1e-9));
 }

@@ -8,7 +8,7 @@ using namespace geospar;
 using test::Vec2;
 
 TEST_CASE("a sliding disc ends rolling at two thirds of its launch speed", "[walls]") {
-  core::DemSystem s;
+  core::SystemState s;
   const double kn = 1.0e6;
   const core::ContactParams law{kn, 0.5 * kn, 0.4, 0.0, 0.0};
   // Critical viscous damping of the normal bounce and of the tangential spring, so the
@@ -25,12 +25,13 @@ TEST_CASE("a sliding disc ends rolling at two thirds of its launch speed", "[wal
   s.params.gravity = Vec2(0.0, -g);
   s.params.skin = 0.2 * r;
   s.params.dt = 0.05 * std::sqrt(mass / kn);
-  s.prepare();
+  core::Engine e = core::serial_engine(std::move(s));
+  const core::SystemState& st = e.state();
   // Sliding lasts v0/(3 μ g) ≈ 0.085 s; run well past it.
   const double t_slide = v0 / (3.0 * 0.4 * g);
-  while (s.time() < 3.0 * t_slide) s.step();
-  const auto k = test::body_index(s, 1);
-  CHECK(s.bodies.v[k].x() == Approx(2.0 * v0 / 3.0).epsilon(0.01));
+  while (e.time() < 3.0 * t_slide) e.step();
+  const auto k = test::body_index(st, 1);
+  CHECK(st.bodies.v[k].x() == Approx(2.0 * v0 / 3.0).epsilon(0.01));
   // Rolling without slip: ω·r = −v.
-  CHECK(-s.bodies.omega[k] * r == Approx(s.bodies.v[k].x()).epsilon(0.01));
+  CHECK(-st.bodies.omega[k] * r == Approx(st.bodies.v[k].x()).epsilon(0.01));
 }

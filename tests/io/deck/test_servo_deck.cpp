@@ -112,7 +112,7 @@ radius_min = 0.004
 radius_max = 0.004
 )",
                                         "walls.toml");
-  core::DemSystem system;
+  core::SystemState system;
   std::vector<io::SampleSpec> samples;
   io::read_system(deck.root(), system, samples);
   REQUIRE(system.walls.size() == 1);

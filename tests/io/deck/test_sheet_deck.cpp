@@ -20,7 +20,7 @@ name = "geotextile"
 wall = true
 )";
 
-void read(const std::string& sheets, core::DemSystem& s) {
+void read(const std::string& sheets, core::SystemState& s) {
   io::Deck deck = io::Deck::from_string(std::string(materials) + sheets, "sheets.toml");
   const io::DeckTable root = deck.root();
   for (const io::DeckTable& m : root.array_of_tables("materials"))
@@ -32,7 +32,7 @@ void read(const std::string& sheets, core::DemSystem& s) {
 }  // namespace
 
 TEST_CASE("a [[sheets]] table lays a chain with its fixed and pulled nodes", "[deck][sheets]") {
-  core::DemSystem s;
+  core::SystemState s;
   read(R"(
 [[sheets]]
 name = "anchor"
@@ -70,7 +70,7 @@ start_after = 0.5
 }
 
 TEST_CASE("a sheet held while preparing keeps its shape until the pulls start, then is free", "[deck][sheets]") {
-  core::DemSystem s;
+  core::SystemState s;
   read(R"(
 [[sheets]]
 material = "geotextile"
@@ -125,7 +125,7 @@ local_damping = 1.0)",
        "key 'sheets[0].local_damping'"},
   };
   for (const Case& c : cases) {
-    core::DemSystem s;
+    core::SystemState s;
     const std::string deck = std::string(
                                  "[[sheets]]\npoints = [[0.0, 0.0], [0.2, 0.0]]\nelement_length = 0.1\n"
                                  "stiffness_kN_m = 100.0\nareal_mass = 0.5\n") +

@@ -4,30 +4,32 @@
 // read the resultant of the last diagnostics instead, and crushed the packing.)
 #include <catch2/catch.hpp>
 
-#include "parallel/domain/parallel_system.hpp"
+#include "parallel/domain/mpi_domain.hpp"
 #include "tests/core/system_fixture.hpp"
 
 using namespace geospar;
 using test::Vec2;
 
 TEST_CASE("a wall switched to servo after prepare() holds its target stress", "[parallel][walls]") {
-  core::DemSystem s;
+  core::SystemState s;
   test::add_servo_box(s);  // the top wall 1 cm above the packing, fixed
   parallel::DecompositionParams decomposition;
   decomposition.cover_upper = Vec2(0.2, 0.27);
   decomposition.cover_lower = Vec2(0.0, 0.0);
-  parallel::ParallelSystem domain(MPI_COMM_WORLD, s, decomposition);
-  domain.prepare();
-  s.params.dt = 0.3 * domain.critical_time_step();
+  core::Engine engine = parallel::mpi_engine(MPI_COMM_WORLD, std::move(s), decomposition);
+  engine.prepare();
+  engine.set_time_step(0.3 * engine.critical_time_step());
 
-  core::Wall& top = s.walls.back();  // fixed until now
-  top.motion = core::WallMotion::servo;
-  top.servo.target_stress = 50.0e3;
-  top.servo.gain = 0.3;
-  top.servo.max_speed = 0.5;
-  for (int k = 0; k < 30000; ++k) domain.step();
-  const core::Diagnostics d = domain.diagnostics();
+  engine.edit_walls([](core::WallStore& walls) {
+    core::Wall& top = walls.back();  // fixed until now
+    top.motion = core::WallMotion::servo;
+    top.servo.target_stress = 50.0e3;
+    top.servo.gain = 0.3;
+    top.servo.max_speed = 0.5;
+  });
+  for (int k = 0; k < 30000; ++k) engine.step();
+  const core::Diagnostics d = engine.diagnostics();
   CHECK(d.wall_contacts > 10);
-  CHECK(s.walls.back().normal_stress() == Approx(50.0e3).epsilon(0.01));
-  CHECK(s.walls.front().normal_stress() == Approx(50.0e3).epsilon(0.01));  // carried through the packing
+  CHECK(engine.state().walls.back().normal_stress() == Approx(50.0e3).epsilon(0.01));
+  CHECK(engine.state().walls.front().normal_stress() == Approx(50.0e3).epsilon(0.01));  // carried through the packing
 }

@@ -1,6 +1,7 @@
-// The four verbs on a METIS decomposition: a body walked across the ranks is owned
-// by exactly the owner of its cell and ghosted on exactly the ranks next to it; halo
-// values tagged with the sending rank arrive forward and sum back in reverse.
+// The verbs on a METIS decomposition: a body walked across the ranks is owned by
+// exactly the owner of its cell and ghosted on exactly the ranks next to it; halo
+// values tagged with the sending rank arrive forward. (Bodies have no reverse: a disc
+// pair with an owned disc is computed on every rank holding it, halo_exchange.hpp.)
 #include <set>
 
 #include <catch2/catch.hpp>
@@ -14,8 +15,8 @@ using core::Vec2;
 
 namespace {
 
-core::DemSystem make_system() {
-  core::DemSystem s;
+core::SystemState make_system() {
+  core::SystemState s;
   const int m = s.table.add_material("grain", 1000.0);
   s.table.set_pair(m, m, core::ContactParams{1e5, 5e4, 0.5, 0.0, 0.0});
   s.params.skin = 0.005;
@@ -23,7 +24,7 @@ core::DemSystem make_system() {
   return s;
 }
 
-void add_disc(core::DemSystem& s, std::int64_t gid, const Vec2& x) {
+void add_disc(core::SystemState& s, std::int64_t gid, const Vec2& x) {
   const core::DiscSpec spec{gid, x, 0.01, 0};
   core::add_body(s.bodies, s.discs, gid, std::span(&spec, 1), s.table);
 }
@@ -61,7 +62,7 @@ TEST_CASE("a body walked across the decomposition has exactly the expected copie
   const int rank = test::comm_rank();
   auto [grid, partition] = uniform_decomposition();
   parallel::HaloExchange halo(MPI_COMM_WORLD, grid, partition);
-  core::DemSystem s = make_system();
+  core::SystemState s = make_system();
   add_disc(s, 7, Vec2(0.05, 0.05));
   s.owned_bodies = 1;
   halo.keep_owned(s);
@@ -103,11 +104,11 @@ TEST_CASE("a body walked across the decomposition has exactly the expected copie
   CHECK(visited_owners == static_cast<int>(path.size()));
 }
 
-TEST_CASE("halo values tagged by rank arrive forward and sum back in reverse", "[parallel][halo]") {
+TEST_CASE("halo values tagged by rank arrive forward", "[parallel][halo]") {
   const int rank = test::comm_rank();
   auto [grid, partition] = uniform_decomposition();
   parallel::HaloExchange halo(MPI_COMM_WORLD, grid, partition);
-  core::DemSystem s = make_system();
+  core::SystemState s = make_system();
   std::int64_t gid = 1;
   for (int j = 0; j < 20; ++j)
     for (int i = 0; i < 20; ++i) add_disc(s, gid++, Vec2(0.025 + 0.05 * i, 0.025 + 0.05 * j));
@@ -142,23 +143,5 @@ TEST_CASE("halo values tagged by rank arrive forward and sum back in reverse", "
     const int owner = halo.owner_of(s.bodies.x[k]);
     CHECK(s.bodies.v[k] == Vec2(owner + 0.5, static_cast<double>(s.bodies.gid[k])));
     CHECK(s.bodies.omega[k] == -1.0 - owner);
-  }
-
-  // Reverse: every ghost holder adds (q + 1, gid·(q + 1)) into the owner.
-  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-    const bool ghost = k >= s.owned_bodies;
-    s.bodies.force[k] = ghost ? Vec2(rank + 1.0, static_cast<double>(s.bodies.gid[k]) * (rank + 1.0)) : Vec2::Zero();
-    s.bodies.torque[k] = ghost ? 1.0 : 0.0;
-  }
-  halo.reverse_halo(s);
-  for (std::size_t k = 0; k < s.owned_bodies; ++k) {
-    double expected = 0.0;
-    double holders = 0.0;
-    for (const int q : ghost_ranks(grid, partition, grid.cell_of(s.bodies.x[k]))) {
-      expected += q + 1.0;
-      holders += 1.0;
-    }
-    CHECK(s.bodies.force[k] == Vec2(expected, static_cast<double>(s.bodies.gid[k]) * expected));
-    CHECK(s.bodies.torque[k] == holders);
   }
 }

@@ -9,7 +9,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "core/system/dem_system.hpp"
+#include "core/system/system_state.hpp"
 #include "parallel/halo/sheet_halo.hpp"
 #include "tests/mpi_world.hpp"
 
@@ -101,7 +101,7 @@ TEST_CASE("reverse sums every rank's share into the owner, forward copies the ow
   halo.build(s, part, margin);
   const int rank = test::comm_rank();
   // Every rank adds rank + 1 (and, to the stiffness sum, a tiny 2^-60·(rank + 1)) to each node it holds.
-  constexpr std::size_t per_node = core::DemSystem::node_sum_count;
+  constexpr std::size_t per_node = core::SystemState::node_sum_count;
   std::vector<core::ExactSum> sums(per_node * s.nodes());
   std::vector<double> expected(static_cast<std::size_t>(nodes), 0.0);  // Σ (r + 1) over ranks holding the gid
   for (std::size_t q = 0; q < s.nodes(); ++q) {
