@@ -30,7 +30,7 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
   double* __restrict kn = pairs.kn.data();
   const auto begin = static_cast<std::ptrdiff_t>(first);
   const auto end = static_cast<std::ptrdiff_t>(last);
-#pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items)
+#pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items())
   for (std::ptrdiff_t p = begin; p < end; ++p) {
     const std::int32_t i = pa[p];
     const std::int32_t j = pb[p];
@@ -75,7 +75,7 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
 void compute_wall_pair_forces(const BodyStore& bodies, const DiscStore& discs, const WallStore& walls,
                               const ContactTable& table, double dt, WallPairs& pairs) {
   const auto np = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static) if (np >= min_parallel_items)
+#pragma omp parallel for schedule(static) if (np >= min_parallel_items())
   for (std::ptrdiff_t p = 0; p < np; ++p) {
     const auto up = static_cast<std::size_t>(p);
     const auto i = static_cast<std::size_t>(pairs.disc[up]);

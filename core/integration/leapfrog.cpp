@@ -23,7 +23,7 @@ void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs&
                      const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
                      std::size_t owned_bodies) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
-#pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
+#pragma omp parallel for schedule(static) if (nb >= min_parallel_items())
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
     Vec2 f;
@@ -44,7 +44,7 @@ void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs&
 
 void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
-#pragma omp parallel for schedule(static) if (nb >= min_parallel_items)
+#pragma omp parallel for schedule(static) if (nb >= min_parallel_items())
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
     bodies.v[k] += (dt / bodies.mass[k]) * bodies.force[k];
@@ -59,7 +59,7 @@ double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Ve
   const auto begin = static_cast<std::ptrdiff_t>(first);
   const auto end = static_cast<std::ptrdiff_t>(last);
   double max_d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) if (end - begin >= min_parallel_items)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (end - begin >= min_parallel_items())
   for (std::ptrdiff_t ii = begin; ii < end; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     discs.x[i] = disc_world_position(bodies, discs, i);

@@ -1,11 +1,36 @@
-// When a loop is worth OpenMP threads: below this many items the fork/join costs
-// more than the work (and on a loaded machine a sleeping thread costs far more).
+// When a loop is worth OpenMP threads: below min_parallel_items() items the fork/join
+// costs more than the work (and on a loaded machine a sleeping thread costs far more).
+// The threshold is a run-time value so that tests can send small systems through the
+// threaded branch of every loop (ScopedMinParallelItems); runs keep the default.
 #pragma once
 
 #include <cstddef>
 
 namespace geospar::core {
 
-inline constexpr std::ptrdiff_t min_parallel_items = 2048;
+inline constexpr std::ptrdiff_t default_min_parallel_items = 2048;
+
+namespace detail {
+inline std::ptrdiff_t min_parallel_items_value = default_min_parallel_items;
+}  // namespace detail
+
+// Items from which a threaded loop runs on the OpenMP team (each loop writes disjoint
+// entries, so the result does not depend on it, bit for bit).
+inline std::ptrdiff_t min_parallel_items() { return detail::min_parallel_items_value; }
+
+// Sets the threshold for its lifetime, then restores the previous one. Not thread-safe:
+// construct and destroy it outside parallel regions (tests).
+class ScopedMinParallelItems {
+ public:
+  explicit ScopedMinParallelItems(std::ptrdiff_t items) : previous_(detail::min_parallel_items_value) {
+    detail::min_parallel_items_value = items;
+  }
+  ~ScopedMinParallelItems() { detail::min_parallel_items_value = previous_; }
+  ScopedMinParallelItems(const ScopedMinParallelItems&) = delete;
+  ScopedMinParallelItems& operator=(const ScopedMinParallelItems&) = delete;
+
+ private:
+  std::ptrdiff_t previous_;
+};
 
 }  // namespace geospar::core
