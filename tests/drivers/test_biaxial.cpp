@@ -1,8 +1,14 @@
 // `geospar biaxial` as a user meets it, on the small CI sample
-// (tests/drivers/decks/biaxial-small.toml: 300 sand clusters, σ3 = 50 kPa): the last
-// line reports σ3, the peak deviator, its axial strain and the porosity; the peak
-// matches the stored reference; the side walls hold σ3 within 1 %; the run on 2
-// ranks is bitwise the run on 1 (geospar diff); and deck mistakes are refused.
+// (tests/drivers/decks/biaxial-small.toml: 300 clusters with the paper's Table 2 sand
+// contacts, σ3 = 50 kPa, frictionless walls, no gravity): the last line reports σ3, the
+// peak deviator, its axial strain and the porosity. Checked against references that do
+// not come from this code: σ1 = σ3 at the end of the isotropic consolidation and the
+// side walls at σ3 while shearing (the servo's target); the porosity the grid measure of
+// the consolidated sample gives; the peak's friction angle that of the paper's Table 1
+// sand (φ = 41°, c = 0). Beside them one labelled regression value (the porosity the
+// preparation reaches). The run on 2 ranks is bitwise the run on 1 (geospar diff); and
+// deck mistakes are refused.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +18,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "core/bodies/polygon.hpp"
+#include "tests/drivers/disc_snapshot.hpp"
 #include "tests/drivers/run_geospar.hpp"
 #include "tests/drivers/timeseries_column.hpp"
 
@@ -26,7 +34,9 @@ const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/biaxial-small.toml"
 
 }  // namespace
 
-TEST_CASE("the small biaxial test reports its peak, as stored, the same on 1 and 2 ranks", "[biaxial]") {
+TEST_CASE(
+    "the small biaxial test holds σ3, measures its porosity and peaks at the paper's φ, the same on 1 and 2 ranks",
+    "[biaxial]") {
   const fs::path dir = fresh_dir("biaxial");
   const geospar::test::CommandResult one =
       geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "r1.h5").string() + " --quiet");
@@ -41,26 +51,63 @@ TEST_CASE("the small biaxial test reports its peak, as stored, the same on 1 and
                       &m[2], &m[3], &chars) == 4);
   CHECK(static_cast<std::size_t>(chars) == line.size());
   CHECK(m[0] == 50.0);
-  // Reference of this deck (local damping 0.05, 1 and 2 ranks alike): peak q = 201.06
-  // kPa at ε1 = 0.0183, porosity 0.1989 after consolidation (-march=native, g++ 12);
-  // the sanitizer build (no -march=native, other rounding) follows another trajectory
-  // of the same sample: 192.84 kPa at ε1 = 0.0324, porosity 0.1967. The peak of 300
-  // clusters scatters that much between trajectories, so the tolerance is 10 % on q and
-  // ε1 within 1–5 %: it catches a change of physics, not of rounding.
-  CHECK(m[1] == Approx(201.06).epsilon(0.10));
-  CHECK(m[2] > 0.01);
-  CHECK(m[2] < 0.05);
-  CHECK(m[3] == Approx(0.1989).margin(0.005));
-
-  // Shearing: the axial strain reaches the limit and the side walls hold σ3 within
-  // 1 % at every time-series row (the servo's integral term follows the dilation).
-  const std::vector<double> strain = timeseries_column(dir / "r1.h5", "axial_strain");
-  const std::vector<double> sigma3 = timeseries_column(dir / "r1.h5", "sigma3");
+  const double sigma3_target = 50.0e3;  // Pa
+  const fs::path h5 = dir / "r1.h5";
+  const std::vector<double> strain = timeseries_column(h5, "axial_strain");
+  const std::vector<double> sigma1 = timeseries_column(h5, "sigma1");
+  const std::vector<double> sigma3 = timeseries_column(h5, "sigma3");
+  CHECK(strain.front() == 0.0);
   CHECK(strain.back() >= 0.1);
+
+  // End of the isotropic consolidation (row 0, the state the shear starts from): every
+  // wall at σ3, so σ1 = σ3, within the 1 % the servo is asked to hold.
+  CHECK(sigma1.front() == Approx(sigma3_target).epsilon(0.01));
+  CHECK(sigma3.front() == Approx(sigma3_target).epsilon(0.01));
+
+  // Shearing: the side walls hold σ3 within 1 % at every row (the servo's integral term
+  // follows the dilation).
   for (std::size_t k = 1; k < sigma3.size(); ++k) {
     INFO("row " << k << ", axial strain " << strain[k]);
-    CHECK(sigma3[k] == Approx(50.0e3).epsilon(0.01));
+    CHECK(sigma3[k] == Approx(sigma3_target).epsilon(0.01));
   }
+
+  // Porosity after consolidation, measured independently of the code: the fraction of a
+  // grid of points (spacing 1/20 of the small disc radius, 3 mm) of the box the walls form
+  // at row 0 that no disc of snapshot 0 (that same state) covers; the grid's error is
+  // ~10⁻³ (the compaction test of test_sample_preparation agrees within 0.01 at a finer
+  // grid).
+  const double left = timeseries_column(h5, "left.x").front(), right = timeseries_column(h5, "right.x").front();
+  const double bottom = timeseries_column(h5, "bottom.y").front(), top = timeseries_column(h5, "top.y").front();
+  const geospar::test::Polygon box{{geospar::test::Vec2(left, bottom), geospar::test::Vec2(right, bottom),
+                                    geospar::test::Vec2(right, top), geospar::test::Vec2(left, top)}};
+  const double sampled = geospar::test::sampled_porosity(box, geospar::test::read_discs(h5, 0), 0.05 * 0.003);
+  INFO("porosity: reported " << m[3] << ", sampled " << sampled);
+  CHECK(m[3] == Approx(sampled).margin(0.003));
+  // Regression value, not a reference: the porosity this deck's preparation (compaction
+  // at 50 kPa with 10° preparation friction, 300 clusters of seed 1) reached when it was
+  // written (0.1989, and 0.1967 in the sanitizer build). It guards the state of the
+  // sample, which sets the peak as much as the contacts do (DESIGN §2.7): a change of the
+  // generation, the compaction servo or the settle criterion moves it by more than 0.005.
+  CHECK(m[3] == Approx(0.1989).margin(0.005));
+
+  // Peak strength against the paper's Table 1 sand (c = 0, φ = 41°, the target of these
+  // Table 2 contacts): sin φ_peak = q / (q + 2·σ3), i.e. q = σ3·(Kp − 1) = 190.7 kPa at
+  // σ3 = 50 kPa. The paper's samples had 4000 clusters at a porosity it does not give;
+  // this one has 300, whose peak scatters by ~1° between trajectories of the same sample
+  // (other rounding: 41.2°–41.9°), so φ within ±3° (q in 160–228 kPa): a change of
+  // physics (friction, rolling, damping, servo) moves it farther.
+  const double q = m[1] * 1e3;
+  const double phi_peak_deg = std::asin(q / (q + 2.0 * sigma3_target)) * 180.0 / M_PI;
+  INFO("peak q " << m[1] << " kPa: φ = " << phi_peak_deg << "°");
+  CHECK(phi_peak_deg == Approx(41.0).margin(3.0));
+  // Dense sand peaks at 1–5 % axial strain; the rows (every 0.1 % of strain) pass near
+  // the reported peak and never above it (it is the maximum over every step).
+  CHECK(m[2] > 0.01);
+  CHECK(m[2] < 0.05);
+  const std::vector<double> deviator = timeseries_column(h5, "deviator");
+  const double row_peak = *std::max_element(deviator.begin(), deviator.end());
+  CHECK(row_peak <= q * (1.0 + 1e-5));  // q printed to 6 digits
+  CHECK(row_peak > 0.95 * q);
 
   const geospar::test::CommandResult two =
       geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "r2.h5").string() + " --quiet", 2);
