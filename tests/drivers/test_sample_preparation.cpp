@@ -3,9 +3,10 @@
 // trench-shaped polygon (measured independently: the fraction of a fine grid of
 // points of the region that no disc covers); wall compaction holds its servo stress
 // and reports the porosity it reached, denser with a lower preparation friction; a
-// column of the paper's sandy silt stands once its side walls are removed, weighs
-// what its unit weight says, while the same column without cohesion collapses; and
-// [run.until] stops a run once it has settled.
+// column of the paper's sandy silt stands once its side walls are removed and weighs
+// on the floor its unit weight times its bulk area (its porosity measured on the grid),
+// while the same column without cohesion collapses; and [run.until] stops a run once it
+// has settled.
 #include <hdf5.h>
 
 #include <algorithm>
@@ -19,13 +20,17 @@
 #include <catch2/catch.hpp>
 
 #include "core/bodies/polygon.hpp"
+#include "tests/drivers/disc_snapshot.hpp"
 #include "tests/drivers/run_geospar.hpp"
 #include "tests/drivers/timeseries_column.hpp"
 
 namespace fs = std::filesystem;
-using geospar::test::fresh_dir;
 using geospar::core::Polygon;
 using geospar::core::Vec2;
+using geospar::test::Discs;
+using geospar::test::fresh_dir;
+using geospar::test::read_discs;
+using geospar::test::sampled_porosity;
 
 namespace {
 
@@ -35,42 +40,6 @@ std::string run(const std::string& args, int ranks) {
   INFO(r.output);
   REQUIRE(r.status == 0);
   return r.output;
-}
-
-template <class T>
-std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t type) {
-  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  REQUIRE(set >= 0);
-  const hid_t space = H5Dget_space(set);
-  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-  std::vector<T> values(n);
-  REQUIRE(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
-  H5Sclose(space);
-  H5Dclose(set);
-  return values;
-}
-
-// Disc snapshot `index` of a run, by disc gid.
-struct Discs {
-  std::map<std::int64_t, Vec2> position;
-  std::map<std::int64_t, double> radius;
-};
-
-Discs read_discs(const fs::path& h5, int index) {
-  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  REQUIRE(file >= 0);
-  char group[64];
-  std::snprintf(group, sizeof group, "/snapshots/discs/%06d/", index);
-  const auto gid = read_dataset<std::int64_t>(file, std::string(group) + "gid", H5T_NATIVE_INT64);
-  const auto x = read_dataset<double>(file, std::string(group) + "position", H5T_NATIVE_DOUBLE);
-  const auto r = read_dataset<double>(file, std::string(group) + "radius", H5T_NATIVE_DOUBLE);
-  H5Fclose(file);
-  Discs d;
-  for (std::size_t i = 0; i < gid.size(); ++i) {
-    d.position[gid[i]] = Vec2(x[2 * i], x[2 * i + 1]);
-    d.radius[gid[i]] = r[i];
-  }
-  return d;
 }
 
 // `key=value` of a run's preparation report attribute `sample.<name>`.
@@ -84,52 +53,6 @@ double report_value(const fs::path& h5, const std::string& sample, const std::st
 
 double last_value(const fs::path& h5, const std::string& column) {
   return geospar::test::timeseries_column(h5, column).back();
-}
-
-// Fraction of the points of a square grid (spacing h) inside the polygon that no disc covers.
-double sampled_porosity(const Polygon& region, const Discs& discs, double h) {
-  Vec2 lo, hi;
-  geospar::core::polygon_bounds(region, lo, hi);
-  // Discs binned in columns of width 4h… any disc covering a point lies within r_max of it.
-  double r_max = 0.0;
-  for (const auto& [gid, r] : discs.radius) r_max = std::max(r_max, r);
-  const auto nx = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / h));
-  const auto ny = static_cast<std::size_t>(std::ceil((hi.y() - lo.y()) / h));
-  const double cell = 2.0 * r_max;
-  const auto cx = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / cell)) + 1;
-  const auto cy = static_cast<std::size_t>(std::ceil((hi.y() - lo.y()) / cell)) + 1;
-  std::vector<std::vector<std::int64_t>> bins(cx * cy);
-  auto bin_of = [&](const Vec2& p) {
-    const auto i = static_cast<std::size_t>(std::clamp((p.x() - lo.x()) / cell, 0.0, static_cast<double>(cx - 1)));
-    const auto j = static_cast<std::size_t>(std::clamp((p.y() - lo.y()) / cell, 0.0, static_cast<double>(cy - 1)));
-    return std::pair{i, j};
-  };
-  for (const auto& [gid, x] : discs.position) {
-    const auto [i, j] = bin_of(x);
-    bins[j * cx + i].push_back(gid);
-  }
-  std::size_t inside = 0;
-  std::size_t empty = 0;
-  for (std::size_t j = 0; j < ny; ++j)
-    for (std::size_t i = 0; i < nx; ++i) {
-      const Vec2 p = lo + Vec2((static_cast<double>(i) + 0.5) * h, (static_cast<double>(j) + 0.5) * h);
-      if (!geospar::core::polygon_contains(region, p)) continue;
-      ++inside;
-      const auto [bi, bj] = bin_of(p);
-      bool covered = false;
-      for (std::size_t b = bj > 0 ? bj - 1 : 0; b <= std::min(bj + 1, cy - 1) && !covered; ++b)
-        for (std::size_t a = bi > 0 ? bi - 1 : 0; a <= std::min(bi + 1, cx - 1) && !covered; ++a)
-          for (const std::int64_t gid : bins[b * cx + a]) {
-            const double r = discs.radius.at(gid);
-            if ((discs.position.at(gid) - p).squaredNorm() <= r * r) {
-              covered = true;
-              break;
-            }
-          }
-      empty += covered ? 0 : 1;
-    }
-  REQUIRE(inside > 100000);
-  return static_cast<double>(empty) / static_cast<double>(inside);
 }
 
 void check_growth(const std::string& deck, const std::string& set, const Polygon& region, double target) {
@@ -279,13 +202,31 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   CHECK(silt.width < 0.08 * 1.5);
   CHECK(last_value(dir / "silt.h5", "bonds_intact") > 300);
   CHECK(last_value(dir / "silt.h5", "bonds_broken") == 0.0);
-  // At rest on the floor it weighs ρs·g·Σ(disc areas) (tangent discs), ρs set from γ = 18.5 kN/m³.
-  const double density = report_value(dir / "silt.h5", "column", "density_kg_per_m3");
-  const double porosity = report_value(dir / "silt.h5", "column", "porosity");
-  CHECK(density * 9.81 * (1.0 - porosity) == Approx(18.5e3).epsilon(1e-5));  // report printed to 6 digits
+  // At rest, the floor carries the column's weight (the side walls are gone): it must be
+  // γ = 18.5 kN/m³ (the deck's) times the column's bulk area, Σ(disc areas)/(1 − n) with
+  // the porosity n measured here, not by the code: the grid measure of the column below
+  // its loose top (two large-cluster diameters, 24 mm, under the lowest of its 1 cm wide
+  // strips' tops, in snapshot 0). Tolerance 2 %: the measured n of the bulk against the
+  // code's window within 0.01 (1.4 % of 1 − n) and the floor reaction of a column at rest
+  // (unbalanced force < 10⁻³) within ~0.5 % of its weight.
+  const Discs column = read_discs(dir / "silt.h5", 0);
   double area = 0.0;
-  for (const auto& [gid, r] : read_discs(dir / "silt.h5", 1).radius) area += M_PI * r * r;
-  CHECK(-last_value(dir / "silt.h5", "floor.fy") == Approx(density * 9.81 * area).epsilon(0.01));
+  std::vector<double> strip_top(8, 0.0);
+  for (const auto& [gid, x] : column.position) {
+    const double r = column.radius.at(gid);
+    area += M_PI * r * r;  // the two discs of a cluster are tangent: no overlap to remove
+    const auto strip = static_cast<std::size_t>(std::clamp(x.x() / 0.01, 0.0, 7.0));
+    strip_top[strip] = std::max(strip_top[strip], x.y() + r);
+  }
+  const double bulk_top = *std::min_element(strip_top.begin(), strip_top.end()) - 0.024;
+  REQUIRE(bulk_top > 0.1);
+  const Polygon bulk{{Vec2(0.0, 0.0), Vec2(0.08, 0.0), Vec2(0.08, bulk_top), Vec2(0.0, bulk_top)}};
+  const double porosity = sampled_porosity(bulk, column, 0.05 * small_radius);
+  const double weight = -last_value(dir / "silt.h5", "floor.fy");
+  INFO("bulk below y = " << bulk_top << " m: porosity " << porosity << "; floor " << weight << " N/m against "
+                         << 18.5e3 * area / (1.0 - porosity) << " N/m");
+  CHECK(last_value(dir / "silt.h5", "unbalanced_force") < 1e-3);
+  CHECK(weight == Approx(18.5e3 * area / (1.0 - porosity)).epsilon(0.02));
   // Collapsing: nearly every grain moves by more than a small radius and the heap spreads.
   CHECK(loose.median > 1.0e-2);
   CHECK(loose.moved_fraction > 0.8);
