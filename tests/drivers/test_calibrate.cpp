@@ -2,8 +2,10 @@
 // biaxial-small.toml at σ3 = 25 and 50 kPa, one seed): the fit goes exactly through
 // two states; the tests run side by side on 2 ranks give the same states as one after
 // the other on 1; and the inverse mode (calibrate-inverse-small.toml) steps its
-// parameters by the documented rule, stops when the target is met, and refuses a
-// contact index the biaxial deck does not have.
+// parameters by the documented rule, reaches a target within this sample's reach
+// (status 0, the result within the tolerances), ends with status 1 and "target NOT
+// reached" when it cannot meet the deck's, and refuses a contact index the biaxial deck
+// does not have.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -113,12 +115,60 @@ TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[calibrate]"
   }
 }
 
-TEST_CASE("inverse calibration steps μ and Cn by the secant rule", "[calibrate][inverse]") {
+TEST_CASE("inverse calibration reaches a target it can reach and says so", "[calibrate][inverse]") {
+  // A target this sample can meet: φ = 42° ± 1°, c = 6 ± 3 kPa. The deck's grains
+  // (μ = 38.7°, no cohesion) give φ ≈ 40°, c ≈ 5 kPa (the apparent cohesion of a fit
+  // through two 300-cluster samples); the first step raises μ by the φ error (slope 1).
+  // The tolerances are those of this sample's scatter between passes (c moves by
+  // several kPa for a change of μ of 2°), not of a calibration a user would accept.
+  const double target_c = 6.0, target_phi = 42.0, c_tolerance = 3.0, phi_tolerance = 1.0;
+  const fs::path dir = fresh_dir("calibrate-inverse-reach");
+  char sets[256];
+  std::snprintf(sets, sizeof sets,
+                " --set calibration.inverse.target_c_kPa=%g --set calibration.inverse.target_phi_deg=%g --set "
+                "calibration.inverse.c_tolerance_kPa=%g --set calibration.inverse.phi_tolerance_deg=%g",
+                target_c, target_phi, c_tolerance, phi_tolerance);
+  const geospar::test::CommandResult r =
+      geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string() + sets, 2);
+  INFO(r.output);
+  const std::vector<Iteration> it = parse_iterations(r.output);
+  REQUIRE(it.size() >= 2);  // the deck itself is not within the tolerance: the search has to move
+  CHECK(it.size() <= 3);    // max_iterations
+  CHECK(it[0].friction_deg == Approx(38.7));
+  CHECK(it[0].cohesion_normal_kPa == 0.0);
+  // First step by the documented rule: μ by the φ error over dφ/dμ = 1 (within ±10°), Cn by
+  // the c error over dc/dCn = 0.07 (≥ 0), each only while its measure is out of tolerance.
+  const double mu1 =
+      std::abs(it[0].phi - target_phi) > phi_tolerance ? 38.7 + std::clamp(target_phi - it[0].phi, -10.0, 10.0) : 38.7;
+  const double cn1 = std::abs(it[0].c - target_c) > c_tolerance ? std::max((target_c - it[0].c) / 0.07, 0.0) : 0.0;
+  CHECK(it[1].friction_deg == Approx(mu1).margin(0.01));  // printed values rounded to 0.01
+  CHECK(it[1].cohesion_normal_kPa == Approx(cn1).margin(0.2));
+  CHECK(it[1].cohesion_shear_kPa == Approx(0.5 * it[1].cohesion_normal_kPa).epsilon(1e-5));
+  // The outcome: reached, status 0, and the summary (the last pass) within the stated
+  // tolerances of the target; earlier passes were not (else the search would have stopped).
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output,
+             Catch::Matchers::Contains("target reached after " + std::to_string(it.size()) + " iteration(s)"));
+  const Summary m = parse_summary(r.output);
+  CHECK(m.c == Approx(it.back().c).margin(0.01));
+  CHECK(m.phi == Approx(it.back().phi).margin(0.01));
+  CHECK(std::abs(m.phi - target_phi) <= phi_tolerance);
+  CHECK(std::abs(m.c - target_c) <= c_tolerance);
+  for (std::size_t k = 0; k + 1 < it.size(); ++k)
+    CHECK((std::abs(it[k].phi - target_phi) > phi_tolerance || std::abs(it[k].c - target_c) > c_tolerance));
+}
+
+TEST_CASE("inverse calibration steps μ and Cn by the secant rule and fails when it cannot meet the target",
+          "[calibrate][inverse]") {
+  // The deck's target (c = 10 ± 1 kPa, φ = 45 ± 0.5°) is out of this sample's reach in
+  // three passes: one 300-cluster sample per σ3 moves c by more than the tolerance from
+  // pass to pass (−1 to 18 kPa over these passes), so the search must end at
+  // max_iterations = 3 with the documented failure: status 1, "target NOT reached".
   const fs::path dir = fresh_dir("calibrate-inverse");
   const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string(), 2);
   INFO(r.output);
   const std::vector<Iteration> it = parse_iterations(r.output);
-  REQUIRE(it.size() >= 2);
+  REQUIRE(it.size() == 3);
   const double target_c = 10.0, target_phi = 45.0;
   // The deck's grain contacts: μ = 38.7°, no cohesion.
   CHECK(it[0].friction_deg == Approx(38.7));
@@ -128,37 +178,22 @@ TEST_CASE("inverse calibration steps μ and Cn by the secant rule", "[calibrate]
   CHECK(it[1].friction_deg == Approx(38.7 + std::clamp(target_phi - it[0].phi, -10.0, 10.0)).margin(0.01));
   CHECK(it[1].cohesion_normal_kPa == Approx(std::max((target_c - it[0].c) / 0.07, 0.0)).margin(0.2));
   CHECK(it[1].cohesion_shear_kPa == Approx(0.5 * it[1].cohesion_normal_kPa).epsilon(1e-5));
-  if (it.size() == 3) {
-    // Second step: each pair's secant when positive, else the previous slope.
-    const double s_phi = (it[1].phi - it[0].phi) / (it[1].friction_deg - it[0].friction_deg);
-    const double s_c = (it[1].c - it[0].c) / (it[1].cohesion_normal_kPa - it[0].cohesion_normal_kPa);
-    const double phi_step = std::clamp((target_phi - it[1].phi) / (s_phi > 0.0 ? s_phi : 1.0), -10.0, 10.0);
-    const double c_step = (target_c - it[1].c) / (s_c > 0.0 ? s_c : 0.07);
-    if (std::abs(it[1].phi - target_phi) > 0.5)
-      CHECK(it[2].friction_deg == Approx(it[1].friction_deg + phi_step).margin(0.1));
-    if (std::abs(it[1].c - target_c) > 1.0)
-      CHECK(it[2].cohesion_normal_kPa == Approx(std::max(it[1].cohesion_normal_kPa + c_step, 0.0)).margin(2.0));
-  }
-  // The summary is the last pass; its status says whether the target was met.
+  // Second step: each pair's secant when positive, else the previous slope.
+  const double s_phi = (it[1].phi - it[0].phi) / (it[1].friction_deg - it[0].friction_deg);
+  const double s_c = (it[1].c - it[0].c) / (it[1].cohesion_normal_kPa - it[0].cohesion_normal_kPa);
+  const double phi_step = std::clamp((target_phi - it[1].phi) / (s_phi > 0.0 ? s_phi : 1.0), -10.0, 10.0);
+  const double c_step = (target_c - it[1].c) / (s_c > 0.0 ? s_c : 0.07);
+  if (std::abs(it[1].phi - target_phi) > 0.5)
+    CHECK(it[2].friction_deg == Approx(it[1].friction_deg + phi_step).margin(0.1));
+  if (std::abs(it[1].c - target_c) > 1.0)
+    CHECK(it[2].cohesion_normal_kPa == Approx(std::max(it[1].cohesion_normal_kPa + c_step, 0.0)).margin(2.0));
+  // The outcome: the documented failure, with the last pass as the summary.
   const Summary m = parse_summary(r.output);
   CHECK(m.c == Approx(it.back().c).margin(0.01));
   CHECK(m.phi == Approx(it.back().phi).margin(0.01));
-  const bool met = std::abs(m.phi - target_phi) <= 0.5 && std::abs(m.c - target_c) <= 1.0;
-  CHECK(r.status == (met ? 0 : 1));
-  CHECK_THAT(r.output, Catch::Matchers::Contains(met ? "target reached" : "target NOT reached"));
-
-  {  // A target the deck itself meets stops after one pass with status 0.
-    char sets[160];
-    std::snprintf(sets, sizeof sets,
-                  " --set calibration.inverse.target_c_kPa=%.6f --set calibration.inverse.target_phi_deg=%.6f", it[0].c,
-                  it[0].phi);
-    const geospar::test::CommandResult met_now =
-        geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string() + sets, 2);
-    INFO(met_now.output);
-    CHECK(met_now.status == 0);
-    CHECK(parse_iterations(met_now.output).size() == 1);
-    CHECK_THAT(met_now.output, Catch::Matchers::Contains("target reached after 1 iteration(s)"));
-  }
+  CHECK_FALSE((std::abs(m.phi - target_phi) <= 0.5 && std::abs(m.c - target_c) <= 1.0));
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("target NOT reached after 3 iteration(s)"));
 }
 
 TEST_CASE("inverse calibration refuses a contact the biaxial deck does not have", "[calibrate][inverse]") {
