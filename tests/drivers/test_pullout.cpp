@@ -2,7 +2,7 @@
 // 480 clusters of the paper's sand, H = 0.15 m of cover over L = 0.5 m, δ = 34°. Its
 // anchoring capacity T_max against the frictional estimate T = 2·γ·H·L·tan δ
 // (1.69 kN/m) within 15 %; the soil's weight on the box and the sheet's clamp against
-// γ·(box area) within 3 %; the tension in the sheet never negative; the head force equal
+// γ·(box area) within 2.5 %; the tension in the sheet never negative; the head force equal
 // to the tension of the head's element once that element is out of the box (the head
 // is driven at constant velocity, so it is in equilibrium with its element alone: no
 // inertia term) within 2 % plus the head node's weight; and on two ranks the same file,
@@ -55,12 +55,13 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   // The soil weighs what its unit weight says: before the pull (row 0 and snapshot 0, the
   // same state, at equilibrium) the vertical reactions of the box (floor, frictionless
   // side walls) and of the clamp holding the sheet's head carry the soil and the sheet:
-  // γ·(box length × fill height) from the deck, γ = 16.7 kN/m³, 0.6 m × 0.25 m, plus
-  // ρA·g·(sheet length), 0.5 kg/m² × 0.5 m. Tolerance 3 %: the two levelled surfaces are
-  // rough at the grain scale (±5 mm, the cluster radius, is 2 % of 0.25 m), and the
-  // backfill is weighed from 2·t = 4 mm above the sheet (its clearance at generation, 1.6 %
-  // of the height) though it settles onto the sheet.
-  const double soil_weight = 16.7e3 * (0.1 + 0.5) * (0.1 + 0.15), sheet_weight = 0.5 * 9.81 * 0.5;
+  // γ·(box length × (fill height − sheet thickness)) from the deck, γ = 16.7 kN/m³,
+  // 0.6 m × (0.25 − 0.002) m, plus ρA·g·(sheet length), 0.5 kg/m² × 0.5 m. Tolerance
+  // 2.5 %: the backfill is weighed from 2·t above the sheet (its clearance at generation)
+  // though it settles onto it (−0.8 %), the two levelled surfaces are rough at the grain
+  // scale (1 mm of height is 0.4 %), and the rest is the equilibrium's (unbalanced force
+  // < 0.02). Measured when written: −1.4 %; with the porosity windows 5 % too large, +4.1 %.
+  const double soil_weight = 16.7e3 * (0.1 + 0.5) * (0.1 + 0.15 - 0.002), sheet_weight = 0.5 * 9.81 * 0.5;
   const double held = -(timeseries_column(h5, "floor.fy").front() + timeseries_column(h5, "front.fy").front() +
                         timeseries_column(h5, "back.fy").front());
   const std::vector<double> reactions = geospar::test::dataset_values(h5, "/snapshots/sheet_nodes/000000/reaction");
@@ -69,7 +70,7 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   for (std::size_t k = 1; k < reactions.size(); k += 2) clamp += reactions[k];
   INFO("box " << held << " N/m + clamp " << clamp << " N/m against " << soil_weight << " + " << sheet_weight << " N/m");
   CHECK(timeseries_column(h5, "unbalanced_force").front() < 0.02);
-  CHECK(held + clamp == Approx(soil_weight + sheet_weight).epsilon(0.03));
+  CHECK(held + clamp == Approx(soil_weight + sheet_weight).epsilon(0.025));
   CHECK(analytic == Approx(2.0 * 16.7 * 0.15 * 0.5 * std::tan(34.0 * 3.14159265358979 / 180.0)).epsilon(1e-3));
   INFO("T_max / T_analytic = " << t_max / analytic);
   CHECK(std::abs(t_max / analytic - 1.0) < 0.15);

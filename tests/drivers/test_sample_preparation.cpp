@@ -206,9 +206,11 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   // γ = 18.5 kN/m³ (the deck's) times the column's bulk area, Σ(disc areas)/(1 − n) with
   // the porosity n measured here, not by the code: the grid measure of the column below
   // its loose top (two large-cluster diameters, 24 mm, under the lowest of its 1 cm wide
-  // strips' tops, in snapshot 0). Tolerance 2 %: the measured n of the bulk against the
-  // code's window within 0.01 (1.4 % of 1 − n) and the floor reaction of a column at rest
-  // (unbalanced force < 10⁻³) within ~0.5 % of its weight.
+  // strips' tops, in snapshot 0). Tolerance 3 %: the code measures n in a window reaching
+  // higher into the looser top (under the lowest of 24 mm wide strips), which makes the
+  // column heavier than γ times its bulk (+1.9 % when written); the floor reaction of a
+  // column at rest (unbalanced force < 10⁻³) is its weight within ~0.5 %. With the
+  // porosity window 5 % too large the column weighs +6 %.
   const Discs column = read_discs(dir / "silt.h5", 0);
   double area = 0.0;
   std::vector<double> strip_top(8, 0.0);
@@ -226,7 +228,7 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   INFO("bulk below y = " << bulk_top << " m: porosity " << porosity << "; floor " << weight << " N/m against "
                          << 18.5e3 * area / (1.0 - porosity) << " N/m");
   CHECK(last_value(dir / "silt.h5", "unbalanced_force") < 1e-3);
-  CHECK(weight == Approx(18.5e3 * area / (1.0 - porosity)).epsilon(0.02));
+  CHECK(weight == Approx(18.5e3 * area / (1.0 - porosity)).epsilon(0.03));
   // Collapsing: nearly every grain moves by more than a small radius and the heap spreads.
   CHECK(loose.median > 1.0e-2);
   CHECK(loose.moved_fraction > 0.8);
