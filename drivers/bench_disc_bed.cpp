@@ -33,18 +33,9 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   // ---- geometry ----
   const double spacing = 1.3;
   const double width = o.nx * spacing;
-  auto add_wall = [&](std::int64_t gid, const char* name, const core::Vec2& point, const core::Vec2& normal) {
-    core::Wall w;
-    w.gid = gid;
-    w.name = name;
-    w.a = point;
-    w.normal = normal;
-    w.material = wall;
-    s.walls.push_back(w);
-  };
-  add_wall(1, "left", {0.0, 0.0}, {1.0, 0.0});
-  add_wall(2, "right", {width, 0.0}, {-1.0, 0.0});
-  add_wall(3, "floor", {0.0, 0.0}, {0.0, 1.0});
+  s.walls.push_back(core::line_wall(1, "left", {0.0, 0.0}, {1.0, 0.0}, wall));
+  s.walls.push_back(core::line_wall(2, "right", {width, 0.0}, {-1.0, 0.0}, wall));
+  s.walls.push_back(core::line_wall(3, "floor", {0.0, 0.0}, {0.0, 1.0}, wall));
   {  // every rank builds the whole bed; the decomposition keeps each rank's cells
     core::LatticeFill fill;
     fill.lower = {spacing, spacing};

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "core/storage/units.hpp"
+#include "drivers/biaxial_test.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
@@ -25,65 +27,61 @@ namespace {
 
 using units::kPa;
 
+// The wall indices of the box (a biaxial deck has no other walls).
 struct BiaxialParams {
-  double sigma3 = 0.0;                                   // confining stress, Pa
-  double strain_rate = 1.0;                              // axial strain rate, 1/s
-  double axial_strain_limit = 0.1;                       // the test stops there
-  std::size_t left = 0, right = 0, bottom = 0, top = 0;  // wall indices
+  double sigma3 = 0.0;
+  double strain_rate = 1.0;
+  double axial_strain_limit = 0.1;
+  std::size_t left = 0, right = 1, bottom = 2, top = 3;
 };
 
-// The walls of the box around the sample's rectangular region, servo-controlled to σ3
-// (compaction) or fixed (radius growth: the sample grows against them first).
-void read_biaxial(const io::DeckTable& root, PreparedRun& run, BiaxialParams& b) {
+// [biaxial], and the checks of the sample it takes.
+BiaxialSpec read_biaxial(const io::DeckTable& root, const io::RunSpec& spec) {
+  BiaxialSpec b;
   const io::DeckTable t = root.table("biaxial", "the biaxial test: confining stress, strain rate, walls");
   b.sigma3 = t.real_unit("confining_stress", "kPa", kPa, io::Range::positive(), "the confining stress σ3 in Pa");
   b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
-  core::ServoParams servo = io::read_servo_control(t, "servo_", io::ServoDefaults{0.5, 0.02, 0.5}, "the four walls");
-  servo.target_stress = b.sigma3;
-  core::SystemState& s = run.setup;
+  b.servo = io::read_servo_control(t, "servo_", io::ServoDefaults{0.5, 0.02, 0.5}, "the four walls");
   const std::string wall_name = t.string("wall_material", "the material of the four walls (frictionless contacts)");
-  const int material = s.table.find(wall_name);
-  if (material < 0 || s.table.density(material) != 0.0)
+  b.wall_material = spec.table.find(wall_name);
+  if (b.wall_material < 0 || spec.table.density(b.wall_material) != 0.0)
     throw t.error("wall_material", "'" + wall_name + "' is not a wall material (wall = true)");
-  if (run.samples.size() != 1) throw root.error("sample", "a biaxial deck has exactly one [[sample]], the rectangle");
-  const io::SampleSpec& sample = run.samples.front();
-  if (sample.method != "compaction" && sample.method != "radius-growth")
+  if (spec.samples.size() != 1) throw root.error("sample", "a biaxial deck has exactly one [[sample]], the rectangle");
+  const io::SampleSpec& sample = spec.samples.front();
+  if (sample.method != io::PreparationMethod::compaction && sample.method != io::PreparationMethod::radius_growth)
     throw root.error("sample", "the biaxial sample is prepared by \"compaction\" or \"radius-growth\"");
   core::Vec2 lo, hi;
   core::polygon_bounds(sample.fill.region, lo, hi);
   if (std::abs(core::polygon_area(sample.fill.region) - (hi - lo).prod()) > 1e-9 * (hi - lo).prod())
     throw root.error("sample", "the biaxial sample's region must be an axis-aligned rectangle");
-  if (s.walls.size() != 0)
+  if (!spec.walls.empty() || sample.edge_wall_material)
     throw root.error("walls", "a biaxial deck makes its own four walls: no [[walls]] and edge_walls = false");
+  return b;
+}
 
-  std::int64_t gid = sample.gid_last;
-  auto add_wall = [&](const char* name, const core::Vec2& point, const core::Vec2& normal) {
-    core::Wall w;
-    w.gid = gid++;
-    w.name = name;
-    w.a = point;
-    w.normal = normal;
-    w.material = material;
-    w.motion = sample.method == "compaction" ? core::WallMotion::servo : core::WallMotion::fixed;
-    w.servo = servo;
-    s.walls.push_back(w);
-    return s.walls.size() - 1;
+// The walls of the box around the sample's rectangular region, servo-controlled to σ3
+// (compaction) or fixed (radius growth: the sample grows against them first); each
+// side's length spans the other two.
+void add_box_walls(io::RunSpec& spec, const BiaxialSpec& b) {
+  const io::SampleSpec& sample = spec.samples.front();
+  core::Vec2 lo, hi;
+  core::polygon_bounds(sample.fill.region, lo, hi);
+  core::ServoParams servo = b.servo;
+  servo.target_stress = b.sigma3;
+  auto add_wall = [&](const char* name, const core::Vec2& point, const core::Vec2& normal, const char* from,
+                      const char* to) {
+    io::WallSpec w{core::line_wall(0, name, point, normal, b.wall_material), std::array<std::string, 2>{from, to}};
+    w.wall.motion =
+        sample.method == io::PreparationMethod::compaction ? core::WallMotion::servo : core::WallMotion::fixed;
+    w.wall.servo = servo;
+    spec.box_walls.push_back(w);
   };
-  b.left = add_wall("left", lo, core::Vec2(1.0, 0.0));
-  b.right = add_wall("right", hi, core::Vec2(-1.0, 0.0));
-  b.bottom = add_wall("bottom", lo, core::Vec2(0.0, 1.0));
-  b.top = add_wall("top", hi, core::Vec2(0.0, -1.0));
-  for (const std::size_t side : {b.left, b.right}) {
-    s.walls[side].length_from = s.walls[b.bottom].gid;
-    s.walls[side].length_to = s.walls[b.top].gid;
-  }
-  for (const std::size_t end : {b.bottom, b.top}) {
-    s.walls[end].length_from = s.walls[b.left].gid;
-    s.walls[end].length_to = s.walls[b.right].gid;
-  }
-  core::update_spanned_lengths(s.walls);
+  add_wall("left", lo, core::Vec2(1.0, 0.0), "bottom", "top");
+  add_wall("right", hi, core::Vec2(-1.0, 0.0), "bottom", "top");
+  add_wall("bottom", lo, core::Vec2(0.0, 1.0), "left", "right");
+  add_wall("top", hi, core::Vec2(0.0, -1.0), "left", "right");
 }
 
 // Wall stresses and box of the current state (walls are the same on every rank).
@@ -100,13 +98,48 @@ BoxState box_state(const core::SystemState& s, const BiaxialParams& b) {
 
 }  // namespace
 
+BiaxialDeck read_biaxial_deck(io::Deck& deck) {
+  BiaxialDeck out;
+  RunHooks hooks;
+  hooks.read_deck = [&](const io::DeckTable& root, io::RunSpec& spec) { out.biaxial = read_biaxial(root, spec); };
+  out.run = read_run_spec(deck, "biaxial", hooks);
+  out.resolved = deck.resolved_toml();
+  return out;
+}
+
 int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, BiaxialResult* result) {
-  // ---- read deck, materials, the sample and its box; preparation; consolidation ----
+  std::optional<BiaxialDeck> spec;
+  if (const int status = collective_status(options, mpi,
+                                           [&] {
+                                             io::Deck deck = open_deck(options);
+                                             spec = read_biaxial_deck(deck);
+                                             return 0;
+                                           });
+      status != 0)
+    return status;
+  return run_biaxial(options, mpi, *spec, result);
+}
+
+int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck) {
+  std::optional<BiaxialDeck> spec;
+  if (const int status = collective_status(options, mpi, [&] { return spec = read_biaxial_deck(deck), 0; });
+      status != 0)
+    return status;
+  return run_biaxial(options, mpi, *spec);
+}
+
+int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, const BiaxialDeck& spec,
+                BiaxialResult* result) {
+  // ---- the sample and its box; preparation; consolidation ----
   BiaxialParams b;
+  b.sigma3 = spec.biaxial.sigma3;
+  b.strain_rate = spec.biaxial.strain_rate;
+  b.axial_strain_limit = spec.biaxial.axial_strain_limit;
+  io::RunSpec run_spec = spec.run;
+  add_box_walls(run_spec, spec.biaxial);
   std::int64_t consolidation_steps = 0;
   bool consolidated = false;
   RunHooks hooks;
-  hooks.read_deck = [&](const io::DeckTable& root, PreparedRun& run) { read_biaxial(root, run, b); };
   hooks.after_preparation = [&](PreparedRun& run) {
     // Isotropic consolidation to σ3 with the contact friction of the table.
     run.engine->edit_walls([&](core::WallStore& walls) {
@@ -117,7 +150,8 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
     consolidated = c.settled;
   };
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, "biaxial", hooks, run); status != 0 || options.check) return status;
+  if (const int status = prepare_run(options, mpi, run_spec, spec.resolved, hooks, run); status != 0 || options.check)
+    return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();
   const bool talk = mpi.rank() == 0 && !options.quiet;
@@ -198,9 +232,8 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
   };
   for (const BoxColumn& c : box_columns)
     loop_hooks.extra_columns.push_back(
-        {c.name, c.unit, [&b, read = c.read](const core::SystemState& s, const core::Diagnostics&) {
-           return read(box_state(s, b));
-         }});
+        {c.name, c.unit,
+         [&b, read = c.read](const core::SystemState& s, const core::Diagnostics&) { return read(box_state(s, b)); }});
   loop_hooks.progress_value = [&](const core::Diagnostics&) { return strain; };
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
   const core::Diagnostics& last = summary.last_row;

@@ -25,6 +25,7 @@
 #include "core/storage/units.hpp"
 #include "drivers/calibration_runs.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/run_support.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
 
@@ -51,8 +52,6 @@ struct InverseSearch {
   int contact = 0;           // index into the biaxial deck's [[contacts]]
   double shear_ratio = 0.5;  // Cs/Cn
   ContactParameters start;
-  // The deck's key names of the tuned values (SI or unit-suffixed, as the deck gives them).
-  std::string friction_key, normal_key, shear_key;
 };
 
 struct CalibrationDeck {
@@ -61,15 +60,8 @@ struct CalibrationDeck {
   std::optional<InverseSearch> inverse;
 };
 
-// `name` or `name_unit`: the one the contact table uses (the unit-suffixed one if neither).
-std::string key_form(const io::DeckTable& contact, const std::string& name, const std::string& unit) {
-  return contact.has(name) ? name : name + "_" + unit;
-}
-
-// The starting contact parameters, read from the biaxial deck with the plan's overrides.
-void read_start(const CalibrationPlan& plan, InverseSearch& search, const io::DeckTable& inverse) {
-  io::Deck biaxial = io::Deck::from_file(plan.biaxial_deck);
-  for (const std::string& s : plan.overrides) biaxial.set(s);
+// The starting contact parameters, read from the biaxial deck (the plan's overrides applied).
+void read_start(io::Deck& biaxial, InverseSearch& search, const io::DeckTable& inverse) {
   const std::vector<io::DeckTable> contacts = biaxial.root().array_of_tables("contacts");
   if (search.contact >= static_cast<int>(contacts.size()))
     throw inverse.error("contact", "the biaxial deck has " + std::to_string(contacts.size()) + " [[contacts]] entries");
@@ -80,16 +72,13 @@ void read_start(const CalibrationPlan& plan, InverseSearch& search, const io::De
       c.real_unit_opt("cohesion_normal", "kPa", kPa, any, "the local normal cohesion").value_or(0.0) / kPa;
   search.start.cohesion_shear_kPa =
       c.real_unit_opt("cohesion_shear", "kPa", kPa, any, "the local shear cohesion").value_or(0.0) / kPa;
-  search.friction_key = key_form(c, "friction", "deg");
-  search.normal_key = key_form(c, "cohesion_normal", "kPa");
-  search.shear_key = key_form(c, "cohesion_shear", "kPa");
   if (search.start.cohesion_normal_kPa > 0.0)
     search.shear_ratio = search.start.cohesion_shear_kPa / search.start.cohesion_normal_kPa;
   search.shear_ratio = inverse.real_or("cohesion_shear_ratio", search.shear_ratio, io::Range::non_negative(),
                                        "Cs/Cn, fixed during the search (default: the deck's, else 0.5)");
 }
 
-InverseSearch read_inverse(const io::DeckTable& t, const CalibrationPlan& plan) {
+InverseSearch read_inverse(const io::DeckTable& t, io::Deck& biaxial) {
   InverseSearch s;
   s.target_c_kPa = t.real("target_c_kPa", io::Range::non_negative(), "the target cohesion c in kPa");
   s.target_phi_deg =
@@ -101,13 +90,11 @@ InverseSearch read_inverse(const io::DeckTable& t, const CalibrationPlan& plan) 
   s.max_iterations = static_cast<int>(
       t.integer_or("max_iterations", s.max_iterations, 1, 100, "the largest number of calibration passes"));
   s.contact = static_cast<int>(t.integer_or("contact", 0, 0, 1000, "the index of the tuned [[contacts]] entry"));
-  read_start(plan, s, t);
+  read_start(biaxial, s, t);
   return s;
 }
 
-CalibrationDeck read_calibration_deck(const RunOptions& options) {
-  io::Deck deck = io::Deck::from_file(options.deck);
-  for (const std::string& s : options.sets) deck.set(s);
+CalibrationDeck read_calibration_deck(const RunOptions& options, io::Deck& deck) {
   const io::DeckTable root = deck.root();
   root.choice("kind", {"calibration"}, "", "the kind of run (\"calibration\" for this command)");
   CalibrationDeck out;
@@ -127,7 +114,11 @@ CalibrationDeck read_calibration_deck(const RunOptions& options) {
   }
   if (plan.seeds.empty()) throw c.error("seeds", "give at least one seed");
   if (c.has("set")) plan.overrides = c.strings("set", "deck overrides of every biaxial run, \"key=value\"");
-  if (const auto inverse = c.table_opt("inverse")) out.inverse = read_inverse(*inverse, plan);
+  // The biaxial deck, read once with the overrides; the tests change copies of its spec.
+  io::Deck biaxial = io::Deck::from_file(plan.biaxial_deck);
+  for (const std::string& s : plan.overrides) biaxial.set(s);
+  plan.biaxial = read_biaxial_deck(biaxial);
+  if (const auto inverse = c.table_opt("inverse")) out.inverse = read_inverse(*inverse, biaxial);
   deck.check_all_keys_used();
   return out;
 }
@@ -142,20 +133,18 @@ void print_result_line(const core::MohrCoulombFit& fit) {
               fit.friction / degree, fit.cohesion_stderr / kPa, fit.friction_stderr / degree, fit.states);
 }
 
-std::string assignment(int contact, const std::string& key, double value) {
-  char text[160];
-  std::snprintf(text, sizeof text, "contacts[%d].%s=%.17g", contact, key.c_str(), value);
-  return text;
-}
-
-// The overrides that give one contact entry `p`, in the deck's own key forms.
-std::vector<std::string> contact_overrides(const InverseSearch& s, const ContactParameters& p) {
-  const bool si = s.friction_key == "friction";
-  return {assignment(s.contact, s.friction_key, si ? p.friction_deg * degree : p.friction_deg),
-          assignment(s.contact, s.normal_key,
-                     s.normal_key == "cohesion_normal" ? p.cohesion_normal_kPa * kPa : p.cohesion_normal_kPa),
-          assignment(s.contact, s.shear_key,
-                     s.shear_key == "cohesion_shear" ? p.cohesion_shear_kPa * kPa : p.cohesion_shear_kPa)};
+// The plan whose biaxial spec has the tuned [[contacts]] entry at `p`. Throws
+// std::invalid_argument for a value the contact table refuses.
+CalibrationPlan with_contact(const CalibrationPlan& plan, const InverseSearch& s, const ContactParameters& p) {
+  CalibrationPlan changed = plan;
+  io::RunSpec& spec = changed.biaxial.run;
+  const auto [a, b] = spec.contact_pairs[static_cast<std::size_t>(s.contact)];
+  core::ContactParams c = spec.table(a, b);
+  c.tan_friction = std::tan(p.friction_deg * degree);
+  c.cohesion_n = p.cohesion_normal_kPa * kPa;
+  c.cohesion_s = p.cohesion_shear_kPa * kPa;
+  spec.table.set_pair(a, b, c);
+  return changed;
 }
 
 // The secant slope of one (parameter, measure) pair, or `previous` when the pair did
@@ -183,8 +172,13 @@ int run_inverse(const CalibrationDeck& deck, const RunOptions& options, const st
   int iteration = 0;
   while (iteration < s.max_iterations && !reached) {
     ++iteration;
-    CalibrationPlan plan = deck.plan;
-    for (std::string& o : contact_overrides(s, p)) plan.overrides.push_back(std::move(o));
+    CalibrationPlan plan;
+    try {
+      plan = with_contact(deck.plan, s, p);
+    } catch (const std::invalid_argument& e) {
+      parallel::report_collective_error(mpi.comm(), deck.plan.biaxial_deck + ": " + e.what());
+      return 2;
+    }
     const std::filesystem::path here = folder / ("iteration-" + std::to_string(iteration));
     if (talk) std::filesystem::create_directories(here);
     MPI_Barrier(mpi.comm());
@@ -231,14 +225,20 @@ int run_inverse(const CalibrationDeck& deck, const RunOptions& options, const st
 }  // namespace
 
 int calibrate(const RunOptions& options, const parallel::Communicator& mpi) {
-  // ---- read deck ----
+  std::optional<io::Deck> deck;
+  if (const int status = collective_status(options, mpi, [&] { return deck.emplace(open_deck(options)), 0; });
+      status != 0)
+    return status;
+  return calibrate(options, mpi, *deck);
+}
+
+int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& calibration) {
+  // ---- read deck (and the biaxial deck it names) ----
   CalibrationDeck deck;
-  try {
-    deck = read_calibration_deck(options);
-  } catch (const io::DeckError& e) {
-    parallel::report_collective_error(mpi.comm(), e.what());
-    return 2;
-  }
+  if (const int status =
+          collective_status(options, mpi, [&] { return deck = read_calibration_deck(options, calibration), 0; });
+      status != 0)
+    return status;
   if (options.check) return check_calibration_plan(deck.plan, options, mpi);
   const bool talk = mpi.rank() == 0;
   const std::filesystem::path folder = output_folder(options);

@@ -17,18 +17,14 @@ namespace {
 using units::degree;
 using units::kPa;
 
-// The options of one row's biaxial test; its HDF5 file goes to `folder`.
+// The options of one row's biaxial test (quiet); its HDF5 file goes to `folder`.
 RunOptions test_options(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
                         const CalibrationTest& test) {
   RunOptions run;
   run.deck = plan.biaxial_deck;
   run.quiet = true;
   run.command_line = options.command_line;
-  run.sets = plan.overrides;
   char text[96];
-  std::snprintf(text, sizeof text, "biaxial.confining_stress_kPa=%.17g", test.sigma3_kPa);
-  run.sets.emplace_back(text);
-  run.sets.push_back("sample[0].clusters.seed=" + std::to_string(test.seed));
   std::snprintf(text, sizeof text, "sigma3-%g-seed-%lld.h5", test.sigma3_kPa, static_cast<long long>(test.seed));
   run.output = (folder / text).string();
   run.check = options.check;
@@ -38,7 +34,8 @@ RunOptions test_options(const CalibrationPlan& plan, const RunOptions& options, 
 // The biaxial test of one row, on `part`.
 int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
              const parallel::Communicator& part, CalibrationTest& test) {
-  return biaxial_test(test_options(plan, options, folder, test), part, &test.result);
+  return run_biaxial(test_options(plan, options, folder, test), part, test_spec(plan, test.sigma3_kPa, test.seed),
+                     &test.result);
 }
 
 // BiaxialResult as a flat row of doubles for the reduction, and back.
@@ -56,11 +53,20 @@ void print_fit(const char* state, const core::MohrCoulombFit& fit) {
 
 }  // namespace
 
+BiaxialDeck test_spec(const CalibrationPlan& plan, double sigma3_kPa, std::int64_t seed) {
+  BiaxialDeck spec = plan.biaxial;
+  spec.biaxial.sigma3 = sigma3_kPa * kPa;
+  spec.run.samples.front().fill.seed = static_cast<std::uint64_t>(seed);
+  return spec;
+}
+
 int check_calibration_plan(const CalibrationPlan& plan, const RunOptions& options, const parallel::Communicator& mpi) {
   for (const double s3 : plan.sigma3_kPa)
     for (const std::int64_t seed : plan.seeds) {
       const CalibrationTest test{s3, seed, {}};
-      if (const int status = biaxial_test(test_options(plan, options, {}, test), mpi); status != 0) return status;
+      if (const int status = run_biaxial(test_options(plan, options, {}, test), mpi, test_spec(plan, s3, seed));
+          status != 0)
+        return status;
     }
   return 0;
 }
@@ -84,6 +90,7 @@ int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options,
     status = run_test(plan, options, folder, part, test);
     if (status != 0 || part.rank() != 0) continue;
     pack(test.result, results.data() + i * result_fields);
+    if (options.quiet) continue;
     std::printf("  test %d/%d (σ3 = %g kPa, seed %lld) on %d rank(s): peak q = %.1f kPa\n", i + 1, tests,
                 test.sigma3_kPa, static_cast<long long>(test.seed), part.size(), test.result.peak_q / kPa);
     std::fflush(stdout);

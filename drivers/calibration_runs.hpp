@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/diagnostics/mohr_coulomb_fit.hpp"
+#include "drivers/biaxial_test.hpp"
 #include "drivers/commands.hpp"
 
 namespace geospar::drivers {
@@ -18,8 +19,12 @@ struct CalibrationPlan {
   std::string biaxial_deck;            // path
   std::vector<double> sigma3_kPa;      // confining stresses
   std::vector<std::int64_t> seeds;     // cluster insertion seeds
-  std::vector<std::string> overrides;  // --set of every biaxial run
+  std::vector<std::string> overrides;  // the calibration deck's `set`: applied to the biaxial deck when read
+  BiaxialDeck biaxial;                 // the biaxial deck's spec; each test a copy with its σ3 and seed
 };
+
+// The spec of one test of the plan: σ3 (kPa) and the sample's seed set on a copy.
+BiaxialDeck test_spec(const CalibrationPlan& plan, double sigma3_kPa, std::int64_t seed);
 
 struct CalibrationTest {
   double sigma3_kPa = 0.0;
@@ -34,11 +39,10 @@ struct CalibrationPass {
 };
 
 // Runs the plan's tests (their HDF5 files into `folder`, which exists) and fits both
-// envelopes. The ranks split into min(ranks, tests) groups of adjacent ranks; group
-// g runs tests g, g + groups, …; every rank returns every result. A test's result
-// does not depend on its group's size (decomposition invariance), so a pass gives
-// the same numbers at any rank count. Returns 0, a failed test's status, or 2 after
-// reporting a fit that is impossible (collective).
+// envelopes; with options.quiet without a line per test. The ranks split into min(ranks, tests) groups of adjacent
+// ranks; group g runs tests g, g + groups, …; every rank returns every result. A test's result does not depend on its
+// group's size (decomposition invariance), so a pass gives the same numbers at any rank count. Returns 0, a failed
+// test's status, or 2 after reporting a fit that is impossible (collective).
 int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
                          const parallel::Communicator& mpi, CalibrationPass& pass);
 

@@ -9,6 +9,10 @@
 
 #include "parallel/mpi/communicator.hpp"
 
+namespace geospar::io {
+class Deck;
+}
+
 namespace geospar::drivers {
 
 struct RunOptions {
@@ -23,10 +27,11 @@ struct RunOptions {
   std::string command_line;
 };
 
-// geospar run DECK: the deck's `kind` chooses the driver ("simulation": run_deck;
-// "pullout", "biaxial", "calibration": as their own commands).
+// geospar run DECK: the deck, read once, and its `kind` choose the driver
+// ("simulation": run_deck; "pullout", "biaxial", "calibration": as their own commands).
+// The overloads with a `deck` take the deck read (options.sets applied) from there.
 int run_any(const RunOptions& options, const parallel::Communicator& mpi);
-int run_deck(const RunOptions& options, const parallel::Communicator& mpi);
+int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
 
 // geospar biaxial DECK (deck kind "biaxial"): options.steps is not used (the test
 // stops at its axial strain limit). `result`, when given, receives the outcome (the
@@ -40,6 +45,7 @@ struct BiaxialResult {
   double inertial_number = 0.0;
 };
 int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, BiaxialResult* result = nullptr);
+int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
 
 // geospar calibrate DECK (deck kind "calibration"): biaxial tests of one biaxial deck
 // at several confining stresses and seeds, side by side on groups of the ranks; the
@@ -47,10 +53,12 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, B
 // [calibration.inverse]: the search of contact parameters reaching a target c and φ
 // (status 1 when max_iterations pass without reaching it).
 int calibrate(const RunOptions& options, const parallel::Communicator& mpi);
+int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
 
 // geospar pullout DECK (deck kind "pullout"): an anchorage pulled out of its trench;
 // options.steps, when given, replaces the pull's steps (max_displacement / (speed·dt)).
 int pullout(const RunOptions& options, const parallel::Communicator& mpi);
+int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
 
 struct DiscBedOptions {
   int nx = 100;                 // lattice columns (the peer's NX)

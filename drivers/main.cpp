@@ -23,51 +23,38 @@ int main(int argc, char** argv) {
       "--version", std::string("geospar ") + geospar::build_info::version + " (" + geospar::build_info::git_sha + ")");
   app.require_subcommand(1);
 
-  const char* check_help = "Read and check the deck, then stop before preparing the samples (nothing written)";
-  geospar::drivers::RunOptions run;
-  run.command_line = command_line;
-  auto* run_cmd = app.add_subcommand("run", "Run a deck (its `kind` says which test)");
-  run_cmd->add_option("deck", run.deck, "TOML deck")->required()->check(CLI::ExistingFile);
-  run_cmd->add_option("-o,--output", run.output,
-                      "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)");
-  run_cmd->add_option("--steps", run.steps, "Run N steps after the sample preparation (default: run.steps)")
-      ->check(CLI::NonNegativeNumber);
-  run_cmd->add_option("--set", run.sets, "Override a deck key: --set run.steps=1000 (repeatable)");
-  run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
-  run_cmd->add_flag("--check", run.check, check_help);
-
-  geospar::drivers::RunOptions biaxial;
-  biaxial.command_line = command_line;
-  auto* biaxial_cmd = app.add_subcommand("biaxial", "Biaxial compression of a soil sample (deck kind \"biaxial\")");
-  biaxial_cmd->add_option("deck", biaxial.deck, "TOML deck")->required()->check(CLI::ExistingFile);
-  biaxial_cmd->add_option("-o,--output", biaxial.output,
-                          "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)");
-  biaxial_cmd->add_option("--set", biaxial.sets, "Override a deck key: --set biaxial.confining_stress_kPa=100");
-  biaxial_cmd->add_flag("-q,--quiet", biaxial.quiet, "No progress lines");
-  biaxial_cmd->add_flag("--check", biaxial.check, check_help);
-
-  geospar::drivers::RunOptions calibration;
-  calibration.command_line = command_line;
+  // The options every run subcommand takes: the deck, -o, --set, --quiet, --check; --steps
+  // where a run has a step count (`steps_help` empty: none).
+  const auto add_run_command = [&app, &command_line](const char* name, const char* help,
+                                                     geospar::drivers::RunOptions& options, const char* deck_help,
+                                                     const char* output_help, const char* set_help,
+                                                     const char* steps_help) {
+    options.command_line = command_line;
+    CLI::App* cmd = app.add_subcommand(name, help);
+    cmd->add_option("deck", options.deck, deck_help)->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", options.output, output_help);
+    if (*steps_help) cmd->add_option("--steps", options.steps, steps_help)->check(CLI::NonNegativeNumber);
+    cmd->add_option("--set", options.sets, set_help);
+    cmd->add_flag("-q,--quiet", options.quiet, "No progress lines");
+    cmd->add_flag("--check", options.check,
+                  "Read and check the deck, then stop before preparing the samples (nothing written)");
+    return cmd;
+  };
+  const char* h5_help = "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)";
+  geospar::drivers::RunOptions run, biaxial, calibration, pull;
+  auto* run_cmd = add_run_command("run", "Run a deck (its `kind` says which test)", run, "TOML deck", h5_help,
+                                  "Override a deck key: --set run.steps=1000 (repeatable)",
+                                  "Run N steps after the sample preparation (default: run.steps)");
+  auto* biaxial_cmd =
+      add_run_command("biaxial", "Biaxial compression of a soil sample (deck kind \"biaxial\")", biaxial, "TOML deck",
+                      h5_help, "Override a deck key: --set biaxial.confining_stress_kPa=100", "");
   auto* calibrate_cmd =
-      app.add_subcommand("calibrate", "Biaxial tests at several confining stresses → Mohr–Coulomb c and φ");
-  calibrate_cmd->add_option("deck", calibration.deck, "TOML deck (kind \"calibration\")")
-      ->required()
-      ->check(CLI::ExistingFile);
-  calibrate_cmd->add_option("-o,--output", calibration.output, "Folder of the runs (default out/<deck stem>/)");
-  calibrate_cmd->add_option("--set", calibration.sets, "Override a key of the calibration deck");
-  calibrate_cmd->add_flag("--check", calibration.check, check_help);
-
-  geospar::drivers::RunOptions pull;
-  pull.command_line = command_line;
-  auto* pullout_cmd = app.add_subcommand("pullout", "Pull-out of a geosynthetic anchorage (deck kind \"pullout\")");
-  pullout_cmd->add_option("deck", pull.deck, "TOML deck")->required()->check(CLI::ExistingFile);
-  pullout_cmd->add_option("-o,--output", pull.output,
-                          "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)");
-  pullout_cmd->add_option("--steps", pull.steps, "Pull N steps (default: to pull.max_displacement)")
-      ->check(CLI::NonNegativeNumber);
-  pullout_cmd->add_option("--set", pull.sets, "Override a deck key: --set trench.depth=0.4 (repeatable)");
-  pullout_cmd->add_flag("-q,--quiet", pull.quiet, "No progress lines");
-  pullout_cmd->add_flag("--check", pull.check, check_help);
+      add_run_command("calibrate", "Biaxial tests at several confining stresses → Mohr–Coulomb c and φ", calibration,
+                      "TOML deck (kind \"calibration\")", "Folder of the runs (default out/<deck stem>/)",
+                      "Override a key of the calibration deck", "");
+  auto* pullout_cmd = add_run_command("pullout", "Pull-out of a geosynthetic anchorage (deck kind \"pullout\")", pull,
+                                      "TOML deck", h5_help, "Override a deck key: --set trench.depth=0.4 (repeatable)",
+                                      "Pull N steps (default: to pull.max_displacement)");
 
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");

@@ -56,12 +56,21 @@ void lower_surcharge_plate(PreparedRun& run, const core::ServoParams& servo) {
 }  // namespace
 
 int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
+  std::optional<io::Deck> deck;
+  if (const int status = collective_status(options, mpi, [&] { return deck.emplace(open_deck(options)), 0; });
+      status != 0)
+    return status;
+  return pullout(options, mpi, *deck);
+}
+
+int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck) {
   io::PulloutSpec spec;
   std::int64_t equilibrium_steps = 0;
   bool equilibrium_reached = false;
   double preparation_damping = 0.0;  // [physics] local_damping: deposits, backfill, equilibrium
   RunHooks hooks;
-  hooks.expand_deck = [&spec](io::Deck& deck) { spec = io::expand_pullout(deck); };
+  hooks.check_deck = io::refuse_own_tables;
+  hooks.read_deck = [&spec](const io::DeckTable& root, io::RunSpec& run) { spec = io::expand_pullout(root, run); };
   // The formwork is out: the sheet takes its place under the soil, the head held.
   hooks.after_preparation = [&](PreparedRun& run) {
     run.engine->release_held_nodes();
@@ -72,8 +81,19 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
     preparation_damping = run.engine->state().params.local_damping;
     if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
+  io::RunSpec run_spec;
+  std::string resolved;
+  if (const int status = collective_status(options, mpi,
+                                           [&] {
+                                             run_spec = read_run_spec(deck, "pullout", hooks);
+                                             resolved = deck.resolved_toml();
+                                             return 0;
+                                           });
+      status != 0)
+    return status;
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, "pullout", hooks, run); status != 0 || options.check) return status;
+  if (const int status = prepare_run(options, mpi, run_spec, resolved, hooks, run); status != 0 || options.check)
+    return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();
   const bool talk = mpi.rank() == 0 && !options.quiet;

@@ -3,38 +3,52 @@
 // same bodies; the decomposition then keeps on each rank the bodies of its cells.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "drivers/commands.hpp"
+#include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
-#include "drivers/run_loop.hpp"
 #include "parallel/mpi/errors.hpp"
 
 namespace geospar::drivers {
 
 int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
+  std::optional<io::Deck> deck;
   std::string kind;
-  try {
-    io::Deck deck = io::Deck::from_file(options.deck);
-    for (const std::string& s : options.sets) deck.set(s);
-    kind = deck.root().choice("kind", {"simulation", "pullout", "biaxial", "calibration"}, "",
-                              "the kind of run: simulation, pullout, biaxial or calibration");
-  } catch (const io::DeckError& e) {
-    parallel::report_collective_error(mpi.comm(), e.what());
-    return 2;
-  }
-  if (kind == "pullout") return pullout(options, mpi);
-  if (kind == "biaxial") return biaxial_test(options, mpi);
-  if (kind == "calibration") return calibrate(options, mpi);
-  return run_deck(options, mpi);
+  if (const int status = collective_status(options, mpi,
+                                           [&] {
+                                             deck.emplace(open_deck(options));
+                                             kind = deck->root().choice(
+                                                 "kind", {"simulation", "pullout", "biaxial", "calibration"}, "",
+                                                 "the kind of run: simulation, pullout, biaxial or calibration");
+                                             return 0;
+                                           });
+      status != 0)
+    return status;
+  if (kind == "pullout") return pullout(options, mpi, *deck);
+  if (kind == "biaxial") return biaxial_test(options, mpi, *deck);
+  if (kind == "calibration") return calibrate(options, mpi, *deck);
+  return run_deck(options, mpi, *deck);
 }
 
-int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
+int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck) {
   // ---- read deck, materials, geometry, solver, sample preparation ----
+  io::RunSpec spec;
+  std::string resolved;
+  if (const int status = collective_status(options, mpi,
+                                           [&] {
+                                             spec = read_run_spec(deck, "simulation", {});
+                                             resolved = deck.resolved_toml();
+                                             return 0;
+                                           });
+      status != 0)
+    return status;
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, "simulation", {}, run); status != 0 || options.check) return status;
+  if (const int status = prepare_run(options, mpi, spec, resolved, {}, run); status != 0 || options.check)
+    return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();
   const io::RunControl& control = run.control;
@@ -65,7 +79,8 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi) {
         "list_builds=%lld repartitions=%d snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
         static_cast<long long>(system.step_index()), system.time(), d.kinetic_energy, d.contacts_per_disc,
         static_cast<long long>(system.list_builds()), engine.domain().repartitions(),
-        static_cast<long long>(summary.snapshots), summary.elapsed_s, out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
+        static_cast<long long>(summary.snapshots), summary.elapsed_s, out.path().c_str(), out.xdmf_path().c_str(),
+        out.csv_path().c_str());
   return 0;
 }
 

@@ -9,8 +9,7 @@
 
 namespace geospar::drivers {
 
-LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
-                     const LoopHooks& hooks) {
+LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings, const LoopHooks& hooks) {
   LoopSummary summary;
   std::vector<io::SeriesColumn> columns = io::series_columns(engine.state());
   columns.insert(columns.end(), hooks.extra_columns.begin(), hooks.extra_columns.end());

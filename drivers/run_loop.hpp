@@ -17,11 +17,11 @@ namespace geospar::drivers {
 
 struct LoopSettings {
   std::int64_t last_step = std::numeric_limits<std::int64_t>::max();  // stop at this step at the latest
-  std::int64_t progress_end = 0;  // the step the ETA aims at (default: last_step)
-  std::int64_t series_every = 1;  // steps between time-series rows
-  std::int64_t snapshot_every = 0;  // steps between periodic snapshots (0: none)
-  std::string progress_label;       // the monitored value's name in progress lines
-  bool talk = false;                // progress lines (rank 0, not quiet)
+  std::int64_t progress_end = 0;                                      // the step the ETA aims at (default: last_step)
+  std::int64_t series_every = 1;                                      // steps between time-series rows
+  std::int64_t snapshot_every = 0;                                    // steps between periodic snapshots (0: none)
+  std::string progress_label;                                         // the monitored value's name in progress lines
+  bool talk = false;                                                  // progress lines (rank 0, not quiet)
 };
 
 // What a row asks of the loop.

@@ -11,6 +11,7 @@
 #include "core/sheets/element_forces.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/deck/system_deck.hpp"
 #include "io/output/exact_number.hpp"
 #include "io/output/system_snapshot.hpp"
 #include "parallel/mpi/errors.hpp"
@@ -45,12 +46,12 @@ const core::ContactParams* cohesive_pair(const core::ContactTable& table) {
 
 // The step the deck asks for, or safety × critical; a deck dt above the critical
 // estimate is refused (both numbers in the message).
-double time_step(const io::RunControl& control, double dt_critical, const io::DeckTable& root, const char* when) {
+double time_step(const io::RunControl& control, double dt_critical, const char* when) {
   if (control.dt && *control.dt > dt_critical) {
     char msg[256];
     std::snprintf(msg, sizeof msg, "run.dt = %.6g s is above the critical time step estimate %.6g s %s", *control.dt,
                   dt_critical, when);
-    throw root.error("run", msg);
+    throw io::DeckError(control.where + ": " + msg);
   }
   return control.dt ? *control.dt : control.safety * dt_critical;
 }
@@ -65,31 +66,54 @@ int thread_count() {
 #endif
 }
 
-int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const std::string& kind,
-                const RunHooks& hooks, PreparedRun& run) {
+io::Deck open_deck(const RunOptions& options) {
+  io::Deck deck = io::Deck::from_file(options.deck);
+  for (const std::string& s : options.sets) deck.set(s);
+  return deck;
+}
+
+io::RunSpec read_run_spec(io::Deck& deck, const std::string& kind, const RunHooks& hooks) {
+  const io::DeckTable root = deck.root();
+  root.choice("kind", {kind}, "", "the kind of run (\"" + kind + "\" for this command)");
+  if (hooks.check_deck) hooks.check_deck(root);
+  io::RunSpec spec = io::read_run_spec(root, kind);
+  if (hooks.read_deck) hooks.read_deck(root, spec);
+  io::check_run_spec(root, spec);
+  deck.check_all_keys_used();
+  return spec;
+}
+
+int collective_status(const RunOptions& options, const parallel::Communicator& mpi, const std::function<int()>& body) {
   try {
-    io::Deck deck = io::Deck::from_file(options.deck);
-    for (const std::string& s : options.sets) deck.set(s);
-    const io::DeckTable root = deck.root();
-    root.choice("kind", {kind}, "", "the kind of run (\"" + kind + "\" for this command)");
-    if (hooks.expand_deck) hooks.expand_deck(deck);
-    run.title = root.string_or("title", "", "a one-line description of the run");
-    run.control = io::read_run_control(root, kind == "simulation");  // other kinds end by their own criterion
+    return body();
+  } catch (const io::DeckError& e) {
+    parallel::report_collective_error(mpi.comm(), e.what());
+  } catch (const std::invalid_argument& e) {
+    parallel::report_collective_error(mpi.comm(), options.deck + ": " + e.what());
+  }
+  return 2;
+}
+
+int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
+                const std::string& resolved, const RunHooks& hooks, PreparedRun& run) {
+  const int status = collective_status(options, mpi, [&] {
+    run.title = spec.title;
+    run.control = spec.control;
+    run.resolved = resolved;
     // ---- materials and contact table, geometry ----
-    io::read_system(root, run.setup, run.samples);
-    if (hooks.read_deck) hooks.read_deck(root, run);
-    parallel::DecompositionParams decomposition = io::read_decomposition(root);
-    size_for_samples(run.samples, run.setup.params.skin, decomposition);
-    deck.check_all_keys_used();
+    io::Setup setup = io::build_setup(spec);
+    run.samples = std::move(setup.samples);
+    parallel::DecompositionParams decomposition = spec.decomposition;
+    size_for_samples(run.samples, setup.state.params.skin, decomposition);
     // ---- solver: decomposition, contacts of the initial state, then the time step ----
-    run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(run.setup), decomposition));
+    run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(setup.state), decomposition));
     core::Engine& engine = *run.engine;
     engine.prepare();
-    engine.set_time_step(time_step(run.control, engine.critical_time_step(), root, "(initial state)"));
+    engine.set_time_step(time_step(run.control, engine.critical_time_step(), "(initial state)"));
     if (options.check) {
       if (mpi.rank() == 0)
         std::printf("geospar check: %s: kind %s, %zu sample(s), %zu wall(s), %zu sheet(s), dt %.4g s: ok\n",
-                    options.deck.c_str(), kind.c_str(), run.samples.size(), engine.state().walls.size(),
+                    options.deck.c_str(), spec.kind.c_str(), run.samples.size(), engine.state().walls.size(),
                     engine.state().sheets.chains.size(), engine.state().params.dt);
       return 0;
     }
@@ -100,15 +124,10 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     if (cohesive_pair(engine.state().table)) engine.activate_cohesion();
     engine.start_pulls();  // each owner its chains
     run.dt_critical = engine.critical_time_step();
-    engine.set_time_step(time_step(run.control, run.dt_critical, root, "(after preparation)"));
-    run.resolved = deck.resolved_toml();
-  } catch (const io::DeckError& e) {
-    parallel::report_collective_error(mpi.comm(), e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    parallel::report_collective_error(mpi.comm(), options.deck + ": " + e.what());
-    return 2;
-  }
+    engine.set_time_step(time_step(run.control, run.dt_critical, "(after preparation)"));
+    return 0;
+  });
+  if (status != 0 || options.check) return status;
   run.prepare_steps = run.engine->step_index();
   return 0;
 }

@@ -19,9 +19,8 @@
 namespace geospar::drivers {
 
 struct PreparedRun {
-  core::SystemState setup;  // what the deck builds; the engine takes it over
-  std::optional<core::Engine> engine;  // from the decomposition on
-  std::vector<io::SampleSpec> samples;
+  std::optional<core::Engine> engine;   // from the decomposition on
+  std::vector<io::SampleSpec> samples;  // as built: with their gids
   std::vector<PreparationReport> prepared;
   io::RunControl control;
   std::string resolved;  // the resolved deck (TOML)
@@ -31,23 +30,35 @@ struct PreparedRun {
 };
 
 struct RunHooks {
-  // Before anything is read: a driver that generates tables from its own keys (the
-  // pull-out geometry) appends them. Throws DeckError.
-  std::function<void(io::Deck& deck)> expand_deck;
-  // After the shared sections are read (before any check of unused keys): the
-  // driver's own tables, walls around its samples (into run.setup). Throws DeckError.
-  std::function<void(const io::DeckTable& root, PreparedRun& run)> read_deck;
+  // Before the shared sections are read: a driver's checks of the deck's tables (the
+  // pull-out refuses the tables it makes). Throws DeckError.
+  std::function<void(const io::DeckTable& root)> check_deck;
+  // After the shared sections are read (before the checks across them and of unused
+  // keys): the driver's own tables, and the specs it makes (walls, samples, a sheet).
+  // Throws DeckError.
+  std::function<void(const io::DeckTable& root, io::RunSpec& spec)> read_deck;
   // After the samples are prepared and the formwork removed, before cohesion is
   // activated (e.g. a consolidation). Throws std::invalid_argument for a collective error.
   std::function<void(PreparedRun& run)> after_preparation;
 };
 
-// Reads, validates and prepares; returns 0, or 2 after reporting a collective error
-// (bad deck, set-up) once. `kind`: the deck's required `kind`. With options.check it
-// stops (0, "geospar check: … ok" on rank 0) before the samples are prepared, and the
-// driver then returns too.
-int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const std::string& kind,
-                const RunHooks& hooks, PreparedRun& run);
+// The deck of a run, read once: options.deck with options.sets applied. Throws DeckError.
+io::Deck open_deck(const RunOptions& options);
+
+// A deck of `kind` read into its spec: the shared sections, hooks.check_deck before and
+// hooks.read_deck after them, the checks across sections, every key used. Throws DeckError.
+io::RunSpec read_run_spec(io::Deck& deck, const std::string& kind, const RunHooks& hooks);
+
+// Runs `body` (deck reading); returns its status, or 2 after reporting a DeckError (or
+// an std::invalid_argument, prefixed by the deck's path) once.
+int collective_status(const RunOptions& options, const parallel::Communicator& mpi, const std::function<int()>& body);
+
+// Builds, decomposes and prepares the spec; returns 0, or 2 after reporting a
+// collective error (set-up) once. `resolved`: the resolved deck text, the record of
+// the run. With options.check it stops (0, "geospar check: … ok" on rank 0) before
+// the samples are prepared, and the driver then returns too.
+int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
+                const std::string& resolved, const RunHooks& hooks, PreparedRun& run);
 
 // The banner of a run on rank 0 (version, ranks × threads, bodies, walls, dt, bonds).
 void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, bool talk);

@@ -219,20 +219,20 @@ Window disc_bounds(core::Engine& engine, const io::SampleSpec& sample) {
 }
 
 struct Procedure {
-  std::string_view keyword;
+  io::PreparationMethod method;
   std::int64_t (*densify)(core::Engine&, io::SampleSpec&);  // returns the steps it took
   Window (*window)(core::Engine&, const io::SampleSpec&);   // where its porosity is measured
 };
 
-constexpr std::array<Procedure, 4> procedures = {{{"radius-growth", grow, whole_region},
-                                                  {"deposition", deposit, below_surface},
-                                                  {"compaction", no_densification, disc_bounds},
-                                                  {"none", no_densification, whole_region}}};
+constexpr std::array<Procedure, 4> procedures = {{{io::PreparationMethod::radius_growth, grow, whole_region},
+                                                  {io::PreparationMethod::deposition, deposit, below_surface},
+                                                  {io::PreparationMethod::compaction, no_densification, disc_bounds},
+                                                  {io::PreparationMethod::none, no_densification, whole_region}}};
 
-const Procedure& procedure(const std::string& keyword) {
+const Procedure& procedure(io::PreparationMethod method) {
   for (const Procedure& p : procedures)
-    if (p.keyword == keyword) return p;
-  throw std::logic_error("unknown preparation method '" + keyword + "'");
+    if (p.method == method) return p;
+  throw std::logic_error("preparation method without a procedure: " + io::method_keyword(method));
 }
 
 }  // namespace
@@ -266,7 +266,7 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
     if (&sample != &samples.back()) held.emplace(engine);
     PreparationReport r;
     r.name = sample.name;
-    r.method = sample.method;
+    r.method = io::method_keyword(sample.method);
     r.clusters = sample.count;
     const int material = sample.fill.material;
     const core::ContactTable table = s.table;

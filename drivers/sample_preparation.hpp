@@ -26,7 +26,7 @@ namespace geospar::drivers {
 
 struct PreparationReport {
   std::string name;
-  std::string method;
+  std::string method;  // its keyword (outputs)
   std::int64_t clusters = 0;
   double porosity = 0.0;     // 2D, in the sample's measuring window
   double window_area = 0.0;  // m²

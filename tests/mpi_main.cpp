@@ -2,8 +2,8 @@
 // reduced with MPI_Allreduce(MAX), every rank exits with the same code, and only
 // rank 0 reports (other ranks' reporters are silenced unless they fail).
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
 #include <mpi.h>
+#include <catch2/catch.hpp>
 
 int main(int argc, char** argv) {
   int provided = 0;

@@ -14,7 +14,8 @@ double uniform01(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 
 std::int64_t lattice_fill(const LatticeFill& fill, std::int64_t first_gid, const ContactTable& table, BodyStore& bodies,
                           DiscStore& discs) {
   const double eps = 1e-9 * fill.spacing;
-  const auto columns = static_cast<std::int64_t>(std::floor((fill.upper.x() - fill.lower.x() + eps) / fill.spacing)) + 1;
+  const auto columns =
+      static_cast<std::int64_t>(std::floor((fill.upper.x() - fill.lower.x() + eps) / fill.spacing)) + 1;
   const auto rows = static_cast<std::int64_t>(std::floor((fill.upper.y() - fill.lower.y() + eps) / fill.spacing)) + 1;
   if (columns <= 0 || rows <= 0) return 0;
   std::mt19937_64 rng(fill.seed);

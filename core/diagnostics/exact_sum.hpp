@@ -23,7 +23,10 @@ class ExactSum {
   void add(double value);
   void add(const ExactSum& other);
   double value() const;  // the exact sum rounded to a double (deterministic)
-  void clear() { limb_.fill(0); pending_ = 0; }
+  void clear() {
+    limb_.fill(0);
+    pending_ = 0;
+  }
 
   // Carry-propagated limbs: equal exact sums have equal limbs. Integer sums of
   // normalised limbs (as MPI_SUM over ranks) stay exact for up to 2^30 operands.

@@ -31,20 +31,29 @@ void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallSto
                                            const WallPairs& wall_pairs) {
   // Wall keys carry the wall gid as −1 − gid so they never meet disc keys.
   old_.clear();
-  append_touching(pairs, [&](std::size_t p) {
-    return std::pair{discs.gid[static_cast<std::size_t>(pairs.a[p])], discs.gid[static_cast<std::size_t>(pairs.b[p])]};
-  }, old_);
-  append_touching(wall_pairs, [&](std::size_t p) {
-    return std::pair{discs.gid[static_cast<std::size_t>(wall_pairs.disc[p])],
-                     -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid};
-  }, old_);
+  append_touching(
+      pairs,
+      [&](std::size_t p) {
+        return std::pair{discs.gid[static_cast<std::size_t>(pairs.a[p])],
+                         discs.gid[static_cast<std::size_t>(pairs.b[p])]};
+      },
+      old_);
+  append_touching(
+      wall_pairs,
+      [&](std::size_t p) {
+        return std::pair{discs.gid[static_cast<std::size_t>(wall_pairs.disc[p])],
+                         -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid};
+      },
+      old_);
   sort_remembered();
 }
 
 void ContactPairBuilder::sort_remembered() {
   std::sort(old_.begin(), old_.end());
   old_.erase(std::unique(old_.begin(), old_.end(),
-                         [](const KeyedHistory& l, const KeyedHistory& r) { return l.first == r.first && l.second == r.second; }),
+                         [](const KeyedHistory& l, const KeyedHistory& r) {
+                           return l.first == r.first && l.second == r.second;
+                         }),
              old_.end());
 }
 
@@ -99,7 +108,8 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
   pairs.torque_a.assign(np, 0.0);
   pairs.torque_b.assign(np, 0.0);
   for (std::size_t p = 0; p < np; ++p)
-    pairs.history[p] = lookup(discs.gid[static_cast<std::size_t>(pairs.a[p])], discs.gid[static_cast<std::size_t>(pairs.b[p])]);
+    pairs.history[p] =
+        lookup(discs.gid[static_cast<std::size_t>(pairs.a[p])], discs.gid[static_cast<std::size_t>(pairs.b[p])]);
 
   // 3. Incidence CSR sorted by partner gid.
   count_.assign(n + 1, 0);
@@ -111,8 +121,10 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
   pairs.begin = count_;
   pairs.incidence.resize(2 * np);
   for (std::size_t p = 0; p < np; ++p) {
-    pairs.incidence[static_cast<std::size_t>(count_[static_cast<std::size_t>(pairs.a[p])]++)] = static_cast<std::int32_t>(2 * p);
-    pairs.incidence[static_cast<std::size_t>(count_[static_cast<std::size_t>(pairs.b[p])]++)] = static_cast<std::int32_t>(2 * p + 1);
+    pairs.incidence[static_cast<std::size_t>(count_[static_cast<std::size_t>(pairs.a[p])]++)] =
+        static_cast<std::int32_t>(2 * p);
+    pairs.incidence[static_cast<std::size_t>(count_[static_cast<std::size_t>(pairs.b[p])]++)] =
+        static_cast<std::int32_t>(2 * p + 1);
   }
   auto partner_gid = [&](std::int32_t e) {
     const auto p = static_cast<std::size_t>(e >> 1);
@@ -125,8 +137,9 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
   // 4. Wall pairs: discs within r + skin of a wall, walls visited in gid order.
   wall_order_.resize(walls.size());
   std::iota(wall_order_.begin(), wall_order_.end(), 0);
-  std::sort(wall_order_.begin(), wall_order_.end(),
-            [&](std::int32_t l, std::int32_t r) { return walls[static_cast<std::size_t>(l)].gid < walls[static_cast<std::size_t>(r)].gid; });
+  std::sort(wall_order_.begin(), wall_order_.end(), [&](std::int32_t l, std::int32_t r) {
+    return walls[static_cast<std::size_t>(l)].gid < walls[static_cast<std::size_t>(r)].gid;
+  });
   wall_pairs.disc.clear();
   wall_pairs.wall.clear();
   wall_pairs.begin.assign(n + 1, 0);

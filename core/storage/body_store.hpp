@@ -11,15 +11,15 @@
 namespace geospar::core {
 
 struct BodyStore {
-  std::vector<std::int64_t> gid;    // global id, never changes
-  std::vector<Vec2> x;              // centroid, m
-  std::vector<double> theta;        // rotation from the reference configuration, rad
-  std::vector<Vec2> v;              // velocity at t − dt/2, m/s
-  std::vector<double> omega;        // angular velocity at t − dt/2, rad/s
-  std::vector<double> mass;         // kg per metre depth
-  std::vector<double> inertia;      // kg·m²/m about the centroid
-  std::vector<Vec2> force;          // summed this step, N/m
-  std::vector<double> torque;       // summed this step, N·m/m
+  std::vector<std::int64_t> gid;         // global id, never changes
+  std::vector<Vec2> x;                   // centroid, m
+  std::vector<double> theta;             // rotation from the reference configuration, rad
+  std::vector<Vec2> v;                   // velocity at t − dt/2, m/s
+  std::vector<double> omega;             // angular velocity at t − dt/2, rad/s
+  std::vector<double> mass;              // kg per metre depth
+  std::vector<double> inertia;           // kg·m²/m about the centroid
+  std::vector<Vec2> force;               // summed this step, N/m
+  std::vector<double> torque;            // summed this step, N·m/m
   std::vector<std::int32_t> disc_begin;  // first disc index
   std::vector<std::int32_t> disc_count;  // number of discs
 

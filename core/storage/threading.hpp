@@ -18,6 +18,11 @@ inline std::ptrdiff_t min_parallel_items_value = default_min_parallel_items;
 // entries, so the result does not depend on it, bit for bit).
 inline std::ptrdiff_t min_parallel_items() { return detail::min_parallel_items_value; }
 
+// Sets the threshold for the rest of the run (at start-up, outside parallel regions;
+// the executable takes it from GEOSPAR_MIN_PARALLEL_ITEMS, which the invariance test sets
+// to 1 so that small decks run every loop threaded).
+inline void set_min_parallel_items(std::ptrdiff_t items) { detail::min_parallel_items_value = items; }
+
 // Sets the threshold for its lifetime, then restores the previous one. Not thread-safe:
 // construct and destroy it outside parallel regions (tests).
 class ScopedMinParallelItems {

@@ -120,9 +120,12 @@ Diagnostics Engine::diagnostics() {
   domain_->sum(sums.interface_contacts);
   domain_->sum(sums.interface_sliding);
   // Each chain is read by its owner, −∞ elsewhere: the max is the owner's value.
-  constexpr double SheetReadout::*readout_fields[] = {
-      &SheetReadout::pull_tension, &SheetReadout::head_x,               &SheetReadout::head_y,
-      &SheetReadout::max_tension,  &SheetReadout::head_element_tension, &SheetReadout::interface_resistance};
+  constexpr double SheetReadout::*readout_fields[] = {&SheetReadout::pull_tension,
+                                                      &SheetReadout::head_x,
+                                                      &SheetReadout::head_y,
+                                                      &SheetReadout::max_tension,
+                                                      &SheetReadout::head_element_tension,
+                                                      &SheetReadout::interface_resistance};
   static_assert(sizeof(SheetReadout) == std::size(readout_fields) * sizeof(double), "a readout field is not reduced");
   std::vector<double> readouts;
   for (const SheetReadout& r : sums.sheets)

@@ -72,10 +72,10 @@ class Engine {
   void edit_walls(const std::function<void(WallStore&)>& edit);
   // A new contact table (e.g. a preparation friction); checked complete.
   void set_contact_table(const ContactTable& table);
-  void set_time_step(double dt);           // s, > 0
-  void set_local_damping(double alpha);    // Cundall α ∈ [0, 1)
-  void release_held_nodes();               // sheet nodes held until the preparation ends go free
-  void start_pulls();                      // the driven sheet nodes' pull clocks start now
+  void set_time_step(double dt);         // s, > 0
+  void set_local_damping(double alpha);  // Cundall α ∈ [0, 1)
+  void release_held_nodes();             // sheet nodes held until the preparation ends go free
+  void start_pulls();                    // the driven sheet nodes' pull clocks start now
 
   // ---- reads ----
   const SystemState& state() const { return state_; }
@@ -94,11 +94,11 @@ class Engine {
   double top_of_bodies(std::int64_t gid_first, std::int64_t gid_last) const;
 
  private:
-  void rebuild();                                 // migrate and build everything
-  void rebuild_in_place(SystemState* incoming);   // bodies where they are (+ incoming), then the forces
-  void compute_forces(bool forward_ghosts);       // the contact phase
-  void refresh_walls();                           // wall resultants summed over the ranks
-  void refresh_sheets();                          // sheet node sums, ghosts into owners
+  void rebuild();                                // migrate and build everything
+  void rebuild_in_place(SystemState* incoming);  // bodies where they are (+ incoming), then the forces
+  void compute_forces(bool forward_ghosts);      // the contact phase
+  void refresh_walls();                          // wall resultants summed over the ranks
+  void refresh_sheets();                         // sheet node sums, ghosts into owners
   SystemState state_;
   std::unique_ptr<Domain> domain_;
   std::vector<ExactSum> wall_sums_;  // scratch: SystemState::wall_sum_count per wall

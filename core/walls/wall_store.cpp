@@ -5,8 +5,34 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace geospar::core {
+
+Wall line_wall(std::int64_t gid, std::string name, const Vec2& point, const Vec2& normal, int material) {
+  Wall w;
+  w.gid = gid;
+  w.name = std::move(name);
+  w.shape = WallShape::line;
+  w.a = point;
+  w.normal = normal.normalized();
+  w.material = material;
+  return w;
+}
+
+Wall segment_wall(std::int64_t gid, std::string name, const Vec2& a, const Vec2& b, int material) {
+  Wall w;
+  w.gid = gid;
+  w.name = std::move(name);
+  w.shape = WallShape::segment;
+  w.a = a;
+  w.b = b;
+  const Vec2 d = (b - a).normalized();
+  w.normal = Vec2(-d.y(), d.x());
+  w.length = (b - a).norm();
+  w.material = material;
+  return w;
+}
 
 Vec2 closest_point(const Wall& wall, const Vec2& p) {
   if (wall.shape == WallShape::line) return p - (p - wall.a).dot(wall.normal) * wall.normal;

@@ -59,6 +59,15 @@ struct Wall {
 
 using WallStore = std::vector<Wall>;
 
+// The two ways to make a wall; every wall (a deck's, a sample's edges, a driver's box,
+// a benchmark's) is made by one of them and then given its motion, length or formwork.
+// A fixed line through `point`, its normal `normal` scaled to unit length (towards the
+// discs); length 1 m.
+Wall line_wall(std::int64_t gid, std::string name, const Vec2& point, const Vec2& normal, int material);
+// A fixed segment from `a` to `b` (distinct), its normal the unit left normal of b − a,
+// its length |b − a|.
+Wall segment_wall(std::int64_t gid, std::string name, const Vec2& a, const Vec2& b, int material);
+
 // Sets the length of every wall with length_from/length_to to the distance between
 // those two walls' anchor points along its tangent. Throws std::invalid_argument
 // naming a wall whose length walls do not exist.

@@ -264,7 +264,6 @@ struct Deck::Impl {
   std::map<std::string, std::set<std::string>> asked;  // table path -> keys any getter asked for
   std::map<std::string, std::string> overrides;  // key path -> where it came from: "set 'a=b'", or a driver's table
 
-  std::set<std::string> templates;  // root tables copied into generated ones (Deck::append_table)
   void mark(const std::string& table_path, const std::string& key) { asked[table_path].insert(key); }
 
   // The header line of a table; 1 for the root and for tables that set() created.
@@ -377,7 +376,6 @@ struct Deck::Impl {
         out.push_back({path, key, key_line > 0 ? key_line : line_of(&node, tbl), override_for(full) != nullptr});
         continue;
       }
-      if (templates.contains(full)) continue;  // its copies are checked where they went
       if (const auto* sub = node.as_table()) {
         collect_unknown(*sub, full, out);
       } else if (const auto* arr = node.as_array()) {
@@ -502,50 +500,6 @@ void Deck::set(const std::string& assignment) {
   impl_->overrides[full] = "set '" + assignment + "'";
 }
 
-namespace {
-
-// Copies into `to` every value of `from` (the table at path `from_path`) that `asked`
-// does not list and `to` does not set, recursing into its sub-tables.
-void copy_unread(const toml::table& from, const std::string& from_path,
-                 const std::map<std::string, std::set<std::string>>& asked, toml::table& to) {
-  const auto it = asked.find(from_path);
-  for (const auto& [k, node] : from) {
-    const std::string key(k.str());
-    if (const toml::table* sub = node.as_table()) {
-      if (!to.contains(key)) to.insert(key, toml::table{});
-      if (toml::table* into = to.get_as<toml::table>(key)) copy_unread(*sub, join_key(from_path, key), asked, *into);
-      continue;
-    }
-    if ((it != asked.end() && it->second.contains(key)) || to.contains(key)) continue;
-    to.insert(key, node);
-  }
-}
-
-}  // namespace
-
-void Deck::append_table(const std::string& key, const std::string& toml_text, const std::string& origin,
-                        const std::string& template_key) {
-  toml::table generated;
-  try {
-    generated = toml::parse(toml_text, origin);
-  } catch (const toml::parse_error& e) {
-    throw std::logic_error(origin + ": generated TOML does not parse: " + std::string(e.description()));
-  }
-  toml::table& doc = impl_->doc;
-  if (!template_key.empty())
-    if (const toml::table* model = doc.get_as<toml::table>(template_key)) {
-      copy_unread(*model, template_key, impl_->asked, generated);
-      impl_->mark("", template_key);
-      impl_->templates.insert(template_key);
-    }
-  if (!doc.contains(key)) doc.insert(key, toml::array{});
-  toml::array* list = doc.get_as<toml::array>(key);
-  if (!list || (!list->empty() && !list->is_array_of_tables()))
-    throw DeckError(impl_->name + ": key '" + key + "': the driver makes this array of tables itself");
-  list->push_back(std::move(generated));
-  impl_->overrides[indexed(key, list->size() - 1)] = origin;
-}
-
 void Deck::check_all_keys_used() const {
   std::vector<Impl::Unknown> unknown;
   impl_->collect_unknown(impl_->doc, "", unknown);
@@ -629,6 +583,15 @@ std::int64_t DeckTable::integer(const std::string& key, std::int64_t min, std::i
   deck_->mark(dotted_, key);
   const toml::node* n = t.get(key);
   if (!n) throw deck_->missing(dotted_, t, key, what);
+  return deck_->integer(dotted_, t, key, *n, min, max, what);
+}
+
+std::optional<std::int64_t> DeckTable::integer_opt(const std::string& key, std::int64_t min, std::int64_t max,
+                                                   const std::string& what) const {
+  toml::table& t = as_table(node_);
+  deck_->mark(dotted_, key);
+  const toml::node* n = t.get(key);
+  if (!n) return std::nullopt;
   return deck_->integer(dotted_, t, key, *n, min, max, what);
 }
 
@@ -816,6 +779,17 @@ std::vector<DeckTable> DeckTable::array_of_tables(const std::string& key) const 
     out.push_back(DeckTable(deck_, sub, indexed(full, i)));
   }
   return out;
+}
+
+DeckTable DeckTable::table_or_empty(const std::string& key) const {
+  toml::table& t = as_table(node_);
+  if (!t.contains(key)) t.insert(key, toml::table{});
+  return *table_opt(key);
+}
+
+std::string DeckTable::where(const std::string& key) const {
+  const std::string text = error(key, "").what();
+  return text.substr(0, text.size() - 2);  // without the ": " before the (empty) message
 }
 
 DeckError DeckTable::error(const std::string& key, const std::string& message) const {

@@ -42,15 +42,6 @@ class Deck {
   // "set 'a.b.c=value'" instead of a file line.
   void set(const std::string& assignment);
 
-  // Appends a table a driver generates from the deck's own keys (the pull-out geometry)
-  // to the array of tables `key`, created when absent. `toml_text` holds its keys; when
-  // `template_key` names a root table of the deck, every key of it (recursively) that no
-  // getter has read and the text does not set is copied in; the template itself is then
-  // not checked for unknown keys (its copies are, in their place). Errors about the
-  // generated table's keys are located at `origin` instead of a file line.
-  void append_table(const std::string& key, const std::string& toml_text, const std::string& origin,
-                    const std::string& template_key = "");
-
   // Throws DeckError naming the first key that no getter read (unknown key),
   // with its file and line. Call after everything was read.
   void check_all_keys_used() const;
@@ -95,6 +86,8 @@ class DeckTable {
   std::optional<double> real_unit_opt(const std::string& key, const std::string& unit, double to_si, Range range,
                                       const std::string& what) const;
   std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max, const std::string& what) const;
+  std::optional<std::int64_t> integer_opt(const std::string& key, std::int64_t min, std::int64_t max,
+                                          const std::string& what) const;  // no fallback written
   std::int64_t integer_or(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max,
                           const std::string& what) const;
   bool boolean_or(const std::string& key, bool fallback, const std::string& what) const;
@@ -116,10 +109,15 @@ class DeckTable {
   DeckTable table(const std::string& key, const std::string& what) const;  // required sub-table
   std::optional<DeckTable> table_opt(const std::string& key) const;
   std::vector<DeckTable> array_of_tables(const std::string& key) const;  // [[key]]; empty if absent
+  // An optional sub-table, created empty when absent (its getters' defaults then land in it).
+  DeckTable table_or_empty(const std::string& key) const;
 
   // A DeckError for this table's `key` (file, line of the key or table, dotted path),
   // returned for the caller to throw; does not mark the key as used.
   DeckError error(const std::string& key, const std::string& message) const;
+  // "file:line: key 'sample[0].region'": where error(key, …) would point, for a message
+  // raised later (by a builder) about this key.
+  std::string where(const std::string& key) const;
   const std::string& path() const { return dotted_; }  // "walls[2]" style path
 
  private:

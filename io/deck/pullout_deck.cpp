@@ -8,7 +8,7 @@
 
 #include "core/storage/units.hpp"
 #include "io/deck/servo_deck.hpp"
-#include "io/output/exact_number.hpp"
+#include "io/deck/sheet_deck.hpp"
 
 namespace geospar::io {
 
@@ -17,27 +17,12 @@ namespace {
 using units::degree;
 constexpr const char* origin = "the pull-out geometry ([anchorage], [trench], [box], [soil], [sheet], [surcharge])";
 
-std::string point(const core::Vec2& p) {
-  char text[80];
-  std::snprintf(text, sizeof text, "[%.17g, %.17g]", p.x(), p.y());
-  return text;
-}
-
-std::string points(const std::vector<core::Vec2>& ps) {
-  std::string text = "[";
-  for (std::size_t k = 0; k < ps.size(); ++k) {
-    if (k > 0) text.append(", ");
-    text.append(point(ps[k]));
-  }
-  text.append("]");
-  return text;
-}
-
-// A TOML basic string of a name the deck gave (letters, digits, -, _, . and spaces).
-std::string quoted(const DeckTable& t, const std::string& key, const std::string& name) {
-  for (const char c : name)
-    if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20) throw t.error(key, "a name without quotes");
-  return "\"" + name + "\"";
+// A generated number as the TOML text it was once written to read back: -0 becomes 0.
+double written(double v) { return v == 0.0 ? 0.0 : v; }
+core::Vec2 written(const core::Vec2& p) { return {written(p.x()), written(p.y())}; }
+std::vector<core::Vec2> written(std::vector<core::Vec2> ps) {
+  for (core::Vec2& p : ps) p = written(p);
+  return ps;
 }
 
 core::AnchorageGeometry read_geometry(const DeckTable& root) {
@@ -62,39 +47,34 @@ core::AnchorageGeometry read_geometry(const DeckTable& root) {
   return g;
 }
 
-std::string wall_line(const std::string& name, const std::string& material, const core::Vec2& p,
-                      const core::Vec2& normal, double length) {
-  return "name = \"" + name + "\"\nmaterial = " + material + "\npoint = " + point(p) + "\nnormal = " + point(normal) +
-         "\nlength = " + exact_number(length) + "\n";
+WallSpec wall_line(const std::string& name, int material, const core::Vec2& p, const core::Vec2& normal,
+                   double length) {
+  WallSpec w{core::line_wall(0, name, written(p), written(normal), material), std::nullopt};
+  w.wall.length = written(length);
+  return w;
 }
 
-std::string formwork(const std::string& name, const std::string& material, const core::Vec2& a, const core::Vec2& b,
-                     const std::string& removed_after) {
-  std::string text = "name = \"" + name + "\"\nmaterial = " + material + "\nshape = \"segment\"\nfrom = " + point(a) +
-                     "\nto = " + point(b) + "\n";
-  return text +
-         (removed_after.empty() ? "remove_after_preparation = true\n" : "remove_after = \"" + removed_after + "\"\n");
-}
-
-// One deposited, levelled sample: its region, seed and the deposition's layers.
-std::string sample(const std::string& name, const core::Polygon& region, std::int64_t seed, int layers,
-                   double fill_height, double trim_above) {
-  return "name = \"" + name + "\"\nregion = " + points(region.vertices) +
-         "\nedge_walls = false\n[clusters]\nseed = " + std::to_string(seed) +
-         "\n[preparation]\nmethod = \"deposition\"\nlayers = " + std::to_string(layers) +
-         "\nfill_height = " + exact_number(fill_height) + "\ntrim_above = " + exact_number(trim_above) + "\n";
+WallSpec formwork(const std::string& name, int material, const core::Vec2& a, const core::Vec2& b,
+                  const std::string& removed_after) {
+  WallSpec w{core::segment_wall(0, name, written(a), written(b), material), std::nullopt};
+  w.wall.formwork = true;
+  w.wall.removed_after = removed_after;
+  return w;
 }
 
 }  // namespace
 
-PulloutSpec expand_pullout(Deck& deck) {
-  DeckTable root = deck.root();
+void refuse_own_tables(const DeckTable& root) {
   for (const char* own : {"walls", "sample", "sheets", "lattice"})
     if (root.has(own))
       throw root.error(own,
                        "a pull-out deck makes its box, soil and sheet from [anchorage], [trench], [box], "
                        "[soil] and [sheet]: no [[" +
                            std::string(own) + "]]");
+}
+
+PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
+  refuse_own_tables(root);
   PulloutSpec spec;
   core::AnchorageGeometry& g = spec.geometry;
   g = read_geometry(root);
@@ -127,8 +107,12 @@ PulloutSpec expand_pullout(Deck& deck) {
     spec.surcharge = read_servo(*q, "stress", ServoDefaults{0.3, 0.0, 0.1}, "the surcharge plate on the cover");
 
   const DeckTable box = root.table("box", "");
-  const std::string wall_material =
-      quoted(box, "wall_material", box.string("wall_material", "the box's wall material"));
+  const std::string wall_name = box.string("wall_material", "the box's wall material");
+  const int wall_material = run.table.find(wall_name);
+  if (wall_material < 0)
+    throw box.error("wall_material", "unknown material '" + wall_name + "' (define it in a [[materials]] table)");
+  if (run.table.density(wall_material) != 0.0)
+    throw box.error("wall_material", "a wall needs a wall material (wall = true)");
   const DeckTable soil = root.table("soil", "the soil of the foundation and the backfill");
   const double layer = soil.real("layer_thickness", Range::positive(), "the thickness of a deposition layer in m");
   const std::int64_t seed =
@@ -144,45 +128,54 @@ PulloutSpec expand_pullout(Deck& deck) {
 
   // ---- walls: the box, then the trench's formwork ----
   const double s = g.surface(), W = g.box_length(), top = g.cover_top();
-  deck.append_table("walls", wall_line("floor", wall_material, {0.0, 0.0}, {0.0, 1.0}, W), origin);
-  deck.append_table("walls", wall_line("front", wall_material, {0.0, 0.0}, {1.0, 0.0}, top), origin);
-  deck.append_table("walls", wall_line("back", wall_material, {W, 0.0}, {-1.0, 0.0}, top), origin);
+  run.walls.push_back(wall_line("floor", wall_material, {0.0, 0.0}, {0.0, 1.0}, W));
+  run.walls.push_back(wall_line("front", wall_material, {0.0, 0.0}, {1.0, 0.0}, top));
+  run.walls.push_back(wall_line("back", wall_material, {W, 0.0}, {-1.0, 0.0}, top));
   // Deposits fill a layer above their level, then are levelled off at it (so that a
   // deposit somewhat looser than the porosity estimate still reaches it); grains are
   // inserted up to four layers above that.
   const double foundation_fill = s + layer, foundation_top = foundation_fill + 4.0 * layer;
   const double backfill_fill = top + layer, backfill_top = backfill_fill + 4.0 * layer;
   if (spec.surcharge)  // fixed above every inserted grain until the samples are prepared
-    deck.append_table("walls", wall_line(pullout_surcharge, wall_material, {0.0, backfill_top + layer}, {0.0, -1.0}, W),
-                      origin);
+    run.walls.push_back(wall_line(pullout_surcharge, wall_material, {0.0, backfill_top + layer}, {0.0, -1.0}, W));
   int k = 0;
   for (const auto& [a, b] : core::trench_formwork(g, false, foundation_top))
-    deck.append_table(
-        "walls", formwork("formwork.upper" + std::to_string(k++), wall_material, a, b, pullout_foundation), origin);
+    run.walls.push_back(formwork("formwork.upper" + std::to_string(k++), wall_material, a, b, pullout_foundation));
   k = 0;
   for (const auto& [a, b] : core::trench_formwork(g, true, foundation_top))
-    deck.append_table("walls", formwork("formwork.trench" + std::to_string(k++), wall_material, a, b, ""), origin);
+    run.walls.push_back(formwork("formwork.trench" + std::to_string(k++), wall_material, a, b, ""));
 
   // ---- the samples: the foundation, then the backfill over the laid sheet ----
   const auto layers = [layer](double height) { return std::max(1, static_cast<int>(std::ceil(height / layer))); };
   const double trench_bottom = g.has_trench() ? s - g.trench_depth : s;
-  deck.append_table("sample",
-                    sample(pullout_foundation, core::foundation_region(g, foundation_top), seed,
-                           layers(foundation_fill), foundation_fill, s),
-                    origin, "soil");
-  deck.append_table("sample",
-                    sample(pullout_backfill, core::backfill_region(g, backfill_top, 2.0 * thickness), seed + 1,
-                           layers(backfill_fill - trench_bottom), backfill_fill, top),
-                    origin, "soil");
+  const auto generated = [&](const char* name, core::Polygon region, std::int64_t sample_seed, int sample_layers,
+                             double fill_height, double trim_above) {
+    GeneratedSample gen;
+    gen.name = name;
+    gen.path = "sample[" + std::to_string(run.samples.size()) + "]";
+    gen.where = std::string(origin) + ": key '" + gen.path + ".region'";
+    region.vertices = written(region.vertices);
+    gen.region = region;
+    gen.seed = static_cast<std::uint64_t>(sample_seed);
+    gen.layers = sample_layers;
+    gen.fill_height = written(fill_height);
+    gen.trim_above = written(trim_above);
+    run.samples.push_back(read_sample(soil, run.samples.size(), run.table, run.params.gravity, &gen));
+  };
+  generated(pullout_foundation, core::foundation_region(g, foundation_top), seed, layers(foundation_fill),
+            foundation_fill, s);
+  generated(pullout_backfill, core::backfill_region(g, backfill_top, 2.0 * thickness), seed + 1,
+            layers(backfill_fill - trench_bottom), backfill_fill, top);
 
   // ---- the sheet: laid on the levelled foundation, its head pulled out through the front wall ----
-  const core::Vec2 velocity = spec.speed * core::Vec2(-std::cos(spec.head_angle), std::sin(spec.head_angle));
-  deck.append_table("sheets",
-                    "name = \"" + std::string(pullout_sheet) +
-                        "\"\npoints = " + points(core::sheet_path(g, spec.sheet_offset)) +
-                        "\nthickness = " + exact_number(thickness) + "\nlaid_after = \"" + pullout_foundation +
-                        "\"\n[pull]\nnode = 0\nvelocity = " + point(velocity) + "\nstart_after = 0.0\n",
-                    origin, "sheet");
+  GeneratedSheet laid;
+  laid.name = pullout_sheet;
+  laid.points = written(core::sheet_path(g, spec.sheet_offset));
+  laid.laid_after = pullout_foundation;
+  laid.pull.node = 0;
+  laid.pull.velocity =
+      written(core::Vec2(spec.speed * core::Vec2(-std::cos(spec.head_angle), std::sin(spec.head_angle))));
+  run.sheets.push_back(read_sheet(sheet, run.sheets.size(), run.table, &laid));
 
   if (g.has_trench()) {
     const std::vector<core::Vec2> trench = core::trench_outline(g);

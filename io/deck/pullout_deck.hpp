@@ -1,7 +1,8 @@
-// The geometry of a pull-out deck (kind "pullout", drivers/pullout.cpp), expanded into the
-// ordinary tables: the box walls and the trench's formwork ([[walls]]), the foundation and
-// the backfill ([[sample]], deposited in layers and levelled off), the sheet ([[sheets]],
-// laid on the levelled foundation). Every key is documented in README.md ("Pull-out decks").
+// The geometry of a pull-out deck (kind "pullout", drivers/pullout.cpp), expanded into
+// specs: the box walls and the trench's formwork (WallSpecs), the foundation and the
+// backfill (SampleSpecs: the user's [soil] read as a sample, deposited in layers and
+// levelled off), the sheet (a SheetLayout: the user's [sheet], laid on the levelled
+// foundation). Every key is documented in README.md ("Pull-out decks").
 //
 //   [anchorage]  shape (runout | L | V), runout_length, cover_height, soil_friction_deg
 //   [trench]     depth, width
@@ -22,6 +23,7 @@
 #include "core/anchorage/trench_geometry.hpp"
 #include "core/walls/wall_store.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/deck/run_spec.hpp"
 #include "io/deck/sample_deck.hpp"
 
 namespace geospar::io {
@@ -38,7 +40,7 @@ struct PulloutSpec {
   // The surcharge q on the cover: the servo parameters of the plate "surcharge" (a line
   // wall made above the deposits, lowered onto the cover after preparation); none when absent.
   std::optional<core::ServoParams> surcharge;
-  double sheet_offset = 0.0;                  // m: the sheet's line above the levelled foundation
+  double sheet_offset = 0.0;  // m: the sheet's line above the levelled foundation
   // The soil whose displacement measures the mobilised mass: the trench, or the cover
   // over the run-out for a simple run-out.
   core::Vec2 zone_lower = core::Vec2::Zero(), zone_upper = core::Vec2::Zero();
@@ -50,9 +52,12 @@ inline constexpr const char* pullout_foundation = "foundation";
 inline constexpr const char* pullout_backfill = "backfill";
 inline constexpr const char* pullout_surcharge = "surcharge";
 
-// Reads the pull-out tables of `deck` and appends the walls, samples and sheet they
-// describe (Deck::append_table). A deck with its own [[walls]], [[sample]], [[sheets]]
-// or [[lattice]] is refused. Throws DeckError.
-PulloutSpec expand_pullout(Deck& deck);
+// A deck with its own [[walls]], [[sample]], [[sheets]] or [[lattice]] is refused
+// (before the shared sections are read). Throws DeckError.
+void refuse_own_tables(const DeckTable& root);
+
+// Reads the pull-out tables of a deck whose shared sections are in `run` and appends
+// the walls, samples and sheet they describe to it. Throws DeckError.
+PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run);
 
 }  // namespace geospar::io

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/storage/units.hpp"
 
@@ -35,73 +36,80 @@ core::ClusterMix read_mix(const DeckTable& c) {
   return m;
 }
 
-void add_edge_walls(const DeckTable& t, const SampleSpec& sample, core::SystemState& s, std::int64_t& next_gid) {
-  const std::string name = t.string("wall_material", "the material of the walls along the region's edges");
-  const int material = s.table.find(name);
-  if (material < 0) throw t.error("wall_material", "unknown material '" + name + "'");
-  if (s.table.density(material) != 0.0) throw t.error("wall_material", "needs a wall material (wall = true)");
-  const auto& v = sample.fill.region.vertices;
-  for (std::size_t e = 0; e < v.size(); ++e) {
-    core::Wall w;
-    w.gid = next_gid++;
-    w.name = sample.name + ".edge" + std::to_string(e);
-    w.shape = core::WallShape::segment;
-    w.a = v[e];
-    w.b = v[(e + 1) % v.size()];
-    w.material = material;
-    w.length = (w.b - w.a).norm();
-    // Normal towards the inside: left of the edge for a counter-clockwise polygon.
-    const core::Vec2 d = (w.b - w.a) / w.length;
-    core::Vec2 left(-d.y(), d.x());
-    const core::Vec2 middle = 0.5 * (w.a + w.b);
-    if (!core::polygon_contains(sample.fill.region, middle + 1e-6 * w.length * left)) left = -left;
-    w.normal = left;
-    s.walls.push_back(w);
-  }
+}  // namespace
+
+std::string method_keyword(PreparationMethod method) {
+  for (const PreparationMethodName& m : preparation_methods)
+    if (m.method == method) return std::string(m.keyword);
+  throw std::logic_error("preparation method without a keyword");
 }
 
-SampleSpec read_sample(const DeckTable& t, std::size_t index, core::SystemState& s) {
+PreparationMethod preparation_method(const std::string& keyword) {
+  for (const PreparationMethodName& m : preparation_methods)
+    if (m.keyword == keyword) return m.method;
+  throw std::invalid_argument("unknown preparation method '" + keyword + "'");
+}
+
+SampleSpec read_sample(const DeckTable& t, std::size_t index, const core::ContactTable& table,
+                       const core::Vec2& gravity, const GeneratedSample* generated) {
   SampleSpec sample;
-  sample.path = t.path();
-  sample.name = t.string_or("name", "sample" + std::to_string(index), "the sample's name in outputs");
+  sample.path = generated ? generated->path : t.path();
+  sample.name = generated ? generated->name
+                          : t.string_or("name", "sample" + std::to_string(index), "the sample's name in outputs");
   const std::string material = t.string("material", "the material of the sample's discs");
-  sample.fill.material = s.table.find(material);
+  sample.fill.material = table.find(material);
   if (sample.fill.material < 0) throw t.error("material", "unknown material '" + material + "'");
-  if (s.table.density(sample.fill.material) == 0.0) throw t.error("material", "discs need a material with a density");
-  for (const Eigen::Vector2d& p : t.points("region", "the polygon the sample fills, vertices [[x, y], …] in m"))
-    sample.fill.region.vertices.push_back(p);
-  if (const std::string problem = core::polygon_problem(sample.fill.region); !problem.empty())
-    throw t.error("region", problem);
+  if (table.density(sample.fill.material) == 0.0) throw t.error("material", "discs need a material with a density");
+  if (generated) {
+    sample.fill.region = generated->region;
+    sample.where = generated->where;
+  } else {
+    for (const Eigen::Vector2d& p : t.points("region", "the polygon the sample fills, vertices [[x, y], …] in m"))
+      sample.fill.region.vertices.push_back(p);
+    if (const std::string problem = core::polygon_problem(sample.fill.region); !problem.empty())
+      throw t.error("region", problem);
+    sample.where = t.where("region");
+  }
 
   const DeckTable c = t.table("clusters", "the sample's clusters (the paper's two-disc grains)");
   sample.fill.mix = read_mix(c);
-  sample.fill.seed = static_cast<std::uint64_t>(c.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
+  sample.fill.seed = generated ? generated->seed
+                               : static_cast<std::uint64_t>(c.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
 
-  const DeckTable p = t.table("preparation", "how the sample is made");
-  sample.method =
-      p.choice("method", {"radius-growth", "deposition", "compaction", "none"}, "", "how the sample is densified");
-  const bool deposition = sample.method == "deposition";
-  if (deposition && !(s.params.gravity.norm() > 0.0))
+  const DeckTable p = generated ? t.table_or_empty("preparation") : t.table("preparation", "how the sample is made");
+  std::vector<std::string> methods;
+  for (const PreparationMethodName& m : preparation_methods) methods.emplace_back(m.keyword);
+  sample.method = generated ? PreparationMethod::deposition
+                            : preparation_method(p.choice("method", methods, "", "how the sample is densified"));
+  const bool deposition = sample.method == PreparationMethod::deposition;
+  if (deposition && !(gravity.norm() > 0.0))
     throw p.error("method", "deposition needs gravity (physics.gravity is zero)");
   sample.insertion_solid_fraction =
       p.real_or("insertion_solid_fraction", sample.insertion_solid_fraction, {0.05, 0.5, false, false},
                 "the solid fraction of the random insertion, in [0.05, 0.5]");
-  sample.porosity = p.real_or("porosity", 0.2, {0.05, 0.95, false, false},
-                              sample.method == "radius-growth" ? "the porosity the radius growth reaches"
-                                                               : "the expected porosity (it sizes the count)");
+  sample.porosity =
+      p.real_or("porosity", 0.2, {0.05, 0.95, false, false},
+                sample.method == PreparationMethod::radius_growth ? "the porosity the radius growth reaches"
+                                                                  : "the expected porosity (it sizes the count)");
   if (const auto friction = p.real_unit_opt("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
                                             "the contact friction angle during preparation"))
     sample.tan_friction = std::tan(*friction);
   sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
                                        "the unit weight γ the solid density is set to give, in N/m³");
-  sample.trim_above = p.real_opt("trim_above", Range{}, "the level in m above which the deposit is levelled off");
+  sample.trim_above = generated
+                          ? std::optional<double>(generated->trim_above)
+                          : p.real_opt("trim_above", Range{}, "the level in m above which the deposit is levelled off");
   sample.growth_steps = p.integer_or("growth_steps", 20000, 1, INT64_MAX, "the steps of the radius growth");
-  sample.layers = static_cast<int>(p.integer_or("layers", 5, 1, 10000, "the number of deposition layers"));
+  sample.layers = generated ? generated->layers
+                            : static_cast<int>(p.integer_or("layers", 5, 1, 10000, "the number of deposition layers"));
   core::Vec2 lo, hi;
   core::polygon_bounds(sample.fill.region, lo, hi);
-  sample.fill_height = deposition ? p.real_or("fill_height", hi.y(), Range::closed(lo.y(), hi.y()),
-                                              "the level in m the deposited sample fills the region to")
-                                  : hi.y();
+  if (generated)
+    sample.fill_height = generated->fill_height;
+  else
+    sample.fill_height = deposition ? p.real_or("fill_height", hi.y(), Range::closed(lo.y(), hi.y()),
+                                                "the level in m the deposited sample fills the region to")
+                                    : hi.y();
   if (const auto settle = p.table_opt("settle")) {
     sample.settle.unbalanced_force =
         settle->real_or("unbalanced_force", sample.settle.unbalanced_force, Range::positive(),
@@ -118,35 +126,57 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, core::SystemState&
   // Count: given, or what fills the region (below fill_height) at the porosity; for
   // compaction, what fills the region at the insertion solid fraction.
   const double fill_area = core::polygon_area_below(sample.fill.region, sample.fill_height);
-  const double solid = sample.method == "compaction" || sample.method == "none" ? sample.insertion_solid_fraction
-                                                                                : 1.0 - sample.porosity;
+  const double solid = sample.method == PreparationMethod::compaction || sample.method == PreparationMethod::none
+                           ? sample.insertion_solid_fraction
+                           : 1.0 - sample.porosity;
   const double derived = std::round(solid * fill_area / mean_cluster_area(sample.fill.mix));
-  sample.count = c.integer_or("count", static_cast<std::int64_t>(derived), 1, INT64_MAX,
-                              "the number of clusters (default: what fills the region at the porosity)");
+  const char* count_what = "the number of clusters (default: what fills the region at the porosity)";
+  sample.count = generated
+                     ? c.integer_opt("count", 1, INT64_MAX, count_what).value_or(static_cast<std::int64_t>(derived))
+                     : c.integer_or("count", static_cast<std::int64_t>(derived), 1, INT64_MAX, count_what);
+  if (generated) return sample;
+
+  const bool walls_by_default = sample.method != PreparationMethod::compaction;
+  if (t.boolean_or("edge_walls", walls_by_default, "segment walls along the region's edges")) {
+    const std::string name = t.string("wall_material", "the material of the walls along the region's edges");
+    const int wall_material = table.find(name);
+    if (wall_material < 0) throw t.error("wall_material", "unknown material '" + name + "'");
+    if (table.density(wall_material) != 0.0) throw t.error("wall_material", "needs a wall material (wall = true)");
+    sample.edge_wall_material = wall_material;
+  }
   return sample;
 }
 
-}  // namespace
-
-std::vector<SampleSpec> read_samples(const DeckTable& root, core::SystemState& s, std::int64_t& next_gid) {
+std::vector<SampleSpec> read_samples(const DeckTable& root, const core::ContactTable& table,
+                                     const core::Vec2& gravity) {
   std::vector<SampleSpec> samples;
   const auto tables = root.array_of_tables("sample");
-  for (std::size_t i = 0; i < tables.size(); ++i) {
-    samples.push_back(read_sample(tables[i], i, s));
-    const bool walls_by_default = samples.back().method != "compaction";
-    if (tables[i].boolean_or("edge_walls", walls_by_default, "segment walls along the region's edges"))
-      add_edge_walls(tables[i], samples.back(), s, next_gid);
-  }
+  for (std::size_t i = 0; i < tables.size(); ++i) samples.push_back(read_sample(tables[i], i, table, gravity));
   // Servo walls are held while any sample but the last is prepared (they would sweep
   // through the later samples' regions), so only the last can be compacted by them.
   for (std::size_t i = 0; i + 1 < samples.size(); ++i)
-    if (samples[i].method == "compaction") {
+    if (samples[i].method == PreparationMethod::compaction) {
       const DeckTable preparation = tables[i].table("preparation", "how the sample is made");
       throw preparation.error("method",
                               "compaction by the servo walls must be the last [[sample]]: they are held "
                               "still while the samples before it are prepared");
     }
   return samples;
+}
+
+void add_edge_walls(const std::vector<SampleSpec>& samples, core::WallStore& walls, std::int64_t& next_gid) {
+  for (const SampleSpec& sample : samples) {
+    if (!sample.edge_wall_material) continue;
+    const auto& v = sample.fill.region.vertices;
+    for (std::size_t e = 0; e < v.size(); ++e) {
+      core::Wall w = core::segment_wall(next_gid++, sample.name + ".edge" + std::to_string(e), v[e],
+                                        v[(e + 1) % v.size()], *sample.edge_wall_material);
+      // Normal towards the inside: left of the edge for a counter-clockwise polygon.
+      const core::Vec2 middle = 0.5 * (w.a + w.b);
+      if (!core::polygon_contains(sample.fill.region, middle + 1e-6 * w.length * w.normal)) w.normal = -w.normal;
+      walls.push_back(w);
+    }
+  }
 }
 
 std::int64_t layer_count(const SampleSpec& sample, int layer) {
@@ -196,9 +226,7 @@ LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::in
   }
 }
 
-void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::SystemState& s,
-                   std::int64_t& next_gid) {
-  const auto tables = root.array_of_tables("sample");
+void place_samples(std::vector<SampleSpec>& samples, core::SystemState& s, std::int64_t& next_gid) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     SampleSpec& sample = samples[i];
     core::ClusterFill& f = sample.fill;
@@ -210,7 +238,7 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
     double final_scale = 1.0;
     f.first_index = 0;
     f.count = sample.count;
-    if (sample.method == "radius-growth") {
+    if (sample.method == PreparationMethod::radius_growth) {
       // Inserted loose, then grown to the porosity (the exact factor follows from the
       // placed area when the growth starts).
       final_scale = std::sqrt((1.0 - sample.porosity) * region_area / solid_area);
@@ -218,7 +246,7 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
     }
     const core::ClusterShape largest = core::cluster_shape(f.mix, true, final_scale * (1.0 + f.mix.spread));
     sample.largest_reach = largest.distance + largest.r1;  // the centroid lies between the centres
-    const bool deposition = sample.method == "deposition";
+    const bool deposition = sample.method == PreparationMethod::deposition;
     if (deposition && i > 0) {  // its first layer goes in when the samples before it are prepared
       sample.first_layer_placed = false;
       continue;
@@ -234,7 +262,7 @@ void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core
                     "only %lld of %lld clusters found room in the region at solid fraction %.2f: lower "
                     "preparation.insertion_solid_fraction, the count or the cluster radius, or enlarge the region",
                     static_cast<long long>(placed), static_cast<long long>(f.count), sample.insertion_solid_fraction);
-      throw tables[i].error("region", msg);
+      throw DeckError(sample.where + ": " + msg);
     }
   }
 }

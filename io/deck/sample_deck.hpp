@@ -10,9 +10,11 @@
 //   [sample.preparation.settle] unbalanced_force, stress_tolerance, max_steps, check_every
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/bodies/cluster_fill.hpp"
@@ -31,11 +33,28 @@ struct SettleCriterion {
   std::int64_t check_every = 200;
 };
 
+// How a sample is densified; the keyword is the deck's and the outputs' name of it.
+enum class PreparationMethod : std::uint8_t { radius_growth, deposition, compaction, none };
+
+struct PreparationMethodName {
+  PreparationMethod method;
+  std::string_view keyword;
+};
+inline constexpr std::array<PreparationMethodName, 4> preparation_methods = {{
+    {PreparationMethod::radius_growth, "radius-growth"},
+    {PreparationMethod::deposition, "deposition"},
+    {PreparationMethod::compaction, "compaction"},
+    {PreparationMethod::none, "none"},
+}};
+std::string method_keyword(PreparationMethod method);
+PreparationMethod preparation_method(const std::string& keyword);  // throws std::invalid_argument
+
 struct SampleSpec {
   std::string name;
-  std::string path;                        // "sample[0]": where its deck errors point
-  core::ClusterFill fill;                  // region, mix, seed, material; scale and count of the first insertion
-  std::string method;                      // preparation keyword
+  std::string path;        // "sample[0]": where its deck errors point
+  std::string where;       // "file:line: key 'sample[0].region'": placement errors point here
+  core::ClusterFill fill;  // region, mix, seed, material; scale and count of the first insertion
+  PreparationMethod method = PreparationMethod::none;
   double porosity = 0.0;                   // radius-growth: the target; deposition: the estimate that sizes the count
   double insertion_solid_fraction = 0.35;  // solid area / area where clusters are inserted at random
   std::int64_t count = 0;                  // clusters of the whole sample
@@ -46,22 +65,45 @@ struct SampleSpec {
   std::optional<double> unit_weight;   // N/m³: sets the solid density after preparation
   std::optional<double> trim_above;    // m: after densifying, bodies reaching above this level are removed
   SettleCriterion settle;
-  bool first_layer_placed = true;  // false: a later deposition, whose first layer its preparation inserts
-  std::int64_t gid_first = 0;      // the sample's bodies have gids in [gid_first, gid_last)
+  std::optional<int> edge_wall_material;  // segment walls of this material along the region's edges
+  bool first_layer_placed = true;         // false: a later deposition, whose first layer its preparation inserts
+  std::int64_t gid_first = 0;             // the sample's bodies have gids in [gid_first, gid_last)
   std::int64_t gid_last = 0;
   double largest_reach = 0.0;  // of any of its bodies at the end of preparation, m
 };
 
-// Reads every [[sample]]; creates their edge walls (segments along the region's
-// edges) in `system`, gids from next_gid.
-std::vector<SampleSpec> read_samples(const DeckTable& root, core::SystemState& system, std::int64_t& next_gid);
+// What a generated sample (the pull-out's foundation and backfill) takes from its
+// geometry rather than from its table: deposited in `layers`, no edge walls.
+struct GeneratedSample {
+  std::string name;
+  std::string path;   // its messages' name ("sample[0]")
+  std::string where;  // where its placement errors point
+  core::Polygon region;
+  std::uint64_t seed = 1;
+  int layers = 1;
+  double fill_height = 0.0;  // m
+  double trim_above = 0.0;   // m
+};
+
+// Reads one [[sample]] table (index: its place in the deck, for the default name), or,
+// with `generated`, a table of a sample's other keys (the pull-out's [soil]; it may be
+// read more than once, its defaults are not written where they differ between samples).
+// Throws DeckError naming file, line and key.
+SampleSpec read_sample(const DeckTable& t, std::size_t index, const core::ContactTable& table,
+                       const core::Vec2& gravity, const GeneratedSample* generated = nullptr);
+
+// Reads every [[sample]] (a compaction only as the last).
+std::vector<SampleSpec> read_samples(const DeckTable& root, const core::ContactTable& table, const core::Vec2& gravity);
+
+// The builder's part: appends each sample's edge walls to `walls` (gids from next_gid),
+// in sample order.
+void add_edge_walls(const std::vector<SampleSpec>& samples, core::WallStore& walls, std::int64_t& next_gid);
 
 // Reserves the samples' gids from next_gid and inserts their first clusters (all of
 // them, or the first layer of a deposition; a deposition after the first sample inserts
 // its first layer when its preparation starts, on what is prepared before it). Throws
-// DeckError when they do not fit.
-void place_samples(const DeckTable& root, std::vector<SampleSpec>& samples, core::SystemState& system,
-                   std::int64_t& next_gid);
+// DeckError (at sample.where) when they do not fit.
+void place_samples(std::vector<SampleSpec>& samples, core::SystemState& system, std::int64_t& next_gid);
 
 // Clusters of deposition layer `layer` (of samples.layers): an even split of count.
 std::int64_t layer_count(const SampleSpec& sample, int layer);

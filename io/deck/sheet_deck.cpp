@@ -1,4 +1,4 @@
-// Reading [[sheets]] tables into chains of spar elements.
+// Reading [[sheets]] tables into sheet layouts, and laying them as chains of spar elements.
 #include "io/deck/sheet_deck.hpp"
 
 #include <stdexcept>
@@ -20,58 +20,90 @@ std::size_t node_index(const DeckTable& t, const std::string& key, double k, std
 
 }  // namespace
 
-void read_sheets(const DeckTable& root, core::SystemState& s) {
+SheetLayout read_sheet(const DeckTable& t, std::size_t index, const core::ContactTable& table,
+                       const GeneratedSheet* generated) {
+  SheetLayout layout;
+  core::SheetSpec& spec = layout.sheet;
+  spec.name =
+      generated ? generated->name : t.string_or("name", "sheet" + std::to_string(index), "the sheet's name in outputs");
+  const std::string material = t.string("material", "the sheet's material (a material with wall = true)");
+  spec.material = table.find(material);
+  if (spec.material < 0) throw t.error("material", "unknown material '" + material + "'");
+  if (table.density(spec.material) != 0.0)
+    throw t.error("material", "a sheet needs a material without density (wall = true): its mass is areal_mass");
+  layout.points = generated ? generated->points : t.points("points", "the sheet's polyline [[x, y], …] in m");
+  spec.element_length = t.real("element_length", Range::positive(), "the largest element length in m");
+  spec.stiffness = t.real_unit("stiffness", "kN_m", kN, Range::positive(), "the tensile stiffness J in N/m");
+  spec.areal_mass = t.real("areal_mass", Range::positive(), "the sheet's mass per unit area in kg/m²");
+  spec.thickness = t.real_or("thickness", 0.0, Range::non_negative(), "the sheet's thickness in m");
+  spec.mass_scale = t.real_or("mass_scale", 1.0, {1.0, 1e308, false, false}, "the node mass scale factor, ≥ 1");
+  spec.local_damping = t.real_opt("local_damping", {0.0, 1.0, false, true},
+                                  "Cundall's α on the sheet's nodes in [0, 1) (default: the run's)");
+  // The polyline and the spec are checked by laying the chain once, alone.
+  std::size_t nodes = 0;
+  try {
+    core::SheetStore alone;
+    const std::size_t chain = core::add_sheet(alone, layout.points, spec, 0, 0);
+    nodes = static_cast<std::size_t>(alone.chains[chain].node_end - alone.chains[chain].node_begin);
+  } catch (const std::invalid_argument& e) {
+    throw t.error("points", e.what());
+  }
+  if (generated) {
+    layout.pull = generated->pull;
+    layout.laid_after = generated->laid_after;
+    return layout;
+  }
+  if (t.has("fixed_nodes"))
+    for (const double k : t.reals("fixed_nodes", "node indices held fixed (negative: from the end)"))
+      layout.fixed_nodes.push_back(node_index(t, "fixed_nodes", k, nodes));
+  if (const auto pull = t.table_opt("pull")) {
+    SheetLayout::Pull p;
+    const double k = pull->real("node", Range{}, "the pulled node's index along the chain (negative: from the end)");
+    p.node = node_index(*pull, "node", k, nodes);
+    p.velocity = pull->vec2("velocity", "the pull velocity [vx, vy] in m/s");
+    if (!(p.velocity.norm() > 0.0)) throw pull->error("velocity", "the pull velocity must not be zero");
+    p.start_after = pull->real_or("start_after", 0.0, Range::non_negative(),
+                                  "the time in s from the end of sample preparation to the pull's start");
+    p.free_across =
+        pull->boolean_or("free_across", false, "the pulled node follows the soil across the pull direction");
+    layout.pull = p;
+  }
+  if (t.has("laid_after"))
+    layout.laid_after = t.string("laid_after", "the sample after whose preparation the sheet is laid (held till then)");
+  layout.held_while_preparing =
+      t.boolean_or("held_while_preparing", false, "hold every node in place until the samples are prepared");
+  return layout;
+}
+
+std::vector<SheetLayout> read_sheets(const DeckTable& root, const core::ContactTable& table) {
+  std::vector<SheetLayout> sheets;
+  for (const DeckTable& t : root.array_of_tables("sheets")) sheets.push_back(read_sheet(t, sheets.size(), table));
+  return sheets;
+}
+
+void add_sheets(const std::vector<SheetLayout>& sheets, core::SheetStore& s) {
   std::int64_t next_node_gid = 0;
-  for (const DeckTable& t : root.array_of_tables("sheets")) {
-    core::SheetSpec spec;
-    spec.name = t.string_or("name", "sheet" + std::to_string(s.sheets.chains.size()), "the sheet's name in outputs");
-    const std::string material = t.string("material", "the sheet's material (a material with wall = true)");
-    spec.material = s.table.find(material);
-    if (spec.material < 0) throw t.error("material", "unknown material '" + material + "'");
-    if (s.table.density(spec.material) != 0.0)
-      throw t.error("material", "a sheet needs a material without density (wall = true): its mass is areal_mass");
-    const std::vector<core::Vec2> points = t.points("points", "the sheet's polyline [[x, y], …] in m");
-    spec.element_length = t.real("element_length", Range::positive(), "the largest element length in m");
-    spec.stiffness = t.real_unit("stiffness", "kN_m", kN, Range::positive(), "the tensile stiffness J in N/m");
-    spec.areal_mass = t.real("areal_mass", Range::positive(), "the sheet's mass per unit area in kg/m²");
-    spec.thickness = t.real_or("thickness", 0.0, Range::non_negative(), "the sheet's thickness in m");
-    spec.mass_scale = t.real_or("mass_scale", 1.0, {1.0, 1e308, false, false}, "the node mass scale factor, ≥ 1");
-    spec.local_damping = t.real_opt("local_damping", {0.0, 1.0, false, true},
-                                    "Cundall's α on the sheet's nodes in [0, 1) (default: the run's)");
-    std::size_t chain = 0;
-    try {
-      chain = core::add_sheet(s.sheets, points, spec, static_cast<std::int64_t>(s.sheets.chains.size()), next_node_gid);
-    } catch (const std::invalid_argument& e) {
-      throw t.error("points", e.what());
+  for (const SheetLayout& layout : sheets) {
+    const std::size_t chain =
+        core::add_sheet(s, layout.points, layout.sheet, static_cast<std::int64_t>(s.chains.size()), next_node_gid);
+    const core::SheetChain& c = s.chains[chain];
+    const auto begin = static_cast<std::size_t>(c.node_begin);
+    next_node_gid += c.node_end - c.node_begin;
+    for (const std::size_t k : layout.fixed_nodes) s.motion[begin + k] = core::NodeMotion::fixed;
+    if (layout.pull) {
+      const std::size_t q = begin + layout.pull->node;
+      s.motion[q] = core::NodeMotion::fixed;  // held until the samples are prepared
+      s.drive_velocity[q] = layout.pull->velocity;
+      s.drive_start[q] = layout.pull->start_after;
+      s.chains[chain].pull_free_across = layout.pull->free_across;
     }
-    const core::SheetChain& c = s.sheets.chains[chain];
-    const auto nodes = static_cast<std::size_t>(c.node_end - c.node_begin);
-    next_node_gid += static_cast<std::int64_t>(nodes);
-    if (t.has("fixed_nodes"))
-      for (const double k : t.reals("fixed_nodes", "node indices held fixed (negative: from the end)"))
-        s.sheets.motion[static_cast<std::size_t>(c.node_begin) + node_index(t, "fixed_nodes", k, nodes)] =
-            core::NodeMotion::fixed;
-    if (const auto pull = t.table_opt("pull")) {
-      const double k = pull->real("node", Range{}, "the pulled node's index along the chain (negative: from the end)");
-      const std::size_t q = static_cast<std::size_t>(c.node_begin) + node_index(*pull, "node", k, nodes);
-      const core::Vec2 v = pull->vec2("velocity", "the pull velocity [vx, vy] in m/s");
-      if (!(v.norm() > 0.0)) throw pull->error("velocity", "the pull velocity must not be zero");
-      s.sheets.motion[q] = core::NodeMotion::fixed;  // held until the samples are prepared
-      s.sheets.drive_velocity[q] = v;
-      s.sheets.drive_start[q] = pull->real_or("start_after", 0.0, Range::non_negative(),
-                                              "the time in s from the end of sample preparation to the pull's start");
-      s.sheets.chains[chain].pull_free_across =
-          pull->boolean_or("free_across", false, "the pulled node follows the soil across the pull direction");
+    if (layout.laid_after) {
+      s.chains[chain].laid = false;
+      s.chains[chain].laid_after = *layout.laid_after;
     }
-    if (t.has("laid_after")) {
-      core::SheetChain& laid = s.sheets.chains[chain];
-      laid.laid = false;
-      laid.laid_after = t.string("laid_after", "the sample after whose preparation the sheet is laid (held till then)");
-    }
-    if (t.boolean_or("held_while_preparing", false, "hold every node in place until the samples are prepared") ||
-        !c.laid)
-      for (auto q = static_cast<std::size_t>(c.node_begin); q < static_cast<std::size_t>(c.node_end); ++q)
-        if (s.sheets.motion[q] == core::NodeMotion::free) s.sheets.motion[q] = core::NodeMotion::held;
+    if (layout.held_while_preparing || !s.chains[chain].laid)
+      for (auto q = begin; q < static_cast<std::size_t>(s.chains[chain].node_end); ++q)
+        if (s.motion[q] == core::NodeMotion::free) s.motion[q] = core::NodeMotion::held;
   }
 }
 

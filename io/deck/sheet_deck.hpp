@@ -21,12 +21,31 @@
 // Node gids start at 0 in deck order, one gid space for every sheet.
 #pragma once
 
+#include <vector>
+
 #include "core/system/system_state.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/deck/run_spec.hpp"
 
 namespace geospar::io {
 
-// Adds every [[sheets]] entry to system.sheets. Throws DeckError naming file, line and key.
-void read_sheets(const DeckTable& root, core::SystemState& system);
+// What a generated sheet (the pull-out's) takes from its geometry rather than from its
+// table: its name, polyline, the sample it is laid after and its pulled head.
+struct GeneratedSheet {
+  std::string name;
+  std::vector<core::Vec2> points;
+  std::string laid_after;
+  SheetLayout::Pull pull;
+};
+
+// Reads one [[sheets]] table (index: its place among the sheets, for the default name),
+// or, with `generated`, a table of a sheet's other keys (the pull-out's [sheet]).
+// Throws DeckError naming file, line and key.
+SheetLayout read_sheet(const DeckTable& t, std::size_t index, const core::ContactTable& table,
+                       const GeneratedSheet* generated = nullptr);
+std::vector<SheetLayout> read_sheets(const DeckTable& root, const core::ContactTable& table);
+
+// The builder's part: lays the sheets (chain gids their index, node gids from 0 in order).
+void add_sheets(const std::vector<SheetLayout>& sheets, core::SheetStore& store);
 
 }  // namespace geospar::io

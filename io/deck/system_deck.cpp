@@ -1,13 +1,13 @@
-// Reading the shared deck sections into materials, contacts, walls and bodies.
+// Reading the shared deck sections into a RunSpec: materials, contacts, walls, sheets, samples, lattices.
 #include "io/deck/system_deck.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/storage/units.hpp"
 #include "core/bodies/lattice_fill.hpp"
 #include "core/contact/bond_models.hpp"
+#include "core/storage/units.hpp"
 #include "io/deck/servo_deck.hpp"
 #include "io/deck/sheet_deck.hpp"
 
@@ -15,10 +15,10 @@ namespace geospar::io {
 
 namespace {
 
-using units::kPa;
 using units::degree;
+using units::kPa;
 
-void read_materials(const DeckTable& root, core::SystemState& s) {
+void read_materials(const DeckTable& root, RunSpec& s) {
   const auto materials = root.array_of_tables("materials");
   if (materials.empty()) throw root.error("materials", "missing required key (at least one [[materials]] table)");
   for (const DeckTable& m : materials) {
@@ -30,14 +30,14 @@ void read_materials(const DeckTable& root, core::SystemState& s) {
   }
 }
 
-int material_of(const DeckTable& t, const std::string& key, const core::SystemState& s, const std::string& what) {
+int material_of(const DeckTable& t, const std::string& key, const RunSpec& s, const std::string& what) {
   const std::string name = t.string(key, what);
   const int m = s.table.find(name);
   if (m < 0) throw t.error(key, "unknown material '" + name + "' (define it in a [[materials]] table)");
   return m;
 }
 
-void read_contacts(const DeckTable& root, core::SystemState& s) {
+void read_contacts(const DeckTable& root, RunSpec& s) {
   core::BondCriterion model = core::bond_holds_strength;
   if (const auto cohesion = root.table_opt("cohesion")) {
     std::vector<std::string> names;
@@ -68,6 +68,7 @@ void read_contacts(const DeckTable& root, core::SystemState& s) {
                                    "the local shear cohesion Cs in Pa (bond shear strength Cs·min(di, dj))")
                        .value_or(0.0);
     p.bond_holds = model;
+    s.contact_pairs.emplace_back(ids[0], ids[1]);
     try {
       s.table.set_pair(ids[0], ids[1], p);
     } catch (const std::invalid_argument& e) {
@@ -76,34 +77,31 @@ void read_contacts(const DeckTable& root, core::SystemState& s) {
   }
 }
 
-void read_walls(const DeckTable& root, core::SystemState& s, std::int64_t& next_gid) {
+void read_walls(const DeckTable& root, RunSpec& s) {
   const auto tables = root.array_of_tables("walls");
   for (const DeckTable& t : tables) {
-    core::Wall w;
-    w.gid = next_gid++;
-    w.name = t.string_or("name", "wall" + std::to_string(w.gid), "the wall's name in outputs");
+    WallSpec spec;
+    const auto gid = static_cast<std::int64_t>(s.walls.size() + 1);  // the builder's: walls come first
+    const std::string name = t.string_or("name", "wall" + std::to_string(gid), "the wall's name in outputs");
     const std::string shape = t.choice("shape", {"line", "segment"}, "line", "the wall's shape");
-    w.material = material_of(t, "material", s, "the wall's material");
-    if (s.table.density(w.material) != 0.0) throw t.error("material", "a wall needs a wall material (wall = true)");
+    const int material = material_of(t, "material", s, "the wall's material");
+    if (s.table.density(material) != 0.0) throw t.error("material", "a wall needs a wall material (wall = true)");
+    core::Wall& w = spec.wall;
     if (shape == "line") {
-      w.shape = core::WallShape::line;
-      w.a = t.vec2("point", "a point on the line [x, y] in m");
+      const core::Vec2 a = t.vec2("point", "a point on the line [x, y] in m");
       const core::Vec2 n = t.vec2("normal", "the normal pointing towards the discs [nx, ny]");
       if (!(n.norm() > 0.0)) throw t.error("normal", "the normal must not be zero");
-      w.normal = n.normalized();
+      w = core::line_wall(0, name, a, n, material);
     } else {
-      w.shape = core::WallShape::segment;
-      w.a = t.vec2("from", "the first end [x, y] in m");
-      w.b = t.vec2("to", "the second end [x, y] in m");
-      if (!((w.b - w.a).norm() > 0.0)) throw t.error("to", "a segment needs two distinct ends");
-      const core::Vec2 d = (w.b - w.a).normalized();
-      w.normal = core::Vec2(-d.y(), d.x());
+      const core::Vec2 a = t.vec2("from", "the first end [x, y] in m");
+      const core::Vec2 b = t.vec2("to", "the second end [x, y] in m");
+      if (!((b - a).norm() > 0.0)) throw t.error("to", "a segment needs two distinct ends");
+      w = core::segment_wall(0, name, a, b, material);
     }
-    const double default_length = shape == "segment" ? (w.b - w.a).norm() : 1.0;
     const bool spanned = t.has("length_between");  // resolved below, once every wall exists
     if (spanned && t.has("length")) throw t.error("length", "give either length or length_between");
     if (!spanned)
-      w.length = t.real_or("length", default_length, Range::positive(),
+      w.length = t.real_or("length", w.length, Range::positive(),
                            "the length in m over which the wall's normal force gives its stress");
     const std::string motion = t.choice("motion", {"fixed", "kinematic", "servo"}, "fixed", "how the wall moves");
     if (motion == "kinematic") {
@@ -120,30 +118,22 @@ void read_walls(const DeckTable& root, core::SystemState& s, std::int64_t& next_
       w.removed_after = t.string("remove_after", "the sample after whose preparation the wall is taken away");
       w.formwork = true;
     }
-    s.walls.push_back(w);
+    s.walls.push_back(spec);
   }
-  // length_between names walls defined anywhere in the deck: resolved once all exist.
-  const std::size_t first = s.walls.size() - tables.size();
+  // length_between names walls defined anywhere in the deck: checked once all exist.
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const DeckTable& t = tables[i];
     if (!t.has("length_between")) continue;
     const auto names = t.strings("length_between", "the two walls whose distance is this wall's length");
     if (names.size() != 2) throw t.error("length_between", "expected two wall names [a, b]");
-    std::int64_t gids[2];
-    for (int k = 0; k < 2; ++k) {
-      const auto it = std::find_if(s.walls.begin(), s.walls.end(),
-                                   [&](const core::Wall& w) { return w.name == names[static_cast<std::size_t>(k)]; });
-      if (it == s.walls.end())
-        throw t.error("length_between", "unknown wall '" + names[static_cast<std::size_t>(k)] + "'");
-      gids[k] = it->gid;
-    }
-    s.walls[first + i].length_from = gids[0];
-    s.walls[first + i].length_to = gids[1];
+    for (const std::string& name : names)
+      if (std::none_of(s.walls.begin(), s.walls.end(), [&](const WallSpec& w) { return w.wall.name == name; }))
+        throw t.error("length_between", "unknown wall '" + name + "'");
+    s.walls[i].length_between = std::array<std::string, 2>{names[0], names[1]};
   }
-  core::update_spanned_lengths(s.walls);
 }
 
-void read_lattices(const DeckTable& root, core::SystemState& s, std::int64_t& next_gid) {
+void read_lattices(const DeckTable& root, RunSpec& s) {
   for (const DeckTable& t : root.array_of_tables("lattice")) {
     core::LatticeFill f;
     f.material = material_of(t, "material", s, "the discs' material");
@@ -157,7 +147,7 @@ void read_lattices(const DeckTable& root, core::SystemState& s, std::int64_t& ne
     if (2.0 * f.radius_max > f.spacing) throw t.error("spacing", "must be at least the largest diameter");
     f.jitter_x = t.real_or("jitter", 0.0, Range::non_negative(), "the random shift of centres in x, in m");
     f.seed = static_cast<std::uint64_t>(t.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
-    next_gid += core::lattice_fill(f, next_gid, s.table, s.bodies, s.discs);
+    s.lattices.push_back(f);
   }
 }
 
@@ -166,6 +156,7 @@ void read_lattices(const DeckTable& root, core::SystemState& s, std::int64_t& ne
 RunControl read_run_control(const DeckTable& root, bool steps_required) {
   const DeckTable run = root.table("run", "how long the run is and how often it writes");
   RunControl c;
+  c.where = root.where("run");
   if (steps_required)
     c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps run after the samples are prepared");
   c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
@@ -189,20 +180,11 @@ parallel::DecompositionParams read_decomposition(const DeckTable& root) {
   return p;
 }
 
-// Walls removed after a sample and sheets laid after one must name a sample of the deck.
-void check_sample_names(const DeckTable& root, const core::SystemState& s, const std::vector<SampleSpec>& samples) {
-  const auto known = [&](const std::string& name) {
-    return std::any_of(samples.begin(), samples.end(), [&](const SampleSpec& p) { return p.name == name; });
-  };
-  for (const core::Wall& w : s.walls)
-    if (w.formwork && !w.removed_after.empty() && !known(w.removed_after))
-      throw root.error("walls", "wall '" + w.name + "': remove_after names no sample ('" + w.removed_after + "')");
-  for (const core::SheetChain& c : s.sheets.chains)
-    if (!c.laid && !known(c.laid_after))
-      throw root.error("sheets", "sheet '" + c.name + "': laid_after names no sample ('" + c.laid_after + "')");
-}
-
-void read_system(const DeckTable& root, core::SystemState& s, std::vector<SampleSpec>& samples) {
+RunSpec read_run_spec(const DeckTable& root, const std::string& kind) {
+  RunSpec s;
+  s.kind = root.choice("kind", {kind}, "", "the kind of run (\"" + kind + "\" for this command)");
+  s.title = root.string_or("title", "", "a one-line description of the run");
+  s.control = read_run_control(root, kind == "simulation");  // other kinds end by their own criterion
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
   s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),
@@ -210,14 +192,35 @@ void read_system(const DeckTable& root, core::SystemState& s, std::vector<Sample
   s.params.skin = physics.real("skin", Range::positive(), "the Verlet skin in m");
   read_materials(root, s);
   read_contacts(root, s);
-  std::int64_t next_gid = 1;  // walls first, then bodies: one gid space
-  read_walls(root, s, next_gid);
-  read_sheets(root, s);
-  samples = read_samples(root, s, next_gid);
-  read_lattices(root, s, next_gid);
-  place_samples(root, samples, s, next_gid);
-  check_sample_names(root, s, samples);
-  if (s.bodies.size() == 0 && s.sheets.chains.empty())
+  read_walls(root, s);
+  s.sheets = read_sheets(root, s.table);
+  s.samples = read_samples(root, s.table, s.params.gravity);
+  read_lattices(root, s);
+  s.decomposition = read_decomposition(root);
+  return s;
+}
+
+void check_run_spec(const DeckTable& root, const RunSpec& s) {
+  // Walls removed after a sample and sheets laid after one must name a sample of the deck.
+  const auto known = [&](const std::string& name) {
+    return std::any_of(s.samples.begin(), s.samples.end(), [&](const SampleSpec& p) { return p.name == name; });
+  };
+  for (const std::vector<WallSpec>* walls : {&s.walls, &s.box_walls})
+    for (const WallSpec& spec : *walls) {
+      const core::Wall& w = spec.wall;
+      if (w.formwork && !w.removed_after.empty() && !known(w.removed_after))
+        throw root.error("walls", "wall '" + w.name + "': remove_after names no sample ('" + w.removed_after + "')");
+    }
+  for (const SheetLayout& c : s.sheets)
+    if (c.laid_after && !known(*c.laid_after))
+      throw root.error("sheets", "sheet '" + c.sheet.name + "': laid_after names no sample ('" + *c.laid_after + "')");
+  const auto lattice_bodies = [&] {  // only asked when nothing else makes bodies or sheets
+    core::BodyStore bodies;
+    core::DiscStore discs;
+    for (const core::LatticeFill& f : s.lattices) core::lattice_fill(f, 1, s.table, bodies, discs);
+    return bodies.size();
+  };
+  if (s.samples.empty() && s.sheets.empty() && lattice_bodies() == 0)
     throw root.error("lattice",
                      "the deck creates no discs and no sheets (add a [[lattice]], [[sample]] or [[sheets]] table)");
   try {

@@ -45,7 +45,8 @@ std::vector<SeriesColumn> series_columns(const SystemState& system) {
                    [w, read = f.read](const SystemState& s, const Diagnostics&) { return read(s.walls[w]); }});
   if (system.sheets.chains.empty()) return c;
 
-  c.push_back({"sheet_contacts", "1", [](const SystemState&, const Diagnostics& d) { return count(d.sheet_contacts); }});
+  c.push_back(
+      {"sheet_contacts", "1", [](const SystemState&, const Diagnostics& d) { return count(d.sheet_contacts); }});
   // Chains are read by their owners into the diagnostics.
   struct ChainField {
     const char* suffix;

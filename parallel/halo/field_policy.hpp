@@ -26,10 +26,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/storage/body_store.hpp"
 #include "core/grid/contact_pairs.hpp"
 #include "core/sheets/sheet_pairs.hpp"
 #include "core/sheets/sheet_store.hpp"
+#include "core/storage/body_store.hpp"
 #include "core/storage/disc_store.hpp"
 
 namespace geospar::parallel {
@@ -39,9 +39,9 @@ enum Sync : unsigned { on_migrate = 1u, on_ghost = 2u, on_forward = 4u };
 template <class Store>
 struct Field {
   const char* name;
-  unsigned modes;        // Sync bits
-  std::size_t bytes;     // per entry
-  char* (*data)(Store&); // start of the field's array
+  unsigned modes;         // Sync bits
+  std::size_t bytes;      // per entry
+  char* (*data)(Store&);  // start of the field's array
 };
 
 namespace detail {
@@ -52,7 +52,7 @@ char* data_of(Store& s) {
 }  // namespace detail
 
 #define GEOSPAR_FIELD(Store, T, name, modes) \
-  Field<Store> { #name, modes, sizeof(T), &detail::data_of<Store, T, &Store::name> }
+  Field<Store> { #name, modes, sizeof(T), &detail::data_of < Store, T, &Store::name> }
 
 inline constexpr unsigned all_copies = on_migrate | on_ghost;
 
@@ -114,10 +114,9 @@ struct RecordField {
   char* (*data)(Record&);
 };
 
-#define GEOSPAR_RECORD_FIELD(Record, path)                                       \
-  RecordField<Record> {                                                          \
-    #path, sizeof(std::declval<Record&>().path),                                 \
-        [](Record& r) { return reinterpret_cast<char*>(&r.path); }               \
+#define GEOSPAR_RECORD_FIELD(Record, path)                                                                    \
+  RecordField<Record> {                                                                                       \
+#path, sizeof(std::declval <Record&>().path), [](Record & r) { return reinterpret_cast<char*>(&r.path); } \
   }
 
 inline const RecordField<core::KeyedHistory> history_fields[] = {
@@ -137,12 +136,9 @@ inline const RecordField<core::KeyedSheetHistory> sheet_history_fields[] = {
 };
 
 inline const RecordField<core::GhostSheetNode> ghost_node_fields[] = {
-    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, gid),
-    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, chain),
-    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, x),
-    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, v),
-    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, mass),
-    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, next_rest_length),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, gid),  GEOSPAR_RECORD_FIELD(core::GhostSheetNode, chain),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, x),    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, v),
+    GEOSPAR_RECORD_FIELD(core::GhostSheetNode, mass), GEOSPAR_RECORD_FIELD(core::GhostSheetNode, next_rest_length),
 };
 
 #undef GEOSPAR_RECORD_FIELD

@@ -7,6 +7,7 @@
 
 #include <sched.h>
 
+#include "core/storage/threading.hpp"
 #include "parallel/mpi/mpi_check.hpp"
 
 #ifdef _OPENMP
@@ -16,6 +17,11 @@
 namespace geospar::parallel {
 
 int configure_threads(MPI_Comm comm) {
+  if (const char* items = std::getenv("GEOSPAR_MIN_PARALLEL_ITEMS")) {
+    char* end = nullptr;
+    const long long n = std::strtoll(items, &end, 10);
+    if (end != items && *end == '\0' && n >= 1) core::set_min_parallel_items(n);
+  }
   MPI_Comm node = MPI_COMM_NULL;
   GEOSPAR_MPI(MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node));
   int ranks_on_node = 1;

@@ -31,7 +31,9 @@ core::Engine make_cluster(const std::vector<int>& order, bool with_wall, int ste
     w[i] = 10.0 * (u(rng) - 0.5);
     r[i] = 0.008 + 0.006 * u(rng);
   }
-  for (const int i : order) test::add_disc(s, 100 + i, x[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i)], m.grain, v[static_cast<std::size_t>(i)], w[static_cast<std::size_t>(i)]);
+  for (const int i : order)
+    test::add_disc(s, 100 + i, x[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i)], m.grain,
+                   v[static_cast<std::size_t>(i)], w[static_cast<std::size_t>(i)]);
   if (with_wall) test::add_line_wall(s, 1, Vec2(0.0, 0.0), Vec2(0.0, 1.0), m.wall);
   s.params.skin = 0.002;
   s.params.dt = 1e-6;

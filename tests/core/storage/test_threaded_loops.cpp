@@ -46,7 +46,7 @@ struct State {
 // `steps` steps with the given loop threshold.
 State run(std::ptrdiff_t threshold, int steps) {
   const core::ScopedMinParallelItems scoped(threshold);
-  core::DemSystem s;
+  core::SystemState s;
   const double kn = 1.0e6;
   const core::ContactParams law{kn, 0.5 * kn, 0.5, 50.0, 50.0};
   const test::Materials m = test::add_materials(s, 2650.0, law, law);
@@ -72,23 +72,24 @@ State run(std::ptrdiff_t threshold, int steps) {
   s.params.local_damping = 0.2;
   s.params.skin = 0.001;
   s.params.dt = 0.3 * std::sqrt(2650.0 * std::numbers::pi * 0.0036 * 0.0036 / kn);
-  s.prepare();
-  for (int k = 0; k < steps; ++k) s.step();
+  core::Engine engine = core::serial_engine(std::move(s));
+  for (int k = 0; k < steps; ++k) engine.step();
+  const core::Diagnostics d = engine.diagnostics();  // also sums the wall resultants
+  const core::SystemState& now = engine.state();
 
   State state;
-  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-    Bits& b = state.bodies[s.bodies.gid[k]];
-    append(b, s.bodies.x[k]);
-    append(b, s.bodies.theta[k]);
-    append(b, s.bodies.v[k]);
-    append(b, s.bodies.omega[k]);
-    append(b, s.bodies.force[k]);
-    append(b, s.bodies.torque[k]);
+  for (std::size_t k = 0; k < now.bodies.size(); ++k) {
+    Bits& b = state.bodies[now.bodies.gid[k]];
+    append(b, now.bodies.x[k]);
+    append(b, now.bodies.theta[k]);
+    append(b, now.bodies.v[k]);
+    append(b, now.bodies.omega[k]);
+    append(b, now.bodies.force[k]);
+    append(b, now.bodies.torque[k]);
   }
-  for (std::size_t i = 0; i < s.discs.size(); ++i) append(state.discs[s.discs.gid[i]], s.discs.x[i]);
-  for (const core::Wall& w : s.walls) append(state.walls, w.force);
-  const core::Diagnostics d = s.diagnostics();
-  state.list_builds = s.list_builds();
+  for (std::size_t i = 0; i < now.discs.size(); ++i) append(state.discs[now.discs.gid[i]], now.discs.x[i]);
+  for (const core::Wall& w : now.walls) append(state.walls, w.force);
+  state.list_builds = now.list_builds();
   state.disc_contacts = d.disc_contacts;
   state.wall_contacts = d.wall_contacts;
   return state;

@@ -27,8 +27,8 @@ core::Engine two_discs_over_a_segment() {
   const core::ContactParams law{1.0e6, 0.5e6, 0.5, 0.0, 0.0};
   const auto m = test::add_materials(s, 2000.0, law, law);
   const double r = 0.01;
-  test::add_disc(s, 1, Vec2(0.0, r), r, m.grain);        // above the segment
-  test::add_disc(s, 2, Vec2(0.2, r), r, m.grain);        // beyond its end: falls past
+  test::add_disc(s, 1, Vec2(0.0, r), r, m.grain);  // above the segment
+  test::add_disc(s, 2, Vec2(0.2, r), r, m.grain);  // beyond its end: falls past
   s.walls.push_back(segment(10, Vec2(-0.1, 0.0), Vec2(0.1, 0.0), m.wall));
   s.params.gravity = Vec2(0.0, -9.81);
   s.params.skin = 0.2 * r;

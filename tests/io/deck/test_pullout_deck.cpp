@@ -8,10 +8,41 @@
 #include <catch2/catch.hpp>
 
 #include "io/deck/pullout_deck.hpp"
+#include "io/deck/system_deck.hpp"
 
 using namespace geospar;
 
 namespace {
+
+const char* shared = R"(
+[run]
+[physics]
+skin = 0.001
+[[materials]]
+name = "sand"
+density = 2650.0
+[[materials]]
+name = "steel"
+wall = true
+[[materials]]
+name = "geotextile"
+wall = true
+[[contacts]]
+pair = ["sand", "sand"]
+kn_kPa = 5.0e4
+ks_kPa = 2.5e4
+friction_deg = 30.0
+[[contacts]]
+pair = ["sand", "steel"]
+kn_kPa = 5.0e4
+ks_kPa = 2.5e4
+friction_deg = 0.0
+[[contacts]]
+pair = ["sand", "geotextile"]
+kn_kPa = 5.0e4
+ks_kPa = 2.5e4
+friction_deg = 20.0
+)";
 
 // L = 1.0 m, H = 0.3 m, D = 0.5 m, B = 0.3 m, head pulled at 20 mm/s, 30° above the horizontal.
 const char* l_shaped = R"(
@@ -49,63 +80,144 @@ seed = 1
 porosity = 0.25
 )";
 
+// The deck read into a spec and expanded (what drivers/pullout.cpp does before building).
+struct Expanded {
+  io::Deck deck;
+  io::RunSpec run;
+  io::PulloutSpec pullout;
+};
+Expanded expand(const std::string& extra = "") {
+  Expanded e{io::Deck::from_string(std::string(l_shaped) + extra + shared, "pullout.toml"), {}, {}};
+  const io::DeckTable root = e.deck.root();
+  io::refuse_own_tables(root);
+  e.run = io::read_run_spec(root, "pullout");
+  e.pullout = io::expand_pullout(root, e.run);
+  io::check_run_spec(root, e.run);
+  e.deck.check_all_keys_used();
+  return e;
+}
+
 }  // namespace
 
 TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulled at β", "[deck][pullout]") {
-  io::Deck deck = io::Deck::from_string(l_shaped, "pullout.toml");
-  const io::PulloutSpec spec = io::expand_pullout(deck);
+  const Expanded e = expand();
+  const io::PulloutSpec& spec = e.pullout;
   CHECK(spec.speed == 0.02);
   CHECK(spec.head_angle == Approx(std::numbers::pi / 6.0).epsilon(1e-15));
   REQUIRE(spec.pull_damping);
   CHECK(*spec.pull_damping == 0.02);
-  CHECK(spec.geometry.trench_depth == 0.5);
+  const core::AnchorageGeometry& g = spec.geometry;
+  CHECK(g.trench_depth == 0.5);
 
-  const io::DeckTable root = deck.root();
-  const std::vector<io::DeckTable> samples = root.array_of_tables("sample");
-  REQUIRE(samples.size() == 2);
-  CHECK(samples[0].string("name", "") == io::pullout_foundation);
-  CHECK(samples[1].string("name", "") == io::pullout_backfill);
-  CHECK(samples[1].table("clusters", "").integer("seed", 0, 100, "") == 2);  // the backfill's own packing
-
-  const std::vector<io::DeckTable> sheets = root.array_of_tables("sheets");
-  REQUIRE(sheets.size() == 1);
-  CHECK(sheets[0].string("laid_after", "") == io::pullout_foundation);
-  // The head (node 0) moves at speed·(−cos β, sin β): out through the front wall and up.
-  const Eigen::Vector2d v = sheets[0].table("pull", "").vec2("velocity", "");
-  CHECK(v.x() == Approx(-0.02 * std::sqrt(3.0) / 2.0).epsilon(1e-14));
-  CHECK(v.y() == Approx(0.01).epsilon(1e-14));
-  // The sheet runs along the run-out, then down the trench's near face to its bottom.
-  const std::vector<Eigen::Vector2d> path = sheets[0].points("points", "");
-  REQUIRE(path.size() >= 3);
-  CHECK(path.front().y() == Approx(path[1].y()));
-  CHECK(path[1].y() - path.back().y() == Approx(0.5).margin(0.01));
-
+  // The box: floor, front and back lines around W × cover top, then the trench's formwork.
+  const double W = g.box_length(), top = g.cover_top(), s = g.surface(), layer = 0.1;
+  REQUIRE(e.run.walls.size() >= 5);
+  const core::Wall& floor = e.run.walls[0].wall;
+  CHECK(floor.name == "floor");
+  CHECK(floor.a == core::Vec2(0.0, 0.0));
+  CHECK(floor.normal == core::Vec2(0.0, 1.0));
+  CHECK(floor.length == W);
+  CHECK(e.run.walls[1].wall.name == "front");
+  CHECK(e.run.walls[1].wall.normal == core::Vec2(1.0, 0.0));
+  CHECK(e.run.walls[1].wall.length == top);
+  CHECK(e.run.walls[2].wall.a == core::Vec2(W, 0.0));
+  CHECK(e.run.walls[2].wall.normal == core::Vec2(-1.0, 0.0));
   int formwork = 0;
-  for (const io::DeckTable& w : root.array_of_tables("walls"))
-    if (w.string("name", "").rfind("formwork.", 0) == 0) ++formwork;
+  for (const io::WallSpec& w : e.run.walls) {
+    CHECK(w.wall.name != io::pullout_surcharge);
+    if (w.wall.name.rfind("formwork.", 0) != 0) continue;
+    ++formwork;
+    CHECK(w.wall.formwork);
+    CHECK(w.wall.shape == core::WallShape::segment);
+    CHECK(w.wall.removed_after == (w.wall.name.rfind("formwork.upper", 0) == 0 ? io::pullout_foundation : ""));
+  }
   CHECK(formwork >= 2);  // the trench's faces while the foundation is deposited
-  for (const io::DeckTable& w : root.array_of_tables("walls")) CHECK(w.string("name", "") != io::pullout_surcharge);
   CHECK_FALSE(spec.surcharge);
+
+  // The samples: the user's [soil] read as each, the geometry's region, seed, layers and levels set.
+  REQUIRE(e.run.samples.size() == 2);
+  const io::SampleSpec& foundation = e.run.samples[0];
+  const io::SampleSpec& backfill = e.run.samples[1];
+  CHECK(foundation.name == io::pullout_foundation);
+  CHECK(backfill.name == io::pullout_backfill);
+  CHECK(foundation.method == io::PreparationMethod::deposition);
+  CHECK(foundation.fill.region.vertices == core::foundation_region(g, s + 5.0 * layer).vertices);
+  CHECK(foundation.fill_height == s + layer);
+  CHECK(foundation.trim_above == s);
+  CHECK(foundation.layers == static_cast<int>(std::ceil((s + layer) / layer)));
+  CHECK(backfill.fill_height == top + layer);
+  CHECK(backfill.trim_above == top);
+  CHECK(foundation.fill.seed == 1);
+  CHECK(backfill.fill.seed == 2);      // the backfill's own packing
+  CHECK(foundation.porosity == 0.25);  // the user's [soil.preparation]
+  CHECK(backfill.porosity == 0.25);
+  CHECK(foundation.fill.mix.radius == 0.01);
+  CHECK_FALSE(foundation.edge_wall_material);
+
+  // The sheet: the user's [sheet], laid along the trench after the foundation, its head pulled.
+  REQUIRE(e.run.sheets.size() == 1);
+  const io::SheetLayout& sheet = e.run.sheets[0];
+  CHECK(sheet.sheet.name == io::pullout_sheet);
+  CHECK(sheet.sheet.stiffness == 500.0e3);
+  CHECK(sheet.laid_after == std::optional<std::string>(io::pullout_foundation));
+  CHECK(sheet.points == core::sheet_path(g, 0.002));
+  REQUIRE(sheet.pull);
+  CHECK(sheet.pull->node == 0);
+  // The head (node 0) moves at speed·(−cos β, sin β): out through the front wall and up.
+  CHECK(sheet.pull->velocity.x() == Approx(-0.02 * std::sqrt(3.0) / 2.0).epsilon(1e-14));
+  CHECK(sheet.pull->velocity.y() == Approx(0.01).epsilon(1e-14));
+  // The sheet runs along the run-out, then down the trench's near face to its bottom.
+  REQUIRE(sheet.points.size() >= 3);
+  CHECK(sheet.points.front().y() == Approx(sheet.points[1].y()));
+  CHECK(sheet.points[1].y() - sheet.points.back().y() == Approx(0.5).margin(0.01));
+}
+
+TEST_CASE("a pull-out spec builds its walls, sheet and the foundation's first layer", "[deck][pullout]") {
+  const Expanded e = expand();
+  const io::Setup setup = io::build_setup(e.run);
+  const core::SystemState& s = setup.state;
+  // Walls: the spec's in order, gids 1, 2, …; no edge walls.
+  REQUIRE(s.walls.size() == e.run.walls.size());
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    CHECK(s.walls[k].gid == static_cast<std::int64_t>(k + 1));
+    CHECK(s.walls[k].name == e.run.walls[k].wall.name);
+  }
+  // The sheet waits for the foundation, its head held until the pull starts.
+  REQUIRE(s.sheets.chains.size() == 1);
+  CHECK_FALSE(s.sheets.chains[0].laid);
+  CHECK(s.sheets.motion[0] == core::NodeMotion::fixed);
+  CHECK(s.sheets.drive_velocity[0] == e.run.sheets[0].pull->velocity);
+  CHECK(s.sheets.x[0] == e.run.sheets[0].points.front());
+  // The foundation's first layer is placed, gids after the walls; the backfill waits.
+  const io::SampleSpec& foundation = setup.samples[0];
+  CHECK(foundation.gid_first == static_cast<std::int64_t>(s.walls.size() + 1));
+  CHECK(foundation.first_layer_placed);
+  CHECK_FALSE(setup.samples[1].first_layer_placed);
+  CHECK(setup.samples[1].gid_first == foundation.gid_last);
+  CHECK(static_cast<std::int64_t>(s.bodies.size()) == io::layer_count(foundation, 0));
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    CHECK(s.bodies.gid[i] >= foundation.gid_first);
+    CHECK(s.bodies.gid[i] < foundation.gid_last);
+  }
 }
 
 TEST_CASE("a surcharge is a plate above every deposit, its servo read from [surcharge]", "[deck][pullout]") {
-  io::Deck deck = io::Deck::from_string(std::string(l_shaped) + "[surcharge]\nstress_kPa = 20.0\nmax_speed = 0.01\n",
-                                        "pullout.toml");
-  const io::PulloutSpec spec = io::expand_pullout(deck);
+  const Expanded e = expand("[surcharge]\nstress_kPa = 20.0\nmax_speed = 0.01\n");
+  const io::PulloutSpec& spec = e.pullout;
   REQUIRE(spec.surcharge);
   CHECK(spec.surcharge->target_stress == 20.0e3);
   CHECK(spec.surcharge->max_speed == 0.01);
   CHECK(spec.surcharge->gain == 0.3);  // the defaults
   CHECK(spec.surcharge->integral_gain == 0.0);
   int plates = 0;
-  for (const io::DeckTable& w : deck.root().array_of_tables("walls")) {
-    if (w.string("name", "") != io::pullout_surcharge) continue;
+  for (const io::WallSpec& w : e.run.walls) {
+    if (w.wall.name != io::pullout_surcharge) continue;
     ++plates;
     // Pressing down, and above the backfill's insertion region (cover top 1.0 m + 5 layers of 0.1 m):
     // fixed until the samples are prepared (drivers/pullout.cpp lowers it onto the cover).
-    CHECK(w.vec2("normal", "").y() == -1.0);
-    CHECK(w.vec2("point", "").y() > 1.0 + 5 * 0.1 - 1e-12);
-    CHECK_FALSE(w.has("motion"));
+    CHECK(w.wall.normal.y() == -1.0);
+    CHECK(w.wall.a.y() > 1.0 + 5 * 0.1 - 1e-12);
+    CHECK(w.wall.motion == core::WallMotion::fixed);
   }
   CHECK(plates == 1);
 }
@@ -114,7 +226,17 @@ TEST_CASE("a pull-out deck refuses the tables its expansion makes", "[deck][pull
   for (const char* table :
        {"[[walls]]\nname = \"mine\"\n", "[[sample]]\nname = \"mine\"\n", "[[sheets]]\nname = \"mine\"\n"}) {
     io::Deck deck = io::Deck::from_string(std::string(l_shaped) + table, "pullout.toml");
-    CHECK_THROWS_WITH(io::expand_pullout(deck),
+    CHECK_THROWS_WITH(io::refuse_own_tables(deck.root()),
                       Catch::Matchers::Contains("a pull-out deck makes its box, soil and sheet"));
   }
+}
+
+TEST_CASE("errors in the user's [soil] keys name the file, line and key", "[deck][pullout]") {
+  std::string text = std::string(l_shaped) + shared;
+  text.replace(text.find("porosity = 0.25"), 15, "porosity = 2.5");
+  io::Deck deck = io::Deck::from_string(text, "pullout.toml");
+  io::RunSpec run = io::read_run_spec(deck.root(), "pullout");
+  CHECK_THROWS_WITH(
+      io::expand_pullout(deck.root(), run),
+      Catch::Matchers::Contains("pullout.toml:") && Catch::Matchers::Contains("key 'soil.preparation.porosity'"));
 }

@@ -74,6 +74,9 @@ servo_gain = 1.5
 
 TEST_CASE("a [[walls]] servo takes the integral gain README documents", "[deck]") {
   io::Deck deck = io::Deck::from_string(R"(
+kind = "simulation"
+[run]
+steps = 10
 [physics]
 gravity = [0.0, 0.0]
 skin = 0.001
@@ -112,9 +115,9 @@ radius_min = 0.004
 radius_max = 0.004
 )",
                                         "walls.toml");
-  core::SystemState system;
-  std::vector<io::SampleSpec> samples;
-  io::read_system(deck.root(), system, samples);
+  const io::RunSpec spec = io::read_run_spec(deck.root(), "simulation");
+  io::check_run_spec(deck.root(), spec);
+  const core::SystemState system = io::build_setup(spec).state;
   REQUIRE(system.walls.size() == 1);
   CHECK(system.walls[0].servo.target_stress == 20.0e3);
   CHECK(system.walls[0].servo.gain == 0.5);

@@ -25,7 +25,7 @@ void read(const std::string& sheets, core::SystemState& s) {
   const io::DeckTable root = deck.root();
   for (const io::DeckTable& m : root.array_of_tables("materials"))
     s.table.add_material(m.string("name", ""), m.boolean_or("wall", false, "") ? 0.0 : m.real("density", {}, ""));
-  io::read_sheets(root, s);
+  io::add_sheets(io::read_sheets(root, s.table), s.sheets);
   deck.check_all_keys_used();
 }
 

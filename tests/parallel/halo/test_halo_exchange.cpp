@@ -114,7 +114,8 @@ TEST_CASE("halo values tagged by rank arrive forward", "[parallel][halo]") {
     for (int i = 0; i < 20; ++i) add_disc(s, gid++, Vec2(0.025 + 0.05 * i, 0.025 + 0.05 * j));
   s.owned_bodies = s.bodies.size();
   halo.keep_owned(s);
-  for (std::size_t k = 0; k < s.owned_bodies; ++k) s.bodies.omega[k] = 1000.0 * rank + static_cast<double>(s.bodies.gid[k]);
+  for (std::size_t k = 0; k < s.owned_bodies; ++k)
+    s.bodies.omega[k] = 1000.0 * rank + static_cast<double>(s.bodies.gid[k]);
   s.remember_contacts();
   s.sort_owned_bodies();
   halo.build_halo(s);
