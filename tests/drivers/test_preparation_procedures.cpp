@@ -1,0 +1,162 @@
+// The preparation procedures of the scenarios library, called as a driver calls them
+// (deck text → spec → engine → prepare_samples), on one rank and on two: radius growth
+// reaches its porosity, a deposit levelled off has no grain above its level, wall
+// compaction ends with its servo walls at their stress and the contact friction of
+// the deck restored. References: the deck's targets, and the porosity recomputed here
+// from the discs' areas (clusters of tangent discs: a body's area is Σ π r²).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "drivers/run_support.hpp"
+#include "drivers/sample_preparation.hpp"
+#include "io/deck/deck_reader.hpp"
+
+using namespace geospar;
+
+namespace {
+
+// A box 0.05 m wide (`height` tall) of sand clusters (radius 2 mm): `walls` ([[walls]] tables or nothing),
+// `edge_walls` of the sample, and its [sample.preparation] keys.
+std::string box_deck(const std::string& gravity, const std::string& walls, bool edge_walls,
+                     const std::string& preparation, const std::string& height = "0.05") {
+  return R"(kind = "simulation"
+[run]
+steps = 0
+[physics]
+gravity = )" + gravity +
+         R"(
+local_damping = 0.3
+skin = 0.0005
+[[materials]]
+name = "sand"
+density = 2650.0
+[[materials]]
+name = "wall"
+wall = true
+[[contacts]]
+pair = ["sand", "sand"]
+kn_kPa = 5.0e4
+ks_kPa = 2.5e4
+friction_deg = 38.7
+[[contacts]]
+pair = ["sand", "wall"]
+kn_kPa = 5.0e4
+ks_kPa = 2.5e4
+friction_deg = 0.0
+)" + walls + R"(
+[[sample]]
+name = "box"
+material = "sand"
+region = [[0.0, 0.0], [0.05, 0.0], [0.05, )" + height + R"(], [0.0, )" + height + R"(]]
+edge_walls = )" + std::string(edge_walls ? "true\nwall_material = \"wall\"" : "false") + R"(
+[sample.clusters]
+radius = 0.002
+seed = 3
+[sample.preparation]
+)" + preparation;
+}
+
+struct Prepared {
+  drivers::PreparedRun run;
+  int status = 0;
+};
+
+Prepared prepare(const std::string& text) {
+  const parallel::Communicator mpi = parallel::Communicator::world();
+  drivers::RunOptions options;
+  options.deck = "procedure.toml";
+  options.quiet = true;
+  Prepared p;
+  io::Deck deck = io::Deck::from_string(text, options.deck);
+  const io::RunSpec spec = drivers::read_run_spec(deck, "simulation", {});
+  p.status = drivers::prepare_run(options, mpi, spec, deck.resolved_toml(), {}, p.run);
+  return p;
+}
+
+// 1 − Σ (disc areas) / region area, over every rank.
+double disc_porosity(const core::Engine& engine, double region_area) {
+  const core::SystemState& s = engine.state();
+  core::ExactSum area;
+  for (std::size_t d = 0; d < s.owned_discs(); ++d) area.add(std::numbers::pi * s.discs.radius[d] * s.discs.radius[d]);
+  return 1.0 - engine.global_sum(area) / region_area;
+}
+
+}  // namespace
+
+TEST_CASE("radius growth brings a box of clusters to its porosity", "[preparation]") {
+  Prepared p = prepare(box_deck("[0.0, 0.0]", "", true, R"(method = "radius-growth"
+porosity = 0.2
+insertion_solid_fraction = 0.25
+growth_steps = 2000
+settle = { unbalanced_force = 0.05, max_steps = 4000 }
+)"));
+  REQUIRE(p.status == 0);
+  const drivers::PreparationReport& r = p.run.prepared.front();
+  CHECK(r.method == "radius-growth");
+  CHECK(r.porosity == Approx(0.2).margin(0.01));
+  CHECK(disc_porosity(*p.run.engine, 0.05 * 0.05) == Approx(0.2).margin(0.01));
+}
+
+TEST_CASE("a deposit levelled off has no grain above its level", "[preparation]") {
+  Prepared p = prepare(box_deck("[0.0, -9.81]", "", true, R"(method = "deposition"
+porosity = 0.25
+layers = 2
+fill_height = 0.04
+trim_above = 0.03
+settle = { unbalanced_force = 0.05, max_steps = 6000 }
+)",
+                                "0.1"));
+  REQUIRE(p.status == 0);
+  const core::Engine& engine = *p.run.engine;
+  const io::SampleSpec& sample = p.run.samples.front();
+  CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03);
+  CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) > 0.02);  // the deposit reached the level
+  CHECK(p.run.prepared.front().clusters < sample.count);                   // some were cut
+}
+
+TEST_CASE("wall compaction holds its stress and gives back the deck's friction", "[preparation]") {
+  const std::string walls = R"([[walls]]
+name = "bottom"
+point = [0.0, 0.0]
+normal = [0.0, 1.0]
+material = "wall"
+length = 0.05
+[[walls]]
+name = "left"
+point = [0.0, 0.0]
+normal = [1.0, 0.0]
+material = "wall"
+length = 0.05
+[[walls]]
+name = "top"
+point = [0.0, 0.05]
+normal = [0.0, -1.0]
+material = "wall"
+length = 0.05
+motion = "servo"
+servo = { target_stress_kPa = 50.0, gain = 0.5, max_speed = 0.5 }
+[[walls]]
+name = "right"
+point = [0.05, 0.0]
+normal = [-1.0, 0.0]
+material = "wall"
+length = 0.05
+motion = "servo"
+servo = { target_stress_kPa = 50.0, gain = 0.5, max_speed = 0.5 }
+)";
+  Prepared p = prepare(box_deck("[0.0, 0.0]", walls, false, R"(method = "compaction"
+friction_deg = 5.0
+settle = { unbalanced_force = 0.02, max_steps = 30000 }
+)"));
+  REQUIRE(p.status == 0);
+  const core::SystemState& s = p.run.engine->state();
+  REQUIRE(p.run.prepared.front().settled);
+  for (const core::Wall& w : s.walls)
+    if (w.motion == core::WallMotion::servo) CHECK(w.normal_stress() == Approx(50.0e3).epsilon(0.01));
+  const int sand = s.table.find("sand");
+  CHECK(s.table(sand, sand).tan_friction == Approx(std::tan(38.7 * std::numbers::pi / 180.0)).epsilon(1e-12));
+}
