@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "io/deck/sample_deck.hpp"
+#include "io/deck/sample_placement.hpp"
 #include "core/system/engine.hpp"
 
 namespace geospar::drivers {

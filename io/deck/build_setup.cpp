@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "io/deck/run_spec.hpp"
+#include "io/deck/sample_placement.hpp"
 #include "io/deck/sheet_deck.hpp"
 
 namespace geospar::io {

@@ -2,7 +2,7 @@
 // specs: the box walls and the trench's formwork (WallSpecs), the foundation and the
 // backfill (SampleSpecs: the user's [soil] read as a sample, deposited in layers and
 // levelled off), the sheet (a SheetLayout: the user's [sheet], laid on the levelled
-// foundation). Every key is documented in README.md ("Pull-out decks").
+// foundation). Every key is documented in io/deck/README.md ("Pull-out deck").
 //
 //   [anchorage]  shape (runout | L | V), runout_length, cover_height, soil_friction_deg
 //   [trench]     depth, width

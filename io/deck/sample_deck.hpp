@@ -1,6 +1,7 @@
 // The [[sample]] tables: soil samples of the paper's two-disc clusters inside a
-// polygon (a box, a trench, a cover layer), how they are prepared, and the first
-// bodies they place. Every key is documented in README.md ("Soil samples").
+// polygon (a box, a trench, a cover layer) and how they are prepared, read into
+// SampleSpecs (their clusters are placed by sample_placement.hpp). Every key is
+// documented in io/deck/README.md ("[[sample]]").
 //
 //   [[sample]]                name, material, region (polygon), edge_walls, wall_material
 //   [sample.clusters]         radius, disc_ratio, overlap, size_ratio, number_ratio, spread, seed, count
@@ -98,25 +99,5 @@ std::vector<SampleSpec> read_samples(const DeckTable& root, const core::ContactT
 // The builder's part: appends each sample's edge walls to `walls` (gids from next_gid),
 // in sample order.
 void add_edge_walls(const std::vector<SampleSpec>& samples, core::WallStore& walls, std::int64_t& next_gid);
-
-// Reserves the samples' gids from next_gid and inserts their first clusters (all of
-// them, or the first layer of a deposition; a deposition after the first sample inserts
-// its first layer when its preparation starts, on what is prepared before it). Throws
-// DeckError (at sample.where) when they do not fit.
-void place_samples(std::vector<SampleSpec>& samples, core::SystemState& system, std::int64_t& next_gid);
-
-// Clusters of deposition layer `layer` (of samples.layers): an even split of count.
-std::int64_t layer_count(const SampleSpec& sample, int layer);
-
-// Inserts deposition layer `layer` (clusters from index first_index on, gids from
-// gid_first + 2·first_index) into the band of the region from `bottom` up whose area
-// holds them at the insertion solid fraction; when random insertion finds no room
-// the band doubles in height, up to the region's top.
-struct LayerFill {
-  std::int64_t placed = 0;
-  double band_top = 0.0;  // m: grains fall from at most this height onto the deposit
-};
-LayerFill fill_layer(const SampleSpec& sample, int layer, double bottom, std::int64_t first_index,
-                     const core::ContactTable& table, core::BodyStore& bodies, core::DiscStore& discs);
 
 }  // namespace geospar::io

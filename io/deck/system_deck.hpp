@@ -10,7 +10,7 @@
 //   [cohesion]      the bond model of local cohesion (strength | mohr-coulomb)
 //   [parallel]      load balancing of the cell decomposition (optional)
 // read into an io::RunSpec (run_spec.hpp), which build_setup turns into the system.
-// Every key is documented in README.md ("Deck format").
+// Every key is documented in io/deck/README.md ("Shared tables").
 #pragma once
 
 #include <string>

@@ -55,7 +55,7 @@ TEST_CASE("an L-shaped pull-out is bitwise the same on one rank and on two", "[p
   CHECK(std::stod(geospar::test::root_attribute(one, "local_damping")) == 0.05);
   CHECK(std::stod(geospar::test::root_attribute(one, "pullout.preparation_local_damping")) == 0.3);
   // The plate bears on a few coarse grains here: its stress scatters by 2 % (within 1 %
-  // on the 0.5 m run-out, README), its mean stays on q.
+  // on the 0.5 m run-out, tests/validation/README.md), its mean stays on q.
   const std::vector<double> q = geospar::test::timeseries_column(one, "surcharge.stress");
   double sum = 0.0;
   for (const double row : q) {

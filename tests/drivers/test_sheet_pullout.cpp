@@ -6,7 +6,7 @@
 // the grain layers), so the test compares its mean over head displacements 8–20 mm,
 // where the contacts have reached their Coulomb limit (before, the tension overshoots:
 // up to 17 % over 2–5 mm). Each of two packings must be within D1's 5 % (measured 1.0048
-// and 1.0166·T; 1.000–1.021 over ten packings, README). The guided head carries none of
+// and 1.0166·T; 1.000–1.021 over ten packings, tests/validation/README.md). The guided head carries none of
 // the overburden: the floor bears σv (measured within 0.11 %; checked within 1 %). Of each mean, the grains'
 // resistance (sheet.interface_resistance) is all but 0.4–0.5 %, the drag of the nodes'
 // local damping (their inertia averages out), which can only resist the pull: checked

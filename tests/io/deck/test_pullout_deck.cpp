@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/deck/pullout_deck.hpp"
+#include "io/deck/sample_placement.hpp"
 #include "io/deck/system_deck.hpp"
 
 using namespace geospar;

@@ -72,7 +72,7 @@ servo_gain = 1.5
                     Contains("servo_gain") && Contains("(0, 1]") && Contains("got 1.5"));
 }
 
-TEST_CASE("a [[walls]] servo takes the integral gain README documents", "[deck]") {
+TEST_CASE("a [[walls]] servo takes the integral gain io/deck/README.md documents", "[deck]") {
   io::Deck deck = io::Deck::from_string(R"(
 kind = "simulation"
 [run]
