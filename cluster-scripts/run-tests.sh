@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
-# Quick start, tests: install what is missing, then build and run the whole test
-# suite through ctest twice: an optimised build with warnings as errors, and a build
-# with -fsanitize=address,undefined (leak checking off: Open MPI's own allocations
-# are reported as leaks; line tables only, -g1: the reports keep file:line and the
-# build takes half the time of full debug info). The sanitizer pass skips the tests labelled "physics" (long
-# physics runs; their code runs there in shorter tests), and its decomposition-invariance
-# test compares 1 rank × 1 thread with 2 × 2 and 4 × 1 only (the optimised pass runs all
-# five rank × thread pairs; under the sanitizers the full set took 4½ of its 12 minutes). ctest runs tests side by side,
-# one per core (a test of N ranks counts N). CTEST_ARGS (environment) is passed to
-# both ctest runs.
+# Quick start, tests: install what is missing, check the source format (.clang-format),
+# then build and run the whole test suite through ctest twice: an optimised build with
+# warnings as errors, and a build with -fsanitize=address,undefined (leak checking off:
+# Open MPI's own allocations are reported as leaks; line tables only, -g1: the reports
+# keep file:line and the build takes half the time of full debug info). The sanitizer
+# pass skips the tests labelled "physics" (long physics runs; their code runs there in
+# shorter tests), and its decomposition-invariance test compares 1 rank × 1 thread with
+# 2 × 2 and 4 × 1 only (the optimised pass runs all five rank × thread pairs). ctest runs
+# tests side by side, one per core (a test of N ranks counts N). CTEST_ARGS
+# (environment) is passed to both ctest runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 bash cluster-scripts/setup-debian.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+echo "== source format (clang-format --dry-run)"
+if ! git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror; then
+  echo "run-tests: the files above differ from .clang-format: run" \
+       "git ls-files '*.cpp' '*.hpp' | xargs clang-format -i" >&2
+  exit 1
+fi
 
 run_suite() {
   local dir=$1 select=$2

@@ -10,6 +10,7 @@ packages=(
   libhdf5-openmpi-dev hdf5-tools      # parallel HDF5 output, h5ls/h5dump
   libmetis-dev                        # cell-graph partitioning
   catch2                              # Catch2 v2 tests
+  clang-format                        # the source format, checked by run-tests.sh
   libtomlplusplus-dev                 # TOML decks
   libcli11-dev                        # command line
   python3-matplotlib python3-h5py python3-numpy   # plots (/usr/bin/python3)

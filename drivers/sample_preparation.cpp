@@ -255,8 +255,7 @@ double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, doub
   return w.area > 0.0 ? 1.0 - w.solid / w.area : 1.0;
 }
 
-std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples,
-                                               bool talk) {
+std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk) {
   std::vector<PreparationReport> reports;
   const core::SystemState& s = engine.state();
   const double g = s.params.gravity.norm() > 0.0 ? s.params.gravity.norm() : standard_gravity;

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "core/system/engine.hpp"
 #include "io/deck/sample_deck.hpp"
 #include "io/deck/sample_placement.hpp"
-#include "core/system/engine.hpp"
 
 namespace geospar::drivers {
 
@@ -54,8 +54,7 @@ double solid_area(core::Engine& engine, const io::SampleSpec& sample,
                   double level = std::numeric_limits<double>::infinity());
 
 // Prepares the samples in deck order. `talk`: print one line per sample.
-std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples,
-                                               bool talk);
+std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk);
 
 // Porosity of a sample now: its bodies in the measuring window (the region for
 // radius-growth and none; for deposition, the region below the lowest point of the

@@ -27,7 +27,8 @@ std::string box_deck(const std::string& gravity, const std::string& walls, bool 
 [run]
 steps = 0
 [physics]
-gravity = )" + gravity +
+gravity = )" +
+         gravity +
          R"(
 local_damping = 0.3
 skin = 0.0005
@@ -47,12 +48,15 @@ pair = ["sand", "wall"]
 kn_kPa = 5.0e4
 ks_kPa = 2.5e4
 friction_deg = 0.0
-)" + walls + R"(
+)" + walls +
+         R"(
 [[sample]]
 name = "box"
 material = "sand"
-region = [[0.0, 0.0], [0.05, 0.0], [0.05, )" + height + R"(], [0.0, )" + height + R"(]]
-edge_walls = )" + std::string(edge_walls ? "true\nwall_material = \"wall\"" : "false") + R"(
+region = [[0.0, 0.0], [0.05, 0.0], [0.05, )" +
+         height + R"(], [0.0, )" + height + R"(]]
+edge_walls = )" +
+         std::string(edge_walls ? "true\nwall_material = \"wall\"" : "false") + R"(
 [sample.clusters]
 radius = 0.002
 seed = 3
@@ -115,7 +119,7 @@ settle = { unbalanced_force = 0.05, max_steps = 6000 }
   const io::SampleSpec& sample = p.run.samples.front();
   CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03);
   CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) > 0.02);  // the deposit reached the level
-  CHECK(p.run.prepared.front().clusters < sample.count);                   // some were cut
+  CHECK(p.run.prepared.front().clusters < sample.count);                  // some were cut
 }
 
 TEST_CASE("wall compaction holds its stress and gives back the deck's friction", "[preparation]") {

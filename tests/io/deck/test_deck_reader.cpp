@@ -8,14 +8,14 @@
 #include <functional>
 #include <string>
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
+using Catch::Matchers::Contains;
 using geospar::io::Deck;
 using geospar::io::DeckError;
 using geospar::io::DeckTable;
 using geospar::io::Range;
-using Catch::Matchers::Contains;
 
 namespace {
 
@@ -133,8 +133,9 @@ m = 11
   CHECK(root.real("edge", Range::closed(0, 90), "an angle in degrees") == 90.0);
   CHECK(message_of([&] { root.real("e", Range::closed(0, 1), "the restitution coefficient"); }) ==
         "demo.toml:5: key 'e': expected a number in [0, 1] (the restitution coefficient), got 1.5");
-  CHECK(message_of([&] { root.real("e", Range{0.0, 1.0, true, true}, "a fraction"); }) ==
-        "demo.toml:5: key 'e': expected a number in (0, 1) (a fraction), got 1.5");
+  CHECK(message_of([&] {
+          root.real("e", Range{0.0, 1.0, true, true}, "a fraction");
+        }) == "demo.toml:5: key 'e': expected a number in (0, 1) (a fraction), got 1.5");
   CHECK(message_of([&] { root.integer("n", 1, 10, "the number of ranks"); }) ==
         "demo.toml:6: key 'n': expected an integer in [1, 10] (the number of ranks), got 0");
   CHECK(message_of([&] { root.integer_or("m", 1, 1, 10, "the number of ranks"); }) ==
@@ -399,9 +400,9 @@ TEST_CASE("set() overrides values before reading", "[deck]") {
   Deck deck = Deck::from_string(time_deck + "\n[[walls]]\nkn = 1.0\n", "demo.toml");
   deck.set("time.dt=0.5");
   deck.set(" time.steps = 7 ");
-  deck.set("output.hdf5.every=20");      // creates intermediate tables
-  deck.set("walls[0].kn = 2.5");         // into an array of tables
-  deck.set("time.dt=-1");                // replaces the earlier override
+  deck.set("output.hdf5.every=20");  // creates intermediate tables
+  deck.set("walls[0].kn = 2.5");     // into an array of tables
+  deck.set("time.dt=-1");            // replaces the earlier override
   DeckTable root = deck.root();
   DeckTable time = root.table("time", "time stepping");
   CHECK(time.integer("steps", 1, 1000, "the number of steps") == 7);
@@ -419,8 +420,7 @@ TEST_CASE("set() overrides values before reading", "[deck]") {
   CHECK_THAT(message_of([&] { deck.set("time.dt"); }), Contains("set 'time.dt': expected key.path=value"));
   CHECK_THAT(message_of([&] { deck.set("time.dt="); }), Contains("set 'time.dt=': no value after '='"));
   CHECK_THAT(message_of([&] { deck.set("time..dt=1"); }), Contains("set 'time..dt=1': bad key ''"));
-  CHECK(message_of([&] { deck.set("time.dt.x=1"); }) ==
-        "set 'time.dt.x=1': 'time.dt' is integer 2, not a table");
+  CHECK(message_of([&] { deck.set("time.dt.x=1"); }) == "set 'time.dt.x=1': 'time.dt' is integer 2, not a table");
   CHECK(message_of([&] { deck.set("walls[4].kn=1"); }) == "set 'walls[4].kn=1': 'walls[4]' is not a table of the deck");
   CHECK_THAT(message_of([&] { deck.set("time.dt=1\ny=2"); }), Contains("the value must be one TOML value"));
   // A failed set() leaves the value as it was.
