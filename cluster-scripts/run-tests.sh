@@ -4,11 +4,11 @@
 # warnings as errors, and a build with -fsanitize=address,undefined (leak checking off:
 # Open MPI's own allocations are reported as leaks; line tables only, -g1: the reports
 # keep file:line and the build takes half the time of full debug info). The sanitizer
-# pass skips the tests labelled "physics" (long physics runs; their code runs there in
-# shorter tests), and its decomposition-invariance test compares 1 rank × 1 thread with
-# 2 × 2 and 4 × 1 only (the optimised pass runs all five rank × thread pairs). ctest runs
-# tests side by side, one per core (a test of N ranks counts N). CTEST_ARGS
-# (environment) is passed to both ctest runs.
+# pass skips the tests labelled "physics" (long physics runs) and "long" (their code
+# runs there in shorter tests), and its decomposition-invariance test compares 1 rank ×
+# 1 thread with 2 × 2 and 4 × 1 only (the optimised pass runs all five rank × thread
+# pairs). ctest runs tests side by side, one per core (a test of N ranks counts N).
+# CTEST_ARGS (environment) is passed to both ctest runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -34,5 +34,5 @@ echo "== optimised build"
 run_suite build-tests "" -DCMAKE_BUILD_TYPE=Release
 echo "== sanitizer build (address, undefined)"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="2x2 4x1" \
-  run_suite build-tests-sanitize "-LE physics" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  run_suite build-tests-sanitize "-LE physics|long" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF

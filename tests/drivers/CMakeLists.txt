@@ -25,6 +25,9 @@ geospar_add_driver_test(test_pullout_ranks)
 # Physics runs long enough to need the optimised build: the sanitizer pass of
 # cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
 set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
+# Long, and its code paths run in shorter tests under the sanitizers too
+# (test_preparation_procedures, the invariance decks): the sanitizer pass skips it.
+set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
 
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;

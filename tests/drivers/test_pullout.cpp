@@ -5,8 +5,9 @@
 // γ·(box area) within 2.5 %; the tension in the sheet never negative; the head force equal
 // to the tension of the head's element once that element is out of the box (the head
 // is driven at constant velocity, so it is in equilibrium with its element alone: no
-// inertia term) within 2 % plus the head node's weight; and on two ranks the same file,
-// bit for bit. A physics run: the optimised build only (label "physics").
+// inertia term) within 2 % plus the head node's weight. (A pull-out on two ranks is
+// bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the optimised
+// build only (label "physics").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -95,15 +96,4 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
     ++compared;
   }
   CHECK(compared > 100);
-
-  // The same pull-out on two ranks: bitwise the same file.
-  const auto h5_two = dir / "runout-two-ranks.h5";
-  const geospar::test::CommandResult two = geospar::test::run_geospar(
-      "pullout " + std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-coarse.toml -o " + h5_two.string() + " --quiet",
-      2);
-  REQUIRE(two.status == 0);
-  CHECK(geospar::test::last_line(two.output) == result);
-  const geospar::test::CommandResult diff = geospar::test::run_geospar("diff " + h5.string() + " " + h5_two.string());
-  INFO(diff.output);
-  CHECK(diff.status == 0);
 }
