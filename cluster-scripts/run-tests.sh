@@ -3,12 +3,13 @@
 # then build and run the whole test suite through ctest twice: an optimised build with
 # warnings as errors, and a build with -fsanitize=address,undefined (leak checking off:
 # Open MPI's own allocations are reported as leaks; line tables only, -g1: the reports
-# keep file:line and the build takes half the time of full debug info). The sanitizer
-# pass skips the tests labelled "physics" (long physics runs) and "long" (their code
-# runs there in shorter tests), and its decomposition-invariance test compares 1 rank ×
-# 1 thread with 2 × 2 and 4 × 1 only (the optimised pass runs all five rank × thread
-# pairs). ctest runs tests side by side, one per core (a test of N ranks counts N).
-# CTEST_ARGS (environment) is passed to both ctest runs.
+# keep file:line at half the build time of full debug info), which compiles while the
+# optimised tests run. The sanitizer pass skips the tests labelled "physics" (long
+# physics runs) and "long" (their code runs there in shorter tests), and its
+# decomposition-invariance test compares 1 rank × 1 thread with 2 × 2 and 4 × 1 only
+# (the optimised pass runs all five rank × thread pairs). ctest runs tests side by
+# side, one per core (a test of N ranks counts N). CTEST_ARGS (environment) is passed
+# to both ctest runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -22,17 +23,41 @@ if ! git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror; then
   exit 1
 fi
 
-run_suite() {
-  local dir=$1 select=$2
-  shift 2
+configure() {  # build folder, cmake options
+  local dir=$1
+  shift
   cmake -S . -B "$dir" -DGEOSPAR_WARNINGS_AS_ERRORS=ON -DGEOSPAR_BUILD_TESTS=ON "$@" >/dev/null
-  cmake --build "$dir" -j"$(nproc)"
-  (cd "$dir" && ctest --output-on-failure --timeout 900 -j"$(nproc)" $select ${CTEST_ARGS:-})
+}
+run_tests() {  # build folder, ctest options
+  local dir=$1
+  shift
+  (cd "$dir" && ctest --output-on-failure --timeout 900 -j"$(nproc)" "$@" ${CTEST_ARGS:-})
 }
 
 echo "== optimised build"
-run_suite build-tests "" -DCMAKE_BUILD_TYPE=Release
+configure build-tests -DCMAKE_BUILD_TYPE=Release
+cmake --build build-tests -j"$(nproc)"
+
+# The sanitizer build compiles while the optimised tests run (their runs leave cores
+# idle between them); its log goes to build-tests-sanitize/build.log. -O1: the
+# instrumented build compiles a third faster than at -O2 and still runs fast enough.
+configure build-tests-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF
+cmake --build build-tests-sanitize -j"$(nproc)" >build-tests-sanitize/build.log 2>&1 &
+sanitizer_build=$!
+
+echo "== optimised tests (the sanitizer build compiles beside them)"
+optimised=0
+run_tests build-tests || optimised=$?
 echo "== sanitizer build (address, undefined)"
+if ! wait "$sanitizer_build"; then
+  cat build-tests-sanitize/build.log
+  echo "run-tests: the sanitizer build failed" >&2
+  exit 1
+fi
+tail -n 1 build-tests-sanitize/build.log
+[ "$optimised" -eq 0 ] || exit "$optimised"
+
+echo "== sanitizer tests (address, undefined)"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="2x2 4x1" \
-  run_suite build-tests-sanitize "-LE physics|long" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF
+  run_tests build-tests-sanitize -LE "physics|long"
