@@ -28,6 +28,10 @@ set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
 # Long, and its code paths run in shorter tests under the sanitizers too
 # (test_preparation_procedures, the invariance decks): the sanitizer pass skips it.
 set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
+# The inverse search's path through its passes depends on the build's last bits (the
+# generic, instrumented build takes another path to the same kind of result), and under
+# the sanitizers the test takes minutes: it runs in the optimised build only.
+set_tests_properties(test_calibrate PROPERTIES LABELS long)
 
 # Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
 # deck): single discs under a servo wall; clusters grown in a trench with bonds;
