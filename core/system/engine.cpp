@@ -25,12 +25,8 @@ void Engine::prepare() {
   s.owned_bodies = s.bodies.size();
   domain_->decompose(s);
   s.remember_contacts();
-  s.sort_owned_bodies();
-  domain_->build_halo(s);
-  s.build_lists();
-  compute_forces(false);
-  refresh_walls();
-  refresh_sheets();
+  build_lists();
+  evaluate_contacts();
 }
 
 void Engine::step() {
@@ -67,21 +63,27 @@ void Engine::rebuild() {
   s.remember_contacts();
   s.drop_ghosts();
   domain_->migrate(s);
-  s.sort_owned_bodies();
-  domain_->build_halo(s);
-  s.build_lists();
+  build_lists();
+}
+
+void Engine::build_lists() {
+  state_.sort_owned_bodies();
+  domain_->build_halo(state_);
+  state_.build_lists();
+}
+
+void Engine::evaluate_contacts() {
+  compute_forces(false);
+  refresh_walls();
+  refresh_sheets();
 }
 
 void Engine::rebuild_in_place(SystemState* incoming) {
   SystemState& s = state_;
   s.drop_ghosts();
   if (incoming) domain_->insert_owned(s, *incoming);
-  s.sort_owned_bodies();
-  domain_->build_halo(s);
-  s.build_lists();
-  compute_forces(false);
-  refresh_walls();
-  refresh_sheets();
+  build_lists();
+  evaluate_contacts();
 }
 
 void Engine::compute_forces(bool forward_ghosts) {

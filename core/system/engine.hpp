@@ -96,9 +96,11 @@ class Engine {
  private:
   void rebuild();                                // migrate and build everything
   void rebuild_in_place(SystemState* incoming);  // bodies where they are (+ incoming), then the forces
-  void compute_forces(bool forward_ghosts);      // the contact phase
-  void refresh_walls();                          // wall resultants summed over the ranks
-  void refresh_sheets();                         // sheet node sums, ghosts into owners
+  void build_lists();        // owned bodies final: sort them, build the halo (bodies, sheet pieces), the lists
+  void evaluate_contacts();  // every contact force (no forward), the wall resultants, the sheet node sums
+  void compute_forces(bool forward_ghosts);  // the contact phase
+  void refresh_walls();                      // wall resultants summed over the ranks
+  void refresh_sheets();                     // sheet node sums, ghosts into owners
   SystemState state_;
   std::unique_ptr<Domain> domain_;
   std::vector<ExactSum> wall_sums_;  // scratch: SystemState::wall_sum_count per wall
