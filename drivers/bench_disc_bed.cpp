@@ -16,6 +16,7 @@
 #include "core/bodies/lattice_fill.hpp"
 #include "core/system/system_state.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/run_loop.hpp"
 #include "parallel/domain/mpi_domain.hpp"
 
 namespace geospar::drivers {
@@ -64,7 +65,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
 
   // ---- run: settle, then time ----
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < o.settle; ++k) engine.step();
+  run_stage(engine, {.max_steps = o.settle});
   MPI_Barrier(mpi.comm());
   const auto t1 = std::chrono::steady_clock::now();
   const std::int64_t builds_before = engine.state().list_builds();
@@ -74,7 +75,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   for (std::int64_t done = 0; done < o.steps;) {
     const std::int64_t count = std::min(segment, o.steps - done);
     const auto start = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < count; ++k) engine.step();
+    run_stage(engine, {.max_steps = count});
     MPI_Barrier(mpi.comm());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     segment_rates.push_back(static_cast<double>(n) * static_cast<double>(count) / seconds);

@@ -1,6 +1,7 @@
 // The shared run loop: rows, snapshots, progress and stops around Engine::step.
 #include "drivers/run_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/log/progress.hpp"
@@ -8,6 +9,24 @@
 #include "parallel/mpi/errors.hpp"
 
 namespace geospar::drivers {
+
+StageResult run_stage(core::Engine& engine, const Stage& stage) {
+  StageResult r;
+  // The criterion ends the stage only where it is evaluated.
+  auto evaluate = [&] {
+    r.met = stage.until();
+    return r.met && r.steps >= stage.min_steps;
+  };
+  bool done = stage.until && evaluate();
+  while (!done && r.steps < stage.max_steps) {
+    if (stage.before_step) stage.before_step(r.steps);
+    engine.step();
+    ++r.steps;
+    if (stage.after_step && stage.after_step()) break;
+    if (stage.until && (r.steps % stage.check_every == 0 || r.steps == stage.max_steps)) done = evaluate();
+  }
+  return r;
+}
 
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings, const LoopHooks& hooks) {
   LoopSummary summary;
@@ -33,11 +52,11 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
 
   const std::int64_t end = settings.progress_end > 0 ? settings.progress_end : settings.last_step;
   io::Progress progress(engine.step_index(), end, settings.talk);
-  bool stop = false;
-  while (engine.step_index() < settings.last_step && !stop) {
-    engine.step();
+  Stage stage;
+  stage.max_steps = std::max<std::int64_t>(0, settings.last_step - engine.step_index());
+  stage.after_step = [&] {
     const std::int64_t step = engine.step_index();
-    if (hooks.after_step) stop = hooks.after_step();
+    bool stop = hooks.after_step && hooks.after_step();
     RowAction action;
     if (step % settings.series_every == 0) action = record_row();
     stop = stop || action.stop;
@@ -47,7 +66,9 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
     if (progress.due(step))
       progress.print(step, engine.time(), settings.progress_label,
                      hooks.progress_value ? hooks.progress_value(summary.last_row) : summary.last_row.kinetic_energy);
-  }
+    return stop;
+  };
+  run_stage(engine, stage);
   if (engine.step_index() % settings.series_every != 0) record_row();
   write_snapshot();
   out.close();

@@ -1,6 +1,9 @@
-// The run loop every kind of run shares (simulation, biaxial shear, pull-out): step,
-// time-series rows, snapshots, progress with ETA, stop conditions. A driver adds what
-// is its own through hooks; the loop is where checkpoints plug in.
+// The run loop every kind of run shares. run_stage is the one loop over Engine::step:
+// step limits, a stop criterion checked every so many steps, hooks before and after each
+// step; preparation stages (growth, settling, deposition), equilibria and the bench run
+// it as it is. run_loop is run_stage with the recorded part of a run (simulation,
+// biaxial shear, pull-out): time-series rows, snapshots, progress with ETA. A driver
+// adds what is its own through hooks; the loop is where checkpoints plug in.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +17,29 @@
 #include "io/output/series_columns.hpp"
 
 namespace geospar::drivers {
+
+// A stage of steps without output.
+struct Stage {
+  std::int64_t max_steps = 0;    // steps of the stage at most
+  std::int64_t min_steps = 0;    // `until` ends the stage only once these are done
+  std::int64_t check_every = 1;  // steps between evaluations of `until`
+  // Before each step, given the steps done in this stage (growth scales its bodies here).
+  std::function<void(std::int64_t done)> before_step = nullptr;
+  // After each step: true ends the stage after this step.
+  std::function<bool()> after_step = nullptr;
+  // The stop criterion, collective: evaluated before the first step, after every
+  // check_every steps and after the last one; the stage ends when it holds (and
+  // min_steps are done).
+  std::function<bool()> until = nullptr;
+};
+
+struct StageResult {
+  std::int64_t steps = 0;  // steps taken
+  bool met = false;        // `until` held at its last evaluation
+};
+
+// Steps `engine` through `stage`. Collective when `until` or the hooks are.
+StageResult run_stage(core::Engine& engine, const Stage& stage);
 
 struct LoopSettings {
   std::int64_t last_step = std::numeric_limits<std::int64_t>::max();  // stop at this step at the latest

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "drivers/run_loop.hpp"
+
 namespace geospar::drivers {
 
 namespace {
@@ -78,15 +80,17 @@ double solid_area(core::Engine& engine, const io::SampleSpec& sample, double lev
 
 Settled settle(core::Engine& engine, const io::SettleCriterion& c, std::int64_t min_steps) {
   Settled r;
-  auto met = [&] {
+  Stage stage;
+  stage.max_steps = c.max_steps;
+  stage.min_steps = min_steps;
+  stage.check_every = c.check_every;
+  stage.until = [&] {
     r.unbalanced_force = engine.diagnostics().unbalanced_force;
     return r.unbalanced_force < c.unbalanced_force && servos_on_target(engine.state(), c.stress_tolerance);
   };
-  r.settled = met();
-  while ((!r.settled || r.steps < min_steps) && r.steps < c.max_steps) {
-    for (std::int64_t k = 0; k < c.check_every && r.steps < c.max_steps; ++k, ++r.steps) engine.step();
-    r.settled = met();
-  }
+  const StageResult done = run_stage(engine, stage);
+  r.steps = done.steps;
+  r.settled = done.met;
   return r;
 }
 
@@ -122,12 +126,14 @@ std::int64_t grow(core::Engine& engine, io::SampleSpec& sample) {
   const double total = std::sqrt((1.0 - sample.porosity) * core::polygon_area(sample.fill.region) / area);
   const double per_step = std::pow(total, 1.0 / static_cast<double>(sample.growth_steps));
   double grown = 1.0;
-  for (std::int64_t k = 0; k < sample.growth_steps; ++k) {
-    const double f = k + 1 < sample.growth_steps ? per_step : total / grown;
+  Stage stage;
+  stage.max_steps = sample.growth_steps;
+  stage.before_step = [&](std::int64_t done) {
+    const double f = done + 1 < sample.growth_steps ? per_step : total / grown;
     engine.scale_bodies(f, sample.gid_first, sample.gid_last);
     grown *= f;
-    engine.step();
-  }
+  };
+  run_stage(engine, stage);
   return sample.growth_steps;
 }
 

@@ -19,11 +19,12 @@ inline double damp(double f, double v_estimate, double alpha) {
 
 }  // namespace
 
-void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
-                     const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
-                     std::size_t owned_bodies) {
+double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pairs, const WallPairs& wall_pairs,
+                      const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
+                      std::size_t owned_bodies, std::span<const Vec2> reference) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
-#pragma omp parallel for schedule(static) if (nb >= min_parallel_items())
+  double max_d2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (nb >= min_parallel_items())
   for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
     const auto k = static_cast<std::size_t>(kk);
     Vec2 f;
@@ -39,33 +40,28 @@ void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs&
     }
     bodies.force[k] = f;
     bodies.torque[k] = t;
-  }
-}
-
-void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies) {
-  const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
-#pragma omp parallel for schedule(static) if (nb >= min_parallel_items())
-  for (std::ptrdiff_t kk = 0; kk < nb; ++kk) {
-    const auto k = static_cast<std::size_t>(kk);
-    bodies.v[k] += (dt / bodies.mass[k]) * bodies.force[k];
-    bodies.omega[k] += (dt / bodies.inertia[k]) * bodies.torque[k];
+    bodies.v[k] += (dt / m) * f;
+    bodies.omega[k] += (dt / bodies.inertia[k]) * t;
     bodies.x[k] += dt * bodies.v[k];
     bodies.theta[k] += dt * bodies.omega[k];
+    const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
+    const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
+    for (std::size_t d = first; d < last; ++d) {
+      discs.x[d] = disc_world_position(bodies, discs, d);
+      max_d2 = std::max(max_d2, (discs.x[d] - reference[d]).squaredNorm());
+    }
   }
+  return max_d2;
 }
 
-double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference, std::size_t first,
-                   std::size_t last) {
+void place_discs(const BodyStore& bodies, DiscStore& discs, std::size_t first, std::size_t last) {
   const auto begin = static_cast<std::ptrdiff_t>(first);
   const auto end = static_cast<std::ptrdiff_t>(last);
-  double max_d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) if (end - begin >= min_parallel_items())
+#pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items())
   for (std::ptrdiff_t ii = begin; ii < end; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     discs.x[i] = disc_world_position(bodies, discs, i);
-    if (!reference.empty()) max_d2 = std::max(max_d2, (discs.x[i] - reference[i]).squaredNorm());
   }
-  return max_d2;
 }
 
 }  // namespace geospar::core

@@ -41,20 +41,20 @@ inline void body_contact_resultant(const BodyStore& bodies, const DiscPairs& pai
   }
 }
 
-// F = Σ contact forces (body_contact_resultant's canonical order) + m·g, then Cundall's local non-viscous damping
-// per component, F_k ← F_k − α·|F_k|·sign(F_k·v̂_k) with v̂ = v + F·dt/(2m) the
-// velocity estimate at t (as Yade), the same for the torque. α = 0 disables it.
-void sum_body_forces(BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
-                     const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
-                     std::size_t owned_bodies);
+// One pass over the first `owned_bodies` bodies, each by one thread:
+//   F = Σ contact forces (body_contact_resultant's canonical order) + m·g, T likewise;
+//   Cundall's local non-viscous damping per component, F_k ← F_k − α·|F_k|·sign(v̂_k)
+//   with v̂ = v + F·dt/(2m) the velocity estimate at t (as Yade), the same for T
+//   (α = 0 disables it); stored in bodies.force and bodies.torque;
+//   the leap-frog update v += dt·F/m, ω += dt·T/I, x += dt·v, θ += dt·ω;
+//   the world positions of the body's discs.
+// Returns the largest squared distance of an owned disc from `reference` (its position
+// at the last build).
+double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pairs, const WallPairs& wall_pairs,
+                      const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
+                      std::size_t owned_bodies, std::span<const Vec2> reference);
 
-// Leap-frog step of the first `owned_bodies` bodies.
-void integrate_bodies(BodyStore& bodies, double dt, std::size_t owned_bodies);
-
-// World positions of discs [first, last) from their bodies; returns the largest
-// squared distance of one of them from `reference` (its position at the last build;
-// an empty reference skips the measure).
-double place_discs(const BodyStore& bodies, DiscStore& discs, std::span<const Vec2> reference, std::size_t first,
-                   std::size_t last);
+// World positions of discs [first, last) from their bodies (ghost discs).
+void place_discs(const BodyStore& bodies, DiscStore& discs, std::size_t first, std::size_t last);
 
 }  // namespace geospar::core

@@ -196,17 +196,15 @@ void SystemState::set_sheet_sums(std::span<const ExactSum> sums) {
 }
 
 void SystemState::integrate_owned() {
-  sum_body_forces(bodies, pairs_, wall_pairs_, sheet_pairs_, params.gravity, params.local_damping, params.dt,
-                  owned_bodies);
-  integrate_bodies(bodies, params.dt, owned_bodies);
-  max_disc_move2_ = place_discs(bodies, discs, disc_at_build_, 0, owned_discs());
+  max_disc_move2_ = advance_bodies(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, params.gravity,
+                                   params.local_damping, params.dt, owned_bodies, disc_at_build_);
   if (sheets.nodes() == 0) return;
   update_element_tensions(sheets);
   sum_node_forces(sheets, params.gravity);
   integrate_nodes(sheets, params.local_damping, params.dt, time_);
 }
 
-void SystemState::place_ghost_discs() { place_discs(bodies, discs, {}, owned_discs(), discs.size()); }
+void SystemState::place_ghost_discs() { place_discs(bodies, discs, owned_discs(), discs.size()); }
 
 void SystemState::move_walls() {
   for (Wall& wall : walls) {

@@ -25,6 +25,9 @@ geospar_add_driver_test(test_pullout_ranks)
 # Physics runs long enough to need the optimised build: the sanitizer pass of
 # cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
 set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
+# One run of one thread: one processor, beside the other tests.
+set_tests_properties(test_sheet_pullout PROPERTIES PROCESSORS 1
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # Long, and its code paths run in shorter tests under the sanitizers too
 # (test_preparation_procedures, the invariance decks): the sanitizer pass skips it.
 set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
@@ -50,3 +53,6 @@ set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 
 # The preparation procedures called through the scenarios library, on one rank and two.
 geospar_add_mpi_test(test_preparation_procedures SOURCES test_preparation_procedures.cpp LIBS geospar::scenarios
                      RANKS 1 2 THREADS 1)
+
+# The shared run loop (run_stage, run_loop) on a small disc bed, on one rank and two.
+geospar_add_mpi_test(test_run_loop SOURCES test_run_loop.cpp LIBS geospar::scenarios RANKS 1 2 THREADS 1)

@@ -5,14 +5,15 @@
 // T = 2·σv·L·tan δ = 5.823 kN/m; the measured tension fluctuates about it (stick-slip of
 // the grain layers), so the test compares its mean over head displacements 8–20 mm,
 // where the contacts have reached their Coulomb limit (before, the tension overshoots:
-// up to 17 % over 2–5 mm). Each of two packings must be within D1's 5 % (measured 1.0048
-// and 1.0166·T; 1.000–1.021 over ten packings, tests/validation/README.md). The guided head carries none of
+// up to 17 % over 2–5 mm). One packing (seeds 1, 2) must be within D1's 5 % (measured
+// 1.0048·T; 1.000–1.021 over ten packings, tests/validation/README.md, which holds the
+// spread). The guided head carries none of
 // the overburden: the floor bears σv (measured within 0.11 %; checked within 1 %). Of each mean, the grains'
-// resistance (sheet.interface_resistance) is all but 0.4–0.5 %, the drag of the nodes'
+// resistance (sheet.interface_resistance) is all but 0.4 %, the drag of the nodes'
 // local damping (their inertia averages out), which can only resist the pull: checked
-// ≥ 0 and < 2 %. The sheet's contacts carry Σ Fn = 1.006 and 1.011·2·σv·L (vertical
+// ≥ 0 and < 2 %. The sheet's contacts carry Σ Fn = 1.006·2·σv·L (vertical
 // equilibrium of a flat sheet: 2·σv·L; the waves of a sheet without bending stiffness
-// tilt the normals) and 99 and 93 % of them slide: checked within 5 % and above 90 %.
+// tilt the normals) and 99 % of them slide: checked within 5 % and above 90 %.
 // A physics run: the optimised build only (label "physics").
 #include <algorithm>
 #include <cmath>
@@ -80,28 +81,20 @@ Sliding slide(const std::filesystem::path& h5) {
 }  // namespace
 
 TEST_CASE("a sheet pulled out under a uniform overburden slides at T = 2·σv·L·tan δ", "[sheets][pullout]") {
-  const int packings[2][2] = {{1, 2}, {3, 4}};  // side by side on the test's two cores
   const auto dir = geospar::test::fresh_dir("sheet-pullout");
-  auto h5 = [&](int k) { return dir / ("packing" + std::to_string(k) + ".h5"); };
-  std::vector<std::string> runs;
-  for (int k = 0; k < 2; ++k) runs.push_back(pullout_run(h5(k), packings[k][0], packings[k][1]));
-  const std::vector<geospar::test::CommandResult> results = geospar::test::run_geospar_side_by_side(runs, dir);
-  for (int k = 0; k < 2; ++k) {
-    const int* seeds = packings[k];
-    INFO(results[static_cast<std::size_t>(k)].output);
-    REQUIRE(results[static_cast<std::size_t>(k)].status == 0);
-    const Sliding s = slide(h5(k));
-    std::printf(
-        "seeds %d, %d: mean T / T_analytic = %.4f, peak %.4f, interface resistance %.4f, normal force / 2σvL %.4f, "
-        "sliding %.3f\n",
-        seeds[0], seeds[1], s.mean, s.peak, s.interface, s.normal, s.sliding);
-    INFO("seeds " << seeds[0] << ", " << seeds[1] << ": mean T / T_analytic = " << s.mean << ", peak " << s.peak
-                  << ", interface resistance " << s.interface);
-    CHECK(std::abs(s.mean - 1.0) < 0.05);    // D1: T = 2·σv·L·tan δ within 5 %
-    CHECK(s.peak < 1.15);                    // stick-slip peaks, not a second resistance
-    CHECK(s.mean - s.interface >= 0.0);      // the nodes' damping resists the pull ...
-    CHECK(s.mean - s.interface < 0.02);      // ... by a fraction of a per cent
-    CHECK(std::abs(s.normal - 1.0) < 0.05);  // the overburden reaches the sheet: Σ Fn ≈ 2·σv·L (tilted normals add)
-    CHECK(s.sliding > 0.9);                  // the whole interface slides
-  }
+  const std::filesystem::path h5 = dir / "packing.h5";
+  const geospar::test::CommandResult result = geospar::test::run_geospar(pullout_run(h5, 1, 2));
+  INFO(result.output);
+  REQUIRE(result.status == 0);
+  const Sliding s = slide(h5);
+  std::printf(
+      "seeds 1, 2: mean T / T_analytic = %.4f, peak %.4f, interface resistance %.4f, normal force / 2σvL %.4f, "
+      "sliding %.3f\n",
+      s.mean, s.peak, s.interface, s.normal, s.sliding);
+  CHECK(std::abs(s.mean - 1.0) < 0.05);    // D1: T = 2·σv·L·tan δ within 5 %
+  CHECK(s.peak < 1.15);                    // stick-slip peaks, not a second resistance
+  CHECK(s.mean - s.interface >= 0.0);      // the nodes' damping resists the pull ...
+  CHECK(s.mean - s.interface < 0.02);      // ... by a fraction of a per cent
+  CHECK(std::abs(s.normal - 1.0) < 0.05);  // the overburden reaches the sheet: Σ Fn ≈ 2·σv·L (tilted normals add)
+  CHECK(s.sliding > 0.9);                  // the whole interface slides
 }

@@ -50,16 +50,17 @@ TEST_CASE("contact forces and torques sum to zero over all bodies", "[contact]")
   std::iota(order.begin(), order.end(), 0);
   core::Engine e = make_cluster(order, false, 0);  // prepare() evaluated the contacts, nothing moved
   REQUIRE(e.diagnostics().disc_contacts > 20);
-  core::SystemState s = e.state();  // a copy: the test sums the body forces itself
-  core::sum_body_forces(s.bodies, s.disc_pairs(), s.wall_pairs(), s.sheet_pairs(), Vec2::Zero(), 0.0, s.params.dt,
-                        s.bodies.size());
+  const core::SystemState& s = e.state();
   Vec2 total = Vec2::Zero();
   double moment = 0.0;  // about the origin: Σ (T_k + x_k × F_k)
   double scale = 0.0;
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-    total += s.bodies.force[k];
-    moment += s.bodies.torque[k] + core::cross(s.bodies.x[k], s.bodies.force[k]);
-    scale += s.bodies.force[k].norm();
+    Vec2 force;
+    double torque;
+    core::body_contact_resultant(s.bodies, s.disc_pairs(), s.wall_pairs(), s.sheet_pairs(), k, force, torque);
+    total += force;
+    moment += torque + core::cross(s.bodies.x[k], force);
+    scale += force.norm();
   }
   REQUIRE(scale > 0.0);
   CHECK(total.norm() <= 1e-12 * scale);
