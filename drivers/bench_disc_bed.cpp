@@ -16,6 +16,7 @@
 #include "core/bodies/lattice_fill.hpp"
 #include "core/system/system_state.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/performance_report.hpp"
 #include "drivers/run_loop.hpp"
 #include "parallel/domain/mpi_domain.hpp"
 
@@ -68,7 +69,7 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   run_stage(engine, {.max_steps = o.settle});
   MPI_Barrier(mpi.comm());
   const auto t1 = std::chrono::steady_clock::now();
-  const std::int64_t builds_before = engine.state().list_builds();
+  engine.reset_profile();
   // Ten equal segments: the spread shows how noisy the machine was.
   std::vector<double> segment_rates;
   const std::int64_t segment = std::max<std::int64_t>(1, o.steps / 10);
@@ -85,22 +86,17 @@ int bench_disc_bed(const DiscBedOptions& o, const parallel::Communicator& mpi) {
   std::sort(segment_rates.begin(), segment_rates.end());
 
   // ---- report ----
-  const core::Diagnostics d = engine.diagnostics();
+  const double timed_s = std::chrono::duration<double>(t2 - t1).count();
+  const Performance p = measure_performance(engine, timed_s, 0.0);
   const double imbalance = engine.imbalance();
   if (mpi.rank() != 0) return 0;
-  const double settle_s = std::chrono::duration<double>(t1 - t0).count();
-  const double timed_s = std::chrono::duration<double>(t2 - t1).count();
-  const double rate = static_cast<double>(n) * static_cast<double>(o.steps) / timed_s;
-  std::printf("settled %lld steps in %.1f s; timed %lld steps in %.2f s; list builds while timed: %lld\n",
-              static_cast<long long>(o.settle), settle_s, static_cast<long long>(o.steps), timed_s,
-              static_cast<long long>(engine.state().list_builds() - builds_before));
+  std::printf("settled %lld steps in %.1f s; timed %lld steps in %.2f s\n", static_cast<long long>(o.settle),
+              std::chrono::duration<double>(t1 - t0).count(), static_cast<long long>(o.steps), timed_s);
   std::printf("segments of %lld steps: particle-steps/s min %.4g median %.4g max %.4g\n",
               static_cast<long long>(segment), segment_rates.front(), segment_rates[segment_rates.size() / 2],
               segment_rates.back());
-  std::printf("kinetic_energy_per_particle=%.4g load_imbalance=%.3f repartitions=%d\n",
-              d.kinetic_energy / static_cast<double>(n), imbalance, engine.domain().repartitions());
-  std::printf("particle_steps_per_s=%.4g contacts_per_particle=%.3f particles=%zu steps=%lld\n", rate,
-              d.contacts_per_disc, n, static_cast<long long>(o.steps));
+  std::printf("load_imbalance=%.3f repartitions=%d\n", imbalance, engine.domain().repartitions());
+  print_performance("disc bed", p);
   return 0;
 }
 

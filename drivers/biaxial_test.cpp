@@ -196,10 +196,12 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   std::int64_t end_steps = 0;
   LoopSettings loop;
   loop.progress_end = system.step_index() + shear_steps;
+  if (options.steps) loop.last_step = system.step_index() + *options.steps;
   loop.series_every = run.control.series_every;
   loop.snapshot_every = run.control.snapshot_every;
   loop.progress_label = "axial strain";
   loop.talk = talk;
+  loop.measure_performance = !options.quiet || options.performance;
   LoopHooks loop_hooks;
   loop_hooks.after_step = [&] {
     const BoxState now = box_state(system, b);
@@ -236,6 +238,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
          [&b, read = c.read](const core::SystemState& s, const core::Diagnostics&) { return read(box_state(s, b)); }});
   loop_hooks.progress_value = [&](const core::Diagnostics&) { return strain; };
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
+  if (mpi.rank() == 0 && summary.performance) print_performance("geospar biaxial shear", *summary.performance);
   const core::Diagnostics& last = summary.last_row;
 
   // ---- report ----

@@ -24,6 +24,8 @@ struct RunOptions {
   // --check: read and check the deck (every key, the geometry, the time step), then
   // stop before the samples are prepared; nothing is written. Status 0 or 2 as a run's.
   bool check = false;
+  // The recorded loop's Performance printed at its end also when quiet (geospar bench).
+  bool performance = false;
   std::string command_line;
 };
 
@@ -33,8 +35,8 @@ struct RunOptions {
 int run_any(const RunOptions& options, const parallel::Communicator& mpi);
 int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
 
-// geospar biaxial DECK (deck kind "biaxial"): options.steps is not used (the test
-// stops at its axial strain limit). `result`, when given, receives the outcome (the
+// geospar biaxial DECK (deck kind "biaxial"): options.steps, when given, caps the
+// shear's steps (the test stops at its axial strain limit or there). `result`, when given, receives the outcome (the
 // same on every rank).
 struct BiaxialResult {
   double sigma3 = 0.0;       // Pa
@@ -69,6 +71,13 @@ struct DiscBedOptions {
 };
 
 int bench_disc_bed(const DiscBedOptions& options, const parallel::Communicator& mpi);
+
+// geospar bench biaxial|pullout DECK: the deck's preparation as a run's, then
+// options.steps steps of the shear or the pull, timed, with their Performance
+// (performance_report.hpp) printed; the output goes to options.output (default
+// out/bench-<deck stem>.h5).
+int bench_biaxial(RunOptions options, const parallel::Communicator& mpi);
+int bench_pullout(RunOptions options, const parallel::Communicator& mpi);
 
 struct DiffOptions {
   std::string a;     // first output file

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <tuple>
 
 #include "drivers/commands.hpp"
 #include "geospar/build_info.hpp"
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
                                   "Run N steps after the sample preparation (default: run.steps)");
   auto* biaxial_cmd =
       add_run_command("biaxial", "Biaxial compression of a soil sample (deck kind \"biaxial\")", biaxial, "TOML deck",
-                      h5_help, "Override a deck key: --set biaxial.confining_stress_kPa=100", "");
+                      h5_help, "Override a deck key: --set biaxial.confining_stress_kPa=100",
+                      "Shear N steps at most (default: to biaxial.axial_strain_limit)");
   auto* calibrate_cmd =
       add_run_command("calibrate", "Biaxial tests at several confining stresses → Mohr–Coulomb c and φ", calibration,
                       "TOML deck (kind \"calibration\")", "Folder of the runs (default out/<deck stem>/)",
@@ -65,6 +67,21 @@ int main(int argc, char** argv) {
   bed_cmd->add_option("--settle", bed.settle, "Steps before timing")->check(CLI::NonNegativeNumber);
   bed_cmd->add_option("--steps", bed.steps, "Timed steps")->check(CLI::PositiveNumber);
   bed_cmd->add_option("--skin", bed.skin, "Verlet skin")->check(CLI::PositiveNumber);
+  // The real workloads: a deck's preparation, then N timed steps of its shear or pull.
+  geospar::drivers::RunOptions bench_biaxial, bench_pullout;
+  for (auto [name, help, options, deck_help] :
+       {std::tuple{"biaxial", "The shear of a biaxial test (drivers/decks/biaxial-sand.toml: 4000 clusters)",
+                   &bench_biaxial, "Biaxial deck"},
+        std::tuple{"pullout", "The pull of a pull-out, sheet included (drivers/decks/demo.toml)", &bench_pullout,
+                   "Pull-out deck"}}) {
+    options->command_line = command_line;
+    options->steps = 2000;
+    auto* cmd = bench_cmd->add_subcommand(name, help);
+    cmd->add_option("deck", options->deck, deck_help)->required()->check(CLI::ExistingFile);
+    cmd->add_option("--steps", options->steps, "Timed steps (default 2000)")->check(CLI::PositiveNumber);
+    cmd->add_option("--set", options->sets, "Override a deck key (repeatable)");
+    cmd->add_option("-o,--output", options->output, "HDF5 output (default out/bench-<deck stem>.h5)");
+  }
 
   geospar::drivers::DiffOptions diff;
   auto* diff_cmd = app.add_subcommand("diff", "Compare two output files (snapshot rows by gid): exit 0 within --tol");
@@ -89,6 +106,8 @@ int main(int argc, char** argv) {
     if (*pullout_cmd) return geospar::drivers::pullout(pull, mpi);
     if (*calibrate_cmd) return geospar::drivers::calibrate(calibration, mpi);
     if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
+    if (*bench_cmd->get_subcommand("biaxial")) return geospar::drivers::bench_biaxial(bench_biaxial, mpi);
+    if (*bench_cmd->get_subcommand("pullout")) return geospar::drivers::bench_pullout(bench_pullout, mpi);
     if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
   } catch (const std::exception& e) {
     geospar::parallel::local_fatal(e.what());

@@ -159,6 +159,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   loop.snapshot_every = run.control.snapshot_every;
   loop.progress_label = "T (N/m)";
   loop.talk = talk;
+  loop.measure_performance = !options.quiet || options.performance;
   LoopHooks loop_hooks;
   loop_hooks.on_row = [&](const core::Diagnostics& row) {
     const core::SheetReadout& head = row.sheets.front();
@@ -177,6 +178,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   };
   loop_hooks.progress_value = [](const core::Diagnostics& row) { return row.sheets.front().pull_tension; };
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
+  if (mpi.rank() == 0 && summary.performance) print_performance("geospar pullout pull", *summary.performance);
 
   // ---- report: the last line is the result ----
   if (mpi.rank() == 0) {

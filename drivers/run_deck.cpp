@@ -64,12 +64,14 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
   loop.snapshot_every = control.snapshot_every;
   loop.progress_label = "kinetic energy";
   loop.talk = talk;
+  loop.measure_performance = !options.quiet || options.performance;
   LoopHooks hooks;
   if (control.until_unbalanced_force)
     hooks.on_row = [&](const core::Diagnostics& row) {
       return RowAction{row.unbalanced_force < *control.until_unbalanced_force, false};
     };
   const LoopSummary summary = run_loop(engine, out, loop, hooks);
+  if (mpi.rank() == 0 && summary.performance) print_performance("geospar run", *summary.performance);
 
   // ---- report ----
   const core::Diagnostics d = engine.diagnostics();

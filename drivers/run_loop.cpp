@@ -35,16 +35,21 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
   out.define_timeseries(io::column_names(columns), io::column_units(columns));
   io::SystemSnapshot snapshot;
   std::vector<double> row;
+  engine.reset_profile();
   auto record_row = [&] {
+    core::PhaseClock clock(true);
     summary.last_row = engine.diagnostics();
     if (!std::isfinite(summary.last_row.kinetic_energy))
       parallel::local_fatal("kinetic energy is not finite (the run diverged)", engine.step_index());
     io::column_row(columns, engine.state(), summary.last_row, row);
     out.append_timeseries(row);
+    clock.lap(summary.output_s);
     return hooks.on_row ? hooks.on_row(summary.last_row) : RowAction{};
   };
   auto write_snapshot = [&] {
+    core::PhaseClock clock(true);
     snapshot.write(out, engine.state());
+    clock.lap(summary.output_s);
     ++summary.snapshots;
   };
   write_snapshot();
@@ -73,6 +78,8 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
   write_snapshot();
   out.close();
   summary.elapsed_s = progress.elapsed_s();
+  if (settings.measure_performance)
+    summary.performance = measure_performance(engine, summary.elapsed_s, summary.output_s);
   return summary;
 }
 

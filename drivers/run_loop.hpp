@@ -9,10 +9,12 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/system/engine.hpp"
+#include "drivers/performance_report.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/series_columns.hpp"
 
@@ -48,6 +50,7 @@ struct LoopSettings {
   std::int64_t snapshot_every = 0;                                    // steps between periodic snapshots (0: none)
   std::string progress_label;                                         // the monitored value's name in progress lines
   bool talk = false;                                                  // progress lines (rank 0, not quiet)
+  bool measure_performance = false;  // the summary's Performance (collective: the same on every rank)
 };
 
 // What a row asks of the loop.
@@ -70,16 +73,18 @@ struct LoopHooks {
 
 struct LoopSummary {
   std::int64_t snapshots = 0;
-  core::Diagnostics last_row;  // the diagnostics of the closing row (the same on every rank)
-  double elapsed_s = 0.0;      // wall time of the loop
+  core::Diagnostics last_row;              // the diagnostics of the closing row (the same on every rank)
+  double elapsed_s = 0.0;                  // wall time of the loop
+  double output_s = 0.0;                   // of it, this rank's time in rows and snapshots
+  std::optional<Performance> performance;  // with settings.measure_performance
 };
 
 // Defines the time series of `out` (io::series_columns and the driver's), writes a
 // snapshot and a row of the state now, then steps until last_step or a hook stops it:
 // a row every series_every steps, a snapshot every snapshot_every steps (before the
 // last step) and when a row asks for one; then a closing row (unless this step had
-// one) and a closing snapshot, and closes `out`. A row whose kinetic energy is not
-// finite is a local fatal error (the run diverged). Collective.
+// one) and a closing snapshot, and closes `out`. The engine's profile covers the loop. A row whose kinetic energy is
+// not finite is a local fatal error (the run diverged). Collective.
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
                      const LoopHooks& hooks = {});
 

@@ -31,6 +31,7 @@ void Engine::prepare() {
 
 void Engine::step() {
   SystemState& s = state_;
+  PhaseClock clock(true);
   // A disc that moved a whole skin since the build may have missed a partner, and a
   // NaN compares false: both are local errors naming the disc.
   const double local_move = s.max_disc_move();
@@ -43,19 +44,29 @@ void Engine::step() {
   // Walls are the same everywhere; sheet nodes are not (each rank holds its own).
   double moves[2] = {local_move, s.max_wall_move()};
   domain_->max(moves);
+  clock.lap(profile_.messages_s);
   const bool stale = s.lists_stale(moves[0], moves[1]);
-  if (stale) rebuild();
-  compute_forces(!stale);
+  if (stale) {
+    rebuild();
+    ++profile_.list_builds;
+  }
+  clock.lap(profile_.rebuild_s);
+  compute_forces(!stale, clock);
   // Servo walls need this step's global resultants; otherwise they are summed only
   // when someone looks (diagnostics, outputs). Asked every step: a driver may switch a
   // wall to servo between steps (a consolidation, the pull-out's surcharge plate).
   if (std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.motion == WallMotion::servo; }))
     refresh_walls();
   refresh_sheets();
+  clock.lap(profile_.messages_s);
   s.integrate_owned();
+  clock.lap(profile_.bodies_s);
   if (!s.sheets.chains.empty()) domain_->forward_sheet_nodes(s);
+  clock.lap(profile_.messages_s);
   s.move_walls();
   s.advance_clock();
+  clock.lap(profile_.bodies_s);
+  ++profile_.steps;
 }
 
 void Engine::rebuild() {
@@ -73,7 +84,8 @@ void Engine::build_lists() {
 }
 
 void Engine::evaluate_contacts() {
-  compute_forces(false);
+  PhaseClock between_steps(false);  // not a step: not in the profile
+  compute_forces(false, between_steps);
   refresh_walls();
   refresh_sheets();
 }
@@ -86,13 +98,17 @@ void Engine::rebuild_in_place(SystemState* incoming) {
   evaluate_contacts();
 }
 
-void Engine::compute_forces(bool forward_ghosts) {
+void Engine::compute_forces(bool forward_ghosts, PhaseClock& clock) {
   SystemState& s = state_;
   try {
     if (forward_ghosts) domain_->start_forward(s);
+    clock.lap(profile_.messages_s);
     s.compute_interior_forces();
+    clock.lap(profile_.contacts_s);
     if (forward_ghosts) domain_->finish_forward(s);
+    clock.lap(profile_.messages_s);
     s.compute_ghost_forces();
+    clock.lap(profile_.contacts_s);
   } catch (const MissingSheetNode& missing) {
     domain_->fatal(missing.what(), s.step_index(), missing.node_gid());
   }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/system/domain.hpp"
+#include "core/system/step_profile.hpp"
 #include "core/system/system_state.hpp"
 
 namespace geospar::core {
@@ -80,6 +81,8 @@ class Engine {
   // ---- reads ----
   const SystemState& state() const { return state_; }
   const Domain& domain() const { return *domain_; }
+  const StepProfile& profile() const { return profile_; }  // this rank's steps so far
+  void reset_profile() { profile_ = {}; }
   std::int64_t step_index() const { return state_.step_index(); }
   double time() const { return state_.time(); }
   double critical_time_step() const;  // global minimum, s
@@ -98,12 +101,13 @@ class Engine {
   void rebuild_in_place(SystemState* incoming);  // bodies where they are (+ incoming), then the forces
   void build_lists();        // owned bodies final: sort them, build the halo (bodies, sheet pieces), the lists
   void evaluate_contacts();  // every contact force (no forward), the wall resultants, the sheet node sums
-  void compute_forces(bool forward_ghosts);  // the contact phase
-  void refresh_walls();                      // wall resultants summed over the ranks
-  void refresh_sheets();                     // sheet node sums, ghosts into owners
+  void compute_forces(bool forward_ghosts, PhaseClock& clock);  // the contact phase
+  void refresh_walls();                                         // wall resultants summed over the ranks
+  void refresh_sheets();                                        // sheet node sums, ghosts into owners
   SystemState state_;
   std::unique_ptr<Domain> domain_;
   std::vector<ExactSum> wall_sums_;  // scratch: SystemState::wall_sum_count per wall
+  StepProfile profile_;
 };
 
 }  // namespace geospar::core
