@@ -8,7 +8,8 @@
 # The old runs are kept in WORKDIR/old-r<RANKS_OLD> and reused when their status file
 # exists. Prints one line per output file; exits 1 when any differs or a run's exit
 # status changed. Runs one deck at a time (ranks may exceed the cores: --oversubscribe).
-# DECKS (environment): a pattern of deck names to run (default: all), e.g. DECKS='sheet-*'.
+# DECKS (environment): a pattern of deck names to run (default: all), e.g. DECKS='sheet-*';
+# SKIP: a pattern of deck names not to run, e.g. SKIP='pullout-*'.
 set -uo pipefail
 old=$(realpath "$1"); new=$(realpath "$2"); work=$3; np_new=${4:-1}; np_old=${5:-1}
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,6 +20,8 @@ run_deck() {  # geospar ranks outdir deck
   name=$(basename "$deck" .toml)
   # shellcheck disable=SC2254
   case $name in ${DECKS:-*}) ;; *) return 0;; esac
+  # shellcheck disable=SC2254
+  case $name in ${SKIP:-}) return 0;; esac
   case $deck in */tests/*) where=ci;; *) where=shipped;; esac
   kind=$(grep -m1 '^kind' "$deck" | sed 's/.*"\(.*\)".*/\1/')
   case $where-$kind in

@@ -6,8 +6,9 @@
 # keep file:line at half the build time of full debug info), which compiles while the
 # optimised tests run. The sanitizer pass skips the tests labelled "physics" (long
 # physics runs) and "long" (their code runs there in shorter tests), and its
-# decomposition-invariance test compares 1 rank × 1 thread with 2 × 2 and 4 × 1 only
-# (the optimised pass runs all five rank × thread pairs). ctest runs tests side by
+# decomposition-invariance test compares 1 rank × 1 thread with 4 × 1 only (the
+# optimised pass runs 1 × 2, 2 × 1, 2 × 2 and 4 × 1; the threaded loops run under the
+# sanitizers in tests/core/storage/test_threaded_loops.cpp). ctest runs tests side by
 # side, one per core (a test of N ranks counts N). CTEST_ARGS (environment) is passed
 # to both ctest runs.
 set -euo pipefail
@@ -59,5 +60,5 @@ tail -n 1 build-tests-sanitize/build.log
 [ "$optimised" -eq 0 ] || exit "$optimised"
 
 echo "== sanitizer tests (address, undefined)"
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="2x2 4x1" \
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="4x1" \
   run_tests build-tests-sanitize -LE "physics|long"

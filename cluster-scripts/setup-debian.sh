@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages geospar needs to build, test and plot.
+# Installs the Debian 12 packages geospar needs to build, test and plot, and the extra
+# packages named as arguments (e.g. `setup-debian.sh lammps` for the speed comparison).
 # Idempotent: a no-op (no apt call at all) when every package is already there.
 set -euo pipefail
 
@@ -14,6 +15,7 @@ packages=(
   libtomlplusplus-dev                 # TOML decks
   libcli11-dev                        # command line
   python3-matplotlib python3-h5py python3-numpy   # plots (/usr/bin/python3)
+  "$@"
 )
 
 missing=()

@@ -27,7 +27,6 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
   Vec2* __restrict force = pairs.force.data();
   double* __restrict torque_a = pairs.torque_a.data();
   double* __restrict torque_b = pairs.torque_b.data();
-  double* __restrict kn = pairs.kn.data();
   const auto begin = static_cast<std::ptrdiff_t>(first);
   const auto end = static_cast<std::ptrdiff_t>(last);
 #pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items())
@@ -39,12 +38,13 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
     const double rsum = ri + dr[j];
     const double dist2 = d.squaredNorm();
     if (dist2 >= rsum * rsum && history[p].bond != BondState::intact) {
-      touching[p] = 0;
-      history[p] = ContactHistory{};
-      force[p] = Vec2::Zero();
-      torque_a[p] = 0.0;
-      torque_b[p] = 0.0;
-      kn[p] = 0.0;
+      if (touching[p]) {  // else all of it is zero already
+        touching[p] = 0;
+        history[p] = ContactHistory{};
+        force[p] = Vec2::Zero();
+        torque_a[p] = 0.0;
+        torque_b[p] = 0.0;
+      }
       continue;
     }
     const double inverse_dist = 1.0 / std::sqrt(dist2);
@@ -68,7 +68,6 @@ void compute_disc_pair_forces(const BodyStore& bodies, const DiscStore& discs, c
     force[p] = f.force;
     torque_a[p] = -cross(arm_i, f.force);
     torque_b[p] = cross(arm_j, f.force);
-    kn[p] = params.kn;
   }
 }
 

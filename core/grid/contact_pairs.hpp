@@ -30,13 +30,14 @@ struct KeyedHistory {
 };
 
 struct DiscPairs {
-  std::vector<std::int32_t> a, b;          // disc indices, gid(a) < gid(b); pairs of two owned discs first
-  std::size_t interior = 0;                // pairs [0, interior) involve no ghost disc
-  std::vector<ContactHistory> history;     // last step's history in, this step's out
-  std::vector<std::uint8_t> touching;      // 1 when in contact (overlapping or bonded) this step
+  std::vector<std::int32_t> a, b;       // disc indices, gid(a) < gid(b); pairs of two owned discs first
+  std::size_t interior = 0;             // pairs [0, interior) involve no ghost disc
+  std::vector<ContactHistory> history;  // last step's history in, this step's out
+  // 1 when in contact (overlapping or bonded) this step. 0: force, torques and history
+  // are zero. Right after a build, 1 also marks a pair that carried a history over.
+  std::vector<std::uint8_t> touching;
   std::vector<Vec2> force;                 // on b this step (a receives −force), N/m
   std::vector<double> torque_a, torque_b;  // about each body's centroid, N·m/m
-  std::vector<double> kn;                  // normal stiffness when touching, else 0 (time step, servo)
 
   // Incidence CSR: entries of disc d are incidence[begin[d] .. begin[d+1]),
   // each 2·pair + (1 if d is the pair's b), sorted by partner gid.
@@ -83,7 +84,12 @@ class ContactPairBuilder {
   std::vector<KeyedHistory> old_;  // previous touching contacts, sorted by key
   std::vector<std::int32_t> count_;
   std::vector<std::int32_t> wall_order_;
-  std::vector<std::int32_t> ghost_a_, ghost_b_;  // scratch: pairs that involve a ghost
+  // Scratch: the pairs found from one chunk of discs (chunks in disc order, one per thread).
+  struct FoundPairs {
+    std::vector<std::int32_t> a, b;              // of two owned discs
+    std::vector<std::int32_t> ghost_a, ghost_b;  // with a ghost
+  };
+  std::vector<FoundPairs> found_;
 };
 
 }  // namespace geospar::core

@@ -6,6 +6,10 @@
 
 #include <cstddef>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace geospar::core {
 
 inline constexpr std::ptrdiff_t default_min_parallel_items = 2048;
@@ -17,6 +21,15 @@ inline std::ptrdiff_t min_parallel_items_value = default_min_parallel_items;
 // Items from which a threaded loop runs on the OpenMP team (each loop writes disjoint
 // entries, so the result does not depend on it, bit for bit).
 inline std::ptrdiff_t min_parallel_items() { return detail::min_parallel_items_value; }
+
+// The threads a parallel region would have (1 without OpenMP).
+inline int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
 
 // Sets the threshold for the rest of the run (at start-up, outside parallel regions;
 // the executable takes it from GEOSPAR_MIN_PARALLEL_ITEMS, which the invariance test sets

@@ -2,7 +2,10 @@
 // read from the state and the global diagnostics (core::Engine::diagnostics, which
 // reduces over the ranks). The header, the units and every row come from this table;
 // a driver's own columns (the biaxial box stresses) are appended to it. Adding a column
-// is one entry in series_columns.cpp.
+// of what the state or the diagnostics hold is one entry in series_columns.cpp; a new
+// quantity summed over the ranks is, besides, one entry of core::DiagnosticSums (its
+// kind decides the reduction: exact sum, count or per-chain max) and its accumulation
+// in SystemState::diagnostic_sums.
 #pragma once
 
 #include <functional>

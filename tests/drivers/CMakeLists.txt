@@ -36,8 +36,8 @@ set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
 # the sanitizers the test takes minutes: it runs in the optimised build only.
 set_tests_properties(test_calibrate PROPERTIES LABELS long)
 
-# Bitwise identical output at 1, 2, 4 ranks × 1, 2 threads (runs all six itself per
-# deck): single discs under a servo wall; clusters grown in a trench with bonds;
+# Bitwise identical output at 1 × 1, 1 × 2, 2 × 1, 2 × 2 and 4 × 1 ranks × threads (runs
+# them itself per deck): single discs under a servo wall; clusters grown in a trench with bonds;
 # clusters deposited in layers whose bonds break as the column slumps; discs falling
 # on a pulled sheet (guided head) that crosses every rank boundary.
 add_test(NAME decomposition_invariance

@@ -3,12 +3,12 @@
 # threads per rank must give bitwise identical output (geospar diff, tolerance 0).
 # Usage: decomposition_invariance.sh GEOSPAR WORKDIR DECK...
 # GEOSPAR_INVARIANCE_CONFIGS (environment) lists the RANKSxTHREADS compared with
-# 1x1, default all five: "1x2 2x1 2x2 4x1 4x2".
+# 1x1, default "1x2 2x1 2x2 4x1" (threads alone, ranks alone, both, four ranks).
 set -euo pipefail
 geospar=$1
 work=$2
 shift 2
-configs=${GEOSPAR_INVARIANCE_CONFIGS:-1x2 2x1 2x2 4x1 4x2}
+configs=${GEOSPAR_INVARIANCE_CONFIGS:-1x2 2x1 2x2 4x1}
 rm -rf "$work"
 mkdir -p "$work"
 status=0

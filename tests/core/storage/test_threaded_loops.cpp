@@ -1,6 +1,7 @@
-// Every threaded loop (contact forces of disc pairs and wall pairs, body force sums,
-// leap-frog, disc placement) gives the same bits on a team of two OpenMP threads as
-// serially: the threshold lowered to one item sends a small system of 150 two-disc
+// Every threaded loop (the list build's pair search, history look-up and incidence
+// sort; contact forces of disc pairs and wall pairs; the body pass; ghost disc
+// placement) gives the same bits, and the same lists in the same order, on a team of two
+// OpenMP threads as serially: the threshold lowered to one item sends a small system of 150 two-disc
 // clusters falling in a box through each loop's parallel branch.
 #include <bit>
 #include <cstdint>
@@ -36,6 +37,7 @@ struct State {
   std::map<std::int64_t, Bits> bodies;  // x, θ, v, ω, force, torque
   std::map<std::int64_t, Bits> discs;   // x
   Bits walls;                           // force of each wall, in order
+  std::vector<std::int64_t> pairs;      // the disc pairs' gids (a, b), in list order
   std::int64_t list_builds = 0;
   std::int64_t disc_contacts = 0;
   std::int64_t wall_contacts = 0;
@@ -89,6 +91,11 @@ State run(std::ptrdiff_t threshold, int steps) {
   }
   for (std::size_t i = 0; i < now.discs.size(); ++i) append(state.discs[now.discs.gid[i]], now.discs.x[i]);
   for (const core::Wall& w : now.walls) append(state.walls, w.force);
+  const core::DiscPairs& pairs = now.disc_pairs();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    state.pairs.push_back(now.discs.gid[static_cast<std::size_t>(pairs.a[p])]);
+    state.pairs.push_back(now.discs.gid[static_cast<std::size_t>(pairs.b[p])]);
+  }
   state.list_builds = now.list_builds();
   state.disc_contacts = d.disc_contacts;
   state.wall_contacts = d.wall_contacts;
@@ -134,5 +141,6 @@ TEST_CASE("every threaded loop gives the serial bits on two threads", "[storage]
     if (threaded.discs.at(gid) != bits) ++differing;
   CHECK(differing == 0);
   CHECK(threaded.walls == serial.walls);
+  CHECK(threaded.pairs == serial.pairs);
 #endif
 }
