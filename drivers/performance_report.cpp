@@ -52,7 +52,7 @@ Performance measure_performance(core::Engine& engine, double wall_s, double outp
 void print_performance(const std::string& label, const Performance& p) {
   std::printf(
       "%s: particle_steps_per_s=%.4g contacts_per_disc=%.3f kinetic_energy_per_disc=%.4g bytes_per_disc=%.0f "
-      "discs=%lld steps=%lld wall_s=%.2f ranks=%d threads=%d list_builds=%lld\n",
+      "discs=%lld steps=%lld wall_s=%.4g ranks=%d threads=%d list_builds=%lld\n",
       label.c_str(), p.particle_steps_per_s, p.contacts_per_disc, p.kinetic_energy_per_disc, p.bytes_per_disc,
       static_cast<long long>(p.discs), static_cast<long long>(p.steps), p.wall_s, p.ranks, p.threads,
       static_cast<long long>(p.profile.list_builds));

@@ -22,6 +22,7 @@ geospar_add_driver_test(test_calibrate)
 geospar_add_driver_test(test_sheet_pullout)
 geospar_add_driver_test(test_pullout)
 geospar_add_driver_test(test_pullout_ranks)
+geospar_add_driver_test(test_bench)
 # Physics runs long enough to need the optimised build: the sanitizer pass of
 # cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
 set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
@@ -31,6 +32,10 @@ set_tests_properties(test_sheet_pullout PROPERTIES PROCESSORS 1
 # Long, and its code paths run in shorter tests under the sanitizers too
 # (test_preparation_procedures, the invariance decks): the sanitizer pass skips it.
 set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
+# Its L-shaped pull-out runs under the sanitizers on one rank in test_bench, the ghost
+# sheet nodes across ranks in the invariance deck sheet-trampoline: the sanitizer pass
+# skips the comparison of 1 and 2 ranks.
+set_tests_properties(test_pullout_ranks PROPERTIES LABELS long)
 # The inverse search's path through its passes depends on the build's last bits (the
 # generic, instrumented build takes another path to the same kind of result), and under
 # the sanitizers the test takes minutes: it runs in the optimised build only.

@@ -1,11 +1,9 @@
-// Pull-out runs on one rank and on two are bitwise identical (issue A1): the coarse run-out
-// deck made small by --set (0.2 m run-out under 6 cm of cover, 2 mm of pull) with an
-// L-shaped trench, which exercises the formwork, the levelling and the sheet laid down the
-// trench face. Short enough for the sanitizer build (the full run-out's 1 vs 2 ranks
-// comparison is in test_pullout.cpp). It pulls with its own Cundall α (pull.local_damping),
-// which the run must use from the pull on and record beside the preparation's, under a
-// surcharge of 5 kPa that the plate holds through the pull. Also:
-// `geospar run` runs a pull-out deck, and a pull-out deck with its own walls is refused.
+// Pull-out runs on one rank and on two are bitwise identical (issue A1): the small
+// L-shaped pull-out of small_pullout.hpp (the full run-out's 1 vs 2 ranks comparison is in
+// test_pullout.cpp; the sanitizer pass runs the L-shaped pull-out in test_bench). It pulls with its own Cundall α
+// (pull.local_damping), which the run must use from the pull on and record beside the preparation's, under a surcharge
+// of 5 kPa that the plate holds through the pull. Also: `geospar run` runs a pull-out deck, and a pull-out deck with
+// its own walls is refused.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,17 +12,15 @@
 #include <catch2/catch.hpp>
 
 #include "tests/drivers/run_geospar.hpp"
+#include "tests/drivers/small_pullout.hpp"
 #include "tests/drivers/timeseries_column.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-coarse.toml";
-const std::string small =
-    " --set anchorage.runout_length=0.2 --set anchorage.cover_height=0.06 --set box.base_depth=0.06"
-    " --set box.back_length=0.05 --set soil.layer_thickness=0.06 --set pull.max_displacement=0.002"
-    " --set 'pull.profile_displacements=[0.001]' --quiet";
+const std::string& deck = geospar::test::small_pullout_deck;
+const std::string small = geospar::test::small_pullout + " --quiet";
 
 std::string run(const std::string& args, int ranks) {
   const geospar::test::CommandResult r = geospar::test::run_geospar(args, ranks);
@@ -37,10 +33,8 @@ std::string run(const std::string& args, int ranks) {
 
 TEST_CASE("an L-shaped pull-out is bitwise the same on one rank and on two", "[pullout][ranks]") {
   const fs::path dir = geospar::test::fresh_dir("pullout-ranks-L");
-  const std::string l_shape = small +
-                              " --set anchorage.shape='\"L\"' --set trench.depth=0.06 --set trench.width=0.08"
-                              " --set box.back_length=0.1 --set anchorage.soil_friction_deg=40.8"
-                              " --set pull.local_damping=0.05 --set surcharge.stress_kPa=5";
+  const std::string l_shape =
+      geospar::test::small_l_shape + " --quiet --set pull.local_damping=0.05 --set surcharge.stress_kPa=5";
   const std::string one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
   const std::string out1 = run("run " + deck + " -o " + one + l_shape, 0);  // `run` picks the pull-out driver
   CHECK_THAT(geospar::test::last_line(out1), Catch::Matchers::StartsWith("T_max_kN_per_m="));
