@@ -16,9 +16,10 @@ for deck in "$@"; do
   name=$(basename "$deck" .toml)
   run() {  # ranks threads
     # GEOSPAR_MIN_PARALLEL_ITEMS=1: every threaded loop runs on the team, small as the
-    # decks are; OMP_WAIT_POLICY=passive: more threads than cores wait without spinning.
+    # decks are; OMP_WAIT_POLICY=passive and mpi_yield_when_idle: more threads and ranks
+    # than cores (and the tests beside) wait without spinning.
     OMP_NUM_THREADS=$2 GEOSPAR_MIN_PARALLEL_ITEMS=1 OMP_WAIT_POLICY=passive \
-      mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$1" \
+      mpirun --allow-run-as-root --oversubscribe --bind-to none --mca mpi_yield_when_idle 1 -np "$1" \
       -x OMP_NUM_THREADS -x GEOSPAR_MIN_PARALLEL_ITEMS -x OMP_WAIT_POLICY \
       "$geospar" run "$deck" -o "$work/$name-r$1t$2.h5" --quiet
   }

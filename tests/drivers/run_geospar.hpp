@@ -22,9 +22,11 @@ struct CommandResult {
   std::string output;
 };
 
-// `geospar ARGS` directly (ranks = 0) or under mpirun on `ranks` ranks.
+// `geospar ARGS` directly (ranks = 0) or under mpirun on `ranks` ranks (waiting ranks
+// yield the core: the tests run beside each other).
 inline CommandResult run_geospar(const std::string& args, int ranks = 0) {
-  const std::string launcher = ranks > 0 ? std::string(GEOSPAR_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
+  const std::string launcher = ranks > 0 ? std::string(GEOSPAR_MPIEXEC) +
+                                               " --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np " +
                                                std::to_string(ranks) + " "
                                          : std::string();
   const std::string command = launcher + GEOSPAR_EXE + " " + args + " 2>&1";
