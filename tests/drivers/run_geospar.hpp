@@ -39,6 +39,15 @@ inline CommandResult run_geospar(const std::string& args, int ranks = 0) {
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
 }
 
+// `geospar ARGS` that must succeed (status 0; its output is reported when it does not):
+// its output.
+inline std::string run_geospar_ok(const std::string& args, int ranks = 0) {
+  const CommandResult r = run_geospar(args, ranks);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  return r.output;
+}
+
 // Several `geospar ARGS` side by side, one thread each, their outputs in `scratch` (which
 // exists): a driver test holds two cores, and independent small serial runs end sooner
 // together than one after the other (results do not depend on the thread count).

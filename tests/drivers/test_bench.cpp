@@ -53,16 +53,11 @@ void check_consistent(const Line& l, long long steps) {
   CHECK(l.split[0] > 0.0);  // contacts are computed
 }
 
-std::string run(const std::string& args, int ranks) {
-  const geospar::test::CommandResult r = geospar::test::run_geospar(args, ranks);
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  return r.output;
-}
+std::string run(const std::string& args, int ranks) { return geospar::test::run_geospar_ok(args, ranks); }
 
 }  // namespace
 
-TEST_CASE("bench disc-bed prints its rate with the settled state's figures", "[bench]") {
+TEST_CASE("bench disc-bed prints its rate with the state it was measured on", "[bench]") {
   for (const int ranks : {1, 2}) {
     INFO(ranks << " rank(s)");
     const std::string out = run("bench disc-bed --nx 20 --ny 20 --settle 4000 --steps 500", ranks);

@@ -22,12 +22,7 @@ namespace {
 const std::string& deck = geospar::test::small_pullout_deck;
 const std::string small = geospar::test::small_pullout + " --quiet";
 
-std::string run(const std::string& args, int ranks) {
-  const geospar::test::CommandResult r = geospar::test::run_geospar(args, ranks);
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  return r.output;
-}
+std::string run(const std::string& args, int ranks) { return geospar::test::run_geospar_ok(args, ranks); }
 
 }  // namespace
 

@@ -35,12 +35,7 @@ using geospar::test::sampled_porosity;
 namespace {
 
 // Runs geospar on `ranks` ranks and requires success; returns what it printed.
-std::string run(const std::string& args, int ranks) {
-  const geospar::test::CommandResult r = geospar::test::run_geospar(args, ranks);
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  return r.output;
-}
+std::string run(const std::string& args, int ranks) { return geospar::test::run_geospar_ok(args, ranks); }
 
 // `key=value` of a run's preparation report attribute `sample.<name>`.
 double report_value(const fs::path& h5, const std::string& sample, const std::string& key) {
