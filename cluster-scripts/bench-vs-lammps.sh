@@ -15,6 +15,8 @@ geospar=$(realpath "$1")
 peers=$(realpath "$2")
 work=${3:-out/bench-vs-lammps}
 here=$(cd "$(dirname "$0")/.." && pwd)
+# shellcheck source=cluster-scripts/bench-lib.sh
+source "$here/cluster-scripts/bench-lib.sh"
 nx=${NX:-100} ny=${NY:-200} settle=${SETTLE:-80000} steps=${STEPS:-10000} rounds=${ROUNDS:-3}
 command -v lmp >/dev/null || bash "$here/cluster-scripts/setup-debian.sh" lammps
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -22,16 +24,10 @@ mkdir -p "$work"
 table="$work/table.txt"
 printf '%-6s %-8s %-14s %16s %14s %10s\n' round code ranks×threads particle-steps/s contacts/disc KE/disc | tee "$table"
 
-field() {  # key file: the value of key=value on the file's "disc bed:" line
-  grep '^disc bed: particle_steps_per_s' "$2" | tr ' ' '\n' | sed -n "s/^$1=//p"
-}
 run_geospar() {  # round ranks threads
   local log="$work/geospar-r$1-np$2-t$3.log"
-  OMP_NUM_THREADS=$3 OMP_WAIT_POLICY=passive mpirun --oversubscribe --bind-to none -np "$2" \
-    -x OMP_NUM_THREADS -x OMP_WAIT_POLICY "$geospar" bench disc-bed --nx "$nx" --ny "$ny" \
-    --settle "$settle" --steps "$steps" > "$log"
-  printf '%-6s %-8s %-14s %16s %14s %10s\n' "$1" geospar "${2}x$3" "$(field particle_steps_per_s "$log")" \
-    "$(field contacts_per_disc "$log")" "$(field kinetic_energy_per_disc "$log")" | tee -a "$table"
+  geospar_bench_run "$geospar" "$log" "$2" "$3" "$nx" "$ny" "$settle" "$steps"
+  geospar_bench_row "$(printf '%-6s %-8s %-14s' "$1" geospar "${2}x$3")" "$log" | tee -a "$table"
 }
 run_lammps() {  # round ranks deck
   local log="$work/lammps-r$1-np$2.log"

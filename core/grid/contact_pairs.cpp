@@ -49,24 +49,19 @@ void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallSto
                          -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid};
       },
       old_);
-  sort_remembered();
+  index_remembered();
 }
 
-void ContactPairBuilder::sort_remembered() {
-  std::sort(old_.begin(), old_.end());
-  old_.erase(std::unique(old_.begin(), old_.end(),
-                         [](const KeyedHistory& l, const KeyedHistory& r) {
-                           return l.first == r.first && l.second == r.second;
-                         }),
-             old_.end());
+void ContactPairBuilder::index_remembered() {
+  old_index_.build(old_.size(), [&](std::size_t k) { return std::pair{old_[k].first, old_[k].second}; });
 }
 
 void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls,
                                const CellGrid& grid, double skin, DiscPairs& pairs, WallPairs& wall_pairs) {
   // 1. History of a new pair: what remember_touching() saw for its gid pair, or zero.
   auto lookup = [&](std::int64_t first, std::int64_t second) {
-    const auto it = std::lower_bound(old_.begin(), old_.end(), KeyedHistory{first, second, {}});
-    return (it != old_.end() && it->first == first && it->second == second) ? it->history : ContactHistory{};
+    const std::int32_t k = old_index_.find(first, second);
+    return k == PairKeyIndex::absent ? ContactHistory{} : old_[static_cast<std::size_t>(k)].history;
   };
 
   // 2. Disc pairs from the 3×3 cell stencil, each pair once (the lower index finds it);

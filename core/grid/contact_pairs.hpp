@@ -16,6 +16,7 @@
 #include "core/grid/cell_grid.hpp"
 #include "core/storage/body_store.hpp"
 #include "core/storage/disc_store.hpp"
+#include "core/storage/pair_key_index.hpp"
 #include "core/walls/wall_store.hpp"
 
 namespace geospar::core {
@@ -26,7 +27,6 @@ struct KeyedHistory {
   std::int64_t first = 0;
   std::int64_t second = 0;
   ContactHistory history;
-  bool operator<(const KeyedHistory& o) const { return first != o.first ? first < o.first : second < o.second; }
 };
 
 struct DiscPairs {
@@ -62,8 +62,7 @@ struct WallPairs {
 // Rebuilds both lists from a binned grid (cell side ≥ 2·r_max + skin), carrying over
 // by gid pair the history of every contact that was touching; new pairs start from
 // zero history. Discs of the same body never pair; two ghost discs never pair (no
-// rank needs that force); wall pairs are made for owned discs only. O(N) plus a
-// sort of the previous contacts.
+// rank needs that force); wall pairs are made for owned discs only. O(N).
 class ContactPairBuilder {
  public:
   // Records the touching contacts of the current lists by gid pair, sorted. Call
@@ -71,9 +70,11 @@ class ContactPairBuilder {
   void remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
                          const WallPairs& wall_pairs);
   // The remembered histories: migration takes out those of leaving bodies and adds
-  // those of arriving ones, then calls sort_remembered().
+  // those of arriving ones, then calls index_remembered().
   std::vector<KeyedHistory>& remembered() { return old_; }
-  void sort_remembered();  // sorts and drops duplicate keys (the same contact seen by two ranks)
+  // Indexes them by key; of a key seen twice (the same contact seen by two ranks,
+  // with the same bits) the first is kept.
+  void index_remembered();
 
   // Builds new lists; discs [0, owned_discs) are owned, the rest ghosts. Histories
   // come from the remembered list.
@@ -81,7 +82,8 @@ class ContactPairBuilder {
              DiscPairs& pairs, WallPairs& wall_pairs);
 
  private:
-  std::vector<KeyedHistory> old_;  // previous touching contacts, sorted by key
+  std::vector<KeyedHistory> old_;  // previous touching contacts, in no particular order
+  PairKeyIndex old_index_;         // key → position in old_
   std::vector<std::int32_t> count_;
   std::vector<std::int32_t> wall_order_;
   // Scratch: the pairs found from one chunk of discs (chunks in disc order, one per thread).

@@ -66,9 +66,9 @@ class SheetPairBuilder {
   // before the storage is reordered.
   void remember(const DiscStore& discs, const SheetStore& sheets, const SheetPairs& pairs);
   // The remembered pairs: migration takes out those of leaving discs and adds those
-  // of arriving ones, then calls sort_remembered().
+  // of arriving ones, then calls index_remembered().
   std::vector<KeyedSheetHistory>& remembered() { return old_; }
-  void sort_remembered() { std::sort(old_.begin(), old_.end()); }
+  void index_remembered() { std::sort(old_.begin(), old_.end()); }  // sorted: looked up by binary search
 
   // New lists for discs [0, owned_discs) binned in `grid`: a pair for every disc
   // whose surface is within `skin` of an element's (r + h + skin from its segment).

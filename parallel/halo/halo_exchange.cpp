@@ -199,8 +199,8 @@ void HaloExchange::migrate(core::SystemState& s) {
     for (std::int64_t h = 0; h < sheet_histories; ++h)
       s.sheet_pair_builder().remembered().push_back(unpack_record(sheet_history_fields, cursor));
   }
-  s.pair_builder().sort_remembered();
-  s.sheet_pair_builder().sort_remembered();
+  s.pair_builder().index_remembered();
+  s.sheet_pair_builder().index_remembered();
   s.owned_bodies = s.bodies.size();
 }
 

@@ -1,0 +1,64 @@
+// An index from a key of two integers (a contact's gid pair) to a position in a
+// caller's array: open addressing with linear probing over a power-of-two table at
+// most half full. Building it is O(n), a lookup O(1) expected; lookups are read-only
+// and may run on many threads at once.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace geospar::core {
+
+class PairKeyIndex {
+ public:
+  static constexpr std::int32_t absent = -1;
+
+  // Indexes positions [0, count) of the array whose keys key_of(k) returns (as a
+  // std::pair-like {first, second}). A key seen again keeps its first position.
+  template <class KeyOf>
+  void build(std::size_t count, KeyOf key_of) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * count) capacity *= 2;
+    mask_ = capacity - 1;
+    slots_.assign(capacity, Slot{});
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto [first, second] = key_of(k);
+      for (std::size_t s = hash(first, second) & mask_;; s = (s + 1) & mask_) {
+        Slot& slot = slots_[s];
+        if (slot.position == absent) {
+          slot = Slot{first, second, static_cast<std::int32_t>(k)};
+          break;
+        }
+        if (slot.first == first && slot.second == second) break;
+      }
+    }
+  }
+
+  // The position indexed under {first, second}, or `absent`.
+  std::int32_t find(std::int64_t first, std::int64_t second) const {
+    if (slots_.empty()) return absent;
+    for (std::size_t s = hash(first, second) & mask_;; s = (s + 1) & mask_) {
+      const Slot& slot = slots_[s];
+      if (slot.position == absent || (slot.first == first && slot.second == second)) return slot.position;
+    }
+  }
+
+ private:
+  struct Slot {
+    std::int64_t first = 0;
+    std::int64_t second = 0;
+    std::int32_t position = absent;
+  };
+
+  // Multiplicative mixing of both halves, folded so that the low bits depend on all of them.
+  static std::size_t hash(std::int64_t first, std::int64_t second) {
+    const std::uint64_t h = static_cast<std::uint64_t>(first) * 0x9E3779B97F4A7C15ULL ^
+                            static_cast<std::uint64_t>(second) * 0xC2B2AE3D27D4EB4FULL;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
+}  // namespace geospar::core
