@@ -4,14 +4,14 @@
 # thread, then the efficiencies rate(2-way) / (2 × rate(1 × 1)). Prints figures only:
 # nothing is asserted (a loaded machine gives lower ones). .ci/run calls it.
 #   bash cluster-scripts/strong-scaling.sh GEOSPAR [WORKDIR]
-# Environment: NX, NY (60, 100), SETTLE (3000), STEPS (3000).
+# Environment: NX, NY (60, 100), SETTLE (20000), STEPS (5000).
 set -euo pipefail
 geospar=$(realpath "$1")
 work=${2:-out/strong-scaling}
 here=$(cd "$(dirname "$0")/.." && pwd)
 # shellcheck source=cluster-scripts/bench-lib.sh
 source "$here/cluster-scripts/bench-lib.sh"
-nx=${NX:-60} ny=${NY:-100} settle=${SETTLE:-3000} steps=${STEPS:-3000}
+nx=${NX:-60} ny=${NY:-100} settle=${SETTLE:-20000} steps=${STEPS:-5000}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$work"
 printf '%-14s %16s %14s %10s\n' ranks×threads particle-steps/s contacts/disc KE/disc
