@@ -225,19 +225,40 @@ std::vector<int> CellPartition::neighbour_ranks(int rank) const {
   return neighbours_[static_cast<std::size_t>(rank)];
 }
 
+double load_imbalance(std::span<const std::int64_t> part_loads) {
+  std::int64_t total = 0;
+  for (const auto load : part_loads) total += load;
+  if (total == 0 || part_loads.empty()) return 1.0;
+  const double mean = static_cast<double>(total) / static_cast<double>(part_loads.size());
+  return static_cast<double>(*std::max_element(part_loads.begin(), part_loads.end())) / mean;
+}
+
 double CellPartition::imbalance(std::span<const std::int64_t> loads) const {
   if (loads.size() != owners_.size())
     throw std::invalid_argument("CellPartition::imbalance: " + std::to_string(loads.size()) + " loads for " +
                                 std::to_string(owners_.size()) + " cells");
   std::vector<std::int64_t> per_part(static_cast<std::size_t>(parts_), 0);
-  std::int64_t total = 0;
-  for (std::size_t c = 0; c < loads.size(); ++c) {
-    per_part[static_cast<std::size_t>(owners_[c])] += loads[c];
-    total += loads[c];
+  for (std::size_t c = 0; c < loads.size(); ++c) per_part[static_cast<std::size_t>(owners_[c])] += loads[c];
+  return load_imbalance(per_part);
+}
+
+std::vector<std::int64_t> CellPartition::global_part_loads(MPI_Comm comm,
+                                                           std::span<const std::int32_t> local_cells) const {
+  const auto parts = static_cast<std::size_t>(parts_);
+  // One extra slot counts the indices outside the grid, so the check costs no extra message.
+  std::vector<std::int64_t> buffer(parts + 1, 0);
+  for (const auto c : local_cells) {
+    if (c < 0 || static_cast<std::size_t>(c) >= owners_.size())
+      ++buffer[parts];
+    else
+      ++buffer[static_cast<std::size_t>(owners_[static_cast<std::size_t>(c)])];
   }
-  if (total == 0) return 1.0;
-  const double mean = static_cast<double>(total) / parts_;
-  return static_cast<double>(*std::max_element(per_part.begin(), per_part.end())) / mean;
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, buffer.data(), static_cast<int>(buffer.size()), MPI_INT64_T, MPI_SUM, comm));
+  if (buffer[parts] != 0)
+    throw std::invalid_argument("CellPartition::global_part_loads: " + std::to_string(buffer[parts]) +
+                                " cell indices outside [0, " + std::to_string(owners_.size()) + ") over all ranks");
+  buffer.pop_back();
+  return buffer;
 }
 
 }  // namespace geospar::parallel

@@ -39,6 +39,9 @@ std::vector<std::int64_t> global_cell_loads(MPI_Comm comm, const DecompositionGr
 // Requires weights ≥ 0 and parts ≥ 1. Deterministic.
 std::vector<int> split_row_major(std::span<const std::int64_t> weights, int parts);
 
+// max over parts of a part's load / the mean load (1 = perfect; 1 when all are 0).
+double load_imbalance(std::span<const std::int64_t> part_loads);
+
 class CellPartition {
  public:
   // Collective over `comm`. `loads` (one entry per cell, ≥ 0) must be the same on
@@ -71,6 +74,13 @@ class CellPartition {
   // max over parts of the part's summed load / mean load over parts() parts
   // (1 = perfect); 1 when the total load is 0. loads.size() must equal cells.
   double imbalance(std::span<const std::int64_t> loads) const;
+
+  // The load of every part summed over the ranks of `comm`: each rank passes the cell
+  // of each of its owned entries, part r of the result counts the entries of all ranks
+  // in cells owned by r. Collective (one int64 MPI_Allreduce SUM of parts() + 1 values,
+  // however many cells), the same on every rank; a cell outside the grid on any rank
+  // makes every rank throw the same std::invalid_argument, after the reduction.
+  std::vector<std::int64_t> global_part_loads(MPI_Comm comm, std::span<const std::int32_t> local_cells) const;
 
  private:
   DecompositionGrid grid_;

@@ -64,9 +64,10 @@ void MpiDomain::insert_owned(core::SystemState& s, core::SystemState& incoming) 
 void MpiDomain::migrate(core::SystemState& s) {
   std::vector<std::int32_t> cells(s.owned_bodies);
   for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = grid_.cell_of(s.bodies.x[k]);
-  const std::vector<std::int64_t> loads = global_cell_loads(comm_, grid_, cells);
-  if (size_ > 1 && partition_->imbalance(loads) > params_.rebalance_threshold) {
-    *partition_ = CellPartition::compute(comm_, grid_, loads);
+  // The check costs one reduction of a value per rank; only a repartition sums the
+  // loads of every cell.
+  if (load_imbalance(partition_->global_part_loads(comm_, cells)) > params_.rebalance_threshold && size_ > 1) {
+    *partition_ = CellPartition::compute(comm_, grid_, global_cell_loads(comm_, grid_, cells));
     halo_->set_partition(*partition_);
     ++repartitions_;
   }

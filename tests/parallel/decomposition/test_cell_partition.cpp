@@ -191,6 +191,38 @@ TEST_CASE("global_cell_loads sums the contributions of all ranks", "[parallel][d
   }
 }
 
+TEST_CASE("global_part_loads sums the entries of all ranks per owning part", "[parallel][decomposition]") {
+  const int rank = comm_rank();
+  const int size = comm_size();
+  const auto grid = unit_grid(40, 40);
+  const auto cell_loads = trench_loads(grid);
+  std::vector<std::int32_t> local_cells;  // entry k of a cell lives on rank k mod size
+  for (int c = 0; c < grid.cells(); ++c)
+    for (std::int64_t k = 0; k < cell_loads[static_cast<std::size_t>(c)]; ++k)
+      if (k % size == rank) local_cells.push_back(c);
+  const auto partition = CellPartition::compute(MPI_COMM_WORLD, grid, cell_loads);
+
+  // Independent check: the per-part sums of the cell loads through the owner table.
+  std::vector<std::int64_t> expected(static_cast<std::size_t>(size), 0);
+  for (int c = 0; c < grid.cells(); ++c)
+    expected[static_cast<std::size_t>(partition.owner(c))] += cell_loads[static_cast<std::size_t>(c)];
+  const auto part_loads = partition.global_part_loads(MPI_COMM_WORLD, local_cells);
+  CHECK(part_loads == expected);
+  CHECK(geospar::parallel::load_imbalance(part_loads) == partition.imbalance(cell_loads));
+
+  SECTION("a cell outside the grid on one rank is an error on every rank") {
+    std::vector<std::int32_t> bad = local_cells;
+    if (rank == size - 1) bad.push_back(-1);
+    CHECK_THROWS_AS(partition.global_part_loads(MPI_COMM_WORLD, bad), std::invalid_argument);
+  }
+}
+
+TEST_CASE("load_imbalance is the largest part over the mean part", "[parallel][decomposition]") {
+  CHECK(geospar::parallel::load_imbalance(std::vector<std::int64_t>{3, 1}) == 1.5);
+  CHECK(geospar::parallel::load_imbalance(std::vector<std::int64_t>{2, 2, 2}) == 1.0);
+  CHECK(geospar::parallel::load_imbalance(std::vector<std::int64_t>{0, 0}) == 1.0);
+}
+
 TEST_CASE("METIS balances a trench-like load over the ranks", "[parallel][decomposition]") {
   const int rank = comm_rank();
   const int size = comm_size();
