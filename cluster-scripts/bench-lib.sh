@@ -3,12 +3,12 @@
 #   geospar_bench_run GEOSPAR LOG RANKS THREADS NX NY SETTLE STEPS
 #   geospar_bench_field KEY LOG       the value of KEY=… on LOG's "disc bed:" line
 #   geospar_bench_row LABEL LOG       LABEL, particle-steps/s, contacts/disc, KE/disc
-# Threads wait passively (OMP_WAIT_POLICY=passive): a spinning thread would take the
-# core of another rank when ranks × threads exceed the cores.
+# OpenMP runs with its defaults, as a user's run does (threads spin briefly at the end
+# of a loop, then sleep); the configurations never exceed the cores.
 geospar_bench_run() {
   local bin=$1 log=$2 np=$3 threads=$4 nx=$5 ny=$6 settle=$7 steps=$8
-  OMP_NUM_THREADS=$threads OMP_WAIT_POLICY=passive mpirun --oversubscribe --bind-to none -np "$np" \
-    -x OMP_NUM_THREADS -x OMP_WAIT_POLICY "$bin" bench disc-bed --nx "$nx" --ny "$ny" \
+  OMP_NUM_THREADS=$threads mpirun --oversubscribe --bind-to none -np "$np" \
+    -x OMP_NUM_THREADS "$bin" bench disc-bed --nx "$nx" --ny "$ny" \
     --settle "$settle" --steps "$steps" > "$log"
 }
 geospar_bench_field() {

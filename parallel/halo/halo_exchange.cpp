@@ -228,6 +228,7 @@ void HaloExchange::exchange(std::vector<std::vector<char>>& send, std::vector<st
 void HaloExchange::build_halo(core::SystemState& s) {
   if (s.bodies.size() != s.owned_bodies) throw std::logic_error("build_halo: drop the ghosts first");
   const std::size_t m = neighbours_.size();
+  if (m == 0) return;  // one rank, or a part that touches no other: no ghosts
   std::vector<int> index_of(static_cast<std::size_t>(size_), -1);
   for (std::size_t q = 0; q < m; ++q) index_of[static_cast<std::size_t>(neighbours_[q])] = static_cast<int>(q);
   for (auto& list : send_list_) list.clear();
