@@ -44,24 +44,19 @@ double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pair
     bodies.omega[k] += (dt / bodies.inertia[k]) * t;
     bodies.x[k] += dt * bodies.v[k];
     bodies.theta[k] += dt * bodies.omega[k];
+    place_body_discs(bodies, discs, k);
     const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
     const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
-    for (std::size_t d = first; d < last; ++d) {
-      discs.x[d] = disc_world_position(bodies, discs, d);
-      max_d2 = std::max(max_d2, (discs.x[d] - reference[d]).squaredNorm());
-    }
+    for (std::size_t d = first; d < last; ++d) max_d2 = std::max(max_d2, (discs.x[d] - reference[d]).squaredNorm());
   }
   return max_d2;
 }
 
-void place_discs(const BodyStore& bodies, DiscStore& discs, std::size_t first, std::size_t last) {
-  const auto begin = static_cast<std::ptrdiff_t>(first);
-  const auto end = static_cast<std::ptrdiff_t>(last);
+void place_discs(const BodyStore& bodies, DiscStore& discs, std::size_t first_body, std::size_t last_body) {
+  const auto begin = static_cast<std::ptrdiff_t>(first_body);
+  const auto end = static_cast<std::ptrdiff_t>(last_body);
 #pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items())
-  for (std::ptrdiff_t ii = begin; ii < end; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    discs.x[i] = disc_world_position(bodies, discs, i);
-  }
+  for (std::ptrdiff_t k = begin; k < end; ++k) place_body_discs(bodies, discs, static_cast<std::size_t>(k));
 }
 
 }  // namespace geospar::core

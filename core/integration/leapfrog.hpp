@@ -54,7 +54,7 @@ double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pair
                       const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
                       std::size_t owned_bodies, std::span<const Vec2> reference);
 
-// World positions of discs [first, last) from their bodies (ghost discs).
-void place_discs(const BodyStore& bodies, DiscStore& discs, std::size_t first, std::size_t last);
+// World positions of the discs of bodies [first_body, last_body) (the ghosts).
+void place_discs(const BodyStore& bodies, DiscStore& discs, std::size_t first_body, std::size_t last_body);
 
 }  // namespace geospar::core

@@ -58,8 +58,8 @@ void append_body(BodyStore& bodies, DiscStore& discs, const BodyStore& from_bodi
     discs.offset[d] = from_discs.offset[f];
     discs.radius[d] = from_discs.radius[f];
     discs.material[d] = from_discs.material[f];
-    discs.x[d] = disc_world_position(bodies, discs, d);
   }
+  place_body_discs(bodies, discs, b);
 }
 
 }  // namespace geospar::core

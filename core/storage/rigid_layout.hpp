@@ -1,4 +1,4 @@
-// How discs hang off their bodies: the world position of a disc from its body's
+// How discs hang off their bodies: the world positions of a body's discs from its
 // centroid and rotation, and reordering bodies with their discs kept contiguous.
 #pragma once
 
@@ -12,14 +12,28 @@
 
 namespace geospar::core {
 
-// x_disc = x_body + R(θ)·offset; a disc at the centroid skips the trigonometry.
-inline Vec2 disc_world_position(const BodyStore& bodies, const DiscStore& discs, std::size_t d) {
-  const auto k = static_cast<std::size_t>(discs.body[d]);
-  const Vec2& o = discs.offset[d];
-  if (o.x() == 0.0 && o.y() == 0.0) return bodies.x[k];
-  const double c = std::cos(bodies.theta[k]);
-  const double s = std::sin(bodies.theta[k]);
-  return bodies.x[k] + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+// x_disc = x_body + R(θ)·offset for every disc of body k; R(θ) is evaluated once per
+// body, and not at all when every disc sits at the centroid.
+inline void place_body_discs(const BodyStore& bodies, DiscStore& discs, std::size_t k) {
+  const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
+  const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
+  const Vec2& x = bodies.x[k];
+  bool rotation_known = false;
+  double c = 1.0;
+  double s = 0.0;
+  for (std::size_t d = first; d < last; ++d) {
+    const Vec2& o = discs.offset[d];
+    if (o.x() == 0.0 && o.y() == 0.0) {
+      discs.x[d] = x;
+      continue;
+    }
+    if (!rotation_known) {
+      c = std::cos(bodies.theta[k]);
+      s = std::sin(bodies.theta[k]);
+      rotation_known = true;
+    }
+    discs.x[d] = x + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+  }
 }
 
 // New body k is old body order[k] (a full permutation); discs follow their bodies,

@@ -204,7 +204,7 @@ void SystemState::integrate_owned() {
   integrate_nodes(sheets, params.local_damping, params.dt, time_);
 }
 
-void SystemState::place_ghost_discs() { place_discs(bodies, discs, owned_discs(), discs.size()); }
+void SystemState::place_ghost_discs() { place_discs(bodies, discs, owned_bodies, bodies.size()); }
 
 void SystemState::move_walls() {
   for (Wall& wall : walls) {
@@ -336,9 +336,9 @@ void SystemState::scale_bodies(double factor, std::int64_t gid_first, std::int64
     for (std::size_t d = first; d < last; ++d) {
       discs.offset[d] *= factor;
       discs.radius[d] *= factor;
-      discs.x[d] = disc_world_position(bodies, discs, d);
       growth = std::max(growth, std::abs(factor - 1.0) / factor * (discs.offset[d].norm() + discs.radius[d]));
     }
+    place_body_discs(bodies, discs, k);
   }
   growth_move_ += growth;
 }

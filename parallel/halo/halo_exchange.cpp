@@ -53,8 +53,8 @@ const char* unpack_body(core::SystemState& s, Sync mode, const char* cursor) {
   for (std::size_t d = first; d < s.discs.size(); ++d) {
     cursor = unpack(disc_fields, mode, s.discs, d, cursor);
     s.discs.body[d] = static_cast<std::int32_t>(k);
-    s.discs.x[d] = core::disc_world_position(s.bodies, s.discs, d);
   }
+  core::place_body_discs(s.bodies, s.discs, k);
   return cursor;
 }
 

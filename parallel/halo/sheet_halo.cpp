@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <span>
 
 #include "core/system/system_state.hpp"
 #include "parallel/halo/field_policy.hpp"
@@ -18,18 +19,19 @@ constexpr int tag_sheet_forward = 113;
 constexpr std::size_t state_doubles = 4;  // x, y, vx, vy
 constexpr std::size_t sums_per_node = core::SystemState::node_sum_count;
 
-// Posts a receive for every `in` buffer from its link's rank and a send of every
-// `out` buffer to its link's rank, then waits for all.
+// Posts a receive for every `in` buffer from its link's rank (a message may be
+// shorter than its buffer) and a send of the first out_words[k] words of every `out`
+// buffer to its link's rank, then waits for all.
 template <class T, class Link>
-void swap_buffers(MPI_Comm comm, const std::vector<Link>& out_links, std::vector<std::vector<T>>& out,
-                  const std::vector<Link>& in_links, std::vector<std::vector<T>>& in, MPI_Datatype type, int tag,
-                  std::vector<MPI_Request>& requests) {
+void swap_buffers(MPI_Comm comm, const std::vector<Link>& out_links, const std::vector<std::vector<T>>& out,
+                  std::span<const std::size_t> out_words, const std::vector<Link>& in_links,
+                  std::vector<std::vector<T>>& in, MPI_Datatype type, int tag, std::vector<MPI_Request>& requests) {
   requests.assign(in_links.size() + out_links.size(), MPI_REQUEST_NULL);
   for (std::size_t k = 0; k < in_links.size(); ++k)
     GEOSPAR_MPI(
         MPI_Irecv(in[k].data(), static_cast<int>(in[k].size()), type, in_links[k].rank, tag, comm, &requests[k]));
   for (std::size_t k = 0; k < out_links.size(); ++k)
-    GEOSPAR_MPI(MPI_Isend(out[k].data(), static_cast<int>(out[k].size()), type, out_links[k].rank, tag, comm,
+    GEOSPAR_MPI(MPI_Isend(out[k].data(), static_cast<int>(out_words[k]), type, out_links[k].rank, tag, comm,
                           &requests[in_links.size() + k]));
   GEOSPAR_MPI(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE));
 }
@@ -160,35 +162,33 @@ void SheetHalo::build(core::SheetStore& s, const CellPartition& partition, doubl
   sums_in_.resize(owned_.size());
   for (std::size_t k = 0; k < owned_.size(); ++k) {
     state_out_[k].resize(state_doubles * owned_[k].nodes.size());
-    sums_in_[k].resize(sums_per_node * core::ExactSum::limbs * owned_[k].nodes.size());
+    sums_in_[k].resize(sums_per_node * core::ExactSum::max_packed_words * owned_[k].nodes.size());
   }
   state_in_.resize(ghosts_.size());
   sums_out_.resize(ghosts_.size());
   for (std::size_t k = 0; k < ghosts_.size(); ++k) {
     state_in_[k].resize(state_doubles * ghosts_[k].nodes.size());
-    sums_out_[k].resize(sums_per_node * core::ExactSum::limbs * ghosts_[k].nodes.size());
+    sums_out_[k].resize(sums_per_node * core::ExactSum::max_packed_words * ghosts_[k].nodes.size());
   }
 }
 
 void SheetHalo::reverse(std::vector<core::ExactSum>& node_sums) {
-  constexpr std::size_t limbs = core::ExactSum::limbs;
+  // The partial sums travel packed (ExactSum::pack: a few words each), so a message
+  // is as long as its sums need; the buffers hold the longest possible.
+  sums_out_words_.resize(ghosts_.size());
   for (std::size_t k = 0; k < ghosts_.size(); ++k) {
     std::int64_t* out = sums_out_[k].data();
     for (const std::int32_t q : ghosts_[k].nodes)
-      for (std::size_t j = 0; j < sums_per_node; ++j, out += limbs) {
-        const auto l = node_sums[sums_per_node * static_cast<std::size_t>(q) + j].normalised();
-        std::copy(l.begin(), l.end(), out);
-      }
+      for (std::size_t j = 0; j < sums_per_node; ++j)
+        out += node_sums[sums_per_node * static_cast<std::size_t>(q) + j].pack(out);
+    sums_out_words_[k] = static_cast<std::size_t>(out - sums_out_[k].data());
   }
-  swap_buffers(comm_, ghosts_, sums_out_, owned_, sums_in_, MPI_INT64_T, tag_sheet_reverse, requests_);
-  std::array<std::int64_t, limbs> l{};
+  swap_buffers(comm_, ghosts_, sums_out_, sums_out_words_, owned_, sums_in_, MPI_INT64_T, tag_sheet_reverse, requests_);
   for (std::size_t k = 0; k < owned_.size(); ++k) {
     const std::int64_t* in = sums_in_[k].data();
     for (const std::int32_t q : owned_[k].nodes)
-      for (std::size_t j = 0; j < sums_per_node; ++j, in += limbs) {
-        std::copy(in, in + limbs, l.begin());
-        node_sums[sums_per_node * static_cast<std::size_t>(q) + j].add(core::ExactSum::from_limbs(l));
-      }
+      for (std::size_t j = 0; j < sums_per_node; ++j)
+        in = node_sums[sums_per_node * static_cast<std::size_t>(q) + j].add_packed(in);
   }
 }
 
@@ -200,7 +200,10 @@ void SheetHalo::forward(core::SheetStore& s) {
       *out++ = s.x[uq].x(), *out++ = s.x[uq].y(), *out++ = s.v[uq].x(), *out++ = s.v[uq].y();
     }
   }
-  swap_buffers(comm_, owned_, state_out_, ghosts_, state_in_, MPI_DOUBLE, tag_sheet_forward, requests_);
+  state_out_words_.resize(owned_.size());
+  for (std::size_t k = 0; k < owned_.size(); ++k) state_out_words_[k] = state_out_[k].size();
+  swap_buffers(comm_, owned_, state_out_, state_out_words_, ghosts_, state_in_, MPI_DOUBLE, tag_sheet_forward,
+               requests_);
   for (std::size_t k = 0; k < ghosts_.size(); ++k) {
     const double* in = state_in_[k].data();
     for (const std::int32_t q : ghosts_[k].nodes) {

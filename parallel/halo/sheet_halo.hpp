@@ -58,9 +58,10 @@ class SheetHalo {
   std::vector<int> owner_;    // per chain
   std::vector<Link> owned_;   // owner side: to each rank, the owned nodes it holds as ghosts
   std::vector<Link> ghosts_;  // ghost side: from each owner, the ghost nodes
-  // Per link, reused every step: node states (forward) and limbs of sums (reverse).
+  // Per link, reused every step: node states (forward) and partial sums (reverse).
   std::vector<std::vector<double>> state_out_, state_in_;
-  std::vector<std::vector<std::int64_t>> sums_out_, sums_in_;
+  std::vector<std::vector<std::int64_t>> sums_out_, sums_in_;  // packed exact sums (ExactSum::pack)
+  std::vector<std::size_t> sums_out_words_, state_out_words_;  // words to send of each out buffer
   std::vector<MPI_Request> requests_;
 };
 
