@@ -52,15 +52,13 @@ void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallSto
   index_remembered();
 }
 
-void ContactPairBuilder::index_remembered() {
-  old_index_.build(old_.size(), [&](std::size_t k) { return std::pair{old_[k].first, old_[k].second}; });
-}
+void ContactPairBuilder::index_remembered() { old_index_.build(old_.size(), remembered_key()); }
 
 void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls,
                                const CellGrid& grid, double skin, DiscPairs& pairs, WallPairs& wall_pairs) {
   // 1. History of a new pair: what remember_touching() saw for its gid pair, or zero.
   auto lookup = [&](std::int64_t first, std::int64_t second) {
-    const std::int32_t k = old_index_.find(first, second);
+    const std::int32_t k = old_index_.find(first, second, remembered_key());
     return k == PairKeyIndex::absent ? ContactHistory{} : old_[static_cast<std::size_t>(k)].history;
   };
 

@@ -84,6 +84,9 @@ class ContactPairBuilder {
  private:
   std::vector<KeyedHistory> old_;  // previous touching contacts, in no particular order
   PairKeyIndex old_index_;         // key → position in old_
+  auto remembered_key() const {
+    return [this](std::size_t k) { return std::pair{old_[k].first, old_[k].second}; };
+  }
   std::vector<std::int32_t> count_;
   std::vector<std::int32_t> wall_order_;
   // Scratch: the pairs found from one chunk of discs (chunks in disc order, one per thread).

@@ -1,7 +1,8 @@
 // An index from a key of two integers (a contact's gid pair) to a position in a
 // caller's array: open addressing with linear probing over a power-of-two table at
-// most half full. Building it is O(n), a lookup O(1) expected; lookups are read-only
-// and may run on many threads at once.
+// most half full, whose slots hold positions only (4 bytes; the keys stay in the
+// caller's array, read through key_of). Building it is O(n), a lookup O(1) expected;
+// lookups are read-only and may run on many threads at once.
 #pragma once
 
 #include <cstdint>
@@ -20,36 +21,33 @@ class PairKeyIndex {
     std::size_t capacity = 16;
     while (capacity < 2 * count) capacity *= 2;
     mask_ = capacity - 1;
-    slots_.assign(capacity, Slot{});
+    slots_.assign(capacity, absent);
     for (std::size_t k = 0; k < count; ++k) {
       const auto [first, second] = key_of(k);
       for (std::size_t s = hash(first, second) & mask_;; s = (s + 1) & mask_) {
-        Slot& slot = slots_[s];
-        if (slot.position == absent) {
-          slot = Slot{first, second, static_cast<std::int32_t>(k)};
+        if (slots_[s] == absent) {
+          slots_[s] = static_cast<std::int32_t>(k);
           break;
         }
-        if (slot.first == first && slot.second == second) break;
+        const auto [f, g] = key_of(static_cast<std::size_t>(slots_[s]));
+        if (f == first && g == second) break;
       }
     }
   }
 
-  // The position indexed under {first, second}, or `absent`.
-  std::int32_t find(std::int64_t first, std::int64_t second) const {
+  // The position indexed under {first, second}, or `absent`; key_of as in build().
+  template <class KeyOf>
+  std::int32_t find(std::int64_t first, std::int64_t second, KeyOf key_of) const {
     if (slots_.empty()) return absent;
     for (std::size_t s = hash(first, second) & mask_;; s = (s + 1) & mask_) {
-      const Slot& slot = slots_[s];
-      if (slot.position == absent || (slot.first == first && slot.second == second)) return slot.position;
+      const std::int32_t k = slots_[s];
+      if (k == absent) return absent;
+      const auto [f, g] = key_of(static_cast<std::size_t>(k));
+      if (f == first && g == second) return k;
     }
   }
 
  private:
-  struct Slot {
-    std::int64_t first = 0;
-    std::int64_t second = 0;
-    std::int32_t position = absent;
-  };
-
   // Multiplicative mixing of both halves, folded so that the low bits depend on all of them.
   static std::size_t hash(std::int64_t first, std::int64_t second) {
     const std::uint64_t h = static_cast<std::uint64_t>(first) * 0x9E3779B97F4A7C15ULL ^
@@ -57,7 +55,7 @@ class PairKeyIndex {
     return static_cast<std::size_t>(h ^ (h >> 29));
   }
 
-  std::vector<Slot> slots_;
+  std::vector<std::int32_t> slots_;  // a position, or absent
   std::size_t mask_ = 0;
 };
 
