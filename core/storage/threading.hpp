@@ -1,5 +1,6 @@
 // When a loop is worth OpenMP threads: below min_parallel_items() items the fork/join
-// costs more than the work (and on a loaded machine a sleeping thread costs far more).
+// (a microsecond or two while the team spins between loops, OpenMP's default) costs
+// more than the work; on a loaded machine a sleeping thread costs far more.
 // The threshold is a run-time value so that tests can send small systems through the
 // threaded branch of every loop (ScopedMinParallelItems); runs keep the default.
 #pragma once
@@ -12,7 +13,7 @@
 
 namespace geospar::core {
 
-inline constexpr std::ptrdiff_t default_min_parallel_items = 2048;
+inline constexpr std::ptrdiff_t default_min_parallel_items = 512;
 
 namespace detail {
 inline std::ptrdiff_t min_parallel_items_value = default_min_parallel_items;
