@@ -17,10 +17,6 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 bash cluster-scripts/setup-debian.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# One OpenMP thread per rank unless a test sets its own count (the thread tests, the
-# invariance configurations): the sanitizer build compiles beside the optimised tests,
-# and a second thread spinning for a busy core made small decks run several times slower.
-export OMP_NUM_THREADS=1
 
 echo "== source format (clang-format --dry-run)"
 if ! git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror; then
