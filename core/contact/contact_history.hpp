@@ -14,8 +14,9 @@ namespace geospar::core {
 enum class BondState : std::uint8_t { none = 0, intact = 1, broken = 2 };
 
 struct ContactHistory {
-  Vec2 shear = Vec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
+  PackedVec2 shear = PackedVec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
   BondState bond = BondState::none;
 };
+static_assert(sizeof(ContactHistory) == 24, "a contact's history is three words");
 
 }  // namespace geospar::core

@@ -33,7 +33,7 @@ struct ContactForce {
 // history: in: last step's; out: this step's.
 inline ContactForce linear_contact(const ContactParams& p, const Vec2& n, double overlap, const Vec2& v_rel,
                                    double m_eff, double dt, double bond_size, ContactHistory& history) {
-  Vec2& shear = history.shear;
+  PackedVec2& shear = history.shear;
   // Rotate the stored shear force into the current tangent line, keeping its magnitude.
   const double along_n = shear.dot(n);
   if (along_n != 0.0) {

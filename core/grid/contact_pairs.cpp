@@ -33,8 +33,12 @@ bool carried_over(const ContactHistory& h) { return h.bond != BondState::none ||
 
 void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
                                            const WallPairs& wall_pairs) {
-  // Wall keys carry the wall gid as −1 − gid so they never meet disc keys.
+  // Wall keys carry the wall gid as −1 − gid so they never meet disc keys. Reserved to
+  // the count: growing by doubling would hold up to twice the records, and both the old
+  // and the new block at the moment it grows.
   old_.clear();
+  old_.reserve(static_cast<std::size_t>(std::count(pairs.touching.begin(), pairs.touching.end(), 1) +
+                                        std::count(wall_pairs.touching.begin(), wall_pairs.touching.end(), 1)));
   append_touching(
       pairs,
       [&](std::size_t p) {

@@ -6,6 +6,10 @@
 namespace geospar::core {
 
 using Vec2 = Eigen::Vector2d;
+// The same vector without Eigen's 16-byte alignment, for a member of a record stored by
+// the million: beside an 8-byte or smaller member it spares the padding (a contact's
+// history is 24 bytes with it, 32 with Vec2). Arithmetic on it is Vec2's, bit for bit.
+using PackedVec2 = Eigen::Matrix<double, 2, 1, Eigen::DontAlign>;
 
 // z-component of a × b.
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
