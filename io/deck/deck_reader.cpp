@@ -12,9 +12,12 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include <toml++/toml.h>
+
+#include "io/deck/deck_include.hpp"
 
 namespace geospar::io {
 
@@ -46,6 +49,13 @@ std::string join_key(const std::string& dotted, const std::string& key) {
 }
 
 std::string indexed(const std::string& dotted, std::size_t i) { return dotted + "[" + std::to_string(i) + "]"; }
+
+// A place in a deck's files: "file:line".
+struct SourcePlace {
+  std::string file;
+  std::size_t line = 1;
+  std::string text() const { return file + ":" + std::to_string(line); }
+};
 
 // ---- TOML output ----
 // toml++ prints doubles with 17 significant digits (0.1 -> 0.10000000000000001), so
@@ -266,17 +276,22 @@ struct Deck::Impl {
 
   void mark(const std::string& table_path, const std::string& key) { asked[table_path].insert(key); }
 
-  // The header line of a table; 1 for the root and for tables that set() created.
-  std::size_t table_line(const toml::table& tbl) const {
-    if (&tbl == &doc) return 1;
-    const std::size_t line = tbl.source().begin.line;
-    return line > 0 ? line : 1;
+  // Where a node was written: its file (the deck's or an included one) and line.
+  SourcePlace place_of_node(const toml::node& n) const {
+    const auto& path = n.source().path;
+    return {path ? *path : name, n.source().begin.line};
   }
 
-  // The line of a node, or of its table when the node is absent or has no source.
-  std::size_t line_of(const toml::node* n, const toml::table& tbl) const {
-    if (n && n->source().begin.line > 0) return n->source().begin.line;
-    return table_line(tbl);
+  // The header of a table; line 1 of the deck for the root and for tables that set() created.
+  SourcePlace table_place(const toml::table& tbl) const {
+    if (&tbl == &doc || tbl.source().begin.line == 0) return {name, 1};
+    return place_of_node(tbl);
+  }
+
+  // Where a node was written, or its table's header when the node is absent or has no source.
+  SourcePlace place_of(const toml::node* n, const toml::table& tbl) const {
+    if (n && n->source().begin.line > 0) return place_of_node(*n);
+    return table_place(tbl);
   }
 
   // The assignment that set `full_path` or one of its enclosing tables, if any.
@@ -290,19 +305,19 @@ struct Deck::Impl {
   }
 
   // "demo.toml:12" or, for a value that came from set(), "set 'time.dt=-1'".
-  std::string where(const std::string& full_path, std::size_t line) const {
+  std::string where(const std::string& full_path, const SourcePlace& place) const {
     if (const std::string* a = override_for(full_path)) return *a;
-    return name + ":" + std::to_string(line);
+    return place.text();
   }
 
-  DeckError fail_at(const std::string& full_path, std::size_t line, const std::string& message) const {
-    return DeckError(where(full_path, line) + ": key '" + full_path + "': " + message);
+  DeckError fail_at(const std::string& full_path, const SourcePlace& place, const std::string& message) const {
+    return DeckError(where(full_path, place) + ": key '" + full_path + "': " + message);
   }
 
   // An error about tbl[key], at the key's line if present, else at the table's header.
   DeckError fail(const std::string& table_path, const toml::table& tbl, const std::string& key,
                  const std::string& message) const {
-    return fail_at(join_key(table_path, key), line_of(tbl.get(key), tbl), message);
+    return fail_at(join_key(table_path, key), place_of(tbl.get(key), tbl), message);
   }
 
   DeckError missing(const std::string& table_path, const toml::table& tbl, const std::string& key,
@@ -363,7 +378,7 @@ struct Deck::Impl {
   struct Unknown {
     std::string table_path;
     std::string key;
-    std::size_t line;
+    SourcePlace place;
     bool from_override;
   };
   void collect_unknown(const toml::table& tbl, const std::string& path, std::vector<Unknown>& out) const {
@@ -372,8 +387,10 @@ struct Deck::Impl {
       const std::string key(k.str());
       const std::string full = join_key(path, key);
       if (it == asked.end() || !it->second.contains(key)) {
-        const std::size_t key_line = k.source().begin.line;
-        out.push_back({path, key, key_line > 0 ? key_line : line_of(&node, tbl), override_for(full) != nullptr});
+        const SourcePlace place = k.source().begin.line > 0 && k.source().path
+                                      ? SourcePlace{*k.source().path, k.source().begin.line}
+                                      : place_of(&node, tbl);
+        out.push_back({path, key, place, override_for(full) != nullptr});
         continue;
       }
       if (const auto* sub = node.as_table()) {
@@ -404,11 +421,8 @@ Deck Deck::from_string(const std::string& text, const std::string& name) {
   Deck deck;
   deck.path_ = name;
   deck.impl_->name = name;
-  try {
-    deck.impl_->doc = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    throw DeckError(name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
+  deck.impl_->doc = parse_deck_text(text, name);
+  merge_included_files(deck.impl_->doc, name);
   return deck;
 }
 
@@ -504,9 +518,12 @@ void Deck::check_all_keys_used() const {
   std::vector<Impl::Unknown> unknown;
   impl_->collect_unknown(impl_->doc, "", unknown);
   if (unknown.empty()) return;
-  // First in file order; keys from set() after the file's.
-  const auto first = std::min_element(unknown.begin(), unknown.end(), [](const auto& a, const auto& b) {
-    return std::pair(a.from_override, a.line) < std::pair(b.from_override, b.line);
+  // First in file order (the deck's own keys before those of its included files); keys
+  // from set() last.
+  const std::string& deck_name = impl_->name;
+  const auto first = std::min_element(unknown.begin(), unknown.end(), [&](const auto& a, const auto& b) {
+    return std::tuple(a.from_override, a.place.file != deck_name, a.place.file, a.place.line) <
+           std::tuple(b.from_override, b.place.file != deck_name, b.place.file, b.place.line);
   });
   const auto it = impl_->asked.find(first->table_path);
   const std::set<std::string> accepted = it == impl_->asked.end() ? std::set<std::string>{} : it->second;
@@ -519,7 +536,7 @@ void Deck::check_all_keys_used() const {
     std::size_t i = 0;
     for (const std::string& k : accepted) hint += (i++ ? ", " : "") + k;
   }
-  throw impl_->fail_at(join_key(first->table_path, first->key), first->line, "unknown key; " + hint);
+  throw impl_->fail_at(join_key(first->table_path, first->key), first->place, "unknown key; " + hint);
 }
 
 std::string Deck::resolved_toml() const {
@@ -561,7 +578,7 @@ std::optional<double> DeckTable::real_unit_opt(const std::string& key, const std
   const toml::node* si = t.get(key);
   const toml::node* user = t.get(unit_key);
   if (si && user) {
-    const bool unit_later = deck_->line_of(user, t) >= deck_->line_of(si, t);
+    const bool unit_later = deck_->place_of(user, t).line >= deck_->place_of(si, t).line;
     throw deck_->fail(
         dotted_, t, unit_later ? unit_key : key,
         "give either '" + key + "' (SI) or '" + unit_key + "' (in " + unit + "), not both (" + what + ")");
@@ -696,7 +713,7 @@ std::vector<double> DeckTable::reals(const std::string& key, const std::string& 
     } else if (const auto* f = e.as_floating_point()) {
       out.push_back(f->get());
     } else {
-      throw deck_->fail_at(indexed(join_key(dotted_, key), i), deck_->line_of(&e, t),
+      throw deck_->fail_at(indexed(join_key(dotted_, key), i), deck_->place_of(&e, t),
                            "expected a number (" + what + "), got " + describe(e));
     }
   }
@@ -730,7 +747,7 @@ std::vector<std::string> DeckTable::strings(const std::string& key, const std::s
     const toml::node& e = (*arr)[i];
     const auto* s = e.as_string();
     if (!s)
-      throw deck_->fail_at(indexed(join_key(dotted_, key), i), deck_->line_of(&e, t),
+      throw deck_->fail_at(indexed(join_key(dotted_, key), i), deck_->place_of(&e, t),
                            "expected a string (" + what + "), got " + describe(e));
     out.push_back(s->get());
   }
@@ -774,7 +791,7 @@ std::vector<DeckTable> DeckTable::array_of_tables(const std::string& key) const 
     toml::node& e = (*arr)[i];
     auto* sub = e.as_table();
     if (!sub)
-      throw deck_->fail_at(indexed(full, i), deck_->line_of(&e, t),
+      throw deck_->fail_at(indexed(full, i), deck_->place_of(&e, t),
                            "expected a table (an element of [[" + full + "]]), got " + describe(e));
     out.push_back(DeckTable(deck_, sub, indexed(full, i)));
   }
