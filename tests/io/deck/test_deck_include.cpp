@@ -31,8 +31,7 @@ std::string message_of(const std::function<void()>& f) {
 // A folder of deck files for one test, removed at the end.
 class DeckFolder {
  public:
-  DeckFolder()
-      : root_(std::filesystem::temp_directory_path() / ("geospar_include_" + std::to_string(::getpid()))) {
+  DeckFolder() : root_(std::filesystem::temp_directory_path() / ("geospar_include_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_ / "soils");
   }
@@ -128,8 +127,8 @@ TEST_CASE("a value given in a deck and in its included file is refused, naming b
 gravity = [0.0, -10.0]
 )");
   CHECK(message_of([&] { Deck::from_file(deck_file); }) ==
-        deck_file + ":4: key 'physics.gravity': also given in the included file at " +
-            folder.path("soils/sand.toml") + ":10; a value is defined in one file only");
+        deck_file + ":4: key 'physics.gravity': also given in the included file at " + folder.path("soils/sand.toml") +
+            ":10; a value is defined in one file only");
 }
 
 TEST_CASE("includes nest; a missing, malformed or self-including file is refused", "[io][deck]") {
@@ -150,10 +149,12 @@ TEST_CASE("includes nest; a missing, malformed or self-including file is refused
   CHECK(message_of([&] { Deck::from_file(wrong); }) ==
         wrong + ":1: key 'include': expected a file name or a list of file names, relative to this deck's folder");
   const std::string broken = folder.write("soils/broken.toml", "[[materials]\n");
-  CHECK(message_of([&] { Deck::from_file(folder.write("uses-broken.toml", "include = \"soils/broken.toml\"\n")); })
-            .rfind(broken + ":1: ", 0) == 0);
+  CHECK(message_of([&] {
+          Deck::from_file(folder.write("uses-broken.toml", "include = \"soils/broken.toml\"\n"));
+        }).rfind(broken + ":1: ", 0) == 0);
   folder.write("soils/a.toml", "include = \"b.toml\"\n");
   const std::string b = folder.write("soils/b.toml", "include = \"a.toml\"\n");
   CHECK(message_of([&] { Deck::from_file(folder.write("loop.toml", "include = \"soils/a.toml\"\n")); }) ==
-        b + ":1: key 'include': " + folder.path("soils/a.toml") + " includes itself (through the files that include it)");
+        b + ":1: key 'include': " + folder.path("soils/a.toml") +
+            " includes itself (through the files that include it)");
 }
