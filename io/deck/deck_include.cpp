@@ -53,13 +53,10 @@ void merge_table(toml::table& into, toml::table& from, const std::string& path, 
   }
 }
 
-toml::table read_file(const std::string& path, const std::string& named_at) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw DeckError(named_at + ": cannot open included file " + path);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw DeckError(named_at + ": cannot read included file " + path);
-  return parse_deck_text(text, path);
+toml::table read_included(const std::string& path, const std::string& named_at) {
+  const std::optional<std::string> text = read_deck_file(path);
+  if (!text) throw DeckError(named_at + ": cannot open included file " + path);
+  return parse_deck_text(*text, path);
 }
 
 void merge_includes(toml::table& doc, const std::string& name, std::vector<std::string>& chain) {
@@ -85,7 +82,7 @@ void merge_includes(toml::table& doc, const std::string& name, std::vector<std::
     const std::string canonical = std::filesystem::weakly_canonical(path).string();
     if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
       throw DeckError(named_at + ": " + path + " includes itself (through the files that include it)");
-    toml::table included = read_file(path, named_at);
+    toml::table included = read_included(path, named_at);
     merge_includes(included, path, chain);
     merge_table(doc, included, "", name, path);
   }
@@ -93,6 +90,15 @@ void merge_includes(toml::table& doc, const std::string& name, std::vector<std::
 }
 
 }  // namespace
+
+std::optional<std::string> read_deck_file(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) return std::nullopt;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return std::nullopt;
+  return text;
+}
 
 toml::table parse_deck_text(const std::string& text, const std::string& name) {
   try {

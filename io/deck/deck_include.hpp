@@ -14,11 +14,15 @@
 // the merged document, complete on its own.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <toml++/toml.h>
 
 namespace geospar::io {
+
+// The whole text of a file; nothing when it cannot be opened or read, or is a folder.
+std::optional<std::string> read_deck_file(const std::string& path);
 
 // Parses TOML text; a TOML syntax error becomes DeckError "name:line: description".
 toml::table parse_deck_text(const std::string& text, const std::string& name);

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -427,12 +425,9 @@ Deck Deck::from_string(const std::string& text, const std::string& name) {
 }
 
 Deck Deck::from_file(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw DeckError(path + ": cannot open deck file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw DeckError(path + ": cannot open deck file");
-  return from_string(text, path);
+  const std::optional<std::string> text = read_deck_file(path);
+  if (!text) throw DeckError(path + ": cannot open deck file");
+  return from_string(*text, path);
 }
 
 DeckTable Deck::root() { return DeckTable(impl_, &impl_->doc, ""); }

@@ -4,29 +4,20 @@
 
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string>
 
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include "tests/io/deck/deck_error_message.hpp"
+
 #include "io/deck/deck_reader.hpp"
 
 using geospar::io::Deck;
-using geospar::io::DeckError;
 using geospar::io::Range;
+using geospar::test::message_of;
 
 namespace {
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const DeckError& e) {
-    return e.what();
-  }
-  FAIL("no DeckError was thrown");
-  return {};
-}
 
 // A folder of deck files for one test, removed at the end.
 class DeckFolder {

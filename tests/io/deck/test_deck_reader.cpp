@@ -5,30 +5,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string>
 
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include "tests/io/deck/deck_error_message.hpp"
+
 using Catch::Matchers::Contains;
 using geospar::io::Deck;
-using geospar::io::DeckError;
 using geospar::io::DeckTable;
 using geospar::io::Range;
+using geospar::test::message_of;
 
 namespace {
-
-// The message of the DeckError that `f` throws; fails the test when it throws none.
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const DeckError& e) {
-    return e.what();
-  }
-  FAIL("no DeckError was thrown");
-  return {};
-}
 
 // Line 1 is the [time] header.
 const std::string time_deck = R"([time]
