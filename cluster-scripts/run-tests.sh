@@ -41,11 +41,14 @@ configure build-tests -DCMAKE_BUILD_TYPE=Release
 cmake --build build-tests -j"$(nproc)"
 
 # The sanitizer build compiles while the optimised tests run (their runs leave cores
-# idle between them); its log goes to build-tests-sanitize/build.log. -O1: the
-# instrumented build compiles a third faster than at -O2 and still runs fast enough.
+# idle between them); its log goes to build-tests-sanitize/build.log. It runs at the
+# lowest priority (nice 19): a rank of a multi-rank test that waits for its partner
+# yields its core, and beside compile jobs of equal priority the partner then waits a
+# whole time slice for a core at every exchange. -O1: the instrumented build compiles
+# a third faster than at -O2 and still runs fast enough.
 configure build-tests-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DGEOSPAR_SANITIZE=ON -DGEOSPAR_NATIVE=OFF
-cmake --build build-tests-sanitize -j"$(nproc)" >build-tests-sanitize/build.log 2>&1 &
+nice -n 19 cmake --build build-tests-sanitize -j"$(nproc)" >build-tests-sanitize/build.log 2>&1 &
 sanitizer_build=$!
 
 echo "== optimised tests (the sanitizer build compiles beside them)"
