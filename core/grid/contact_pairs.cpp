@@ -2,6 +2,7 @@
 #include "core/grid/contact_pairs.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
 
 #include "core/storage/threading.hpp"
@@ -19,12 +20,17 @@ void append_touching(const Pairs& pairs, KeyOf key_of, auto& out) {
     }
 }
 
+// Sizes the per-pair results; the build then writes every entry.
 template <class Pairs>
-void reset_results(Pairs& pairs, std::size_t n) {
-  pairs.history.assign(n, ContactHistory{});
-  pairs.touching.assign(n, 0);
-  pairs.force.assign(n, Vec2::Zero());
+void resize_results(Pairs& pairs, std::size_t n) {
+  pairs.history.resize(n);
+  pairs.touching.resize(n);
+  pairs.force.resize(n);
 }
+
+// How many pairs ahead the history look-up prefetches its hash slot: enough to cover
+// a miss to memory at a few nanoseconds per pair.
+constexpr std::ptrdiff_t lookahead = 16;
 
 // A history that is not the zero one: the pair was touching when it was remembered.
 bool carried_over(const ContactHistory& h) { return h.bond != BondState::none || !h.shear.isZero(0.0); }
@@ -53,14 +59,13 @@ void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallSto
                          -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid};
       },
       old_);
-  index_remembered();
 }
-
-void ContactPairBuilder::index_remembered() { old_index_.build(old_.size(), remembered_key()); }
 
 void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls,
                                const CellGrid& grid, double skin, DiscPairs& pairs, WallPairs& wall_pairs) {
-  // 1. History of a new pair: what remember_touching() saw for its gid pair, or zero.
+  // 1. History of a new pair: what remember_touching() saw for its gid pair (with the
+  //    migration's changes), or zero.
+  old_index_.build(old_.size(), remembered_key());
   auto lookup = [&](std::int64_t first, std::int64_t second) {
     const std::int32_t k = old_index_.find(first, second, remembered_key());
     return k == PairKeyIndex::absent ? ContactHistory{} : old_[static_cast<std::size_t>(k)].history;
@@ -122,32 +127,51 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
     pairs.b.insert(pairs.b.end(), found.ghost_b.begin(), found.ghost_b.end());
   }
   const std::size_t np = pairs.a.size();
-  reset_results(pairs, np);
-  pairs.torque_a.assign(np, 0.0);
-  pairs.torque_b.assign(np, 0.0);
+  resize_results(pairs, np);
+  pairs.torque_a.resize(np);
+  pairs.torque_b.resize(np);
   const auto signed_np = static_cast<std::ptrdiff_t>(np);
-#pragma omp parallel for schedule(static) if (signed_np >= min_parallel_items())
+  const bool threaded_pairs = signed_np >= min_parallel_items();
+  auto pair_key = [&](std::size_t p) {
+    return std::pair{discs.gid[static_cast<std::size_t>(pairs.a[p])], discs.gid[static_cast<std::size_t>(pairs.b[p])]};
+  };
+#pragma omp parallel for schedule(static) if (threaded_pairs)
   for (std::ptrdiff_t sp = 0; sp < signed_np; ++sp) {
     const auto p = static_cast<std::size_t>(sp);
-    pairs.history[p] =
-        lookup(discs.gid[static_cast<std::size_t>(pairs.a[p])], discs.gid[static_cast<std::size_t>(pairs.b[p])]);
+    if (sp + lookahead < signed_np) {
+      const auto [first, second] = pair_key(p + lookahead);
+      old_index_.prefetch(first, second);
+    }
+    const auto [first, second] = pair_key(p);
+    pairs.history[p] = lookup(first, second);
     pairs.touching[p] = carried_over(pairs.history[p]);
+    pairs.force[p] = Vec2::Zero();
+    pairs.torque_a[p] = 0.0;
+    pairs.torque_b[p] = 0.0;
   }
 
-  // 3. Incidence CSR sorted by partner gid.
+  // 3. Incidence CSR sorted by partner gid. The entries of a disc are placed in any
+  //    order (threads race for its slots) and then sorted, so the CSR is the same on
+  //    any thread count.
   count_.assign(n + 1, 0);
-  for (std::size_t p = 0; p < np; ++p) {
-    ++count_[static_cast<std::size_t>(pairs.a[p]) + 1];
-    ++count_[static_cast<std::size_t>(pairs.b[p]) + 1];
+  auto next_slot = [&](std::int32_t disc) {
+    std::int32_t& counter = count_[static_cast<std::size_t>(disc)];
+    return threaded_pairs ? std::atomic_ref<std::int32_t>(counter).fetch_add(1, std::memory_order_relaxed) : counter++;
+  };
+#pragma omp parallel for schedule(static) if (threaded_pairs)
+  for (std::ptrdiff_t sp = 0; sp < signed_np; ++sp) {
+    const auto p = static_cast<std::size_t>(sp);
+    next_slot(pairs.a[p] + 1);
+    next_slot(pairs.b[p] + 1);
   }
   std::partial_sum(count_.begin(), count_.end(), count_.begin());
   pairs.begin = count_;
   pairs.incidence.resize(2 * np);
-  for (std::size_t p = 0; p < np; ++p) {
-    pairs.incidence[static_cast<std::size_t>(count_[static_cast<std::size_t>(pairs.a[p])]++)] =
-        static_cast<std::int32_t>(2 * p);
-    pairs.incidence[static_cast<std::size_t>(count_[static_cast<std::size_t>(pairs.b[p])]++)] =
-        static_cast<std::int32_t>(2 * p + 1);
+#pragma omp parallel for schedule(static) if (threaded_pairs)
+  for (std::ptrdiff_t sp = 0; sp < signed_np; ++sp) {
+    const auto p = static_cast<std::size_t>(sp);
+    pairs.incidence[static_cast<std::size_t>(next_slot(pairs.a[p]))] = static_cast<std::int32_t>(2 * p);
+    pairs.incidence[static_cast<std::size_t>(next_slot(pairs.b[p]))] = static_cast<std::int32_t>(2 * p + 1);
   }
   auto partner_gid = [&](std::int32_t e) {
     const auto p = static_cast<std::size_t>(e >> 1);
@@ -166,33 +190,47 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
   std::sort(wall_order_.begin(), wall_order_.end(), [&](std::int32_t l, std::int32_t r) {
     return walls[static_cast<std::size_t>(l)].gid < walls[static_cast<std::size_t>(r)].gid;
   });
-  wall_pairs.disc.clear();
-  wall_pairs.wall.clear();
-  wall_pairs.begin.assign(n + 1, 0);
-  for (std::size_t d = 0; d < n; ++d) {
-    for (const std::int32_t w : wall_order_) {
-      if (d >= owned_discs) break;
-      const Wall& wall = walls[static_cast<std::size_t>(w)];
-      const Vec2& xd = discs.x[d];
-      const double reach = discs.radius[d] + skin;
-      if (wall.shape == WallShape::line) {
-        const double distance = (xd - wall.a).dot(wall.normal);
-        if (distance >= reach || distance <= -reach) continue;  // far, or far behind the line
-      } else if ((xd - closest_point(wall, xd)).squaredNorm() >= reach * reach) {
-        continue;
-      }
-      wall_pairs.disc.push_back(static_cast<std::int32_t>(d));
-      wall_pairs.wall.push_back(w);
+  const auto owned = static_cast<std::ptrdiff_t>(owned_discs);
+  const bool threaded_discs = owned >= min_parallel_items();
+  auto near_wall = [&](std::size_t d, std::int32_t w) {
+    const Wall& wall = walls[static_cast<std::size_t>(w)];
+    const Vec2& xd = discs.x[d];
+    const double reach = discs.radius[d] + skin;
+    if (wall.shape == WallShape::line) {
+      const double distance = (xd - wall.a).dot(wall.normal);
+      return distance < reach && distance > -reach;  // not far, nor far behind the line
     }
-    wall_pairs.begin[d + 1] = static_cast<std::int32_t>(wall_pairs.disc.size());
+    return (xd - closest_point(wall, xd)).squaredNorm() < reach * reach;
+  };
+  wall_pairs.begin.assign(n + 1, 0);
+#pragma omp parallel for schedule(static) if (threaded_discs)
+  for (std::ptrdiff_t sd = 0; sd < owned; ++sd) {
+    const auto d = static_cast<std::size_t>(sd);
+    for (const std::int32_t w : wall_order_) wall_pairs.begin[d + 1] += near_wall(d, w) ? 1 : 0;
   }
-  const std::size_t nw = wall_pairs.size();
-  reset_results(wall_pairs, nw);
-  wall_pairs.kn.assign(nw, 0.0);
-  wall_pairs.torque.assign(nw, 0.0);
-  for (std::size_t p = 0; p < nw; ++p)
-    wall_pairs.history[p] = lookup(discs.gid[static_cast<std::size_t>(wall_pairs.disc[p])],
-                                   -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid);
+  std::partial_sum(wall_pairs.begin.begin(), wall_pairs.begin.end(), wall_pairs.begin.begin());
+  const auto nw = static_cast<std::size_t>(wall_pairs.begin.back());
+  wall_pairs.disc.resize(nw);
+  wall_pairs.wall.resize(nw);
+  resize_results(wall_pairs, nw);
+  wall_pairs.kn.resize(nw);
+  wall_pairs.torque.resize(nw);
+#pragma omp parallel for schedule(static) if (threaded_discs)
+  for (std::ptrdiff_t sd = 0; sd < owned; ++sd) {
+    const auto d = static_cast<std::size_t>(sd);
+    auto p = static_cast<std::size_t>(wall_pairs.begin[d]);
+    for (const std::int32_t w : wall_order_) {
+      if (!near_wall(d, w)) continue;
+      wall_pairs.disc[p] = static_cast<std::int32_t>(d);
+      wall_pairs.wall[p] = w;
+      wall_pairs.history[p] = lookup(discs.gid[d], -1 - walls[static_cast<std::size_t>(w)].gid);
+      wall_pairs.touching[p] = 0;
+      wall_pairs.force[p] = Vec2::Zero();
+      wall_pairs.kn[p] = 0.0;
+      wall_pairs.torque[p] = 0.0;
+      ++p;
+    }
+  }
 }
 
 }  // namespace geospar::core

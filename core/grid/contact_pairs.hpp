@@ -65,19 +65,17 @@ struct WallPairs {
 // rank needs that force); wall pairs are made for owned discs only. O(N).
 class ContactPairBuilder {
  public:
-  // Records the touching contacts of the current lists by gid pair, sorted. Call
-  // before the storage is reordered (pair entries hold indices).
+  // Records the touching contacts of the current lists by gid pair. Call before the
+  // storage is reordered (pair entries hold indices).
   void remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
                          const WallPairs& wall_pairs);
-  // The remembered histories: migration takes out those of leaving bodies and adds
-  // those of arriving ones, then calls index_remembered().
+  // The remembered histories: migration adds those of arriving bodies (those of
+  // leaving ones may stay: they are never looked up here).
   std::vector<KeyedHistory>& remembered() { return old_; }
-  // Indexes them by key; of a key seen twice (the same contact seen by two ranks,
-  // with the same bits) the first is kept.
-  void index_remembered();
 
   // Builds new lists; discs [0, owned_discs) are owned, the rest ghosts. Histories
-  // come from the remembered list.
+  // come from the remembered list, indexed by key first; of a key seen twice (the same
+  // contact seen by two ranks, with the same bits) the first is kept.
   void build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls, const CellGrid& grid, double skin,
              DiscPairs& pairs, WallPairs& wall_pairs);
 

@@ -1,10 +1,13 @@
-// Applies a permutation to one field array through a reusable byte buffer.
+// Applies a permutation to one field array through a reusable byte buffer; the gather
+// runs on the OpenMP team from min_parallel_items() entries.
 #pragma once
 
 #include <cstdint>
 #include <cstring>
 #include <span>
 #include <vector>
+
+#include "core/storage/threading.hpp"
 
 namespace geospar::core {
 
@@ -15,7 +18,9 @@ void permute_field(std::vector<T>& field, std::span<const std::int32_t> order, s
   if (bytes == 0) return;  // memcpy from a null data() is undefined even for 0 bytes
   if (scratch.size() < bytes) scratch.resize(bytes);
   T* tmp = reinterpret_cast<T*>(scratch.data());
-  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = field[static_cast<std::size_t>(order[k])];
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_items())
+  for (std::ptrdiff_t k = 0; k < n; ++k) tmp[k] = field[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
   std::memcpy(static_cast<void*>(field.data()), tmp, bytes);
 }
 

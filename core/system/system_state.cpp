@@ -33,6 +33,19 @@ void disc_bounds(const DiscStore& discs, Vec2& lo, Vec2& hi) {
   }
 }
 
+// Whether the sorted order (order[k]: the body that belongs at place k) is far enough
+// from the storage order to pay for a permutation: more than 1/64 of the bodies sit
+// more than `near` places from their sorted place. A body that crossed into a
+// neighbouring row of cells moves about a row's worth of places, and its partners are
+// read from the three rows of the cell stencil anyway: the caller passes two rows'
+// worth. Bodies added at the end (migration, deposition) or mixed by a flow are moved.
+bool worth_reordering(std::span<const std::int32_t> order, std::ptrdiff_t near) {
+  std::size_t far = 0;
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (std::abs(static_cast<std::ptrdiff_t>(order[k]) - static_cast<std::ptrdiff_t>(k)) > near) ++far;
+  return far > order.size() / 64;
+}
+
 }  // namespace
 
 Diagnostics finish_diagnostics(const DiagnosticSums& sums, std::int64_t bonds_created) {
@@ -120,7 +133,9 @@ void SystemState::drop_ghosts() {
 
 void SystemState::sort_owned_bodies() {
   // Counting sort of owned bodies by the cell of their centroid: neighbours in space
-  // become neighbours in memory. Discs follow their bodies.
+  // become neighbours in memory. Discs follow their bodies. Results do not depend on
+  // the storage order (forces are summed by partner gid), so the permutation, which
+  // moves every field of every body, is skipped while the stores are nearly sorted.
   if (bodies.size() != owned_bodies) throw std::logic_error("sort_owned_bodies: drop the ghosts first");
   Vec2 lo, hi;
   disc_bounds(discs, lo, hi);
@@ -131,9 +146,8 @@ void SystemState::sort_owned_bodies() {
   grid_.bin(keys_);
   const auto sorted = grid_.items();
   order_.assign(sorted.begin(), sorted.end());
-  bool identity = true;
-  for (std::size_t k = 0; k < nb && identity; ++k) identity = order_[k] == static_cast<std::int32_t>(k);
-  if (identity) return;
+  const auto two_rows = static_cast<std::ptrdiff_t>(2 * nb / static_cast<std::size_t>(grid_.ny()));
+  if (!worth_reordering(order_, std::max<std::ptrdiff_t>(two_rows, 64))) return;
   reorder_bodies(bodies, discs, order_, disc_order_, scratch_);
 }
 

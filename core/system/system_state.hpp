@@ -135,7 +135,8 @@ class SystemState {
   void remember_contacts();
   ContactPairBuilder& pair_builder() { return builder_; }  // the remembered histories (migration)
   SheetPairBuilder& sheet_pair_builder() { return sheet_builder_; }
-  // Rebuild, part 2: sort owned bodies by cell (ghosts must have been dropped).
+  // Rebuild, part 2: sort owned bodies by cell when many have drifted from that order
+  // (ghosts must have been dropped).
   void sort_owned_bodies();
   // Rebuild, part 3: bin owned and ghost discs and build the lists.
   void build_lists();

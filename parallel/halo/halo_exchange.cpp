@@ -182,11 +182,13 @@ void HaloExchange::migrate(core::SystemState& s) {
   GEOSPAR_MPI(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE));
 
   // Keep the bodies that stay, then append the arrivals in source-rank order.
-  std::vector<char> keep(n);
-  for (std::size_t k = 0; k < n; ++k) keep[k] = dest[k] == rank_;
-  std::vector<std::int32_t> order, disc_order;
-  std::vector<char> scratch;
-  core::keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
+  if (std::any_of(dest.begin(), dest.end(), [&](int d) { return d != rank_; })) {
+    std::vector<char> keep(n);
+    for (std::size_t k = 0; k < n; ++k) keep[k] = dest[k] == rank_;
+    std::vector<std::int32_t> order, disc_order;
+    std::vector<char> scratch;
+    core::keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
+  }
   auto& remembered = s.pair_builder().remembered();
   for (std::size_t r = 0; r < incoming.size(); ++r) {
     if (incoming[r].empty()) continue;
@@ -199,7 +201,6 @@ void HaloExchange::migrate(core::SystemState& s) {
     for (std::int64_t h = 0; h < sheet_histories; ++h)
       s.sheet_pair_builder().remembered().push_back(unpack_record(sheet_history_fields, cursor));
   }
-  s.pair_builder().index_remembered();
   s.sheet_pair_builder().index_remembered();
   s.owned_bodies = s.bodies.size();
 }

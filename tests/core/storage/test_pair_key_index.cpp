@@ -1,12 +1,17 @@
 // PairKeyIndex: every indexed key is found at its position, absent keys are not, a
-// repeated key keeps its first position, and colliding keys probe past each other.
+// repeated key keeps its first position, colliding keys probe past each other, and a
+// build on the OpenMP team (this test runs on two threads) gives the serial index.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <map>
+#include <random>
 #include <utility>
 #include <vector>
 
 #include "core/storage/pair_key_index.hpp"
+#include "core/storage/threading.hpp"
 
 using geospar::core::PairKeyIndex;
 using Keys = std::vector<std::pair<std::int64_t, std::int64_t>>;
@@ -61,4 +66,21 @@ TEST_CASE("PairKeyIndex: an empty index finds nothing, a rebuilt one forgets the
   keys.clear();
   index.build(keys.size(), key_of);
   CHECK(index.find(3, 4, key_of) == PairKeyIndex::absent);
+}
+
+TEST_CASE("PairKeyIndex built by threads that race for slots keeps the first position of each key") {
+  // 6 000 keys, each at three shuffled positions, in a table where they collide often.
+  Keys keys;
+  for (std::int64_t a = 0; a < 2000; ++a)
+    for (int copy = 0; copy < 3; ++copy) keys.emplace_back(a, a % 7 == 0 ? -1 - a : a + 1);
+  std::shuffle(keys.begin(), keys.end(), std::mt19937_64(11));
+  std::map<std::pair<std::int64_t, std::int64_t>, std::int32_t> first;
+  for (std::size_t k = keys.size(); k-- > 0;) first[keys[k]] = static_cast<std::int32_t>(k);
+
+  const geospar::core::ScopedMinParallelItems threaded(1);
+  for (int round = 0; round < 20; ++round) {  // races differ from round to round
+    const IndexedKeys indexed(keys);
+    for (const auto& [key, position] : first) REQUIRE(indexed.find(key.first, key.second) == position);
+    REQUIRE(indexed.find(2000, 2001) == PairKeyIndex::absent);
+  }
 }

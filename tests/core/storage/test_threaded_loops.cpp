@@ -1,8 +1,9 @@
-// Every threaded loop (the list build's pair search, history look-up and incidence
-// sort; contact forces of disc pairs and wall pairs; the body pass; ghost disc
-// placement) gives the same bits, and the same lists in the same order, on a team of two
-// OpenMP threads as serially: the threshold lowered to one item sends a small system of 150 two-disc
-// clusters falling in a box through each loop's parallel branch.
+// Every threaded loop (the list build's history index, pair search, history look-up,
+// incidence fill and sort, and wall pairs; the storage permutation; contact forces of
+// disc pairs and wall pairs; the body pass; ghost disc placement) gives the same bits,
+// and the same lists in the same order, on a team of two OpenMP threads as serially:
+// the threshold lowered to one item sends a small system of 150 two-disc clusters
+// falling in a box through each loop's parallel branch.
 #include <bit>
 #include <cstdint>
 #include <limits>
