@@ -39,12 +39,14 @@ bool carried_over(const ContactHistory& h) { return h.bond != BondState::none ||
 
 void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
                                            const WallPairs& wall_pairs) {
-  // Wall keys carry the wall gid as −1 − gid so they never meet disc keys. Reserved to
-  // the count: growing by doubling would hold up to twice the records, and both the old
-  // and the new block at the moment it grows.
+  // Wall keys carry the wall gid as −1 − gid so they never meet disc keys. The records
+  // grow by a quarter when they outgrow their block: a settling bed gains contacts at
+  // every build, and a block of the bare count would be new memory (page faults on
+  // every record written) each time; doubling would hold up to twice the records.
   old_.clear();
-  old_.reserve(static_cast<std::size_t>(std::count(pairs.touching.begin(), pairs.touching.end(), 1) +
-                                        std::count(wall_pairs.touching.begin(), wall_pairs.touching.end(), 1)));
+  const auto touching = static_cast<std::size_t>(std::count(pairs.touching.begin(), pairs.touching.end(), 1) +
+                                                 std::count(wall_pairs.touching.begin(), wall_pairs.touching.end(), 1));
+  if (touching > old_.capacity()) old_.reserve(touching + touching / 4);
   append_touching(
       pairs,
       [&](std::size_t p) {
