@@ -41,11 +41,11 @@ void SheetPairBuilder::remember(const DiscStore& discs, const SheetStore& sheets
     old_.push_back({discs.gid[static_cast<std::size_t>(pairs.disc[p])],
                     sheets.element_gid[static_cast<std::size_t>(pairs.element[p])], pairs.history[p], pairs.side[p],
                     pairs.touching[p]});
-  std::sort(old_.begin(), old_.end());
 }
 
 void SheetPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, const SheetStore& sheets,
                              const CellGrid& grid, double skin, SheetPairs& pairs) {
+  std::sort(old_.begin(), old_.end());
   double r_max = 0.0;
   for (std::size_t d = 0; d < owned_discs; ++d) r_max = std::max(r_max, discs.radius[d]);
   // Candidates: the owned discs binned in the cells an element's reach box covers.

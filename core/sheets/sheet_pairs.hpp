@@ -18,7 +18,6 @@
 // shear history, so the tangential force is continuous across the node.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -62,18 +61,16 @@ struct KeyedSheetHistory {
 class SheetPairBuilder {
  public:
   // Records every listed pair's history, side and touching flag by (disc gid,
-  // element gid). Call
-  // before the storage is reordered.
+  // element gid). Call before the storage is reordered.
   void remember(const DiscStore& discs, const SheetStore& sheets, const SheetPairs& pairs);
-  // The remembered pairs: migration takes out those of leaving discs and adds those
-  // of arriving ones, then calls index_remembered().
+  // The remembered pairs: migration adds those of arriving discs (those of leaving
+  // ones may stay: they are never looked up here).
   std::vector<KeyedSheetHistory>& remembered() { return old_; }
-  void index_remembered() { std::sort(old_.begin(), old_.end()); }  // sorted: looked up by binary search
 
   // New lists for discs [0, owned_discs) binned in `grid`: a pair for every disc
   // whose surface is within `skin` of an element's (r + h + skin from its segment).
-  // Remembered pairs keep their history and side; new ones start untouched, on the
-  // side their disc is on now.
+  // Remembered pairs (sorted first, then looked up by binary search) keep their
+  // history and side; new ones start untouched, on the side their disc is on now.
   void build(const DiscStore& discs, std::size_t owned_discs, const SheetStore& sheets, const CellGrid& grid,
              double skin, SheetPairs& pairs);
 

@@ -144,11 +144,10 @@ void SystemState::sort_owned_bodies() {
   keys_.resize(nb);
   for (std::size_t k = 0; k < nb; ++k) keys_[k] = grid_.cell_of(bodies.x[k]);
   grid_.bin(keys_);
-  const auto sorted = grid_.items();
-  order_.assign(sorted.begin(), sorted.end());
+  const std::span<const std::int32_t> sorted = grid_.items();  // the body that belongs at each place
   const auto two_rows = static_cast<std::ptrdiff_t>(2 * nb / static_cast<std::size_t>(grid_.ny()));
-  if (!worth_reordering(order_, std::max<std::ptrdiff_t>(two_rows, 64))) return;
-  reorder_bodies(bodies, discs, order_, disc_order_, scratch_);
+  if (!worth_reordering(sorted, std::max<std::ptrdiff_t>(two_rows, 64))) return;
+  reorder_bodies(bodies, discs, sorted, disc_order_, scratch_);
 }
 
 void SystemState::build_lists() {

@@ -191,7 +191,6 @@ class SystemState {
   std::vector<Vec2> disc_at_build_;  // disc positions at the last build
   std::vector<Vec2> wall_at_build_;  // wall anchor points at the last build
   std::vector<std::int32_t> keys_;   // scratch: cell of each body or disc
-  std::vector<std::int32_t> order_;  // scratch: permutation
   std::vector<std::int32_t> disc_order_;
   std::vector<char> scratch_;
   std::vector<ExactSum> wall_sums_;  // scratch: wall_sum_count per wall

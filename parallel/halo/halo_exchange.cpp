@@ -201,7 +201,6 @@ void HaloExchange::migrate(core::SystemState& s) {
     for (std::int64_t h = 0; h < sheet_histories; ++h)
       s.sheet_pair_builder().remembered().push_back(unpack_record(sheet_history_fields, cursor));
   }
-  s.sheet_pair_builder().index_remembered();
   s.owned_bodies = s.bodies.size();
 }
 
