@@ -7,9 +7,9 @@
 // over the current length of the sample side it bears on.
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <optional>
 
+#include "core/diagnostics/moving_mean_peak.hpp"
 #include "core/storage/units.hpp"
 #include "drivers/biaxial_test.hpp"
 #include "drivers/commands.hpp"
@@ -32,6 +32,7 @@ struct BiaxialParams {
   double sigma3 = 0.0;
   double strain_rate = 1.0;
   double axial_strain_limit = 0.1;
+  double peak_window = 0.005;
   std::size_t left = 0, right = 1, bottom = 2, top = 3;
 };
 
@@ -43,6 +44,10 @@ BiaxialSpec read_biaxial(const io::DeckTable& root, const io::RunSpec& spec) {
   b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
+  b.peak_window = t.real_or("peak_window_strain", b.peak_window, {0.0, b.axial_strain_limit, true, true},
+                            "the axial-strain window of the peak's moving mean, in (0, axial_strain_limit)");
+  if (!(b.peak_window < b.axial_strain_limit))
+    throw t.error("peak_window_strain", "the peak's window must be shorter than axial_strain_limit");
   b.servo = io::read_servo_control(t, "servo_", io::ServoDefaults{0.5, 0.02, 0.5}, "the four walls");
   const std::string wall_name = t.string("wall_material", "the material of the four walls (frictionless contacts)");
   b.wall_material = spec.table.find(wall_name);
@@ -135,6 +140,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   b.sigma3 = spec.biaxial.sigma3;
   b.strain_rate = spec.biaxial.strain_rate;
   b.axial_strain_limit = spec.biaxial.axial_strain_limit;
+  b.peak_window = spec.biaxial.peak_window;
   io::RunSpec run_spec = spec.run;
   add_box_walls(run_spec, spec.biaxial);
   std::int64_t consolidation_steps = 0;
@@ -185,12 +191,11 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   meta.extra.emplace_back("inertial_number", io::exact_number(inertial));
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
 
-  // ---- run: the peak deviator is followed every step ----
+  // ---- run: the deviator's moving mean and its peak are followed every step ----
   auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
   const auto shear_steps =
       static_cast<std::int64_t>(std::ceil(b.axial_strain_limit / (b.strain_rate * system.params.dt)));
-  double peak_q = -std::numeric_limits<double>::infinity();
-  double peak_strain = 0.0;
+  core::MovingMeanPeak peak(b.peak_window);
   double strain = 0.0;
   double end_q_sum = 0.0;  // over the steps of the last tenth of the axial strain
   std::int64_t end_steps = 0;
@@ -206,10 +211,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   loop_hooks.after_step = [&] {
     const BoxState now = box_state(system, b);
     strain = axial_strain(now);
-    if (now.sigma1 - now.sigma3 > peak_q) {
-      peak_q = now.sigma1 - now.sigma3;
-      peak_strain = strain;
-    }
+    peak.add(strain, now.sigma1 - now.sigma3);
     if (strain >= 0.9 * b.axial_strain_limit) {
       end_q_sum += now.sigma1 - now.sigma3;
       ++end_steps;
@@ -242,14 +244,26 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   const core::Diagnostics& last = summary.last_row;
 
   // ---- report ----
+  // A run cut short by --steps before one window has passed reports the raw maximum.
+  const double peak_q = peak.has_peak() ? peak.peak() : peak.raw_peak();
+  const double peak_strain = peak.has_peak() ? peak.peak_x() : peak.raw_peak_x();
   if (result)
-    *result = {b.sigma3, peak_q, peak_strain, end_q_sum / static_cast<double>(end_steps), porosity0, inertial};
+    *result = {b.sigma3,  peak_q,  peak_strain, peak.raw_peak(), end_q_sum / static_cast<double>(end_steps),
+               porosity0, inertial};
   if (mpi.rank() == 0) {
     std::printf(
         "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "
         "csv=%s\n",
         static_cast<long long>(system.step_index()), system.time(), static_cast<long long>(last.bonds_broken), inertial,
         summary.elapsed_s, out.path().c_str(), out.csv_path().c_str());
+    if (peak.has_peak())
+      std::printf(
+          "peak: moving mean over %.3g %% of axial strain; the largest single step's deviator, %.6g kPa at "
+          "%.4g, is %+.1f %% above it\n",
+          100.0 * b.peak_window, peak.raw_peak() / kPa, peak.raw_peak_x(), 100.0 * (peak.raw_peak() / peak_q - 1.0));
+    else
+      std::printf("peak: the run stopped before %.3g %% of axial strain: the largest single step's deviator\n",
+                  100.0 * b.peak_window);
     std::printf("sigma3_kPa=%.6g peak_q_kPa=%.6g peak_axial_strain=%.6g porosity=%.6g\n", b.sigma3 / kPa, peak_q / kPa,
                 peak_strain, porosity0);
   }

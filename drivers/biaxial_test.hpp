@@ -15,6 +15,7 @@ struct BiaxialSpec {
   double sigma3 = 0.0;              // confining stress, Pa
   double strain_rate = 1.0;         // axial strain rate, 1/s
   double axial_strain_limit = 0.1;  // the test stops there
+  double peak_window = 0.005;       // axial strain over which the deviator is averaged for its peak
   core::ServoParams servo;          // the four walls' gains and speed cap (their target: σ3)
   int wall_material = 0;            // of the four walls
 };

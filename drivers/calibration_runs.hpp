@@ -1,6 +1,7 @@
 // One calibration pass (DESIGN §3, paper §3.2.1): a biaxial deck tested at every
 // confining stress × seed, side by side on groups of the ranks, and the Mohr–Coulomb
-// envelopes of the peak and large-strain states. `geospar calibrate` runs one pass,
+// envelopes of the peak and large-strain states (and of the raw single-step maxima beside them, for the bias
+// the smoothing of the peak removes). `geospar calibrate` runs one pass,
 // or, in inverse mode, one pass per iteration of its parameter search.
 #pragma once
 
@@ -34,8 +35,9 @@ struct CalibrationTest {
 
 struct CalibrationPass {
   std::vector<CalibrationTest> tests;  // stress-major, seeds inner
-  core::MohrCoulombFit peak;
-  core::MohrCoulombFit large_strain;
+  core::MohrCoulombFit peak;           // of the moving-mean peaks (the calibration's result)
+  core::MohrCoulombFit large_strain;   // of the large-strain states
+  core::MohrCoulombFit raw_peak;       // of the single-step maxima, for the smoothing's bias
 };
 
 // Runs the plan's tests (their HDF5 files into `folder`, which exists) and fits both

@@ -40,8 +40,9 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
 // same on every rank).
 struct BiaxialResult {
   double sigma3 = 0.0;       // Pa
-  double peak_q = 0.0;       // Pa
-  double peak_strain = 0.0;  // axial strain at the peak
+  double peak_q = 0.0;       // Pa: the largest moving mean of the deviator (BiaxialSpec::peak_window)
+  double peak_strain = 0.0;  // axial strain at the middle of that window
+  double raw_peak_q = 0.0;   // Pa: the largest deviator of any one step
   double end_q = 0.0;        // Pa: mean deviator over the last tenth of the axial strain (large-strain state)
   double porosity = 0.0;     // after consolidation
   double inertial_number = 0.0;

@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -85,6 +86,16 @@ inline std::string last_line(const std::string& output) {
   const std::size_t begin = output.rfind('\n', end);
   const std::size_t first = begin == std::string::npos ? 0 : begin + 1;
   return output.substr(first, end - first + 1);
+}
+
+// The first line of a command's output that starts with `prefix`; empty when none does.
+inline std::string line_starting(const std::string& output, const std::string& prefix) {
+  for (std::size_t begin = 0; begin < output.size();) {
+    const std::size_t end = std::min(output.find('\n', begin), output.size());
+    if (output.compare(begin, prefix.size(), prefix) == 0) return output.substr(begin, end - begin);
+    begin = end + 1;
+  }
+  return {};
 }
 
 }  // namespace geospar::test

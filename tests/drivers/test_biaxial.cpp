@@ -100,14 +100,39 @@ TEST_CASE(
   const double phi_peak_deg = std::asin(q / (q + 2.0 * sigma3_target)) * 180.0 / M_PI;
   INFO("peak q " << m[1] << " kPa: φ = " << phi_peak_deg << "°");
   CHECK(phi_peak_deg == Approx(41.0).margin(3.0));
-  // Dense sand peaks at 1–5 % axial strain; the rows (every 0.1 % of strain) pass near
-  // the reported peak and never above it (it is the maximum over every step).
+  // Dense sand peaks at 1–5 % axial strain.
   CHECK(m[2] > 0.01);
   CHECK(m[2] < 0.05);
+  // The peak is the largest mean of the deviator over 0.5 % of axial strain (every step);
+  // the line before the last gives the largest single step's deviator. Independently:
+  // no row (a step every 0.1 % of strain) lies above that maximum; the mean of the rows
+  // over the same window peaks within 5 % of q (five or six rows sample the window's
+  // steps, whose noise is ±10–15 %); and the raw maximum lies above q.
+  double raw_kPa = 0.0, raw_strain = 0.0, above_percent = 0.0;
+  const std::string peak_line =
+      geospar::test::line_starting(one.output, "peak: moving mean over 0.5 % of axial strain");
+  INFO(peak_line);
+  REQUIRE(std::sscanf(peak_line.c_str(),
+                      "peak: moving mean over 0.5 %% of axial strain; the largest single step's deviator, %lf kPa at "
+                      "%lf, is %lf %% above it",
+                      &raw_kPa, &raw_strain, &above_percent) == 3);
   const std::vector<double> deviator = timeseries_column(h5, "deviator");
-  const double row_peak = *std::max_element(deviator.begin(), deviator.end());
-  CHECK(row_peak <= q * (1.0 + 1e-5));  // q printed to 6 digits
-  CHECK(row_peak > 0.95 * q);
+  CHECK(*std::max_element(deviator.begin(), deviator.end()) <= raw_kPa * 1e3 * (1.0 + 1e-5));  // printed to 6 digits
+  CHECK(raw_kPa > m[1]);
+  CHECK(above_percent == Approx(100.0 * (raw_kPa / m[1] - 1.0)).margin(0.06));
+  double row_mean_peak = 0.0;
+  for (std::size_t k = 0; k < strain.size(); ++k) {
+    double sum = 0.0;
+    int rows = 0;
+    for (std::size_t i = 0; i <= k; ++i)
+      if (strain[i] >= strain[k] - 0.005) {
+        sum += deviator[i];
+        ++rows;
+      }
+    if (strain[k] >= 0.005) row_mean_peak = std::max(row_mean_peak, sum / rows);
+  }
+  INFO("moving mean of the rows: " << row_mean_peak / 1e3 << " kPa");
+  CHECK(row_mean_peak == Approx(q).epsilon(0.05));
 
   const geospar::test::CommandResult two =
       geospar::test::run_geospar("biaxial " + deck + " -o " + (dir / "r2.h5").string() + " --quiet", 2);
