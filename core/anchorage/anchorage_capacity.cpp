@@ -1,4 +1,4 @@
-// The frictional limit-equilibrium estimate (anchorage_capacity.hpp).
+// The limit-equilibrium estimates, frictional and with the bend gain (anchorage_capacity.hpp).
 #include "core/anchorage/anchorage_capacity.hpp"
 
 #include <cmath>
@@ -26,10 +26,8 @@ AnchorageCapacity anchorage_capacity(const AnchorageGeometry& g, const SoilStres
       const double leg = std::hypot(D, 0.5 * B);
       const double cos_theta = 0.5 * B / leg, sin_theta = D / leg;
       const double sigma_n = sigma_mid * (cos_theta * cos_theta + k0 * sin_theta * sin_theta);
-      const double one_leg = 2.0 * leg * sigma_n * tan_delta;
-      c.legs = 2.0 * one_leg;
-      const double theta = std::atan2(sin_theta, cos_theta);
-      bent = gain(theta) * (one_leg + gain(2.0 * theta) * one_leg);
+      c.legs = 4.0 * leg * sigma_n * tan_delta;
+      bent = gain(std::atan2(sin_theta, cos_theta)) * c.legs;  // the lip only: none at the apex
       break;
     }
   }

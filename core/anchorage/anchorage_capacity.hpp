@@ -13,12 +13,15 @@
 //                                      T_V = 2·2·ℓ·σn·tan δ,
 //                                      σn = (γ·(H + D/2) + q)·(cos²θ + K0·sin²θ)
 //   T = (T_R + T_legs) / cos β
-// A second, upper estimate adds the belt-friction (capstan, Euler–Eytelwein) gain of
-// the bends: the tension coming from the tail side is multiplied by e^(tan δ·θ) at
-// every bend of angle θ (L: θ = π/2 at the trench's top corner; V: 2·θ_V at the apex,
-// θ_V at the top corner), as if the bends were rigid:
+// A second estimate, "with the bend gain", adds the belt-friction (capstan,
+// Euler–Eytelwein) gain where the sheet is pulled against a convex edge of the in-situ
+// soil, the trench's lip (the corner where the run-out turns into the trench): the
+// tension coming from the trench is multiplied there by e^(tan δ·θ), θ the angle of the
+// bend (L: π/2; V: θ_V, the legs' inclination), as if the edge were rigid. The V's apex
+// gets no gain: there the pulled sheet presses into the backfill above it, which can
+// lift, not into in-situ soil. Neither estimate bounds T_max: both are idealisations.
 //   L: T = (T_R + e^(tan δ·π/2)·T_L) / cos β
-//   V: T = (T_R + e^(tan δ·θ)·(F + e^(tan δ·2θ)·F)) / cos β,  F = T_V / 2 (one leg)
+//   V: T = (T_R + e^(tan δ·θ_V)·T_V) / cos β
 #pragma once
 
 #include "core/anchorage/trench_geometry.hpp"
@@ -34,8 +37,8 @@ struct SoilStresses {
 struct AnchorageCapacity {
   double runout = 0.0;          // T_R, N/m
   double legs = 0.0;            // T_L or T_V, N/m (0 for a run-out)
-  double total = 0.0;           // (T_R + legs)/cos β, N/m
-  double with_bend_gain = 0.0;  // the capstan estimate, N/m (= total for a run-out)
+  double total = 0.0;           // the frictional estimate (T_R + legs)/cos β, N/m
+  double with_bend_gain = 0.0;  // with the gain at the trench lip, N/m (= total for a run-out)
 };
 
 // tan_delta: the soil–sheet friction; head_angle: β, rad, |β| < π/2.

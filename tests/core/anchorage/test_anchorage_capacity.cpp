@@ -54,10 +54,9 @@ TEST_CASE("V-shaped legs: normal stress from σv and σh on the inclined faces",
   const double sigma_v = gamma * (0.3 + 0.25);
   const double sigma_n = sigma_v * std::cos(theta) * std::cos(theta) + k0 * sigma_v * std::sin(theta) * std::sin(theta);
   CHECK(c.legs == Approx(4.0 * leg * sigma_n * tan_delta));
-  // Bends of θ at the top corner and 2θ at the apex.
-  const double one = 0.5 * c.legs;
-  CHECK(c.with_bend_gain ==
-        Approx(c.runout + std::exp(tan_delta * theta) * (one + std::exp(2.0 * tan_delta * theta) * one)));
+  // The gain of a bend of θ at the trench lip, none at the apex (the sheet presses into
+  // the backfill there).
+  CHECK(c.with_bend_gain == Approx(c.runout + std::exp(tan_delta * theta) * c.legs));
   // Vertical faces (B → 0) carry the lateral stress only: twice an L's leg of the same depth.
   g.trench_width = 1e-9;
   AnchorageGeometry l = g;
