@@ -53,6 +53,30 @@ void lower_surcharge_plate(PreparedRun& run, const core::ServoParams& servo) {
   if (!found) throw std::logic_error("pull-out: no surcharge wall");
 }
 
+// The vertical balance of the soil at equilibrium: the floor's load against the soil's
+// weight Σ m·|g| and the surcharge plate's. The box's side walls are frictionless, so
+// the difference is carried by the sheet (through its held nodes) and the grains'
+// residual inertia. Collective.
+struct VerticalBalance {
+  double weight = 0.0;     // N/m
+  double surcharge = 0.0;  // the plate's downward force, N/m
+  double floor = 0.0;      // the floor's upward force, N/m
+  double floor_share() const { return floor / (weight + surcharge); }
+};
+
+VerticalBalance vertical_balance(const core::Engine& engine) {
+  const core::SystemState& s = engine.state();
+  core::ExactSum mass;
+  for (std::size_t k = 0; k < s.owned_bodies; ++k) mass.add(s.bodies.mass[k]);
+  VerticalBalance b;
+  b.weight = engine.global_sum(mass) * -s.params.gravity.y();
+  for (const core::Wall& w : s.walls) {
+    if (w.name == io::pullout_floor) b.floor = -w.force.y();
+    if (w.name == io::pullout_surcharge && w.motion == core::WallMotion::servo) b.surcharge = w.force.y();
+  }
+  return b;
+}
+
 }  // namespace
 
 int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
@@ -68,6 +92,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   std::int64_t equilibrium_steps = 0;
   bool equilibrium_reached = false;
   double preparation_damping = 0.0;  // [physics] local_damping: deposits, backfill, equilibrium
+  VerticalBalance balance;
   RunHooks hooks;
   hooks.check_deck = io::refuse_own_tables;
   hooks.read_deck = [&spec](const io::DeckTable& root, io::RunSpec& run) { spec = io::expand_pullout(root, run); };
@@ -78,6 +103,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     const Settled settled = settle(*run.engine, spec.equilibrium);
     equilibrium_steps = settled.steps;
     equilibrium_reached = settled.settled;
+    balance = vertical_balance(*run.engine);
     preparation_damping = run.engine->state().params.local_damping;
     if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
@@ -121,6 +147,11 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
         spec.geometry.has_trench() ? spec.geometry.trench_width : 0.0, equilibrium_reached ? "reached" : "NOT reached",
         static_cast<long long>(equilibrium_steps), surcharge * 1e-3, spec.speed, spec.max_displacement,
         static_cast<long long>(pull_steps), system.params.local_damping);
+  if (talk)
+    std::printf(
+        "geospar pullout: at equilibrium the floor carries %.4g kN/m of the soil's weight %.4g kN/m and the "
+        "surcharge's %.4g kN/m: floor_share=%.4f (the rest: the sheet's held nodes and the grains' inertia)\n",
+        balance.floor * 1e-3, balance.weight * 1e-3, balance.surcharge * 1e-3, balance.floor_share());
 
   // ---- output ----
   io::RunMetadata meta = run_metadata(options, mpi, run, "pullout");
@@ -185,10 +216,11 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     std::printf(
         "geospar pullout: steps=%lld head_displacement_m=%.5g analytic_runout_kN_per_m=%.4f "
         "analytic_legs_kN_per_m=%.4f analytic_with_bend_gain_kN_per_m=%.4f tan_delta=%.4f surcharge_kPa=%.4g "
-        "snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
+        "floor_share=%.4f snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",
         static_cast<long long>(system.step_index()), u, analytic.runout * 1e-3, analytic.legs * 1e-3,
-        analytic.with_bend_gain * 1e-3, tan_delta, surcharge * 1e-3, static_cast<long long>(summary.snapshots),
-        summary.elapsed_s, out.path().c_str(), out.xdmf_path().c_str(), out.csv_path().c_str());
+        analytic.with_bend_gain * 1e-3, tan_delta, surcharge * 1e-3, balance.floor_share(),
+        static_cast<long long>(summary.snapshots), summary.elapsed_s, out.path().c_str(), out.xdmf_path().c_str(),
+        out.csv_path().c_str());
     std::printf(
         "T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
         "unit_weight_kN_per_m3=%.3f\n",

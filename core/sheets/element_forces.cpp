@@ -71,8 +71,10 @@ void integrate_nodes(SheetStore& s, double run_alpha, double dt, double time) {
         s.v[q] = Vec2::Zero();
         s.reaction[q] = -s.force[q];
         break;
+      case NodeMotion::guided:
       case NodeMotion::driven: {
-        const Vec2 prescribed = time >= s.drive_start[q] ? s.drive_velocity[q] : Vec2(Vec2::Zero());
+        const bool pulling = s.motion[q] == NodeMotion::driven && time >= s.drive_start[q];
+        const Vec2 prescribed = pulling ? s.drive_velocity[q] : Vec2(Vec2::Zero());
         if (!chain.pull_free_across) {
           s.v[q] = prescribed;
           s.reaction[q] = -s.force[q];
@@ -95,11 +97,16 @@ void integrate_nodes(SheetStore& s, double run_alpha, double dt, double time) {
 
 int release_held_nodes(SheetStore& s) {
   int released = 0;
-  for (std::size_t q = 0; q < s.nodes(); ++q)
-    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned && s.motion[q] == NodeMotion::held) {
+  for (std::size_t q = 0; q < s.nodes(); ++q) {
+    const SheetChain& chain = s.chains[static_cast<std::size_t>(s.node_chain[q])];
+    if (!chain.owned) continue;
+    if (s.motion[q] == NodeMotion::held) {
       s.motion[q] = NodeMotion::free;
       ++released;
+    } else if (chain.pull_free_across && s.motion[q] == NodeMotion::fixed && s.drive_velocity[q] != Vec2::Zero()) {
+      s.motion[q] = NodeMotion::guided;
     }
+  }
   return released;
 }
 
@@ -107,7 +114,8 @@ int start_pulls(SheetStore& s, double time) {
   release_held_nodes(s);
   int armed = 0;
   for (std::size_t q = 0; q < s.nodes(); ++q)
-    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned && s.motion[q] == NodeMotion::fixed &&
+    if (s.chains[static_cast<std::size_t>(s.node_chain[q])].owned &&
+        (s.motion[q] == NodeMotion::fixed || s.motion[q] == NodeMotion::guided) &&
         s.drive_velocity[q] != Vec2::Zero()) {
       s.motion[q] = NodeMotion::driven;
       s.drive_start[q] += time;

@@ -26,17 +26,20 @@ void sum_node_forces(SheetStore& sheets, const Vec2& gravity);
 // moves at constant velocity: no inertial term). On a chain with pull_free_across the
 // driven node is guided only: its velocity along the pull direction e is prescribed,
 // across it (n ⟂ e) it moves under f·n, damped like a free node, and its reaction is
-// −(f·e)·e.
+// −(f·e)·e. A guided node is such a driven node whose pull has not started.
 void integrate_nodes(SheetStore& sheets, double run_alpha, double dt, double time);
 
 // Ends the preparation of the sheets at `time` (decks hold a pulled node fixed while
 // the samples are prepared, with its delay in drive_start): on the owned chains every
-// fixed node with a drive velocity becomes driven, starting at time + its delay, and
-// every held node becomes free. Returns how many pulls were armed.
+// held node is released (release_held_nodes), and every fixed or guided node with a
+// drive velocity becomes driven, starting at time + its delay. Returns how many pulls
+// were armed.
 int start_pulls(SheetStore& sheets, double time);
 
-// Frees every held node of the owned chains (the sheets take their place before the
-// pulls start). Returns how many.
+// The sheets take their place before the pulls start: on the owned chains every held
+// node becomes free, and the fixed pulled node (drive velocity ≠ 0) of a chain with
+// pull_free_across becomes guided (it settles with the soil, holding no overburden).
+// Returns how many held nodes were freed.
 int release_held_nodes(SheetStore& sheets);
 
 // The unit drive direction of node q: its drive velocity over its speed; zero for a

@@ -30,6 +30,7 @@ enum class NodeMotion : std::uint8_t {
   fixed,   // held in place
   driven,  // moves at a prescribed velocity (the pull-out head)
   held,    // held in place while the samples are prepared, free once the pulls start
+  guided,  // a pulled node of a pull_free_across chain before its pull: held along the pull, free across it
 };
 
 struct SheetChain {

@@ -96,6 +96,8 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
         pull.reals("profile_displacements", "head displacements in m at which the tension along the sheet is saved");
   spec.pull_damping = pull.real_opt("local_damping", Range::half_open(0.0, 1.0),
                                     "Cundall's local damping α during the pull, in [0, 1)");
+  spec.head_guided = pull.boolean_or("free_across", spec.head_guided,
+                                     "the head guided: prescribed along the pull, free across it (false: clamped)");
   if (const auto eq = pull.table_opt("equilibrium")) {
     spec.equilibrium.unbalanced_force = eq->real_or("unbalanced_force", spec.equilibrium.unbalanced_force,
                                                     Range::positive(), "the unbalanced-force ratio before the pull");
@@ -128,7 +130,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
 
   // ---- walls: the box, then the trench's formwork ----
   const double s = g.surface(), W = g.box_length(), top = g.cover_top();
-  run.walls.push_back(wall_line("floor", wall_material, {0.0, 0.0}, {0.0, 1.0}, W));
+  run.walls.push_back(wall_line(pullout_floor, wall_material, {0.0, 0.0}, {0.0, 1.0}, W));
   run.walls.push_back(wall_line("front", wall_material, {0.0, 0.0}, {1.0, 0.0}, top));
   run.walls.push_back(wall_line("back", wall_material, {W, 0.0}, {-1.0, 0.0}, top));
   // Deposits fill a layer above their level, then are levelled off at it (so that a
@@ -173,6 +175,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   laid.points = written(core::sheet_path(g, spec.sheet_offset));
   laid.laid_after = pullout_foundation;
   laid.pull.node = 0;
+  laid.pull.free_across = spec.head_guided;
   laid.pull.velocity =
       written(core::Vec2(spec.speed * core::Vec2(-std::cos(spec.head_angle), std::sin(spec.head_angle))));
   run.sheets.push_back(read_sheet(sheet, run.sheets.size(), run.table, &laid));

@@ -37,6 +37,7 @@ struct PulloutSpec {
   std::vector<double> profile_displacements;  // m: snapshots when the head passes them
   SettleCriterion equilibrium;                // before the pull
   std::optional<double> pull_damping;         // Cundall α during the pull (else [physics] local_damping)
+  bool head_guided = true;                    // the head free across the pull (false: clamped on its line)
   // The surcharge q on the cover: the servo parameters of the plate "surcharge" (a line
   // wall made above the deposits, lowered onto the cover after preparation); none when absent.
   std::optional<core::ServoParams> surcharge;
@@ -51,6 +52,7 @@ inline constexpr const char* pullout_sheet = "sheet";
 inline constexpr const char* pullout_foundation = "foundation";
 inline constexpr const char* pullout_backfill = "backfill";
 inline constexpr const char* pullout_surcharge = "surcharge";
+inline constexpr const char* pullout_floor = "floor";
 
 // A deck with its own [[walls]], [[sample]], [[sheets]] or [[lattice]] is refused
 // (before the shared sections are read). Throws DeckError.

@@ -2,12 +2,12 @@
 // 480 clusters of the paper's sand, H = 0.15 m of cover over L = 0.5 m, δ = 34°. Its
 // anchoring capacity T_max against the frictional estimate T = 2·γ·H·L·tan δ
 // (1.69 kN/m) within 15 %; the soil's weight on the box and the sheet's clamp against
-// γ·(box area) within 2.5 %; the tension in the sheet never negative; the head force equal
-// to the tension of the head's element once that element is out of the box (the head
-// is driven at constant velocity, so it is in equilibrium with its element alone: no
-// inertia term) within 2 % plus the head node's weight. (A pull-out on two ranks is
-// bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the optimised
-// build only (label "physics").
+// γ·(box area) within 2.5 %, the floor alone
+// carrying the grains' weight within 1 % (the head is guided, not clamped); the tension in the sheet never negative;
+// the head force equal to the tension of the head's element once that element is out of the box (the head is driven at
+// constant velocity, so it is in equilibrium with its element alone: no inertia term) within 2 % plus the head node's
+// weight. (A pull-out on two ranks is bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the
+// optimised build only (label "physics").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,6 +72,12 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   INFO("box " << held << " N/m + clamp " << clamp << " N/m against " << soil_weight << " + " << sheet_weight << " N/m");
   CHECK(timeseries_column(h5, "unbalanced_force").front() < 0.02);
   CHECK(held + clamp == Approx(soil_weight + sheet_weight).epsilon(0.025));
+  // The head is guided (free across the pull), so it holds none of the overburden: the
+  // floor carries the grains' weight Σ m·g (the driver's floor_share) within 1 %, and the
+  // head's vertical reaction is the sheet's own weight at most.
+  CHECK(std::abs(clamp) <= sheet_weight);
+  const double floor_share = field(geospar::test::line_starting(run.output, "geospar pullout: steps="), "floor_share");
+  CHECK(floor_share == Approx(1.0).margin(0.01));
   CHECK(analytic == Approx(2.0 * 16.7 * 0.15 * 0.5 * std::tan(34.0 * 3.14159265358979 / 180.0)).epsilon(1e-3));
   INFO("T_max / T_analytic = " << t_max / analytic);
   CHECK(std::abs(t_max / analytic - 1.0) < 0.15);

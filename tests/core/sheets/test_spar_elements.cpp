@@ -144,6 +144,38 @@ TEST_CASE("a guided pull prescribes the head's motion along the pull, not across
   }
 }
 
+TEST_CASE("released before its pull, a free-across head is guided; a clamped one stays fixed", "[sheets]") {
+  // The head (node 0) fixed during the preparation, its pull armed later: released, a
+  // pull_free_across head falls with the free node (both under gravity only, no
+  // element tension: y = −g·dt²·n(n+1)/2) but keeps its x; a clamped head stays put.
+  // start_pulls then arms either.
+  const double g = 9.81, dt = 1e-4;
+  const int n = 20;
+  for (const bool free_across : {false, true}) {
+    core::SheetStore s;
+    core::SheetSpec undamped = spec(20.0, 0.5, 0.1);
+    undamped.local_damping = 0.0;
+    core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.1, 0.0)}, undamped, 0, 0);
+    s.chains[0].pull_free_across = free_across;
+    s.motion[0] = core::NodeMotion::fixed;
+    s.drive_velocity[0] = Vec2(-0.01, 0.0);
+    s.drive_start[0] = 0.5;  // the delay after the preparation
+    core::release_held_nodes(s);
+    INFO("free across: " << free_across);
+    CHECK(s.motion[0] == (free_across ? core::NodeMotion::guided : core::NodeMotion::fixed));
+    for (int k = 0; k < n; ++k) {
+      core::update_element_tensions(s);
+      core::sum_node_forces(s, Vec2(0.0, -g));
+      core::integrate_nodes(s, 0.0, dt, 10.0 + k * dt);  // long past the delay: not pulling yet
+    }
+    CHECK(s.x[0].x() == 0.0);
+    CHECK(s.x[0].y() == (free_across ? Approx(-g * dt * dt * n * (n + 1) / 2.0).epsilon(1e-12) : Approx(0.0)));
+    CHECK(core::start_pulls(s, 1.0) == 1);
+    CHECK(s.motion[0] == core::NodeMotion::driven);
+    CHECK(s.drive_start[0] == 1.5);
+  }
+}
+
 TEST_CASE("a polyline is split into equal elements no longer than asked", "[sheets]") {
   core::SheetStore s;
   core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(1.0, -0.25)}, spec(1e5, 1.0, 0.3), 7, 100);
