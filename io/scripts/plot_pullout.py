@@ -82,7 +82,8 @@ def plot_tension(f, out):
         ax.axhline(analytic, color="black", linestyle="--", linewidth=1, label=f"{label}: {analytic:.2f} kN/m")
     bent = float(text(f.attrs.get("pullout.analytic_with_bend_gain_N_per_m", "nan"))) / 1e3
     if np.isfinite(bent) and bent != analytic:
-        ax.axhline(bent, color="black", linestyle=":", linewidth=1, label=f"with the bends' capstan gain: {bent:.2f} kN/m")
+        ax.axhline(bent, color="black", linestyle=":", linewidth=1,
+                   label=f"with the bend gain at the trench lip: {bent:.2f} kN/m")
     ax.set_xlabel("head displacement u (mm)")
     ax.set_ylabel("pull-out tension T (kN/m)")
     ax.set_ylim(bottom=0)
