@@ -28,7 +28,7 @@ run_deck() {  # geospar ranks outdir deck
     *-simulation) args="run $deck -q --steps 3000 -o $out/$where-$name.h5";;
     shipped-pullout) args="pullout $deck -q --steps 1000 -o $out/$where-$name.h5";;
     ci-pullout) args="pullout $deck -q -o $out/$where-$name.h5";;
-    shipped-biaxial) args="biaxial $deck -q --set biaxial.axial_strain_limit=0.002 -o $out/$where-$name.h5";;
+    shipped-biaxial) args="biaxial $deck -q --set biaxial.axial_strain_limit=0.002 --set biaxial.peak_window_strain=0.001 -o $out/$where-$name.h5";;
     ci-biaxial) args="biaxial $deck -q -o $out/$where-$name.h5";;
     ci-calibration) args="calibrate $deck -q -o $out/$where-$name";;
     *) return 0;;

@@ -20,6 +20,9 @@ struct ContactParams {
   double cohesion_n = 0.0;    // Cn, Pa: a bond's tensile strength is Rn = Cn·min(di, dj)
   double cohesion_s = 0.0;    // Cs, Pa: a bond's shear strength is Rs = Cs·min(di, dj)
   BondCriterion bond_holds = bond_holds_strength;
+  // ζn, the normal dashpot's damping ratio: when > 0 it replaces gamma_n by
+  // γn = 2·ζn·√(kn/m_eff) for each pair, the same restitution at any grain size.
+  double damping_ratio_n = 0.0;
 
   bool cohesive() const { return cohesion_n > 0.0 || cohesion_s > 0.0; }
 };

@@ -60,6 +60,10 @@ void ContactTable::set_pair(int a, int b, const ContactParams& p) {
   if (!(p.tan_friction >= 0.0) || !std::isfinite(p.tan_friction)) fail("friction angle", friction_deg, "[0°, 90°)");
   if (!(p.gamma_n >= 0.0)) fail("normal damping", p.gamma_n, "[0, ∞) 1/s");
   if (!(p.gamma_t >= 0.0)) fail("tangential damping", p.gamma_t, "[0, ∞) 1/s");
+  if (!(p.damping_ratio_n >= 0.0 && p.damping_ratio_n < 1.0)) fail("normal damping ratio", p.damping_ratio_n, "[0, 1)");
+  if (p.damping_ratio_n > 0.0 && p.gamma_n > 0.0)
+    throw std::invalid_argument("a normal damping rate and a normal damping ratio are both given for " + pair +
+                                ": give one");
   const int n = count();
   params_[static_cast<std::size_t>(a * n + b)] = p;
   params_[static_cast<std::size_t>(b * n + a)] = p;

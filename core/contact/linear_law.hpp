@@ -1,6 +1,8 @@
 // The linear contact law (DESIGN §2.2; Cundall & Strack 1979; LAMMPS gran/hooke/history)
 // with local cohesion (DESIGN §2.3; the paper's eq. 4):
 //   normal      Fn = kn·δn − m_eff·γn·vn                       (compression positive)
+//               with γn = 2·ζn·√(kn/m_eff) when the pair gives a damping ratio ζn,
+//               so m_eff·γn = 2·ζn·√(kn·m_eff) (restitution e^(−πζn/√(1−ζn²)))
 //   tangential  Fs ← rot(Fs) − ks·vt·dt  (incremental, Fs the stored elastic shear force)
 //               Ft = Fs − m_eff·γt·vt
 //   Coulomb     |Ft| ≤ tan μ · max(Fn, 0); on slip Ft is scaled onto the limit and the
@@ -44,7 +46,9 @@ inline ContactForce linear_contact(const ContactParams& p, const Vec2& n, double
   }
   const double vn = v_rel.dot(n);
   const Vec2 vt = v_rel - vn * n;
-  const double fn = p.kn * overlap - m_eff * p.gamma_n * vn;
+  const double normal_dashpot =
+      p.damping_ratio_n > 0.0 ? 2.0 * p.damping_ratio_n * std::sqrt(p.kn * m_eff) : m_eff * p.gamma_n;  // m_eff·γn
+  const double fn = p.kn * overlap - normal_dashpot * vn;
   shear -= p.ks * dt * vt;
   Vec2 ft = shear - m_eff * p.gamma_t * vt;
   if (history.bond == BondState::intact) {

@@ -58,9 +58,16 @@ void read_contacts(const DeckTable& root, RunSpec& s) {
     const double friction = c.real_unit("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
                                         "the contact friction angle in radians");
     p.tan_friction = std::tan(friction);
+    const bool rate_given = c.has("damping_normal");  // before real_or writes its fallback
     p.gamma_n = c.real_or("damping_normal", 0.0, Range::non_negative(), "the normal viscous damping rate γn in 1/s");
     p.gamma_t =
         c.real_or("damping_tangential", 0.0, Range::non_negative(), "the tangential viscous damping rate γt in 1/s");
+    if (c.has("damping_ratio_normal")) {
+      if (rate_given)
+        throw c.error("damping_ratio_normal", "give damping_normal (a rate) or damping_ratio_normal, not both");
+      p.damping_ratio_n = c.real("damping_ratio_normal", Range::half_open(0.0, 1.0),
+                                 "the normal dashpot's damping ratio ζn in [0, 1) (γn = 2·ζn·√(kn/m_eff) per pair)");
+    }
     p.cohesion_n = c.real_unit_opt("cohesion_normal", "kPa", kPa, Range::non_negative(),
                                    "the local normal cohesion Cn in Pa (bond tensile strength Cn·min(di, dj))")
                        .value_or(0.0);

@@ -91,6 +91,14 @@ TEST_CASE("an out-of-range value is refused with its range", "[drivers]") {
                            ": key 'contacts[0].friction_deg': expected a number in [0, 90)");
 }
 
+TEST_CASE("a damping rate and a damping ratio for one pair are refused", "[drivers]") {
+  const fs::path deck =
+      edited_deck("damping", "damping_normal = 50.0    # γn, 1/s", "damping_normal = 50.0\ndamping_ratio_normal = 0.1");
+  check_rejected(deck, deck.string() + ":" + std::to_string(line_of(deck, "damping_ratio_normal")) +
+                           ": key 'contacts[0].damping_ratio_normal': give damping_normal (a rate) or "
+                           "damping_ratio_normal, not both");
+}
+
 TEST_CASE("a missing required key is named", "[drivers]") {
   const fs::path deck = edited_deck("missing", "skin = 0.0015", "");
   check_rejected(deck, "key 'physics.skin': missing required key");

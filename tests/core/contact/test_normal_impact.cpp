@@ -1,5 +1,6 @@
 // Two-disc normal impact against the spring–dashpot solution:
-// m_eff·δ'' = −kn·δ − m_eff·γn·δ', contact time π/ω_d, restitution exp(−π ζ/√(1−ζ²)).
+// m_eff·δ'' = −kn·δ − m_eff·γn·δ', contact time π/ω_d, restitution exp(−π ζ/√(1−ζ²));
+// a pair given its damping ratio ζn restitutes the same at any disc size.
 #include <catch2/catch.hpp>
 
 #include "tests/core/system_fixture.hpp"
@@ -14,11 +15,11 @@ struct Impact {
   double restitution;
 };
 
-Impact collide(double gamma_n) {
+Impact collide(double gamma_n, double damping_ratio = 0.0, double r = 0.01) {
   core::SystemState s;
-  const core::ContactParams law{1.0e5, 0.0, 0.0, gamma_n, 0.0};
+  core::ContactParams law{1.0e5, 0.0, 0.0, gamma_n, 0.0};
+  law.damping_ratio_n = damping_ratio;
   const auto m = test::add_materials(s, 1000.0, law, law);
-  const double r = 0.01;
   const double v0 = 0.1;
   test::add_disc(s, 1, Vec2(-r - 1e-4, 0.0), r, m.grain, Vec2(v0, 0.0));
   test::add_disc(s, 2, Vec2(r + 1e-4, 0.0), r, m.grain, Vec2(-v0, 0.0));
@@ -66,4 +67,17 @@ TEST_CASE("viscous normal impact gives the spring-dashpot restitution", "[contac
   const Impact impact = collide(gamma_n);
   CHECK(impact.restitution == Approx(expected_e).epsilon(0.01));
   CHECK(impact.duration == Approx(expected_t).epsilon(0.01));
+}
+
+TEST_CASE("a damping ratio gives its restitution at any disc size", "[contact]") {
+  const double zeta = 0.2;
+  const double expected_e = std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta));
+  for (const double r : {0.002, 0.01, 0.05}) {  // masses over 625×: a rate γn would give ζ over 25×
+    INFO("radius " << r);
+    const double mass = 1000.0 * std::numbers::pi * r * r;
+    const double omega0 = std::sqrt(1.0e5 / (0.5 * mass));
+    const Impact impact = collide(0.0, zeta, r);
+    CHECK(impact.restitution == Approx(expected_e).epsilon(0.01));
+    CHECK(impact.duration == Approx(std::numbers::pi / (omega0 * std::sqrt(1.0 - zeta * zeta))).epsilon(0.01));
+  }
 }
