@@ -96,7 +96,8 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   RunHooks hooks;
   hooks.check_deck = io::refuse_own_tables;
   hooks.read_deck = [&spec](const io::DeckTable& root, io::RunSpec& run) { spec = io::expand_pullout(root, run); };
-  // The formwork is out: the sheet takes its place under the soil, the head held.
+  // The formwork is out: the sheet takes its place under the soil, its head guided (clamped with
+  // pull.free_across = false) until the pull.
   hooks.after_preparation = [&](PreparedRun& run) {
     run.engine->release_held_nodes();
     if (spec.surcharge) lower_surcharge_plate(run, *spec.surcharge);
