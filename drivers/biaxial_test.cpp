@@ -27,12 +27,8 @@ namespace {
 
 using units::kPa;
 
-// The wall indices of the box (a biaxial deck has no other walls).
-struct BiaxialParams {
-  double sigma3 = 0.0;
-  double strain_rate = 1.0;
-  double axial_strain_limit = 0.1;
-  double peak_window = 0.005;
+// The wall indices of the box, in add_box_walls' order (a biaxial deck has no other walls).
+struct BoxWalls {
   std::size_t left = 0, right = 1, bottom = 2, top = 3;
 };
 
@@ -44,7 +40,7 @@ BiaxialSpec read_biaxial(const io::DeckTable& root, const io::RunSpec& spec) {
   b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
-  b.peak_window = t.real_or("peak_window_strain", b.peak_window, {0.0, b.axial_strain_limit, true, true},
+  b.peak_window = t.real_or("peak_window_strain", b.peak_window, io::Range::positive(),
                             "the axial-strain window of the peak's moving mean, in (0, axial_strain_limit)");
   if (!(b.peak_window < b.axial_strain_limit))
     throw t.error("peak_window_strain", "the peak's window must be shorter than axial_strain_limit");
@@ -95,7 +91,7 @@ struct BoxState {
   double sigma1 = 0.0, sigma3 = 0.0;  // Pa: top wall; mean of the side walls
 };
 
-BoxState box_state(const core::SystemState& s, const BiaxialParams& b) {
+BoxState box_state(const core::SystemState& s, const BoxWalls& b) {
   const core::WallStore& w = s.walls;
   return {w[b.right].a.x() - w[b.left].a.x(), w[b.top].a.y() - w[b.bottom].a.y(), w[b.top].normal_stress(),
           0.5 * (w[b.left].normal_stress() + w[b.right].normal_stress())};
@@ -136,11 +132,8 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, i
 int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, const BiaxialDeck& spec,
                 BiaxialResult* result) {
   // ---- the sample and its box; preparation; consolidation ----
-  BiaxialParams b;
-  b.sigma3 = spec.biaxial.sigma3;
-  b.strain_rate = spec.biaxial.strain_rate;
-  b.axial_strain_limit = spec.biaxial.axial_strain_limit;
-  b.peak_window = spec.biaxial.peak_window;
+  const BiaxialSpec& b = spec.biaxial;
+  const BoxWalls box;
   io::RunSpec run_spec = spec.run;
   add_box_walls(run_spec, spec.biaxial);
   std::int64_t consolidation_steps = 0;
@@ -149,7 +142,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   hooks.after_preparation = [&](PreparedRun& run) {
     // Isotropic consolidation to σ3 with the contact friction of the table.
     run.engine->edit_walls([&](core::WallStore& walls) {
-      for (const std::size_t w : {b.left, b.right, b.bottom, b.top}) walls[w].motion = core::WallMotion::servo;
+      for (const std::size_t w : {box.left, box.right, box.bottom, box.top}) walls[w].motion = core::WallMotion::servo;
     });
     const Settled c = settle(*run.engine, run.samples.front().settle);
     consolidation_steps = c.steps;
@@ -164,13 +157,13 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   print_banner(run, mpi, talk);
 
   // ---- shear: top wall at constant axial strain rate, bottom fixed, sides at σ3 ----
-  const BoxState start = box_state(system, b);
+  const BoxState start = box_state(system, box);
   const double area_solid = solid_area(engine, run.samples.front());  // the one sample: every body
   const double porosity0 = 1.0 - area_solid / (start.width * start.height);
   engine.edit_walls([&](core::WallStore& walls) {
-    walls[b.bottom].motion = core::WallMotion::fixed;
-    walls[b.top].motion = core::WallMotion::kinematic;
-    walls[b.top].velocity = core::Vec2(0.0, -b.strain_rate * start.height);
+    walls[box.bottom].motion = core::WallMotion::fixed;
+    walls[box.top].motion = core::WallMotion::kinematic;
+    walls[box.top].velocity = core::Vec2(0.0, -b.strain_rate * start.height);
   });
   // Inertial number I = ε̇·d·√(ρs/σ3), d the mean disc diameter.
   const io::SampleSpec& sample = run.samples.front();
@@ -209,7 +202,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   loop.measure_performance = !options.quiet || options.performance;
   LoopHooks loop_hooks;
   loop_hooks.after_step = [&] {
-    const BoxState now = box_state(system, b);
+    const BoxState now = box_state(system, box);
     strain = axial_strain(now);
     peak.add(strain, now.sigma1 - now.sigma3);
     if (strain >= 0.9 * b.axial_strain_limit) {
@@ -236,8 +229,9 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   };
   for (const BoxColumn& c : box_columns)
     loop_hooks.extra_columns.push_back(
-        {c.name, c.unit,
-         [&b, read = c.read](const core::SystemState& s, const core::Diagnostics&) { return read(box_state(s, b)); }});
+        {c.name, c.unit, [&box, read = c.read](const core::SystemState& s, const core::Diagnostics&) {
+           return read(box_state(s, box));
+         }});
   loop_hooks.progress_value = [&](const core::Diagnostics&) { return strain; };
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar biaxial shear", *summary.performance);

@@ -20,7 +20,6 @@ class MovingMeanPeak {
   // Pre: x no smaller than the last sample's.
   void add(double x, double y);
 
-  double width() const { return width_; }
   // True once the samples span the width (so that peak() is a mean over a full window).
   bool has_peak() const { return has_peak_; }
   double peak() const { return peak_; }      // the largest window mean
