@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "core/anchorage/anchorage_capacity.hpp"
 #include "core/sheets/element_forces.hpp"
@@ -77,6 +78,32 @@ VerticalBalance vertical_balance(const core::Engine& engine) {
   return b;
 }
 
+// The soil's state where it is pulled through: the bulk porosity (bulk_porosity) of the
+// foundation, of the backfill in the trench and of the cover, at equilibrium. Empty
+// without a soil state ([soils.<material>]); a zone without bulk (a run-out has no
+// trench) is left out. Collective.
+struct ZonePorosity {
+  const char* zone;
+  double porosity;
+};
+
+std::vector<ZonePorosity> soil_zones(PreparedRun& run, const io::PulloutSpec& spec) {
+  std::vector<ZonePorosity> zones;
+  const io::SampleSpec& foundation = run.samples.front();
+  const io::SampleSpec& backfill = run.samples.back();
+  if (!foundation.target_porosity) return zones;
+  const double s = spec.geometry.surface();
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto add = [&](const char* zone, const io::SampleSpec& sample, double y_lo, double y_hi) {
+    const BulkPorosity b = bulk_porosity(*run.engine, sample, y_lo, y_hi);
+    if (b.area > 0.0) zones.push_back({zone, b.porosity});
+  };
+  add("foundation", foundation, -inf, s);
+  add("trench_backfill", backfill, -inf, s);
+  add("cover", backfill, s, inf);
+  return zones;
+}
+
 }  // namespace
 
 int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
@@ -93,6 +120,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   bool equilibrium_reached = false;
   double preparation_damping = 0.0;  // [physics] local_damping: deposits, backfill, equilibrium
   VerticalBalance balance;
+  std::vector<ZonePorosity> zones;
   RunHooks hooks;
   hooks.check_deck = io::refuse_own_tables;
   hooks.read_deck = [&spec](const io::DeckTable& root, io::RunSpec& run) { spec = io::expand_pullout(root, run); };
@@ -105,6 +133,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     equilibrium_steps = settled.steps;
     equilibrium_reached = settled.settled;
     balance = vertical_balance(*run.engine);
+    zones = soil_zones(run, spec);
     preparation_damping = run.engine->state().params.local_damping;
     if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
@@ -154,6 +183,14 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
         "surcharge's %.4g kN/m: floor_share=%.4f (the rest: the sheet's held nodes and the grains' inertia)\n",
         balance.floor * 1e-3, balance.weight * 1e-3, balance.surcharge * 1e-3, balance.floor_share());
 
+  if (talk && !zones.empty()) {
+    const double target = *run.samples.front().target_porosity;
+    std::printf("geospar pullout: the soil at equilibrium, bulk porosity (the soil's %.4f):", target);
+    for (const ZonePorosity& z : zones) std::printf(" %s=%.4f", z.zone, z.porosity);
+    std::printf("\n");
+    for (const ZonePorosity& z : zones) warn_porosity(z.zone, z.porosity, target);
+  }
+
   // ---- output ----
   io::RunMetadata meta = run_metadata(options, mpi, run, "pullout");
   std::string profiles;
@@ -179,6 +216,8 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                      {"pullout.zone_y1", io::exact_number(spec.zone_upper.y())},
                      {"pullout.equilibrium_steps", std::to_string(equilibrium_steps)},
                      {"pullout.preparation_local_damping", io::exact_number(preparation_damping)}});
+  for (const ZonePorosity& z : zones)
+    meta.extra.emplace_back(std::string("pullout.bulk_porosity.") + z.zone, io::exact_number(z.porosity));
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
 
   // ---- the pull: T_max and the head displacement u followed at every row ----

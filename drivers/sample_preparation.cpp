@@ -191,8 +191,9 @@ std::int64_t no_densification(core::Engine&, io::SampleSpec&) { return 0; }
 // ---- measuring windows of the porosity (area, and the solid area of the bodies in it) ----
 
 struct Window {
-  double area = 0.0;   // m²
-  double solid = 0.0;  // m²
+  double area = 0.0;                                            // m²
+  double solid = 0.0;                                           // m²
+  core::Vec2 lo = core::Vec2::Zero(), hi = core::Vec2::Zero();  // disc_bounds: the box
 };
 
 Window whole_region(core::Engine& engine, const io::SampleSpec& sample) {
@@ -219,10 +220,69 @@ Window disc_bounds(core::Engine& engine, const io::SampleSpec& sample) {
     lo = lo.cwiseMin(s.discs.x[d] - core::Vec2::Constant(s.discs.radius[d]));
     hi = hi.cwiseMax(s.discs.x[d] + core::Vec2::Constant(s.discs.radius[d]));
   }
-  const double area =
-      (engine.global_max(hi.x()) - engine.global_min(lo.x())) * (engine.global_max(hi.y()) - engine.global_min(lo.y()));
-  return {area, solid_area(engine, sample)};
+  lo = core::Vec2(engine.global_min(lo.x()), engine.global_min(lo.y()));
+  hi = core::Vec2(engine.global_max(hi.x()), engine.global_max(hi.y()));
+  return {(hi.x() - lo.x()) * (hi.y() - lo.y()), solid_area(engine, sample), lo, hi};
 }
+
+}  // namespace
+
+BulkPorosity bulk_porosity(core::Engine& engine, const io::SampleSpec& sample, double y_lo, double y_hi) {
+  const core::SystemState& s = engine.state();
+  // The measuring window: the box the walls closed to (compaction), else the region
+  // below the levelled surface, or below the lowest point of the free surface.
+  core::Polygon window = sample.fill.region;
+  double top = std::numeric_limits<double>::infinity();
+  const core::ClusterShape large = core::cluster_shape(sample.fill.mix, true, sample.fill.scale);
+  if (sample.method == io::PreparationMethod::compaction) {
+    const Window box = disc_bounds(engine, sample);
+    window.vertices = {box.lo, {box.hi.x(), box.lo.y()}, box.hi, {box.lo.x(), box.hi.y()}};
+  } else if (sample.method == io::PreparationMethod::deposition) {
+    top = sample.trim_above ? *sample.trim_above : lowest_surface(engine, sample, 4.0 * large.r1);
+  }
+  const double margin = 2.0 * large.r1;
+  const double h = 0.25 * sample.fill.mix.radius * sample.fill.scale;
+  y_lo = y_lo + margin;
+  y_hi = std::min(y_hi, top) - margin;
+  core::Vec2 lo, hi;
+  core::polygon_bounds(window, lo, hi);
+  lo.y() = std::max(lo.y(), y_lo);
+  hi.y() = std::min(hi.y(), y_hi);
+  BulkPorosity bulk;
+  if (!(hi.x() > lo.x() && hi.y() > lo.y())) return bulk;
+  const auto nx = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / h));
+  const auto ny = static_cast<std::size_t>(std::ceil((hi.y() - lo.y()) / h));
+  const auto point = [&](std::size_t i, std::size_t j) {
+    return core::Vec2(lo.x() + (static_cast<double>(i) + 0.5) * h, lo.y() + (static_cast<double>(j) + 0.5) * h);
+  };
+  std::vector<double> covered(nx * ny, 0.0);  // 1 where a disc (of any sample) covers the point
+  for (std::size_t d = 0; d < s.owned_discs(); ++d) {
+    const core::Vec2& c = s.discs.x[d];
+    const double r = s.discs.radius[d];
+    const auto first = [&](double v, double origin, std::size_t n) {
+      return static_cast<std::size_t>(std::clamp(std::floor((v - origin) / h), 0.0, static_cast<double>(n)));
+    };
+    for (std::size_t j = first(c.y() - r, lo.y(), ny); j < first(c.y() + r, lo.y(), ny) + 1 && j < ny; ++j)
+      for (std::size_t i = first(c.x() - r, lo.x(), nx); i < first(c.x() + r, lo.x(), nx) + 1 && i < nx; ++i)
+        if ((point(i, j) - c).squaredNorm() < r * r) covered[j * nx + i] = 1.0;
+  }
+  engine.global_max(covered);
+  std::int64_t inside = 0, solid = 0;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const core::Vec2 p = point(i, j);
+      if (p.y() > y_hi || !core::polygon_contains(window, p) || core::distance_to_boundary(window, p) < margin)
+        continue;
+      ++inside;
+      solid += covered[j * nx + i] > 0.0 ? 1 : 0;
+    }
+  if (inside == 0) return bulk;
+  bulk.area = static_cast<double>(inside) * h * h;
+  bulk.porosity = 1.0 - static_cast<double>(solid) / static_cast<double>(inside);
+  return bulk;
+}
+
+namespace {
 
 struct Procedure {
   io::PreparationMethod method;
@@ -242,6 +302,12 @@ const Procedure& procedure(io::PreparationMethod method) {
 }
 
 }  // namespace
+
+void warn_porosity(const std::string& deposit, double porosity, double target) {
+  if (std::abs(porosity - target) <= io::porosity_tolerance) return;
+  std::printf("geospar: warning: %s has bulk porosity %.4f, %+.4f from its soil's %.4f (tolerance ±%.3f)\n",
+              deposit.c_str(), porosity, porosity - target, target, io::porosity_tolerance);
+}
 
 core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction) {
   core::ContactTable changed = table;
@@ -272,10 +338,10 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
     PreparationReport r;
     r.name = sample.name;
     r.method = io::method_keyword(sample.method);
-    r.clusters = sample.count;
     const int material = sample.fill.material;
     const core::ContactTable table = s.table;
     if (sample.tan_friction) engine.set_contact_table(with_friction(table, material, *sample.tan_friction));
+    r.clusters = sample.count;
     r.steps = procedure(sample.method).densify(engine, sample);
     Settled settled = settle(engine, sample.settle);
     r.steps += settled.steps;
@@ -299,12 +365,22 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
       r.density = density;
     }
     r.unit_weight = r.density * g * (1.0 - r.porosity);
-    if (talk)
+    if (sample.target_porosity) {
+      r.target_porosity = sample.target_porosity;
+      r.bulk_porosity = bulk_porosity(engine, sample).porosity;
+    }
+    if (talk) {
+      char state[96] = "";
+      if (r.target_porosity)
+        std::snprintf(state, sizeof state, " bulk_porosity=%.4f target_porosity=%.4f", *r.bulk_porosity,
+                      *r.target_porosity);
       std::printf(
-          "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f unit_weight_kN_per_m3=%.3f "
+          "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f%s unit_weight_kN_per_m3=%.3f "
           "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
-          r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, r.unit_weight * 1e-3,
+          r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, state, r.unit_weight * 1e-3,
           r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
+      if (r.target_porosity) warn_porosity(r.name, *r.bulk_porosity, *r.target_porosity);
+    }
     reports.push_back(r);
     // What waited for this sample: its formwork goes, the sheets laid on it are laid.
     engine.remove_formwork(sample.name);

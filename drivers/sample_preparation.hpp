@@ -1,6 +1,8 @@
 // Sample preparation (DESIGN §2.1, §3): after the deck placed each sample's first
-// clusters, its procedure densifies it, it settles, its porosity is measured and
-// its solid density set from the target unit weight. Procedures, by keyword:
+// clusters, its procedure densifies it, it settles, its porosity is measured (and with
+// a soil state, its bulk porosity beside the soil's, a warning when they differ by
+// more than io::porosity_tolerance) and its solid density set from the target unit
+// weight. Procedures, by keyword:
 //   radius-growth  every length of the sample's clusters × f per step for growth_steps
 //                  steps, f chosen so that the solid area reaches (1 − n)·region area
 //                  exactly; then settle (the region's edge walls hold it)
@@ -16,6 +18,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,11 +32,13 @@ struct PreparationReport {
   std::string name;
   std::string method;  // its keyword (outputs)
   std::int64_t clusters = 0;
-  double porosity = 0.0;     // 2D, in the sample's measuring window
-  double window_area = 0.0;  // m²
-  double density = 0.0;      // solid density at the end, kg/m³
-  double unit_weight = 0.0;  // ρs·g·(1 − n), N/m³
-  std::int64_t steps = 0;    // preparation steps of this sample
+  double porosity = 0.0;                  // 2D, in the sample's measuring window
+  std::optional<double> bulk_porosity;    // with a soil: in its bulk (bulk_porosity())
+  std::optional<double> target_porosity;  // the soil's
+  double window_area = 0.0;               // m²
+  double density = 0.0;                   // solid density at the end, kg/m³
+  double unit_weight = 0.0;               // ρs·g·(1 − n), N/m³
+  std::int64_t steps = 0;                 // preparation steps of this sample
   double unbalanced_force = 0.0;
   bool settled = false;  // the settle criterion was met
 };
@@ -63,6 +68,26 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
 // region below its level; the bounding box of its discs for compaction).
 // Collective.
 double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, double* window_area = nullptr);
+
+// Porosity of a sample's bulk: its measuring window (the box of its discs for
+// compaction; for deposition the region below its level, or below the lowest point of
+// its free surface; else the region), cut to y_lo ≤ y ≤ y_hi, without a band of one
+// large-disc diameter along every edge (the layer a wall, a sheet or a free surface
+// loosens), sampled on a square grid of a quarter of the small disc radius: the share
+// of the grid points no disc covers (of this sample or another: a grain of the backfill
+// that found its way down beside the foundation is soil there too). Area 0 (and porosity 0) when the
+// cut window is empty. Collective.
+struct BulkPorosity {
+  double porosity = 0.0;
+  double area = 0.0;  // m² of the points counted
+};
+BulkPorosity bulk_porosity(core::Engine& engine, const io::SampleSpec& sample,
+                           double y_lo = -std::numeric_limits<double>::infinity(),
+                           double y_hi = std::numeric_limits<double>::infinity());
+
+// Prints a warning naming `deposit` when its porosity lies further than
+// io::porosity_tolerance from its soil's. Rank 0 only.
+void warn_porosity(const std::string& deposit, double porosity, double target);
 
 // The contact table with tan μ replaced for the pairs of `material` with disc
 // materials (preparation friction; wall pairs keep theirs).

@@ -9,6 +9,7 @@
 #include "core/storage/units.hpp"
 #include "io/deck/servo_deck.hpp"
 #include "io/deck/sheet_deck.hpp"
+#include "io/deck/soil_deck.hpp"
 
 namespace geospar::io {
 
@@ -78,11 +79,6 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   PulloutSpec spec;
   core::AnchorageGeometry& g = spec.geometry;
   g = read_geometry(root);
-  if (g.has_trench()) {
-    const DeckTable a = root.table("anchorage", "");
-    spec.soil_friction = a.real_unit("soil_friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
-                                     "the soil's Mohr–Coulomb φ (K0 = 1 − sin φ in the capacity estimate)");
-  }
 
   const DeckTable pull = root.table("pull", "the pull of the sheet's head");
   spec.speed = pull.real("speed", Range::positive(), "the head's speed in m/s");
@@ -117,6 +113,18 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     throw box.error("wall_material", "a wall needs a wall material (wall = true)");
   const DeckTable soil = root.table("soil", "the soil of the foundation and the backfill");
   const double layer = soil.real("layer_thickness", Range::positive(), "the thickness of a deposition layer in m");
+  const std::optional<SoilState> state = read_soil_state(root, soil.string("material", "the soil's material"));
+  if (g.has_trench()) {  // φ for K0: the one the soil's calibration gave at its state, or the deck's
+    const DeckTable a = root.table("anchorage", "");
+    if (state && state->friction_angle) {
+      if (a.has("soil_friction_deg"))
+        throw a.error("soil_friction_deg", "defined by the soil's state at " + state->where + " (friction_angle_deg)");
+      spec.soil_friction = state->friction_angle;
+    } else {
+      spec.soil_friction = a.real_unit("soil_friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
+                                       "the soil's Mohr–Coulomb φ (K0 = 1 − sin φ in the capacity estimate)");
+    }
+  }
   const std::int64_t seed =
       soil.table("clusters", "the soil's clusters").integer_or("seed", 1, 0, INT64_MAX - 1, "the foundation's seed");
   if (const auto prep = soil.table_opt("preparation"))
@@ -162,7 +170,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     gen.layers = sample_layers;
     gen.fill_height = written(fill_height);
     gen.trim_above = written(trim_above);
-    run.samples.push_back(read_sample(soil, run.samples.size(), run.table, run.params.gravity, &gen));
+    run.samples.push_back(read_sample(root, soil, run.samples.size(), run.table, run.params.gravity, &gen));
   };
   generated(pullout_foundation, core::foundation_region(g, foundation_top), seed, layers(foundation_fill),
             foundation_fill, s);

@@ -50,7 +50,7 @@ PreparationMethod preparation_method(const std::string& keyword) {
   throw std::invalid_argument("unknown preparation method '" + keyword + "'");
 }
 
-SampleSpec read_sample(const DeckTable& t, std::size_t index, const core::ContactTable& table,
+SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t index, const core::ContactTable& table,
                        const core::Vec2& gravity, const GeneratedSample* generated) {
   SampleSpec sample;
   sample.path = generated ? generated->path : t.path();
@@ -82,20 +82,31 @@ SampleSpec read_sample(const DeckTable& t, std::size_t index, const core::Contac
   sample.method = generated ? PreparationMethod::deposition
                             : preparation_method(p.choice("method", methods, "", "how the sample is densified"));
   const bool deposition = sample.method == PreparationMethod::deposition;
+  const bool grown = sample.method == PreparationMethod::radius_growth;
   if (deposition && !(gravity.norm() > 0.0))
     throw p.error("method", "deposition needs gravity (physics.gravity is zero)");
   sample.insertion_solid_fraction =
       p.real_or("insertion_solid_fraction", sample.insertion_solid_fraction, {0.05, 0.5, false, false},
                 "the solid fraction of the random insertion, in [0.05, 0.5]");
-  sample.porosity =
-      p.real_or("porosity", 0.2, {0.05, 0.95, false, false},
-                sample.method == PreparationMethod::radius_growth ? "the porosity the radius growth reaches"
-                                                                  : "the expected porosity (it sizes the count)");
-  if (const auto friction = p.real_unit_opt("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
-                                            "the contact friction angle during preparation"))
-    sample.tan_friction = std::tan(*friction);
-  sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
-                                       "the unit weight γ the solid density is set to give, in N/m³");
+  if (const std::optional<SoilState> soil = read_soil_state(root, material)) {
+    // One origin per value: the soil's state, not the sample's keys.
+    for (const char* key : {"porosity", "friction_deg", "unit_weight_kN_m3"})
+      if (p.has(key)) throw p.error(key, "defined by the soil's state at " + soil->where);
+    sample.porosity = soil->porosity;
+    sample.target_porosity = soil->porosity;
+    sample.soil_where = soil->where;
+    sample.tan_friction = deposition ? soil->tan_deposition_friction : soil->tan_compaction_friction;
+    sample.unit_weight = soil->unit_weight;
+  } else {
+    sample.porosity =
+        p.real_or("porosity", 0.2, {0.05, 0.95, false, false},
+                  grown ? "the porosity the radius growth reaches" : "the expected porosity (it sizes the count)");
+    if (const auto friction = p.real_unit_opt("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
+                                              "the contact friction angle during preparation"))
+      sample.tan_friction = std::tan(*friction);
+    sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
+                                         "the unit weight γ the solid density is set to give, in N/m³");
+  }
   sample.trim_above = generated
                           ? std::optional<double>(generated->trim_above)
                           : p.real_opt("trim_above", Range{}, "the level in m above which the deposit is levelled off");
@@ -151,7 +162,7 @@ std::vector<SampleSpec> read_samples(const DeckTable& root, const core::ContactT
                                      const core::Vec2& gravity) {
   std::vector<SampleSpec> samples;
   const auto tables = root.array_of_tables("sample");
-  for (std::size_t i = 0; i < tables.size(); ++i) samples.push_back(read_sample(tables[i], i, table, gravity));
+  for (std::size_t i = 0; i < tables.size(); ++i) samples.push_back(read_sample(root, tables[i], i, table, gravity));
   // Servo walls are held while any sample but the last is prepared (they would sweep
   // through the later samples' regions), so only the last can be compacted by them.
   for (std::size_t i = 0; i + 1 < samples.size(); ++i)

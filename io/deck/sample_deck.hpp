@@ -21,6 +21,7 @@
 #include "core/bodies/cluster_fill.hpp"
 #include "core/system/system_state.hpp"
 #include "io/deck/deck_reader.hpp"
+#include "io/deck/soil_deck.hpp"
 
 namespace geospar::io {
 
@@ -56,7 +57,11 @@ struct SampleSpec {
   std::string where;       // "file:line: key 'sample[0].region'": placement errors point here
   core::ClusterFill fill;  // region, mix, seed, material; scale and count of the first insertion
   PreparationMethod method = PreparationMethod::none;
-  double porosity = 0.0;                   // radius-growth: the target; deposition: the estimate that sizes the count
+  double porosity = 0.0;  // radius-growth: the target; deposition: the estimate that sizes the count
+  // The porosity the preparation must reach in the sample's bulk (within
+  // porosity_tolerance): the soil's, when its material has a [soils.<material>] table.
+  std::optional<double> target_porosity;
+  std::string soil_where;                  // where that soil is defined (empty: no soil table)
   double insertion_solid_fraction = 0.35;  // solid area / area where clusters are inserted at random
   std::int64_t count = 0;                  // clusters of the whole sample
   std::int64_t growth_steps = 0;
@@ -89,8 +94,11 @@ struct GeneratedSample {
 // Reads one [[sample]] table (index: its place in the deck, for the default name), or,
 // with `generated`, a table of a sample's other keys (the pull-out's [soil]; it may be
 // read more than once, its defaults are not written where they differ between samples).
+// The soil state of its material (root's [soils.<material>]) gives its porosity, its
+// preparation friction (the deposition's or the compaction's) and unit weight; the
+// sample's own keys for them are then refused.
 // Throws DeckError naming file, line and key.
-SampleSpec read_sample(const DeckTable& t, std::size_t index, const core::ContactTable& table,
+SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t index, const core::ContactTable& table,
                        const core::Vec2& gravity, const GeneratedSample* generated = nullptr);
 
 // Reads every [[sample]] (a compaction only as the last).

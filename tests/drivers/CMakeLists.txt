@@ -19,13 +19,14 @@ geospar_add_driver_test(test_diff_command)
 geospar_add_driver_test(test_sample_preparation)
 geospar_add_driver_test(test_biaxial)
 geospar_add_driver_test(test_calibrate)
+geospar_add_driver_test(test_soil_calibration)
 geospar_add_driver_test(test_sheet_pullout)
 geospar_add_driver_test(test_pullout)
 geospar_add_driver_test(test_pullout_ranks)
 geospar_add_driver_test(test_bench)
 # Physics runs long enough to need the optimised build: the sanitizer pass of
 # cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
-set_tests_properties(test_sheet_pullout test_pullout PROPERTIES LABELS physics)
+set_tests_properties(test_sheet_pullout test_pullout test_soil_calibration PROPERTIES LABELS physics)
 # One run of one thread: one processor, beside the other tests.
 set_tests_properties(test_sheet_pullout PROPERTIES PROCESSORS 1
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

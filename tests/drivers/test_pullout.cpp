@@ -6,8 +6,9 @@
 // carrying the grains' weight within 1 % (the head is guided, not clamped); the tension in the sheet never negative;
 // the head force equal to the tension of the head's element once that element is out of the box (the head is driven at
 // constant velocity, so it is in equilibrium with its element alone: no inertia term) within 2 % plus the head node's
-// weight. (A pull-out on two ranks is bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the
-// optimised build only (label "physics").
+// weight; the bulk porosity of the foundation and the cover against the tests' own grid sampler. (A pull-out on two
+// ranks is bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the optimised build only (label
+// "physics").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "core/bodies/polygon.hpp"
+#include "tests/drivers/disc_snapshot.hpp"
 #include "tests/drivers/run_geospar.hpp"
 #include "tests/drivers/timeseries_column.hpp"
 
@@ -102,4 +105,29 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
     ++compared;
   }
   CHECK(compared > 100);
+}
+
+TEST_CASE("the bulk porosity of a pull-out's deposits is the soil's fraction of empty grid points", "[pullout]") {
+  // pullout-runout-soil.toml, one step after equilibrium: the driver's bulk porosity of the
+  // foundation and of the cover, measured again on snapshot 0 (the state at equilibrium)
+  // by the tests' own grid sampler in the windows the driver describes — one large-disc
+  // diameter, 20 mm, inside the floor, the side walls, the foundation's level (s = 0.1 m),
+  // the backfill's bottom (two sheet thicknesses above s) and the cover's top (0.25 m) —
+  // within 0.003. This checks the measure, not the state: these deposits do not reach the
+  // soil's porosity (tests/validation/README.md, "The soil defined once"), and say so.
+  const auto dir = geospar::test::fresh_dir("pullout-soil");
+  const auto h5 = dir / "soil.h5";
+  const std::string out = geospar::test::run_geospar_ok(
+      "pullout " + std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-soil.toml --steps 1 -o " + h5.string(), 1);
+  CHECK_THAT(out, Catch::Matchers::Contains("the soil at equilibrium, bulk porosity (the soil's 0.1850): foundation="));
+  CHECK_THAT(out, Catch::Matchers::Contains("warning: cover has bulk porosity"));
+  const geospar::test::Discs start = geospar::test::read_discs(h5, 0);
+  const auto box = [](double y0, double y1) {
+    return geospar::core::Polygon{{{0.02, y0}, {0.58, y0}, {0.58, y1}, {0.02, y1}}};
+  };
+  const auto reported = [&](const std::string& zone) {
+    return std::stod(geospar::test::root_attribute(h5, "pullout.bulk_porosity." + zone));
+  };
+  CHECK(geospar::test::sampled_porosity(box(0.02, 0.08), start, 5e-4) == Approx(reported("foundation")).margin(0.003));
+  CHECK(geospar::test::sampled_porosity(box(0.124, 0.23), start, 5e-4) == Approx(reported("cover")).margin(0.003));
 }

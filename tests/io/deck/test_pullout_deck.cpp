@@ -1,7 +1,8 @@
 // The pull-out deck's expansion (io/deck/pullout_deck.hpp): an L-shaped anchorage
 // becomes the box walls, the trench formwork, the two deposited samples and the sheet
 // laid along the trench, its head pulled at the angle β; a [surcharge] adds the plate that
-// will hold q on the cover; tables the expansion makes itself are refused in the user's deck.
+// will hold q on the cover; tables the expansion makes itself are refused in the user's deck;
+// a soil state ([soils.<material>]) gives the samples' porosity and the estimate's φ.
 #include <cmath>
 #include <numbers>
 
@@ -240,4 +241,32 @@ TEST_CASE("errors in the user's [soil] keys name the file, line and key", "[deck
   CHECK_THROWS_WITH(
       io::expand_pullout(deck.root(), run),
       Catch::Matchers::Contains("pullout.toml:") && Catch::Matchers::Contains("key 'soil.preparation.porosity'"));
+}
+
+TEST_CASE("a soil state gives the pull-out its porosity target and φ, once", "[deck][pullout]") {
+  // The deck's own porosity and φ give way to the soil's: [soils.sand] defines both.
+  std::string text = std::string(l_shaped) + shared +
+                     "[soils.sand]\nporosity = 0.185\ndeposition_friction_deg = 10.0\nfriction_angle_deg = 38.0\n";
+  text.erase(text.find("[soil.preparation]\nporosity = 0.25\n"), 35);
+  const auto without = [&](const std::string& line) {
+    std::string t = text;
+    t.erase(t.find(line), line.size());
+    return t;
+  };
+  {
+    io::Deck deck = io::Deck::from_string(without("soil_friction_deg = 40.0\n"), "pullout.toml");
+    io::RunSpec run = io::read_run_spec(deck.root(), "pullout");
+    const io::PulloutSpec spec = io::expand_pullout(deck.root(), run);
+    CHECK(*spec.soil_friction == Approx(38.0 * std::numbers::pi / 180.0));
+    REQUIRE(run.samples.size() == 2);
+    for (const io::SampleSpec& s : run.samples) {
+      CHECK(s.target_porosity == 0.185);
+      CHECK(*s.tan_friction == Approx(std::tan(10.0 * std::numbers::pi / 180.0)));
+    }
+  }
+  io::Deck both = io::Deck::from_string(text, "pullout.toml");
+  io::RunSpec run = io::read_run_spec(both.root(), "pullout");
+  CHECK_THROWS_WITH(io::expand_pullout(both.root(), run),
+                    Catch::Matchers::Contains("key 'anchorage.soil_friction_deg'") &&
+                        Catch::Matchers::Contains("defined by the soil's state at pullout.toml:"));
 }

@@ -1,0 +1,37 @@
+// Reading a soil's state ([soils.<material>], soil_deck.hpp).
+#include "io/deck/soil_deck.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/storage/units.hpp"
+
+namespace geospar::io {
+
+std::optional<SoilState> read_soil_state(const DeckTable& root, const std::string& material) {
+  if (!root.has("soils")) return std::nullopt;
+  const DeckTable soils = root.table("soils", "the soils' states, one table per material");
+  if (!soils.has(material)) return std::nullopt;
+  const DeckTable t = soils.table(material, "");
+  SoilState s;
+  s.material = material;
+  s.where = soils.where(material);
+  s.porosity = t.real("porosity", {0.05, 0.95, false, false},
+                      "the porosity every preparation of the soil reaches (2D, solid area over the deposit's)");
+  const Range angle = Range::half_open(0.0, std::numbers::pi / 2.0);
+  if (const auto friction = t.real_unit_opt("compaction_friction", "deg", units::degree, angle,
+                                            "the contact friction angle while servo walls compact the soil"))
+    s.tan_compaction_friction = std::tan(*friction);
+  if (const auto friction = t.real_unit_opt("deposition_friction", "deg", units::degree, angle,
+                                            "the contact friction angle while the soil is deposited in layers"))
+    s.tan_deposition_friction = std::tan(*friction);
+  s.unit_weight = t.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
+                                  "the unit weight γ the solid density is set to give, in N/m³");
+  s.friction_angle = t.real_unit_opt("friction_angle", "deg", units::degree, angle,
+                                     "the φ the soil's calibration gave at its porosity");
+  s.cohesion =
+      t.real_unit_opt("cohesion", "kPa", 1.0e3, Range{}, "the c the soil's calibration gave at its porosity, in Pa");
+  return s;
+}
+
+}  // namespace geospar::io

@@ -1,0 +1,36 @@
+// A soil's state, defined once beside its contacts (drivers/decks/soils/*.toml, included
+// by the biaxial, calibration and pull-out decks that use it): the porosity every
+// preparation of it must reach, the contact friction each preparation uses to reach it
+// (servo compaction of a biaxial sample, gravity deposition of a pull-out's layers),
+// its unit weight, and the Mohr–Coulomb c and φ its calibration gave at that porosity.
+// Documented in io/deck/README.md ("[soils.<material>]").
+//
+//   [soils.<material>]  porosity, compaction_friction_deg, deposition_friction_deg,
+//                       unit_weight_kN_m3, friction_angle_deg, cohesion_kPa
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "io/deck/deck_reader.hpp"
+
+namespace geospar::io {
+
+// How far a prepared sample's porosity may lie from its soil's before a warning.
+inline constexpr double porosity_tolerance = 0.005;
+
+struct SoilState {
+  std::string material;
+  std::string where;                              // "file:line: key 'soils.sand'": where it is defined
+  double porosity = 0.0;                          // the state every preparation reaches (±porosity_tolerance)
+  std::optional<double> tan_compaction_friction;  // tan of the contact friction while servo walls compact it
+  std::optional<double> tan_deposition_friction;  // tan of the contact friction while it is deposited
+  std::optional<double> unit_weight;              // N/m³: sets the solid density after preparation
+  std::optional<double> friction_angle;           // φ, rad, of its calibration at `porosity`
+  std::optional<double> cohesion;                 // c, Pa, of its calibration at `porosity`
+};
+
+// The [soils.<material>] table of the deck, when it has one. Throws DeckError.
+std::optional<SoilState> read_soil_state(const DeckTable& root, const std::string& material);
+
+}  // namespace geospar::io

@@ -1,0 +1,65 @@
+// The shipped soils (drivers/decks/soils/sand.toml and silt.toml) calibrated at a reduced
+// size (tests/drivers/decks/calibrate-*-reduced.toml: three samples, σ3 = 25, 50 and
+// 100 kPa, one seed; 1000 clusters of the sand, 2000 of the silt) against the paper's
+// Table 1: the sand's peak envelope within 3° of φ = 41° and 5 kPa of c = 0, the silt's
+// within 3° of φ = 34° and 5 kPa of c = 13 kPa (the shipped calibrations, 4000 clusters
+// × 3 seeds, are in tests/validation/README.md, "Calibration"). Each sample's porosity is
+// reported in states.csv; it is checked to be that of a dense sample (0.17–0.21: the
+// compaction at 10° preparation friction), not the soil's 0.185 ± 0.005, which these
+// small samples, whose walls loosen a larger share of them, do not reach. A physics run:
+// the optimised build only (label "physics").
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "tests/drivers/run_geospar.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Envelope {
+  double c_kPa = 0.0, phi_deg = 0.0;
+};
+
+Envelope calibrate(const std::string& soil) {
+  const fs::path dir = geospar::test::fresh_dir("soil-calibration-" + soil);
+  const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/calibrate-" + soil + "-reduced.toml";
+  const std::string out = geospar::test::run_geospar_ok("calibrate " + deck + " -o " + (dir / "cal").string(), 2);
+  const std::string last = geospar::test::last_line(out);
+  INFO(last);
+  Envelope e;
+  REQUIRE(std::sscanf(last.c_str(), "c_kPa=%lf phi_deg=%lf", &e.c_kPa, &e.phi_deg) == 2);
+  std::ifstream states(dir / "cal" / "states.csv");
+  std::string line;
+  std::getline(states, line);  // header: sigma3_kPa,seed,peak_sigma1_kPa,peak_axial_strain,end_sigma1_kPa,porosity,…
+  int rows = 0;
+  while (std::getline(states, line)) {
+    double sigma3 = 0.0, seed = 0.0, peak = 0.0, strain = 0.0, end = 0.0, porosity = 0.0;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &sigma3, &seed, &peak, &strain, &end, &porosity) == 6);
+    INFO("σ3 = " << sigma3 << " kPa: porosity " << porosity);
+    CHECK(porosity > 0.17);
+    CHECK(porosity < 0.21);
+    ++rows;
+  }
+  CHECK(rows == 3);
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("the shipped sand calibrated small gives Table 1's sand", "[calibrate][soil]") {
+  const Envelope e = calibrate("sand");
+  CHECK(e.phi_deg == Approx(41.0).margin(3.0));
+  CHECK(e.c_kPa == Approx(0.0).margin(5.0));
+}
+
+TEST_CASE("the shipped silt calibrated small gives Table 1's sandy silt", "[calibrate][soil]") {
+  const Envelope e = calibrate("silt");
+  CHECK(e.phi_deg == Approx(34.0).margin(3.0));
+  CHECK(e.c_kPa == Approx(13.0).margin(5.0));
+}
