@@ -309,6 +309,21 @@ void warn_porosity(const std::string& deposit, double porosity, double target) {
               deposit.c_str(), porosity, porosity - target, target, io::porosity_tolerance);
 }
 
+core::ContactTable preparing_table(const core::ContactTable& table, int material, double tan_friction, int& preparing) {
+  core::ContactTable t = table;
+  preparing = t.add_material(table.name(material) + ".preparing", table.density(material));
+  for (int other = 0; other < table.count(); ++other) {
+    if (!table.has_pair(material, other)) continue;
+    core::ContactParams p = table(material, other);
+    if (table.density(other) != 0.0) p.tan_friction = tan_friction;  // grains; walls and sheets keep theirs
+    t.set_pair(preparing, other, p);
+  }
+  core::ContactParams own = table(material, material);
+  own.tan_friction = tan_friction;
+  t.set_pair(preparing, preparing, own);
+  return t;
+}
+
 core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction) {
   core::ContactTable changed = table;
   for (int other = 0; other < table.count(); ++other) {
@@ -340,7 +355,18 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
     r.method = io::method_keyword(sample.method);
     const int material = sample.fill.material;
     const core::ContactTable table = s.table;
-    if (sample.tan_friction) engine.set_contact_table(with_friction(table, material, *sample.tan_friction));
+    // A soil's sample is prepared as a material of its own, so that what was prepared
+    // before it keeps its contact friction; other samples lower the friction of their
+    // material's pairs.
+    const bool own_material = sample.tan_friction && sample.target_porosity;
+    if (own_material) {
+      int preparing = -1;
+      engine.set_contact_table(preparing_table(table, material, *sample.tan_friction, preparing));
+      engine.set_disc_material(preparing, sample.gid_first, sample.gid_last);
+      sample.fill.material = preparing;
+    } else if (sample.tan_friction) {
+      engine.set_contact_table(with_friction(table, material, *sample.tan_friction));
+    }
     r.clusters = sample.count;
     r.steps = procedure(sample.method).densify(engine, sample);
     Settled settled = settle(engine, sample.settle);
@@ -349,6 +375,10 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
       r.clusters -= engine.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
       settled = settle(engine, sample.settle);
       r.steps += settled.steps;
+    }
+    if (own_material) {
+      engine.set_disc_material(material, sample.gid_first, sample.gid_last);
+      sample.fill.material = material;
     }
     engine.set_contact_table(table);
     r.unbalanced_force = settled.unbalanced_force;
@@ -384,7 +414,11 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
     reports.push_back(r);
     // What waited for this sample: its formwork goes, the sheets laid on it are laid.
     engine.remove_formwork(sample.name);
-    engine.lay_sheets(sample.name);
+    // A sheet laid on a soil's levelled deposit rests on it while the next is made: held
+    // above the grains at the level, it would carry the next deposit and sag into the
+    // rough levelled surface when freed, loosening what lies on it.
+    if (engine.lay_sheets(sample.name) > 0 && own_material && sample.trim_above)
+      engine.release_laid_nodes_above(*sample.trim_above);
   }
   return reports;
 }

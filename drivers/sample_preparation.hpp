@@ -89,6 +89,12 @@ BulkPorosity bulk_porosity(core::Engine& engine, const io::SampleSpec& sample,
 // io::porosity_tolerance from its soil's. Rank 0 only.
 void warn_porosity(const std::string& deposit, double porosity, double target);
 
+// The contact table with a material `preparing` added (its row returned): `material`'s
+// pairs, but tan μ with every disc material (itself and `material` included) replaced.
+// A sample of `material` prepared as `preparing` slides at that friction on the grains
+// prepared before it, which keep theirs among themselves.
+core::ContactTable preparing_table(const core::ContactTable& table, int material, double tan_friction, int& preparing);
+
 // The contact table with tan μ replaced for the pairs of `material` with disc
 // materials (preparation friction; wall pairs keep theirs).
 core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction);

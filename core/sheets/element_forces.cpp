@@ -110,6 +110,18 @@ int release_held_nodes(SheetStore& s) {
   return released;
 }
 
+int release_laid_nodes_above(SheetStore& s, double level) {
+  int released = 0;
+  for (std::size_t q = 0; q < s.nodes(); ++q) {
+    const SheetChain& chain = s.chains[static_cast<std::size_t>(s.node_chain[q])];
+    if (chain.owned && chain.laid && s.motion[q] == NodeMotion::held && s.x[q].y() >= level) {
+      s.motion[q] = NodeMotion::free;
+      ++released;
+    }
+  }
+  return released;
+}
+
 int start_pulls(SheetStore& s, double time) {
   release_held_nodes(s);
   int armed = 0;

@@ -42,6 +42,11 @@ int start_pulls(SheetStore& sheets, double time);
 // Returns how many held nodes were freed.
 int release_held_nodes(SheetStore& sheets);
 
+// A sheet laid on a levelled deposit rests on it: on the owned, laid chains every held
+// node at or above `level` becomes free (those down a trench face, below it, stay held
+// until release_held_nodes). Returns how many were freed.
+int release_laid_nodes_above(SheetStore& sheets, double level);
+
 // The unit drive direction of node q: its drive velocity over its speed; zero for a
 // node without a drive velocity.
 Vec2 pull_direction(const SheetStore& sheets, std::size_t node);

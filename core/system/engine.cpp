@@ -225,6 +225,12 @@ void Engine::set_density(int material, double density, std::int64_t gid_first, s
   state_.table.set_density(material, density);
 }
 
+void Engine::set_disc_material(int material, std::int64_t gid_first, std::int64_t gid_last) {
+  if (material < 0 || material >= state_.table.count() || state_.table.density(material) == 0.0)
+    throw std::invalid_argument("set_disc_material: not a disc material of the contact table");
+  state_.set_disc_material(material, gid_first, gid_last);
+}
+
 void Engine::edit_walls(const std::function<void(WallStore&)>& edit) {
   const std::size_t count = state_.walls.size();
   edit(state_.walls);
@@ -249,6 +255,8 @@ void Engine::set_local_damping(double alpha) {
 }
 
 void Engine::release_held_nodes() { core::release_held_nodes(state_.sheets); }
+
+void Engine::release_laid_nodes_above(double level) { core::release_laid_nodes_above(state_.sheets, level); }
 
 void Engine::start_pulls() { core::start_pulls(state_.sheets, state_.time()); }
 

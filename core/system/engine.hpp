@@ -68,15 +68,19 @@ class Engine {
   // A new solid density of `material`: the table's density and the mass and inertia of
   // the bodies with gid in [gid_first, gid_last) scale by density / old density.
   void set_density(int material, double density, std::int64_t gid_first, std::int64_t gid_last);
+  // The discs of the bodies with gid in [gid_first, gid_last) take `material`, a row of
+  // the contact table of the same density (a sample prepared as a material of its own).
+  void set_disc_material(int material, std::int64_t gid_first, std::int64_t gid_last);
   // Walls edited by `edit` (motion, velocity, servo, position); their spanned lengths
   // are updated after it. Walls may not be added or removed here.
   void edit_walls(const std::function<void(WallStore&)>& edit);
   // A new contact table (e.g. a preparation friction); checked complete.
   void set_contact_table(const ContactTable& table);
-  void set_time_step(double dt);         // s, > 0
-  void set_local_damping(double alpha);  // Cundall α ∈ [0, 1)
-  void release_held_nodes();             // sheet nodes held until the preparation ends go free
-  void start_pulls();                    // the driven sheet nodes' pull clocks start now
+  void set_time_step(double dt);                // s, > 0
+  void set_local_damping(double alpha);         // Cundall α ∈ [0, 1)
+  void release_held_nodes();                    // sheet nodes held until the preparation ends go free
+  void release_laid_nodes_above(double level);  // a laid sheet's held nodes at or above level go free
+  void start_pulls();                           // the driven sheet nodes' pull clocks start now
 
   // ---- reads ----
   const SystemState& state() const { return state_; }

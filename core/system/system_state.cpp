@@ -365,4 +365,13 @@ void SystemState::scale_density(double factor, std::int64_t gid_first, std::int6
   }
 }
 
+void SystemState::set_disc_material(int material, std::int64_t gid_first, std::int64_t gid_last) {
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies.gid[k] < gid_first || bodies.gid[k] >= gid_last) continue;
+    const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
+    for (std::size_t d = first; d < first + static_cast<std::size_t>(bodies.disc_count[k]); ++d)
+      discs.material[d] = static_cast<std::int32_t>(material);
+  }
+}
+
 }  // namespace geospar::core

@@ -121,6 +121,9 @@ class SystemState {
   void scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last);
   // Mass and inertia × factor (a new solid density) for gids in [gid_first, gid_last).
   void scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last);
+  // The discs of the bodies with gid in [gid_first, gid_last), owned and ghosts, take
+  // `material` (a row of the table with the same density: masses do not change).
+  void set_disc_material(int material, std::int64_t gid_first, std::int64_t gid_last);
 
   // ---- phases, in the order Engine::step calls them (the Domain's verbs between them) ----
   // Largest displacement of an owned disc, and of a wall or sheet node, since the last

@@ -122,6 +122,34 @@ settle = { unbalanced_force = 0.05, max_steps = 6000 }
   CHECK(p.run.prepared.front().clusters < sample.count);                  // some were cut
 }
 
+TEST_CASE("a soil's sample is prepared as a material of its own and gives it back", "[preparation]") {
+  // [soils.sand]: porosity 0.2 (the growth's target) and 5° while it is prepared. During
+  // the preparation the sample's discs are the material "sand.preparing"; afterwards they
+  // are "sand" again, the table has its two materials and the deck's 38.7°, and the
+  // report carries the bulk porosity beside the soil's.
+  Prepared p = prepare(box_deck("[0.0, 0.0]", "", true, R"(method = "radius-growth"
+growth_steps = 2000
+insertion_solid_fraction = 0.25
+settle = { unbalanced_force = 0.05, max_steps = 5000 }
+[soils.sand]
+porosity = 0.2
+compaction_friction_deg = 5.0
+)"));
+  REQUIRE(p.status == 0);
+  const core::SystemState& s = p.run.engine->state();
+  const int sand = s.table.find("sand");
+  CHECK(s.table.count() == 2);
+  CHECK(s.table.find("sand.preparing") == -1);
+  CHECK(s.table(sand, sand).tan_friction == Approx(std::tan(38.7 * std::numbers::pi / 180.0)));
+  for (std::size_t d = 0; d < s.discs.size(); ++d) CHECK(s.discs.material[d] == sand);
+  const drivers::PreparationReport& r = p.run.prepared.front();
+  REQUIRE(r.target_porosity);
+  CHECK(*r.target_porosity == 0.2);
+  REQUIRE(r.bulk_porosity);
+  CHECK(*r.bulk_porosity > 0.0);
+  CHECK(disc_porosity(*p.run.engine, 0.05 * 0.05) == Approx(0.2).margin(1e-9));
+}
+
 TEST_CASE("wall compaction holds its stress and gives back the deck's friction", "[preparation]") {
   const std::string walls = R"([[walls]]
 name = "bottom"

@@ -176,6 +176,22 @@ TEST_CASE("released before its pull, a free-across head is guided; a clamped one
   }
 }
 
+TEST_CASE("a sheet laid on a levelled deposit rests on it; its part down a trench face stays held", "[sheets]") {
+  // An L laid at y = 0: 0.2 m along the surface, then 0.1 m down a face. Held while the
+  // samples are prepared; release_laid_nodes_above(0) frees the nodes at or above the
+  // level (the surface), not those below it (the face), nor a chain not yet laid.
+  for (const bool laid : {true, false}) {
+    core::SheetStore s;
+    core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.2, 0.0), Vec2(0.2, -0.1)}, spec(1e5, 1.0, 0.05), 0, 0);
+    s.chains[0].laid = laid;
+    for (std::size_t q = 0; q < s.nodes(); ++q) s.motion[q] = core::NodeMotion::held;
+    INFO("laid: " << laid);
+    CHECK(core::release_laid_nodes_above(s, 0.0) == (laid ? 5 : 0));
+    for (std::size_t q = 0; q < s.nodes(); ++q)
+      CHECK(s.motion[q] == (laid && s.x[q].y() >= 0.0 ? core::NodeMotion::free : core::NodeMotion::held));
+  }
+}
+
 TEST_CASE("a polyline is split into equal elements no longer than asked", "[sheets]") {
   core::SheetStore s;
   core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(1.0, -0.25)}, spec(1e5, 1.0, 0.3), 7, 100);
