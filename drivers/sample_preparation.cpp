@@ -255,13 +255,13 @@ BulkPorosity bulk_porosity(core::Engine& engine, const io::SampleSpec& sample, d
   const auto point = [&](std::size_t i, std::size_t j) {
     return core::Vec2(lo.x() + (static_cast<double>(i) + 0.5) * h, lo.y() + (static_cast<double>(j) + 0.5) * h);
   };
+  const auto first = [&](double v, double origin, std::size_t n) {  // the grid row or column holding v, in [0, n]
+    return static_cast<std::size_t>(std::clamp(std::floor((v - origin) / h), 0.0, static_cast<double>(n)));
+  };
   std::vector<double> covered(nx * ny, 0.0);  // 1 where a disc (of any sample) covers the point
   for (std::size_t d = 0; d < s.owned_discs(); ++d) {
     const core::Vec2& c = s.discs.x[d];
     const double r = s.discs.radius[d];
-    const auto first = [&](double v, double origin, std::size_t n) {
-      return static_cast<std::size_t>(std::clamp(std::floor((v - origin) / h), 0.0, static_cast<double>(n)));
-    };
     for (std::size_t j = first(c.y() - r, lo.y(), ny); j < first(c.y() + r, lo.y(), ny) + 1 && j < ny; ++j)
       for (std::size_t i = first(c.x() - r, lo.x(), nx); i < first(c.x() + r, lo.x(), nx) + 1 && i < nx; ++i)
         if ((point(i, j) - c).squaredNorm() < r * r) covered[j * nx + i] = 1.0;
@@ -309,21 +309,6 @@ void warn_porosity(const std::string& deposit, double porosity, double target) {
               deposit.c_str(), porosity, porosity - target, target, io::porosity_tolerance);
 }
 
-core::ContactTable preparing_table(const core::ContactTable& table, int material, double tan_friction, int& preparing) {
-  core::ContactTable t = table;
-  preparing = t.add_material(table.name(material) + ".preparing", table.density(material));
-  for (int other = 0; other < table.count(); ++other) {
-    if (!table.has_pair(material, other)) continue;
-    core::ContactParams p = table(material, other);
-    if (table.density(other) != 0.0) p.tan_friction = tan_friction;  // grains; walls and sheets keep theirs
-    t.set_pair(preparing, other, p);
-  }
-  core::ContactParams own = table(material, material);
-  own.tan_friction = tan_friction;
-  t.set_pair(preparing, preparing, own);
-  return t;
-}
-
 core::ContactTable with_friction(const core::ContactTable& table, int material, double tan_friction) {
   core::ContactTable changed = table;
   for (int other = 0; other < table.count(); ++other) {
@@ -334,6 +319,15 @@ core::ContactTable with_friction(const core::ContactTable& table, int material, 
     changed.set_pair(material, other, p);
   }
   return changed;
+}
+
+core::ContactTable preparing_table(const core::ContactTable& table, int material, double tan_friction, int& preparing) {
+  core::ContactTable t = table;
+  preparing = t.add_material(table.name(material) + ".preparing", table.density(material));
+  for (int other = 0; other < table.count(); ++other)
+    if (table.has_pair(material, other)) t.set_pair(preparing, other, table(material, other));
+  t.set_pair(preparing, preparing, table(material, material));
+  return with_friction(t, preparing, tan_friction);
 }
 
 double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, double* window_area) {

@@ -94,7 +94,6 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
       if (p.has(key)) throw p.error(key, "defined by the soil's state at " + soil->where);
     sample.porosity = soil->porosity;
     sample.target_porosity = soil->porosity;
-    sample.soil_where = soil->where;
     sample.tan_friction = deposition ? soil->tan_deposition_friction : soil->tan_compaction_friction;
     sample.unit_weight = soil->unit_weight;
   } else {

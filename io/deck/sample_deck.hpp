@@ -61,7 +61,6 @@ struct SampleSpec {
   // The porosity the preparation must reach in the sample's bulk (within
   // porosity_tolerance): the soil's, when its material has a [soils.<material>] table.
   std::optional<double> target_porosity;
-  std::string soil_where;                  // where that soil is defined (empty: no soil table)
   double insertion_solid_fraction = 0.35;  // solid area / area where clusters are inserted at random
   std::int64_t count = 0;                  // clusters of the whole sample
   std::int64_t growth_steps = 0;

@@ -14,13 +14,12 @@ std::optional<SoilState> read_soil_state(const DeckTable& root, const std::strin
   if (!soils.has(material)) return std::nullopt;
   const DeckTable t = soils.table(material, "");
   SoilState s;
-  s.material = material;
   s.where = soils.where(material);
   s.porosity = t.real("porosity", {0.05, 0.95, false, false},
                       "the porosity every preparation of the soil reaches (2D, solid area over the deposit's)");
   const Range angle = Range::half_open(0.0, std::numbers::pi / 2.0);
   if (const auto friction = t.real_unit_opt("compaction_friction", "deg", units::degree, angle,
-                                            "the contact friction angle while servo walls compact the soil"))
+                                            "the contact friction angle while the soil is compacted or grown"))
     s.tan_compaction_friction = std::tan(*friction);
   if (const auto friction = t.real_unit_opt("deposition_friction", "deg", units::degree, angle,
                                             "the contact friction angle while the soil is deposited in layers"))

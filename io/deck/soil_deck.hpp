@@ -20,10 +20,9 @@ namespace geospar::io {
 inline constexpr double porosity_tolerance = 0.005;
 
 struct SoilState {
-  std::string material;
   std::string where;                              // "file:line: key 'soils.sand'": where it is defined
   double porosity = 0.0;                          // the state every preparation reaches (±porosity_tolerance)
-  std::optional<double> tan_compaction_friction;  // tan of the contact friction while servo walls compact it
+  std::optional<double> tan_compaction_friction;  // tan of the contact friction in every preparation but deposition
   std::optional<double> tan_deposition_friction;  // tan of the contact friction while it is deposited
   std::optional<double> unit_weight;              // N/m³: sets the solid density after preparation
   std::optional<double> friction_angle;           // φ, rad, of its calibration at `porosity`

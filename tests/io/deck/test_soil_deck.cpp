@@ -95,7 +95,6 @@ TEST_CASE("a sample of the soil's material takes its state", "[io][deck]") {
     CHECK(s.porosity == 0.185);
     CHECK(*s.tan_friction == Approx(std::tan(degrees(friction))));
     CHECK(*s.unit_weight == Approx(16.7e3));
-    CHECK_THAT(s.soil_where, Catch::Matchers::Contains("soils.sand"));
   }
 }
 
