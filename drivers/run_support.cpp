@@ -9,6 +9,7 @@
 
 #include "core/contact/bond_models.hpp"
 #include "core/sheets/element_forces.hpp"
+#include "core/storage/units.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/deck/system_deck.hpp"
@@ -188,7 +189,14 @@ io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communic
                   "steps=%lld unbalanced_force=%.4g settled=%s",
                   r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, r.unit_weight, r.density,
                   static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
-    meta.extra.emplace_back("sample." + r.name, text);
+    std::string report = text;
+    if (r.target_porosity) {
+      std::snprintf(text, sizeof text,
+                    " bulk_porosity=%.6f target_porosity=%.6f preparation_friction_deg=%.6g deposits=%d",
+                    *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, r.friction_trials);
+      report += text;
+    }
+    meta.extra.emplace_back("sample." + r.name, report);
   }
   return meta;
 }

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "core/storage/units.hpp"
+#include "drivers/deposition_friction.hpp"
 #include "drivers/run_loop.hpp"
 
 namespace geospar::drivers {
@@ -238,7 +240,7 @@ BulkPorosity bulk_porosity(core::Engine& engine, const io::SampleSpec& sample, d
     const Window box = disc_bounds(engine, sample);
     window.vertices = {box.lo, {box.hi.x(), box.lo.y()}, box.hi, {box.lo.x(), box.hi.y()}};
   } else if (sample.method == io::PreparationMethod::deposition) {
-    top = sample.trim_above ? *sample.trim_above : lowest_surface(engine, sample, 4.0 * large.r1);
+    top = lowest_surface(engine, sample, 4.0 * large.r1);  // of a levelled deposit: at most its level
   }
   const double margin = 2.0 * large.r1;
   const double h = 0.25 * sample.fill.mix.radius * sample.fill.scale;
@@ -336,6 +338,98 @@ double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, doub
   return w.area > 0.0 ? 1.0 - w.solid / w.area : 1.0;
 }
 
+namespace {
+
+// One preparation of `sample` from the engine's state now, at the preparation friction
+// tan_friction (none: the contact table's): densify, settle, level off, settle again.
+// A soil's sample (`own_material`) is prepared as a material of its own, so that what was
+// prepared before it keeps its contact friction; other samples lower the friction of
+// their material's pairs. The table and the sample's material are the deck's afterwards.
+struct Prepared {
+  std::int64_t clusters = 0;
+  std::int64_t steps = 0;
+  Settled settled;
+};
+Prepared densify_and_level(core::Engine& engine, io::SampleSpec& sample, std::optional<double> tan_friction,
+                           bool own_material) {
+  const int material = sample.fill.material;
+  const core::ContactTable table = engine.state().table;
+  if (own_material) {
+    int preparing = -1;
+    engine.set_contact_table(preparing_table(table, material, *tan_friction, preparing));
+    engine.set_disc_material(preparing, sample.gid_first, sample.gid_last);
+    sample.fill.material = preparing;
+  } else if (tan_friction) {
+    engine.set_contact_table(with_friction(table, material, *tan_friction));
+  }
+  Prepared p;
+  p.clusters = sample.count;
+  p.steps = procedure(sample.method).densify(engine, sample);
+  p.settled = settle(engine, sample.settle);
+  p.steps += p.settled.steps;
+  // A soil's grains take their contact friction before the deposit is levelled: scraped
+  // at the preparation friction, a deposit would flow into the gaps the removed grains
+  // leave and settle below its level.
+  if (own_material) {
+    engine.set_disc_material(material, sample.gid_first, sample.gid_last);
+    sample.fill.material = material;
+    engine.set_contact_table(table);
+  }
+  if (sample.trim_above) {  // level off the deposit, then let it settle again
+    p.clusters -= engine.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
+    p.settled = settle(engine, sample.settle);
+    p.steps += p.settled.steps;
+  }
+  if (!own_material) engine.set_contact_table(table);
+  return p;
+}
+
+// A soil's deposit at the friction that gives its porosity (deposition_friction.hpp):
+// deposited from the same start at each friction the search proposes, until its bulk
+// porosity is within half the tolerance (the deposits made on it later compact it a
+// little; the other half is theirs) or sample.friction_trials deposits were made; the
+// nearest is kept (made once more when it was not the last). `r` gets the friction and
+// the number of deposits made; `talk` prints a line per deposit.
+Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, PreparationReport& r, bool talk) {
+  const double target = *sample.target_porosity;
+  const core::SystemState start = engine.state();
+  const int material = sample.fill.material;
+  const double cap = std::atan(engine.state().table(material, material).tan_friction);
+  std::vector<FrictionTrial> trials;
+  std::optional<double> friction = std::atan(*sample.tan_friction);
+  Prepared p;
+  while (true) {
+    p = densify_and_level(engine, sample, std::tan(*friction), true);
+    trials.push_back({*friction, bulk_porosity(engine, sample).porosity});
+    if (talk)
+      std::printf(
+          "geospar prepare: sample=%s trial=%zu preparation_friction_deg=%.4g bulk_porosity=%.4f "
+          "target_porosity=%.4f steps=%lld\n",
+          sample.name.c_str(), trials.size(), *friction / units::degree, trials.back().porosity, target,
+          static_cast<long long>(p.steps));
+    if (std::abs(trials.back().porosity - target) <= 0.5 * io::porosity_tolerance) break;
+    if (static_cast<int>(trials.size()) < sample.friction_trials)
+      friction = next_friction(trials, target, cap);
+    else
+      friction.reset();
+    if (!friction) {  // no trial left: the nearest, made again unless it was the last
+      const FrictionTrial& best = best_trial(trials, target);
+      if (&best == &trials.back()) break;
+      friction = best.friction;
+      engine.restore(start);
+      p = densify_and_level(engine, sample, std::tan(*friction), true);
+      trials.push_back({*friction, bulk_porosity(engine, sample).porosity});
+      break;
+    }
+    engine.restore(start);
+  }
+  r.preparation_friction = trials.back().friction;
+  r.friction_trials = static_cast<int>(trials.size());
+  return p;
+}
+
+}  // namespace
+
 std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk) {
   std::vector<PreparationReport> reports;
   const core::SystemState& s = engine.state();
@@ -348,33 +442,15 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
     r.name = sample.name;
     r.method = io::method_keyword(sample.method);
     const int material = sample.fill.material;
-    const core::ContactTable table = s.table;
-    // A soil's sample is prepared as a material of its own, so that what was prepared
-    // before it keeps its contact friction; other samples lower the friction of their
-    // material's pairs.
     const bool own_material = sample.tan_friction && sample.target_porosity;
-    if (own_material) {
-      int preparing = -1;
-      engine.set_contact_table(preparing_table(table, material, *sample.tan_friction, preparing));
-      engine.set_disc_material(preparing, sample.gid_first, sample.gid_last);
-      sample.fill.material = preparing;
-    } else if (sample.tan_friction) {
-      engine.set_contact_table(with_friction(table, material, *sample.tan_friction));
-    }
-    r.clusters = sample.count;
-    r.steps = procedure(sample.method).densify(engine, sample);
-    Settled settled = settle(engine, sample.settle);
-    r.steps += settled.steps;
-    if (sample.trim_above) {  // level off the deposit, then let it settle again
-      r.clusters -= engine.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
-      settled = settle(engine, sample.settle);
-      r.steps += settled.steps;
-    }
-    if (own_material) {
-      engine.set_disc_material(material, sample.gid_first, sample.gid_last);
-      sample.fill.material = material;
-    }
-    engine.set_contact_table(table);
+    const Prepared prepared = own_material && sample.friction_trials > 1
+                                  ? search_friction(engine, sample, r, talk)
+                                  : densify_and_level(engine, sample, sample.tan_friction, own_material);
+    if (sample.target_porosity && !r.preparation_friction)
+      r.preparation_friction = std::atan(sample.tan_friction.value_or(s.table(material, material).tan_friction));
+    r.clusters = prepared.clusters;
+    r.steps = prepared.steps;
+    const Settled& settled = prepared.settled;
     r.unbalanced_force = settled.unbalanced_force;
     r.settled = settled.settled;
     r.porosity = measure_porosity(engine, sample, &r.window_area);
@@ -394,10 +470,11 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
       r.bulk_porosity = bulk_porosity(engine, sample).porosity;
     }
     if (talk) {
-      char state[96] = "";
+      char state[160] = "";
       if (r.target_porosity)
-        std::snprintf(state, sizeof state, " bulk_porosity=%.4f target_porosity=%.4f", *r.bulk_porosity,
-                      *r.target_porosity);
+        std::snprintf(state, sizeof state,
+                      " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g deposits=%d",
+                      *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, r.friction_trials);
       std::printf(
           "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f%s unit_weight_kN_per_m3=%.3f "
           "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",

@@ -7,14 +7,18 @@
 //                  steps, f chosen so that the solid area reaches (1 − n)·region area
 //                  exactly; then settle (the region's edge walls hold it)
 //   deposition     settle under gravity; each further layer is inserted in a band just
-//                  above the deposit and settles in turn, as a trench is backfilled
+//                  above the deposit and settles in turn, as a trench is backfilled; a
+//                  soil's deposit is made again from the same start at the friction
+//                  the search of deposition_friction.hpp proposes until its bulk
+//                  porosity is the soil's (at most friction_trials deposits)
 //   compaction     settle with the deck's (servo) walls closing on the loose sample
 //   none           settle
 // With trim_above, the bodies reaching above that level are then removed (the surface
 // levelled off) and the sample settles again. When a sample is prepared, the formwork
 // walls removed after it go and the sheets laid after it are laid.
-// During its preparation a sample's grain contacts use the preparation friction. All of it
-// is collective: every rank calls it with the same samples.
+// During its preparation a sample's grain contacts use the preparation friction (a soil's
+// deposit is levelled off at its contact friction). All of it is collective: every rank
+// calls it with the same samples.
 #pragma once
 
 #include <limits>
@@ -32,13 +36,15 @@ struct PreparationReport {
   std::string name;
   std::string method;  // its keyword (outputs)
   std::int64_t clusters = 0;
-  double porosity = 0.0;                  // 2D, in the sample's measuring window
-  std::optional<double> bulk_porosity;    // with a soil: in its bulk (bulk_porosity())
-  std::optional<double> target_porosity;  // the soil's
-  double window_area = 0.0;               // m²
-  double density = 0.0;                   // solid density at the end, kg/m³
-  double unit_weight = 0.0;               // ρs·g·(1 − n), N/m³
-  std::int64_t steps = 0;                 // preparation steps of this sample
+  double porosity = 0.0;                       // 2D, in the sample's measuring window
+  std::optional<double> bulk_porosity;         // with a soil: in its bulk (bulk_porosity())
+  std::optional<double> target_porosity;       // the soil's
+  std::optional<double> preparation_friction;  // a soil's sample: the contact friction it was prepared at, rad
+  int friction_trials = 1;                     // deposits made to find it (deposition_friction.hpp)
+  double window_area = 0.0;                    // m²
+  double density = 0.0;                        // solid density at the end, kg/m³
+  double unit_weight = 0.0;                    // ρs·g·(1 − n), N/m³
+  std::int64_t steps = 0;                      // preparation steps of this sample
   double unbalanced_force = 0.0;
   bool settled = false;  // the settle criterion was met
 };
@@ -70,13 +76,14 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
 double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, double* window_area = nullptr);
 
 // Porosity of a sample's bulk: its measuring window (the box of its discs for
-// compaction; for deposition the region below its level, or below the lowest point of
-// its free surface; else the region), cut to y_lo ≤ y ≤ y_hi, without a band of one
-// large-disc diameter along every edge (the layer a wall, a sheet or a free surface
-// loosens), sampled on a square grid of a quarter of the small disc radius: the share
-// of the grid points no disc covers (of this sample or another: a grain of the backfill
-// that found its way down beside the foundation is soil there too). Area 0 (and porosity 0) when the
-// cut window is empty. Collective.
+// compaction; for deposition the region below the lowest point of its free surface,
+// which a levelled deposit has at or below its level; else the region), cut to
+// y_lo ≤ y ≤ y_hi, without a band of one large-disc diameter along every edge (the
+// layer a wall, a sheet or a free surface loosens), sampled on a square grid of a
+// quarter of the small disc radius: the share of the grid points no disc covers (of
+// this sample or another: a grain of the backfill that found its way down beside the
+// foundation is soil there too). Area 0 (and porosity 0) when the cut window is empty.
+// Collective.
 struct BulkPorosity {
   double porosity = 0.0;
   double area = 0.0;  // m² of the points counted

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "core/sheets/element_forces.hpp"
 #include "core/storage/rigid_layout.hpp"
@@ -153,6 +154,11 @@ Diagnostics Engine::diagnostics() {
   for (SheetReadout& r : sums.sheets)
     for (const auto field : readout_fields) r.*field = *next++;
   return finish_diagnostics(sums, s.bonds_created);
+}
+
+void Engine::restore(SystemState earlier) {
+  state_ = std::move(earlier);
+  rebuild();
 }
 
 void Engine::activate_cohesion() {

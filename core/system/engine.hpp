@@ -81,6 +81,11 @@ class Engine {
   void release_held_nodes();                    // sheet nodes held until the preparation ends go free
   void release_laid_nodes_above(double level);  // a laid sheet's held nodes at or above level go free
   void start_pulls();                           // the driven sheet nodes' pull clocks start now
+  // Back to a state this engine held between two steps: `earlier` is a copy of state()
+  // taken then on this rank (the clock, bodies, contact histories, walls and sheets of
+  // then). Rebuilds (its bodies migrate if the cells have moved since); its forces are
+  // those it had, so the steps after it are those that followed it then, bit for bit.
+  void restore(SystemState earlier);
 
   // ---- reads ----
   const SystemState& state() const { return state_; }

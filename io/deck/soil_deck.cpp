@@ -22,8 +22,11 @@ std::optional<SoilState> read_soil_state(const DeckTable& root, const std::strin
                                             "the contact friction angle while the soil is compacted or grown"))
     s.tan_compaction_friction = std::tan(*friction);
   if (const auto friction = t.real_unit_opt("deposition_friction", "deg", units::degree, angle,
-                                            "the contact friction angle while the soil is deposited in layers"))
+                                            "the contact friction angle a deposit of the soil is first tried at"))
     s.tan_deposition_friction = std::tan(*friction);
+  s.deposition_trials = static_cast<int>(t.integer_or(
+      "deposition_trials", s.deposition_trials, 1, 50,
+      "the most deposits tried, each at a friction the last ones suggest, until one reaches the porosity"));
   s.unit_weight = t.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
                                   "the unit weight γ the solid density is set to give, in N/m³");
   s.friction_angle = t.real_unit_opt("friction_angle", "deg", units::degree, angle,

@@ -6,7 +6,7 @@
 // Documented in io/deck/README.md ("[soils.<material>]").
 //
 //   [soils.<material>]  porosity, compaction_friction_deg, deposition_friction_deg,
-//                       unit_weight_kN_m3, friction_angle_deg, cohesion_kPa
+//                       deposition_trials, unit_weight_kN_m3, friction_angle_deg, cohesion_kPa
 #pragma once
 
 #include <optional>
@@ -23,7 +23,8 @@ struct SoilState {
   std::string where;                              // "file:line: key 'soils.sand'": where it is defined
   double porosity = 0.0;                          // the state every preparation reaches (±porosity_tolerance)
   std::optional<double> tan_compaction_friction;  // tan of the contact friction in every preparation but deposition
-  std::optional<double> tan_deposition_friction;  // tan of the contact friction while it is deposited
+  std::optional<double> tan_deposition_friction;  // tan of the contact friction a deposit is first tried at
+  int deposition_trials = 6;                      // deposits tried at most to reach `porosity` (1: no search)
   std::optional<double> unit_weight;              // N/m³: sets the solid density after preparation
   std::optional<double> friction_angle;           // φ, rad, of its calibration at `porosity`
   std::optional<double> cohesion;                 // c, Pa, of its calibration at `porosity`

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -69,14 +70,17 @@ struct Prepared {
   int status = 0;
 };
 
-Prepared prepare(const std::string& text) {
+// `edit`: a change of the samples read from the deck (a value the deck cannot write exactly).
+Prepared prepare(const std::string& text, const std::function<void(io::SampleSpec&)>& edit = {}) {
   const parallel::Communicator mpi = parallel::Communicator::world();
   drivers::RunOptions options;
   options.deck = "procedure.toml";
   options.quiet = true;
   Prepared p;
   io::Deck deck = io::Deck::from_string(text, options.deck);
-  const io::RunSpec spec = drivers::read_run_spec(deck, "simulation", {});
+  io::RunSpec spec = drivers::read_run_spec(deck, "simulation", {});
+  if (edit)
+    for (io::SampleSpec& sample : spec.samples) edit(sample);
   p.status = drivers::prepare_run(options, mpi, spec, deck.resolved_toml(), {}, p.run);
   return p;
 }
@@ -148,6 +152,51 @@ compaction_friction_deg = 5.0
   REQUIRE(r.bulk_porosity);
   CHECK(*r.bulk_porosity > 0.0);
   CHECK(disc_porosity(*p.run.engine, 0.05 * 0.05) == Approx(0.2).margin(1e-9));
+}
+
+TEST_CASE("a soil's deposit searched from a friction is the deposit made at the friction it ends at", "[preparation]") {
+  // Two deposits at most, from 10°, towards a porosity of 0.15 (denser than 10° makes
+  // in this box): the second is made from the restored start, or the first again when it
+  // was the nearer. Either way the deposit kept is the one a single deposit at the
+  // reported friction makes from the start, bit for bit; and the grains are "sand"
+  // again, levelled at their level.
+  const std::string deck = box_deck("[0.0, -9.81]", "", true, R"(method = "deposition"
+layers = 2
+fill_height = 0.04
+trim_above = 0.03
+settle = { unbalanced_force = 0.05, max_steps = 6000 }
+[soils.sand]
+porosity = 0.15
+deposition_friction_deg = 10.0
+deposition_trials = 2
+)",
+                                    "0.1");
+  Prepared searched = prepare(deck);
+  REQUIRE(searched.status == 0);
+  const drivers::PreparationReport& r = searched.run.prepared.front();
+  CHECK(r.friction_trials >= 2);
+  REQUIRE(r.preparation_friction);
+  CHECK(*r.preparation_friction < 10.0 * std::numbers::pi / 180.0 + 1e-15);
+  const io::SampleSpec& sample = searched.run.samples.front();
+  CHECK(searched.run.engine->top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03);
+  const core::SystemState& s = searched.run.engine->state();
+  for (std::size_t d = 0; d < s.discs.size(); ++d) CHECK(s.discs.material[d] == s.table.find("sand"));
+
+  Prepared once = prepare(deck, [&](io::SampleSpec& spec) {
+    spec.tan_friction = std::tan(*r.preparation_friction);
+    spec.friction_trials = 1;
+  });
+  REQUIRE(once.status == 0);
+  CHECK(once.run.prepared.front().friction_trials == 1);
+  CHECK(*once.run.prepared.front().bulk_porosity == *r.bulk_porosity);
+  CHECK(once.run.prepared.front().clusters == r.clusters);
+  const auto position_sum = [](const core::Engine& engine) {  // Σ (x + 2y) over the discs, exact
+    const core::SystemState& st = engine.state();
+    core::ExactSum sum;
+    for (std::size_t d = 0; d < st.owned_discs(); ++d) sum.add(st.discs.x[d].x() + 2.0 * st.discs.x[d].y());
+    return engine.global_sum(sum);
+  };
+  CHECK(position_sum(*once.run.engine) == position_sum(*searched.run.engine));
 }
 
 TEST_CASE("wall compaction holds its stress and gives back the deck's friction", "[preparation]") {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -107,20 +108,25 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   CHECK(compared > 100);
 }
 
-TEST_CASE("the bulk porosity of a pull-out's deposits is the soil's fraction of empty grid points", "[pullout]") {
-  // pullout-runout-soil.toml, one step after equilibrium: the driver's bulk porosity of the
-  // foundation and of the cover, measured again on snapshot 0 (the state at equilibrium)
-  // by the tests' own grid sampler in the windows the driver describes — one large-disc
-  // diameter, 20 mm, inside the floor, the side walls, the foundation's level (s = 0.1 m),
-  // the backfill's bottom (two sheet thicknesses above s) and the cover's top (0.25 m) —
-  // within 0.003. This checks the measure, not the state: these deposits do not reach the
-  // soil's porosity (tests/validation/README.md, "The soil defined once"), and say so.
+TEST_CASE("a pull-out's deposits reach the soil's porosity, measured as the share of empty grid points", "[pullout]") {
+  // pullout-runout-soil.toml, one step after equilibrium. Each deposit's preparation
+  // friction is searched from 4° until its bulk porosity is the soil's 0.185 within
+  // ±0.0025 (the backfill needs more than one deposit), and each is within ±0.005 of it. At
+  // equilibrium, after the backfill lies on the foundation and the sheet is free, the
+  // zones lie within ±0.01 of the soil's: on this coarse deck the equilibrium moves them
+  // by up to 0.005 (tests/validation/README.md, "The deposition friction searched"). The
+  // driver's measure is checked against the tests' own grid sampler on snapshot 0 (the
+  // state at equilibrium) in the windows the driver describes — one large-disc diameter,
+  // 20 mm, inside the floor, the side walls, the backfill's bottom (two sheet thicknesses
+  // above s = 0.1 m) and the lowest point of each deposit's surface (the minimum over
+  // columns 40 mm wide of the highest point of its discs; the backfill's gids follow the
+  // foundation's, and its discs include those above the sheet) — within 0.003.
   const auto dir = geospar::test::fresh_dir("pullout-soil");
   const auto h5 = dir / "soil.h5";
   const std::string out = geospar::test::run_geospar_ok(
       "pullout " + std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-soil.toml --steps 1 -o " + h5.string(), 1);
   CHECK_THAT(out, Catch::Matchers::Contains("the soil at equilibrium, bulk porosity (the soil's 0.1850): foundation="));
-  CHECK_THAT(out, Catch::Matchers::Contains("warning: cover has bulk porosity"));
+  CHECK_THAT(out, Catch::Matchers::Contains("sample=backfill trial=2"));  // the search made a second deposit
   const geospar::test::Discs start = geospar::test::read_discs(h5, 0);
   const auto box = [](double y0, double y1) {
     return geospar::core::Polygon{{{0.02, y0}, {0.58, y0}, {0.58, y1}, {0.02, y1}}};
@@ -128,6 +134,34 @@ TEST_CASE("the bulk porosity of a pull-out's deposits is the soil's fraction of 
   const auto reported = [&](const std::string& zone) {
     return std::stod(geospar::test::root_attribute(h5, "pullout.bulk_porosity." + zone));
   };
-  CHECK(geospar::test::sampled_porosity(box(0.02, 0.08), start, 5e-4) == Approx(reported("foundation")).margin(0.003));
-  CHECK(geospar::test::sampled_porosity(box(0.124, 0.23), start, 5e-4) == Approx(reported("cover")).margin(0.003));
+  std::int64_t backfill_first = INT64_MAX;  // the lowest gid above the sheet (x < L = 0.5 m)
+  for (const auto& [gid, x] : start.position)
+    if (x.x() < 0.5 && x.y() > 0.104) backfill_first = std::min(backfill_first, gid);
+  const auto lowest_surface = [&](bool foundation) {
+    std::map<int, double> top;  // column (40 mm) → its highest disc point
+    for (const auto& [gid, x] : start.position) {
+      const double y = x.y() + start.radius.at(gid);
+      if ((gid < backfill_first) != foundation) continue;
+      const int column = static_cast<int>(x.x() / 0.04);
+      top[column] = std::max(top.count(column) ? top[column] : y, y);
+    }
+    double lowest = 1.0;
+    for (const auto& [column, y] : top) lowest = std::min(lowest, y);
+    return lowest;
+  };
+  const double foundation_top = lowest_surface(true), cover_top = lowest_surface(false);
+  CHECK(foundation_top < 0.1);
+  CHECK(cover_top < 0.25);
+  CHECK(geospar::test::sampled_porosity(box(0.02, foundation_top - 0.02), start, 4e-4) ==
+        Approx(reported("foundation")).margin(0.003));
+  CHECK(geospar::test::sampled_porosity(box(0.124, cover_top - 0.02), start, 4e-4) ==
+        Approx(reported("cover")).margin(0.003));
+  const auto prepared = [&](const std::string& sample) {  // "… bulk_porosity=<n> …" of its report
+    const std::string report = geospar::test::root_attribute(h5, "sample." + sample);
+    return std::stod(report.substr(report.find("bulk_porosity=") + 14));
+  };
+  CHECK(prepared("foundation") == Approx(0.185).margin(0.005));
+  CHECK(prepared("backfill") == Approx(0.185).margin(0.005));
+  CHECK(reported("foundation") == Approx(0.185).margin(0.01));
+  CHECK(reported("cover") == Approx(0.185).margin(0.01));
 }

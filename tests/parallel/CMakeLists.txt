@@ -8,3 +8,5 @@ geospar_add_mpi_test(test_sheet_halo SOURCES halo/test_sheet_halo.cpp LIBS geosp
                      RANKS 1 2 4 THREADS 1)
 geospar_add_mpi_test(test_servo_switch SOURCES domain/test_servo_switch.cpp LIBS geospar::parallel
                      RANKS 1 2 THREADS 1)
+geospar_add_mpi_test(test_engine_restore SOURCES domain/test_engine_restore.cpp LIBS geospar::parallel
+                     RANKS 1 2 3 THREADS 1 2)

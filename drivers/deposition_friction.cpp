@@ -1,0 +1,46 @@
+// The next preparation friction of a deposit's search (deposition_friction.hpp).
+#include "drivers/deposition_friction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace geospar::drivers {
+
+std::optional<double> next_friction(const std::vector<FrictionTrial>& trials, double target, double cap) {
+  if (trials.empty()) throw std::logic_error("next_friction: no trial yet");
+  const FrictionTrial* dense = nullptr;  // too dense at the highest friction
+  const FrictionTrial* loose = nullptr;  // too loose at the lowest friction
+  for (const FrictionTrial& t : trials) {
+    if (t.porosity < target && (!dense || t.friction > dense->friction)) dense = &t;
+    if (t.porosity >= target && (!loose || t.friction < loose->friction)) loose = &t;
+  }
+  double next = 0.0;
+  if (dense && loose) {
+    if (dense->friction >= loose->friction) {
+      next = 0.5 * (dense->friction + loose->friction);
+    } else {
+      // n(φ) linear between the two: n = target at φ.
+      const double span = loose->friction - dense->friction;
+      const double share = (target - dense->porosity) / (loose->porosity - dense->porosity);
+      next = dense->friction + std::clamp(share, 0.1, 0.9) * span;
+    }
+  } else if (loose) {
+    next = 0.5 * loose->friction;
+  } else {
+    next = std::min(2.0 * dense->friction, cap);
+  }
+  for (const FrictionTrial& t : trials)
+    if (t.friction == next) return std::nullopt;
+  return next;
+}
+
+const FrictionTrial& best_trial(const std::vector<FrictionTrial>& trials, double target) {
+  if (trials.empty()) throw std::logic_error("best_trial: no trial");
+  const FrictionTrial* best = &trials.front();
+  for (const FrictionTrial& t : trials)
+    if (std::abs(t.porosity - target) < std::abs(best->porosity - target)) best = &t;
+  return *best;
+}
+
+}  // namespace geospar::drivers
