@@ -9,7 +9,7 @@
 # exists. Prints one line per output file; exits 1 when any differs or a run's exit
 # status changed. Runs one deck at a time (ranks may exceed the cores: --oversubscribe).
 # DECKS (environment): a pattern of deck names to run (default: all), e.g. DECKS='sheet-*';
-# SKIP: a pattern of deck names not to run, e.g. SKIP='pullout-*'.
+# SKIP: patterns of deck names not to run, separated by spaces, e.g. SKIP='pullout-* calibrate-*'.
 set -uo pipefail
 old=$(realpath "$1"); new=$(realpath "$2"); work=$3; np_new=${4:-1}; np_old=${5:-1}
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,8 +20,13 @@ run_deck() {  # geospar ranks outdir deck
   name=$(basename "$deck" .toml)
   # shellcheck disable=SC2254
   case $name in ${DECKS:-*}) ;; *) return 0;; esac
-  # shellcheck disable=SC2254
-  case $name in ${SKIP:-}) return 0;; esac
+  local pattern
+  set -f  # the patterns are matched against names, not expanded as files
+  for pattern in ${SKIP:-}; do
+    # shellcheck disable=SC2254
+    case $name in $pattern) set +f; return 0;; esac
+  done
+  set +f
   case $deck in */tests/*) where=ci;; *) where=shipped;; esac
   kind=$(grep -m1 '^kind' "$deck" | sed 's/.*"\(.*\)".*/\1/')
   case $where-$kind in

@@ -25,10 +25,26 @@ std::optional<double> next_friction(const std::vector<FrictionTrial>& trials, do
       const double share = (target - dense->porosity) / (loose->porosity - dense->porosity);
       next = dense->friction + std::clamp(share, 0.1, 0.9) * span;
     }
-  } else if (loose) {
-    next = 0.5 * loose->friction;
   } else {
-    next = std::min(2.0 * dense->friction, cap);
+    // One side only: the extreme trial halved (too loose) or doubled (too dense), or,
+    // from two trials that give a rising n(φ), the secant through the two nearest the
+    // target extrapolated, kept within that halving or doubling of the nearest.
+    const FrictionTrial& extreme = loose ? *loose : *dense;
+    const double step = loose ? 0.5 : 2.0;
+    next = step * extreme.friction;
+    std::vector<FrictionTrial> nearest = trials;
+    std::sort(nearest.begin(), nearest.end(), [target](const FrictionTrial& a, const FrictionTrial& b) {
+      return std::abs(a.porosity - target) < std::abs(b.porosity - target);
+    });
+    if (nearest.size() >= 2 && nearest[0].friction != nearest[1].friction) {
+      const double slope = (nearest[0].porosity - nearest[1].porosity) / (nearest[0].friction - nearest[1].friction);
+      if (slope > 0.0) {
+        const double secant = nearest[0].friction + (target - nearest[0].porosity) / slope;
+        const double bound = step * nearest[0].friction;
+        next = loose ? std::max(secant, bound) : std::min(secant, bound);
+      }
+    }
+    next = std::min(next, cap);
   }
   for (const FrictionTrial& t : trials)
     if (t.friction == next) return std::nullopt;

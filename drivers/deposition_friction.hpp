@@ -20,8 +20,11 @@ struct FrictionTrial {
 // friction). With trials on both sides of the target: the secant through the two
 // closest that straddle it, kept a tenth of their interval inside it (their midpoint
 // when noise has put the denser one at the higher friction). With trials on one side
-// only: half the lowest friction (all too loose) or twice the highest, at most `cap`
-// (all too dense). std::nullopt when that is a friction already tried (too dense at the cap).
+// only: half the lowest friction (all too loose) or twice the highest (all too dense);
+// from two trials on which n rises with φ, the secant through the two nearest the
+// target, extrapolated to it but no further than half (twice) the nearest's friction.
+// At most `cap`; std::nullopt when the proposal is a friction already tried (too dense
+// at the cap).
 std::optional<double> next_friction(const std::vector<FrictionTrial>& trials, double target, double cap);
 
 // The trial nearest the target (the first of equals).

@@ -390,6 +390,7 @@ Prepared densify_and_level(core::Engine& engine, io::SampleSpec& sample, std::op
 // little; the other half is theirs) or sample.friction_trials deposits were made; the
 // nearest is kept (made once more when it was not the last). `r` gets the friction and
 // the number of deposits made; `talk` prints a line per deposit.
+constexpr double search_tolerance = 0.5 * io::porosity_tolerance;
 Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, PreparationReport& r, bool talk) {
   const double target = *sample.target_porosity;
   const core::SystemState start = engine.state();
@@ -407,7 +408,7 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
           "target_porosity=%.4f steps=%lld\n",
           sample.name.c_str(), trials.size(), *friction / units::degree, trials.back().porosity, target,
           static_cast<long long>(p.steps));
-    if (std::abs(trials.back().porosity - target) <= 0.5 * io::porosity_tolerance) break;
+    if (std::abs(trials.back().porosity - target) <= search_tolerance) break;
     if (static_cast<int>(trials.size()) < sample.friction_trials)
       friction = next_friction(trials, target, cap);
     else

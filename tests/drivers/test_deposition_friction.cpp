@@ -1,7 +1,8 @@
 // The search of a deposit's preparation friction (drivers/deposition_friction.hpp) on
 // porosity curves given here: a linear n(φ) is solved by the secant in one proposal,
-// one-sided trials halve or double the friction up to the cap, and the search ends
-// when the cap is reached without a bracket.
+// one-sided trials halve or double the friction up to the cap or extrapolate the
+// secant within those steps, and the search ends when the cap is reached without a
+// bracket.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -50,6 +51,21 @@ TEST_CASE("one-sided trials halve or double the friction, up to the cap", "[prep
   CHECK(*next_friction({{10.0 * degree, 0.17}}, 0.185, cap) / degree == Approx(20.0).epsilon(1e-12));
   CHECK(*next_friction({{30.0 * degree, 0.17}}, 0.185, cap) == cap);
   CHECK_FALSE(next_friction({{30.0 * degree, 0.17}, {cap, 0.18}}, 0.185, cap));  // too dense at the cap
+}
+
+TEST_CASE("two trials on one side: the secant extrapolated, within a halving or doubling", "[preparation]") {
+  // Both too dense: n rises by 0.0093 over 4°, 0.0026 short at 8° → 8 + 0.0026/0.0093·4 °.
+  const auto up = next_friction({{4.0 * degree, 0.1731}, {8.0 * degree, 0.1824}}, 0.185, cap);
+  REQUIRE(up);
+  CHECK(*up / degree == Approx(8.0 + 0.0026 / 0.0093 * 4.0).epsilon(1e-9));
+  // Both too loose, far off: no further than half the nearest's friction.
+  const auto down = next_friction({{10.0 * degree, 0.25}, {8.0 * degree, 0.24}}, 0.185, cap);
+  REQUIRE(down);
+  CHECK(*down / degree == Approx(4.0).epsilon(1e-12));
+  // Noise that makes n fall with φ: the extreme trial doubled, as with one trial.
+  const auto noisy = next_friction({{4.0 * degree, 0.1800}, {8.0 * degree, 0.1790}}, 0.185, cap);
+  REQUIRE(noisy);
+  CHECK(*noisy / degree == Approx(16.0).epsilon(1e-12));
 }
 
 TEST_CASE("the best trial is the nearest to the target", "[preparation]") {
