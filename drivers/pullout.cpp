@@ -1,8 +1,8 @@
 // geospar pullout DECK (deck kind "pullout"; the paper's §3): the anchorage geometry
 // expanded into box, soil and sheet (io/deck/pullout_deck.hpp) → foundation deposited in
-// layers and levelled → sheet laid → the trench's backfill deposited and levelled at s → the
-// cover deposited and levelled → formwork out, sheet released, equilibrium → cohesion →
-// head pulled at constant speed to the displacement limit. Reports the tension–displacement curve, T_max and the
+// layers and levelled → sheet laid → backfill and cover deposited and levelled →
+// formwork out, sheet released, equilibrium → cohesion → head pulled at constant speed to
+// the displacement limit. Reports the tension–displacement curve, T_max and the
 // frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp).
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,6 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "core/anchorage/anchorage_capacity.hpp"
@@ -80,21 +79,28 @@ VerticalBalance vertical_balance(const core::Engine& engine) {
 }
 
 // The soil's state where it is pulled through: the bulk porosity (bulk_porosity) of the
-// foundation, of the trench's backfill (an L or a V) and of the cover, each its own
-// deposit, at equilibrium. Empty without a soil state ([soils.<material>]); a zone
-// without bulk is left out. Collective.
+// foundation, of the backfill in the trench and of the cover, at equilibrium. Empty
+// without a soil state ([soils.<material>]); a zone without bulk (a run-out has no
+// trench) is left out. Collective.
 struct ZonePorosity {
-  std::string zone;  // the sample's name, "cover" for the backfill over the sheet
+  const char* zone;
   double porosity;
 };
 
-std::vector<ZonePorosity> soil_zones(PreparedRun& run) {
+std::vector<ZonePorosity> soil_zones(PreparedRun& run, const io::PulloutSpec& spec) {
   std::vector<ZonePorosity> zones;
-  if (!run.samples.front().target_porosity) return zones;
-  for (const io::SampleSpec& sample : run.samples) {
-    const BulkPorosity b = bulk_porosity(*run.engine, sample);
-    if (b.area > 0.0) zones.push_back({sample.name == io::pullout_backfill ? "cover" : sample.name, b.porosity});
-  }
+  const io::SampleSpec& foundation = run.samples.front();
+  const io::SampleSpec& backfill = run.samples.back();
+  if (!foundation.target_porosity) return zones;
+  const double s = spec.geometry.surface();
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto add = [&](const char* zone, const io::SampleSpec& sample, double y_lo, double y_hi) {
+    const BulkPorosity b = bulk_porosity(*run.engine, sample, y_lo, y_hi);
+    if (b.area > 0.0) zones.push_back({zone, b.porosity});
+  };
+  add("foundation", foundation, -inf, s);
+  add("trench_backfill", backfill, -inf, s);
+  add("cover", backfill, s, inf);
   return zones;
 }
 
@@ -127,7 +133,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     equilibrium_steps = settled.steps;
     equilibrium_reached = settled.settled;
     balance = vertical_balance(*run.engine);
-    zones = soil_zones(run);
+    zones = soil_zones(run, spec);
     preparation_damping = run.engine->state().params.local_damping;
     if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
@@ -180,7 +186,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   if (talk && !zones.empty()) {
     const double target = *run.samples.front().target_porosity;
     std::printf("geospar pullout: the soil at equilibrium, bulk porosity (the soil's %.4f):", target);
-    for (const ZonePorosity& z : zones) std::printf(" %s=%.4f", z.zone.c_str(), z.porosity);
+    for (const ZonePorosity& z : zones) std::printf(" %s=%.4f", z.zone, z.porosity);
     std::printf("\n");
     for (const ZonePorosity& z : zones) warn_porosity(z.zone, z.porosity, target);
   }
@@ -211,7 +217,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                      {"pullout.equilibrium_steps", std::to_string(equilibrium_steps)},
                      {"pullout.preparation_local_damping", io::exact_number(preparation_damping)}});
   for (const ZonePorosity& z : zones)
-    meta.extra.emplace_back("pullout.bulk_porosity." + z.zone, io::exact_number(z.porosity));
+    meta.extra.emplace_back(std::string("pullout.bulk_porosity.") + z.zone, io::exact_number(z.porosity));
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
 
   // ---- the pull: T_max and the head displacement u followed at every row ----

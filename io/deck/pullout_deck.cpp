@@ -126,7 +126,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     }
   }
   const std::int64_t seed =
-      soil.table("clusters", "the soil's clusters").integer_or("seed", 1, 0, INT64_MAX - 2, "the foundation's seed");
+      soil.table("clusters", "the soil's clusters").integer_or("seed", 1, 0, INT64_MAX - 1, "the foundation's seed");
   if (const auto prep = soil.table_opt("preparation"))
     for (const char* key : {"method", "layers", "fill_height", "trim_above"})
       if (prep->has(key)) throw prep->error(key, "set by the pull-out geometry (deposition levelled at its surfaces)");
@@ -155,7 +155,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   for (const auto& [a, b] : core::trench_formwork(g, true, foundation_top))
     run.walls.push_back(formwork("formwork.trench" + std::to_string(k++), wall_material, a, b, ""));
 
-  // ---- the samples: the foundation, then the trench's backfill and the cover over the laid sheet ----
+  // ---- the samples: the foundation, then the backfill over the laid sheet ----
   const auto layers = [layer](double height) { return std::max(1, static_cast<int>(std::ceil(height / layer))); };
   const double trench_bottom = g.has_trench() ? s - g.trench_depth : s;
   const auto generated = [&](const char* name, core::Polygon region, std::int64_t sample_seed, int sample_layers,
@@ -174,13 +174,8 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   };
   generated(pullout_foundation, core::foundation_region(g, foundation_top), seed, layers(foundation_fill),
             foundation_fill, s);
-  // A trench is backfilled up to s and levelled there, then covered: two deposits, each
-  // prepared to the soil's state on its own (the trench's walls hold its grains up).
-  if (g.has_trench())
-    generated(pullout_trench_backfill, core::trench_backfill_region(g, foundation_top, 2.0 * thickness), seed + 2,
-              layers(foundation_fill - trench_bottom), foundation_fill, s);
-  generated(pullout_backfill, core::cover_region(g, backfill_top, 2.0 * thickness), seed + 1, layers(backfill_fill - s),
-            backfill_fill, top);
+  generated(pullout_backfill, core::backfill_region(g, backfill_top, 2.0 * thickness), seed + 1,
+            layers(backfill_fill - trench_bottom), backfill_fill, top);
 
   // ---- the sheet: laid on the levelled foundation, its head pulled out through the front wall ----
   GeneratedSheet laid;
