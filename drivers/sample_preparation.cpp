@@ -401,14 +401,16 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
   Prepared p;
   while (true) {
     p = densify_and_level(engine, sample, std::tan(*friction), true);
-    trials.push_back({*friction, bulk_porosity(engine, sample).porosity});
+    const BulkPorosity bulk = bulk_porosity(engine, sample);
+    trials.push_back({*friction, bulk.porosity});
     if (talk)
       std::printf(
           "geospar prepare: sample=%s trial=%zu preparation_friction_deg=%.4g bulk_porosity=%.4f "
           "target_porosity=%.4f steps=%lld\n",
           sample.name.c_str(), trials.size(), *friction / units::degree, trials.back().porosity, target,
           static_cast<long long>(p.steps));
-    if (std::abs(trials.back().porosity - target) <= search_tolerance) break;
+    // No bulk to measure (a deposit thinner than its edge bands): nothing to search on.
+    if (bulk.area == 0.0 || std::abs(bulk.porosity - target) <= search_tolerance) break;
     if (static_cast<int>(trials.size()) < sample.friction_trials)
       friction = next_friction(trials, target, cap);
     else

@@ -20,10 +20,11 @@ using namespace geospar;
 
 namespace {
 
-// A box 0.05 m wide (`height` tall) of sand clusters (radius 2 mm): `walls` ([[walls]] tables or nothing),
+// A box `width` wide (`height` tall) of sand clusters (radius 2 mm): `walls` ([[walls]] tables or nothing),
 // `edge_walls` of the sample, and its [sample.preparation] keys.
 std::string box_deck(const std::string& gravity, const std::string& walls, bool edge_walls,
-                     const std::string& preparation, const std::string& height = "0.05") {
+                     const std::string& preparation, const std::string& height = "0.05",
+                     const std::string& width = "0.05") {
   return R"(kind = "simulation"
 [run]
 steps = 0
@@ -54,8 +55,8 @@ friction_deg = 0.0
 [[sample]]
 name = "box"
 material = "sand"
-region = [[0.0, 0.0], [0.05, 0.0], [0.05, )" +
-         height + R"(], [0.0, )" + height + R"(]]
+region = [[0.0, 0.0], [)" +
+         width + ", 0.0], [" + width + ", " + height + R"(], [0.0, )" + height + R"(]]
 edge_walls = )" +
          std::string(edge_walls ? "true\nwall_material = \"wall\"" : "false") + R"(
 [sample.clusters]
@@ -159,7 +160,9 @@ TEST_CASE("a soil's deposit searched from a friction is the deposit made at the 
   // in this box): the second is made from the restored start, or the first again when it
   // was the nearer. Either way the deposit kept is the one a single deposit at the
   // reported friction makes from the start, bit for bit; and the grains are "sand"
-  // again, levelled at their level.
+  // again, levelled at their level. The box is 48 mm wide, three columns of the surface
+  // measure (four large-disc radii, 16 mm), so that its bulk window is not cut down to
+  // nothing by a sliver column at the wall.
   const std::string deck = box_deck("[0.0, -9.81]", "", true, R"(method = "deposition"
 layers = 2
 fill_height = 0.04
@@ -170,11 +173,13 @@ porosity = 0.15
 deposition_friction_deg = 10.0
 deposition_trials = 2
 )",
-                                    "0.1");
+                                    "0.1", "0.048");
   Prepared searched = prepare(deck);
   REQUIRE(searched.status == 0);
   const drivers::PreparationReport& r = searched.run.prepared.front();
   CHECK(r.friction_trials >= 2);
+  REQUIRE(r.bulk_porosity);
+  CHECK(*r.bulk_porosity > 0.1);  // a bulk was measured
   REQUIRE(r.preparation_friction);
   CHECK(*r.preparation_friction < 10.0 * std::numbers::pi / 180.0 + 1e-15);
   const io::SampleSpec& sample = searched.run.samples.front();
@@ -197,6 +202,28 @@ deposition_trials = 2
     return engine.global_sum(sum);
   };
   CHECK(position_sum(*once.run.engine) == position_sum(*searched.run.engine));
+}
+
+TEST_CASE("a soil's deposit too thin to have a bulk is made once", "[preparation]") {
+  // Levelled at 6 mm, two clusters of 2 mm deep: its edge bands (one large-disc diameter
+  // from the floor and from its surface) leave no bulk, so there is no porosity to search
+  // on; the deposit is kept as made, and the report says so.
+  Prepared p = prepare(box_deck("[0.0, -9.81]", "", true, R"(method = "deposition"
+layers = 1
+fill_height = 0.012
+trim_above = 0.006
+settle = { unbalanced_force = 0.05, max_steps = 6000 }
+[soils.sand]
+porosity = 0.15
+deposition_friction_deg = 10.0
+)",
+                                "0.1"));
+  REQUIRE(p.status == 0);
+  const drivers::PreparationReport& r = p.run.prepared.front();
+  CHECK(r.friction_trials == 1);
+  REQUIRE(r.bulk_porosity);
+  CHECK(*r.bulk_porosity == 0.0);
+  CHECK(*r.preparation_friction == Approx(10.0 * std::numbers::pi / 180.0).epsilon(1e-14));
 }
 
 TEST_CASE("wall compaction holds its stress and gives back the deck's friction", "[preparation]") {
