@@ -399,6 +399,7 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
   std::vector<FrictionTrial> trials;
   std::optional<double> friction = std::atan(*sample.tan_friction);
   Prepared p;
+  bool replay = false;  // the nearest trial made again: the last deposit
   while (true) {
     p = densify_and_level(engine, sample, std::tan(*friction), true);
     const BulkPorosity bulk = bulk_porosity(engine, sample);
@@ -407,10 +408,10 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
       std::printf(
           "geospar prepare: sample=%s trial=%zu preparation_friction_deg=%.4g bulk_porosity=%.4f "
           "target_porosity=%.4f steps=%lld\n",
-          sample.name.c_str(), trials.size(), *friction / units::degree, trials.back().porosity, target,
+          sample.name.c_str(), trials.size(), *friction / units::degree, bulk.porosity, target,
           static_cast<long long>(p.steps));
     // No bulk to measure (a deposit thinner than its edge bands): nothing to search on.
-    if (bulk.area == 0.0 || std::abs(bulk.porosity - target) <= search_tolerance) break;
+    if (replay || bulk.area == 0.0 || std::abs(bulk.porosity - target) <= search_tolerance) break;
     if (static_cast<int>(trials.size()) < sample.friction_trials)
       friction = next_friction(trials, target, cap);
     else
@@ -419,10 +420,7 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
       const FrictionTrial& best = best_trial(trials, target);
       if (&best == &trials.back()) break;
       friction = best.friction;
-      engine.restore(start);
-      p = densify_and_level(engine, sample, std::tan(*friction), true);
-      trials.push_back({*friction, bulk_porosity(engine, sample).porosity});
-      break;
+      replay = true;
     }
     engine.restore(start);
   }
