@@ -196,6 +196,7 @@ io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communic
                     *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, r.friction_trials);
       report += text;
     }
+    if (r.excavated > 0) report += " excavated=" + std::to_string(r.excavated);
     meta.extra.emplace_back("sample." + r.name, report);
   }
   return meta;

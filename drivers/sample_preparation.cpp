@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -376,7 +377,9 @@ Prepared densify_and_level(core::Engine& engine, io::SampleSpec& sample, std::op
     engine.set_contact_table(table);
   }
   if (sample.trim_above) {  // level off the deposit, then let it settle again
-    p.clusters -= engine.remove_bodies_above(sample.gid_first, sample.gid_last, *sample.trim_above);
+    const double level = *sample.trim_above;
+    p.clusters -= engine.remove_bodies(sample.gid_first, sample.gid_last,
+                                       [level](const core::Vec2& c, double r) { return c.y() + r > level; });
     p.settled = settle(engine, sample.settle);
     p.steps += p.settled.steps;
   }
@@ -429,6 +432,19 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
   return p;
 }
 
+// Digs the sample's trench (SampleSpec::excavation): removes its bodies with a disc
+// overlapping the trench, and the sample lies in the excavated region from then on.
+// Returns the number of clusters removed.
+std::int64_t excavate(core::Engine& engine, io::SampleSpec& sample) {
+  const core::Polygon& trench = sample.excavation->trench;
+  const std::int64_t removed =
+      engine.remove_bodies(sample.gid_first, sample.gid_last, [&trench](const core::Vec2& c, double r) {
+        return core::polygon_contains(trench, c) || core::distance_to_boundary(trench, c) < r;
+      });
+  sample.fill.region = sample.excavation->region;
+  return removed;
+}
+
 }  // namespace
 
 std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk) {
@@ -470,12 +486,20 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
       r.target_porosity = sample.target_porosity;
       r.bulk_porosity = bulk_porosity(engine, sample).porosity;
     }
+    // Measured on the levelled deposit; then its trench is dug.
+    if (sample.excavation) {
+      r.excavated = excavate(engine, sample);
+      r.clusters -= r.excavated;
+    }
     if (talk) {
-      char state[160] = "";
+      char state[192] = "";
       if (r.target_porosity)
         std::snprintf(state, sizeof state,
                       " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g deposits=%d",
                       *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, r.friction_trials);
+      if (r.excavated > 0)
+        std::snprintf(state + std::strlen(state), sizeof state - std::strlen(state), " excavated=%lld",
+                      static_cast<long long>(r.excavated));
       std::printf(
           "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f%s unit_weight_kN_per_m3=%.3f "
           "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
@@ -484,7 +508,9 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
       if (r.target_porosity) warn_porosity(r.name, *r.bulk_porosity, *r.target_porosity);
     }
     reports.push_back(r);
-    // What waited for this sample: its formwork goes, the sheets laid on it are laid.
+    // What waited for this sample: the walls that hold its excavation's faces are placed,
+    // its formwork goes, the sheets laid on it are laid.
+    engine.place_walls(sample.name);
     engine.remove_formwork(sample.name);
     // A sheet laid on a soil's levelled deposit rests on it while the next is made: held
     // above the grains at the level, it would carry the next deposit and sag into the

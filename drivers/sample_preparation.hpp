@@ -41,6 +41,7 @@ struct PreparationReport {
   std::optional<double> target_porosity;       // the soil's
   std::optional<double> preparation_friction;  // a soil's sample: the contact friction it was prepared at, rad
   int friction_trials = 1;                     // deposits made to find it (deposition_friction.hpp)
+  std::int64_t excavated = 0;                  // clusters removed by its excavation (SampleSpec::excavation)
   double window_area = 0.0;                    // m²
   double density = 0.0;                        // solid density at the end, kg/m³
   double unit_weight = 0.0;                    // ρs·g·(1 − n), N/m³

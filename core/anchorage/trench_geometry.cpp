@@ -49,6 +49,25 @@ std::vector<Vec2> trench_outline(const AnchorageGeometry& g) {
   return {};
 }
 
+Polygon box_region(const AnchorageGeometry& g, double top) {
+  const double W = g.box_length();
+  Polygon p;
+  p.vertices = {{0.0, 0.0}, {W, 0.0}, {W, top}, {0.0, top}};
+  return p;
+}
+
+Polygon trench_cut(const AnchorageGeometry& g, double top) {
+  Polygon p;
+  const std::vector<Vec2> trench = trench_outline(g);
+  if (trench.empty()) return p;
+  // Counter-clockwise: down from above the near top corner, along the faces, up over the far one.
+  p.vertices.emplace_back(trench.front().x(), top);
+  for (const Vec2& v : trench)
+    if (v.y() < top) p.vertices.push_back(v);
+  p.vertices.emplace_back(trench.back().x(), top);
+  return p;
+}
+
 Polygon foundation_region(const AnchorageGeometry& g, double top) {
   const double W = g.box_length();
   Polygon p;
@@ -134,17 +153,12 @@ std::vector<Vec2> sheet_path(const AnchorageGeometry& g, double offset) {
   return moved;
 }
 
-std::vector<std::pair<Vec2, Vec2>> trench_formwork(const AnchorageGeometry& g, bool below, double top) {
-  std::vector<std::pair<Vec2, Vec2>> segments;
+std::vector<std::pair<Vec2, Vec2>> trench_faces(const AnchorageGeometry& g) {
   const std::vector<Vec2> trench = trench_outline(g);
-  if (trench.empty()) return segments;
-  if (below) {
-    for (std::size_t k = 0; k + 1 < trench.size(); ++k) segments.emplace_back(trench[k], trench[k + 1]);
-  } else if (top > g.surface()) {
-    segments.emplace_back(trench.front(), Vec2(trench.front().x(), top));
-    segments.emplace_back(trench.back(), Vec2(trench.back().x(), top));
-  }
-  return segments;
+  std::vector<std::pair<Vec2, Vec2>> faces;
+  for (std::size_t k = 0; k + 1 < trench.size(); ++k)
+    if (!(trench[k].y() == trench[k + 1].y())) faces.emplace_back(trench[k], trench[k + 1]);  // not the L's bottom
+  return faces;
 }
 
 }  // namespace geospar::core

@@ -54,10 +54,15 @@ std::string geometry_problem(const AnchorageGeometry& g);
 // L: (L, s), (L, s − D), (L + B, s − D), (L + B, s); V: (L, s), (L + B/2, s − D), (L + B, s).
 std::vector<Vec2> trench_outline(const AnchorageGeometry& g);
 
-// The foundation: the box below `top` (≥ s) without the trench, whose sides rise
-// vertically from its top corners to `top` (so that grains deposited above s stay out
-// of it).
+// The box below `top`: where the foundation is deposited before its trench is dug.
+Polygon box_region(const AnchorageGeometry& g, double top);
+
+// The foundation once its trench is dug: the box below `top` (≥ s) without trench_cut.
 Polygon foundation_region(const AnchorageGeometry& g, double top);
+
+// What the excavation removes from the box below `top` (≥ s): the trench, and the
+// columns over its top corners up to `top` (empty for a run-out).
+Polygon trench_cut(const AnchorageGeometry& g, double top);
 
 // `line` with every segment moved by `offset` along its left normal (−d_y, d_x): up from a
 // segment running in +x, into the trench from its faces. A vertex where two moved
@@ -75,9 +80,8 @@ Polygon backfill_region(const AnchorageGeometry& g, double top, double clearance
 // moved back along its segment by `offset`, off the trench bottom or the surface.
 std::vector<Vec2> sheet_path(const AnchorageGeometry& g, double offset);
 
-// Formwork holding the trench's faces while the soil is deposited: the segments of
-// trench_outline (`below` true) or the two vertical segments from the trench's top
-// corners up to `top` (`below` false: the foundation's deposit above s).
-std::vector<std::pair<Vec2, Vec2>> trench_formwork(const AnchorageGeometry& g, bool below, double top);
+// The trench's faces, held by formwork from the excavation until the backfill is in:
+// L: the near and the far face (its bottom is the excavated soil's); V: both faces.
+std::vector<std::pair<Vec2, Vec2>> trench_faces(const AnchorageGeometry& g);
 
 }  // namespace geospar::core

@@ -199,7 +199,21 @@ int Engine::lay_sheets(const std::string& after_sample) {
   return laid;
 }
 
-std::int64_t Engine::remove_bodies_above(std::int64_t gid_first, std::int64_t gid_last, double level) {
+int Engine::place_walls(const std::string& after_sample) {
+  SystemState& s = state_;
+  const std::size_t before = s.walls.size();
+  WallStore still_waiting;
+  for (Wall& w : s.waiting_walls) (w.placed_after == after_sample ? s.walls : still_waiting).push_back(std::move(w));
+  s.waiting_walls = std::move(still_waiting);
+  const auto placed = static_cast<int>(s.walls.size() - before);
+  if (placed == 0) return 0;  // the same on every rank: every rank holds every wall
+  s.remember_contacts();
+  rebuild_in_place(nullptr);
+  return placed;
+}
+
+std::int64_t Engine::remove_bodies(std::int64_t gid_first, std::int64_t gid_last,
+                                   const std::function<bool(const Vec2&, double)>& removes) {
   SystemState& s = state_;
   s.remember_contacts();  // contacts are keyed by gids: the removed bodies' are never looked up
   s.drop_ghosts();
@@ -209,7 +223,7 @@ std::int64_t Engine::remove_bodies_above(std::int64_t gid_first, std::int64_t gi
     if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
     const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
     for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
-      if (s.discs.x[d].y() + s.discs.radius[d] > level) keep[k] = 0;
+      if (removes(s.discs.x[d], s.discs.radius[d])) keep[k] = 0;
     removed += keep[k] ? 0 : 1;
   }
   std::vector<std::int32_t> order, disc_order;

@@ -59,9 +59,14 @@ class Engine {
   int remove_formwork(const std::string& after_sample = "");
   // Lays the sheets waiting for `after_sample` (SheetChain::laid_after); rebuilds.
   int lay_sheets(const std::string& after_sample);
-  // Removes the bodies with gid in [gid_first, gid_last) with a disc reaching above
-  // `level` (a deposit levelled off); rebuilds. Returns the global number removed.
-  std::int64_t remove_bodies_above(std::int64_t gid_first, std::int64_t gid_last, double level);
+  // Places the waiting walls whose placed_after is `after_sample` (in their order, after
+  // the walls there are); rebuilds. Returns how many were placed.
+  int place_walls(const std::string& after_sample);
+  // Removes the bodies with gid in [gid_first, gid_last) of which a disc (centre, radius)
+  // satisfies `removes` (a deposit levelled off, a trench excavated); rebuilds. Returns
+  // the global number removed.
+  std::int64_t remove_bodies(std::int64_t gid_first, std::int64_t gid_last,
+                             const std::function<bool(const Vec2& centre, double radius)>& removes);
   // Growth of the bodies with gid in [gid_first, gid_last) by `factor` in every length
   // (SystemState::scale_bodies); the lists are rebuilt when the growth closes the skin.
   void scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last);

@@ -108,6 +108,7 @@ class SystemState {
   BodyStore bodies;
   DiscStore discs;
   WallStore walls;
+  WallStore waiting_walls;  // placed when the sample they wait for is prepared (Wall::placed_after)
   SheetStore sheets;
   ContactTable table;
   SystemParams params;

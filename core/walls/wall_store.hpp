@@ -43,6 +43,7 @@ struct Wall {
   ServoParams servo;
   bool formwork = false;      // removed during sample preparation (a support taken away)
   std::string removed_after;  // formwork: the sample whose preparation ends it; empty: when all are prepared
+  std::string placed_after;   // non-empty: absent until that sample is prepared (a face of its excavation)
   // When ≥ 0: the gids of two walls whose distance along this wall's tangent is its
   // length, updated as they move (the side of a biaxial box spans bottom to top).
   std::int64_t length_from = -1;

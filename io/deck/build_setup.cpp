@@ -1,5 +1,6 @@
 // The one builder: a checked RunSpec → the core::SystemState an engine takes over.
 #include <algorithm>
+#include <iterator>
 
 #include "io/deck/run_spec.hpp"
 #include "io/deck/sample_placement.hpp"
@@ -49,6 +50,11 @@ Setup build_setup(const RunSpec& spec) {
     next_gid += core::lattice_fill(f, next_gid, s.table, s.bodies, s.discs);
   place_samples(setup.samples, s, next_gid);
   add_walls(spec.box_walls, s.walls, next_gid);
+  // Walls placed after a sample wait until it is prepared (Engine::place_walls).
+  const auto waiting =
+      std::stable_partition(s.walls.begin(), s.walls.end(), [](const core::Wall& w) { return w.placed_after.empty(); });
+  s.waiting_walls.assign(std::make_move_iterator(waiting), std::make_move_iterator(s.walls.end()));
+  s.walls.erase(waiting, s.walls.end());
   return setup;
 }
 

@@ -55,12 +55,18 @@ WallSpec wall_line(const std::string& name, int material, const core::Vec2& p, c
   return w;
 }
 
-WallSpec formwork(const std::string& name, int material, const core::Vec2& a, const core::Vec2& b,
-                  const std::string& removed_after) {
+// A trench face's formwork: placed when the foundation's trench is dug, removed when
+// every sample is prepared.
+WallSpec face_formwork(const std::string& name, int material, const core::Vec2& a, const core::Vec2& b) {
   WallSpec w{core::segment_wall(0, name, written(a), written(b), material), std::nullopt};
   w.wall.formwork = true;
-  w.wall.removed_after = removed_after;
+  w.wall.placed_after = pullout_foundation;
   return w;
+}
+
+core::Polygon written(core::Polygon p) {
+  p.vertices = written(p.vertices);
+  return p;
 }
 
 }  // namespace
@@ -149,11 +155,8 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   if (spec.surcharge)  // fixed above every inserted grain until the samples are prepared
     run.walls.push_back(wall_line(pullout_surcharge, wall_material, {0.0, backfill_top + layer}, {0.0, -1.0}, W));
   int k = 0;
-  for (const auto& [a, b] : core::trench_formwork(g, false, foundation_top))
-    run.walls.push_back(formwork("formwork.upper" + std::to_string(k++), wall_material, a, b, pullout_foundation));
-  k = 0;
-  for (const auto& [a, b] : core::trench_formwork(g, true, foundation_top))
-    run.walls.push_back(formwork("formwork.trench" + std::to_string(k++), wall_material, a, b, ""));
+  for (const auto& [a, b] : core::trench_faces(g))
+    run.walls.push_back(face_formwork("formwork.trench" + std::to_string(k++), wall_material, a, b));
 
   // ---- the samples: the foundation, then the backfill over the laid sheet ----
   const auto layers = [layer](double height) { return std::max(1, static_cast<int>(std::ceil(height / layer))); };
@@ -164,16 +167,21 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     gen.name = name;
     gen.path = "sample[" + std::to_string(run.samples.size()) + "]";
     gen.where = std::string(origin) + ": key '" + gen.path + ".region'";
-    region.vertices = written(region.vertices);
-    gen.region = region;
+    gen.region = written(region);
     gen.seed = static_cast<std::uint64_t>(sample_seed);
     gen.layers = sample_layers;
     gen.fill_height = written(fill_height);
     gen.trim_above = written(trim_above);
     run.samples.push_back(read_sample(root, soil, run.samples.size(), run.table, run.params.gravity, &gen));
   };
-  generated(pullout_foundation, core::foundation_region(g, foundation_top), seed, layers(foundation_fill),
-            foundation_fill, s);
+  // The foundation deposited in the whole box and levelled; then its trench is dug, its
+  // faces held by formwork until the backfill is in (deposited around formwork, the soil
+  // under a trench's bottom or sloping faces would have them for a ceiling, and keep a
+  // void there that the backfill falls into when the formwork goes).
+  generated(pullout_foundation, core::box_region(g, foundation_top), seed, layers(foundation_fill), foundation_fill, s);
+  if (g.has_trench())
+    run.samples.back().excavation = io::SampleSpec::Excavation{written(core::trench_cut(g, foundation_top)),
+                                                               written(core::foundation_region(g, foundation_top))};
   generated(pullout_backfill, core::backfill_region(g, backfill_top, 2.0 * thickness), seed + 1,
             layers(backfill_fill - trench_bottom), backfill_fill, top);
 

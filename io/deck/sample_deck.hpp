@@ -72,6 +72,15 @@ struct SampleSpec {
   int friction_trials = 1;
   std::optional<double> unit_weight;  // N/m³: sets the solid density after preparation
   std::optional<double> trim_above;   // m: after densifying, bodies reaching above this level are removed
+  // A trench dug in the prepared (levelled, measured) sample: its bodies with a disc
+  // overlapping `trench` are removed, and the sample lies in `region` from then on (the
+  // window of its later measures). The walls placed after it (Wall::placed_after) hold
+  // the trench's faces.
+  struct Excavation {
+    core::Polygon trench;
+    core::Polygon region;
+  };
+  std::optional<Excavation> excavation;
   SettleCriterion settle;
   std::optional<int> edge_wall_material;  // segment walls of this material along the region's edges
   bool first_layer_placed = true;         // false: a later deposition, whose first layer its preparation inserts

@@ -6,7 +6,8 @@
 // carrying the grains' weight within 1 % (the head is guided, not clamped); the tension in the sheet never negative;
 // the head force equal to the tension of the head's element once that element is out of the box (the head is driven at
 // constant velocity, so it is in equilibrium with its element alone: no inertia term) within 2 % plus the head node's
-// weight; the bulk porosity of the foundation and the cover against the tests' own grid sampler. (A pull-out on two
+// weight; and, on a coarse L with a soil state (decks/pullout-L-soil.toml), the bulk porosity of the foundation, the
+// trench's backfill and the cover against the soil's and against the tests' own grid sampler. (A pull-out on two
 // ranks is bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the optimised build only (label
 // "physics").
 #include <algorithm>
@@ -108,35 +109,40 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   CHECK(compared > 100);
 }
 
-TEST_CASE("a pull-out's deposits reach the soil's porosity, measured as the share of empty grid points", "[pullout]") {
-  // pullout-runout-soil.toml, one step after equilibrium. Each deposit's preparation
-  // friction is searched from 4° until its bulk porosity is the soil's 0.185 within
-  // ±0.0025 (the backfill needs more than one deposit), and each is within ±0.005 of it. At
-  // equilibrium, after the backfill lies on the foundation and the sheet is free, the
-  // zones lie within ±0.01 of the soil's: on this coarse deck the equilibrium moves them
-  // by up to 0.005 (tests/validation/README.md, "The deposition friction searched"). The
-  // driver's measure is checked against the tests' own grid sampler on snapshot 0 (the
-  // state at equilibrium) in the windows the driver describes — one large-disc diameter,
-  // 20 mm, inside the floor, the side walls, the backfill's bottom (two sheet thicknesses
-  // above s = 0.1 m) and the lowest point of each deposit's surface (the minimum over
-  // columns 40 mm wide of the highest point of its discs; the backfill's gids follow the
-  // foundation's, and its discs include those above the sheet) — within 0.003.
+TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in the foundation", "[pullout]") {
+  // pullout-L-soil.toml (L = 0.5 m, then a trench D = 0.12 m, B = 0.2 m; s = 0.22 m), one
+  // step after equilibrium. Each deposit's preparation friction is searched from 4.5°
+  // until its bulk porosity is the soil's 0.185 within ±0.0025, and each is within ±0.005
+  // of it. The foundation is deposited in the whole box and its trench dug: a foundation
+  // deposited around the trench keeps a void under the trench's bottom, which its
+  // backfill falls into when the formwork goes (+0.05 in the trench at equilibrium;
+  // tests/validation/README.md, "The trench excavated"). At equilibrium, after the
+  // formwork is out and the sheet free, the foundation below the trench and the cover lie
+  // within ±0.01 of the soil's (on this coarse deck the equilibrium moves them by up to
+  // 0.005), and the trench's backfill within ±0.025: its window holds about 100 clusters,
+  // and its porosity scatters by ±0.02 between packings. The driver's measure is checked
+  // against the tests' own grid sampler on snapshot 0 (the state at equilibrium) in the
+  // windows the driver describes — one large-disc diameter, 20 mm, inside the floor, the
+  // side walls, the trench's faces and the backfill's bottom (two sheet thicknesses, 4 mm,
+  // inside the foundation's surface), and below the lowest point of each deposit's surface
+  // (the minimum over columns 40 mm wide of the highest point of its discs; the backfill's
+  // gids follow the foundation's, and its discs include those above the sheet) — within 0.003.
   const auto dir = geospar::test::fresh_dir("pullout-soil");
   const auto h5 = dir / "soil.h5";
   const std::string out = geospar::test::run_geospar_ok(
-      "pullout " + std::string(GEOSPAR_TEST_DECKS) + "/pullout-runout-soil.toml --steps 1 -o " + h5.string(), 1);
+      "pullout " + std::string(GEOSPAR_TEST_DECKS) + "/pullout-L-soil.toml --steps 1 -o " + h5.string(), 1);
   CHECK_THAT(out, Catch::Matchers::Contains("the soil at equilibrium, bulk porosity (the soil's 0.1850): foundation="));
-  CHECK_THAT(out, Catch::Matchers::Contains("sample=backfill trial=2"));  // the search made a second deposit
+  const double s = 0.22, L = 0.5, B = 0.2, D = 0.12, W = 0.78, margin = 0.02, clearance = 0.004;
   const geospar::test::Discs start = geospar::test::read_discs(h5, 0);
-  const auto box = [](double y0, double y1) {
-    return geospar::core::Polygon{{{0.02, y0}, {0.58, y0}, {0.58, y1}, {0.02, y1}}};
+  const auto box = [](double x0, double x1, double y0, double y1) {
+    return geospar::core::Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
   };
   const auto reported = [&](const std::string& zone) {
     return std::stod(geospar::test::root_attribute(h5, "pullout.bulk_porosity." + zone));
   };
-  std::int64_t backfill_first = INT64_MAX;  // the lowest gid above the sheet (x < L = 0.5 m)
+  std::int64_t backfill_first = INT64_MAX;  // the lowest gid above the sheet on the run-out
   for (const auto& [gid, x] : start.position)
-    if (x.x() < 0.5 && x.y() > 0.104) backfill_first = std::min(backfill_first, gid);
+    if (x.x() < L && x.y() > s + clearance) backfill_first = std::min(backfill_first, gid);
   const auto lowest_surface = [&](bool foundation) {
     std::map<int, double> top;  // column (40 mm) → its highest disc point
     for (const auto& [gid, x] : start.position) {
@@ -150,18 +156,27 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, measured as the shar
     return lowest;
   };
   const double foundation_top = lowest_surface(true), cover_top = lowest_surface(false);
-  CHECK(foundation_top < 0.1);
-  CHECK(cover_top < 0.25);
-  CHECK(geospar::test::sampled_porosity(box(0.02, foundation_top - 0.02), start, 4e-4) ==
-        Approx(reported("foundation")).margin(0.003));
-  CHECK(geospar::test::sampled_porosity(box(0.124, cover_top - 0.02), start, 4e-4) ==
-        Approx(reported("cover")).margin(0.003));
-  const auto prepared = [&](const std::string& sample) {  // "… bulk_porosity=<n> …" of its report
-    const std::string report = geospar::test::root_attribute(h5, "sample." + sample);
-    return std::stod(report.substr(report.find("bulk_porosity=") + 14));
+  CHECK(foundation_top < s - D + 0.005);  // the trench's excavated bottom
+  CHECK(cover_top < s + 0.15);
+  const auto sampled = [&](const geospar::core::Polygon& window, double step = 4e-4) {
+    return geospar::test::sampled_porosity(window, start, step);
   };
-  CHECK(prepared("foundation") == Approx(0.185).margin(0.005));
-  CHECK(prepared("backfill") == Approx(0.185).margin(0.005));
+  CHECK(sampled(box(margin, W - margin, margin, foundation_top - margin)) ==
+        Approx(reported("foundation")).margin(0.003));
+  CHECK(sampled(box(L + clearance + margin, L + B - clearance - margin, s - D + clearance + margin, s - margin),
+                2e-4) == Approx(reported("trench_backfill")).margin(0.003));
+  CHECK(sampled(box(margin, W - margin, s + clearance + margin, cover_top - margin)) ==
+        Approx(reported("cover")).margin(0.003));
+  const auto prepared = [&](const std::string& sample, const std::string& key) {  // "… key=<value> …" of its report
+    const std::string report = geospar::test::root_attribute(h5, "sample." + sample);
+    const std::size_t at = report.find(" " + key + "=");
+    REQUIRE(at != std::string::npos);
+    return std::stod(report.substr(at + key.size() + 2));
+  };
+  CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.005));
+  CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
+  CHECK(prepared("foundation", "excavated") > 0.0);  // the trench's clusters removed
   CHECK(reported("foundation") == Approx(0.185).margin(0.01));
+  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.025));
   CHECK(reported("cover") == Approx(0.185).margin(0.01));
 }

@@ -57,6 +57,22 @@ TEST_CASE("the foundation and the backfill tile the box below the cover's top", 
     const double columns = g.has_trench() ? 0.1 * g.trench_width : 0.0;
     CHECK(polygon_area(tall) == Approx(polygon_area(foundation) + 0.1 * W - columns));
     if (g.has_trench()) CHECK_FALSE(polygon_contains(tall, {g.runout_length + 0.5 * g.trench_width, s + 0.05}));
+    // The excavation: the box deposited, the trench and its columns cut out, the foundation left.
+    const Polygon box = box_region(g, s + 0.1);
+    CHECK(polygon_area(box) == Approx(W * (s + 0.1)));
+    if (!g.has_trench()) {
+      CHECK(trench_cut(g, s + 0.1).vertices.empty());
+      continue;
+    }
+    const Polygon cut = trench_cut(g, s + 0.1);
+    REQUIRE(polygon_problem(cut).empty());
+    CHECK(polygon_area(cut) == Approx(trench_area(g) + columns));
+    CHECK(polygon_area(tall) + polygon_area(cut) == Approx(polygon_area(box)));
+    const Vec2 inside(g.runout_length + 0.5 * g.trench_width, s - 0.25 * g.trench_depth);
+    CHECK(polygon_contains(cut, inside));
+    CHECK_FALSE(polygon_contains(tall, inside));
+    CHECK(polygon_problem(trench_cut(g, s)).empty());  // cut at the surface: the trench alone
+    CHECK(polygon_area(trench_cut(g, s)) == Approx(trench_area(g)));
   }
 }
 
@@ -111,15 +127,19 @@ TEST_CASE("the sheet follows the run-out and the trench's faces at the offset", 
   }
 }
 
-TEST_CASE("formwork lines the trench below the surface and its columns above", "[anchorage]") {
-  const AnchorageGeometry g = geometry(AnchorageShape::l_shaped);
-  const auto below = trench_formwork(g, true, g.surface() + 0.1);
-  REQUIRE(below.size() == 3);  // near face, bottom, far face
-  CHECK(below[1].first.y() == Approx(g.surface() - g.trench_depth));
-  const auto above = trench_formwork(g, false, g.surface() + 0.1);
-  REQUIRE(above.size() == 2);
-  CHECK(above[0].second.y() == Approx(g.surface() + 0.1));
-  CHECK(trench_formwork(geometry(AnchorageShape::runout), true, 1.0).empty());
+TEST_CASE("formwork holds the trench's sloping or vertical faces, not an L's bottom", "[anchorage]") {
+  const AnchorageGeometry l = geometry(AnchorageShape::l_shaped);
+  const auto l_faces = trench_faces(l);
+  REQUIRE(l_faces.size() == 2);  // near face, far face
+  for (const auto& [a, b] : l_faces) CHECK(a.x() == b.x());
+  CHECK(l_faces[0].first.x() == Approx(l.runout_length));
+  CHECK(l_faces[1].first.x() == Approx(l.runout_length + l.trench_width));
+  const AnchorageGeometry v = geometry(AnchorageShape::v_shaped);
+  const auto v_faces = trench_faces(v);
+  REQUIRE(v_faces.size() == 2);
+  CHECK(v_faces[0].second.y() == Approx(v.surface() - v.trench_depth));  // meeting at the apex
+  CHECK(v_faces[1].first == v_faces[0].second);
+  CHECK(trench_faces(geometry(AnchorageShape::runout)).empty());
 }
 
 TEST_CASE("shapes and dimensions are checked", "[anchorage]") {

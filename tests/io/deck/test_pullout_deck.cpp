@@ -131,9 +131,10 @@ TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulle
     ++formwork;
     CHECK(w.wall.formwork);
     CHECK(w.wall.shape == core::WallShape::segment);
-    CHECK(w.wall.removed_after == (w.wall.name.rfind("formwork.upper", 0) == 0 ? io::pullout_foundation : ""));
+    CHECK(w.wall.removed_after.empty());  // when every sample is prepared
+    CHECK(w.wall.placed_after == io::pullout_foundation);
   }
-  CHECK(formwork >= 2);  // the trench's faces while the foundation is deposited
+  CHECK(formwork == 2);  // the trench's faces, from its excavation until the backfill is in
   CHECK_FALSE(spec.surcharge);
 
   // The samples: the user's [soil] read as each, the geometry's region, seed, layers and levels set.
@@ -143,7 +144,11 @@ TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulle
   CHECK(foundation.name == io::pullout_foundation);
   CHECK(backfill.name == io::pullout_backfill);
   CHECK(foundation.method == io::PreparationMethod::deposition);
-  CHECK(foundation.fill.region.vertices == core::foundation_region(g, s + 5.0 * layer).vertices);
+  CHECK(foundation.fill.region.vertices == core::box_region(g, s + 5.0 * layer).vertices);
+  REQUIRE(foundation.excavation);  // deposited in the whole box, then the trench dug
+  CHECK(foundation.excavation->trench.vertices == core::trench_cut(g, s + 5.0 * layer).vertices);
+  CHECK(foundation.excavation->region.vertices == core::foundation_region(g, s + 5.0 * layer).vertices);
+  CHECK_FALSE(backfill.excavation);
   CHECK(foundation.fill_height == s + layer);
   CHECK(foundation.trim_above == s);
   CHECK(foundation.layers == static_cast<int>(std::ceil((s + layer) / layer)));
@@ -178,11 +183,15 @@ TEST_CASE("a pull-out spec builds its walls, sheet and the foundation's first la
   const Expanded e = expand();
   const io::Setup setup = io::build_setup(e.run);
   const core::SystemState& s = setup.state;
-  // Walls: the spec's in order, gids 1, 2, …; no edge walls.
-  REQUIRE(s.walls.size() == e.run.walls.size());
-  for (std::size_t k = 0; k < s.walls.size(); ++k) {
-    CHECK(s.walls[k].gid == static_cast<std::int64_t>(k + 1));
-    CHECK(s.walls[k].name == e.run.walls[k].wall.name);
+  // Walls: the spec's in order, gids 1, 2, …; no edge walls. The trench's formwork waits
+  // for the foundation's excavation.
+  REQUIRE(s.walls.size() + s.waiting_walls.size() == e.run.walls.size());
+  REQUIRE(s.waiting_walls.size() == 2);
+  for (std::size_t k = 0; k < e.run.walls.size(); ++k) {
+    const core::Wall& w = k < s.walls.size() ? s.walls[k] : s.waiting_walls[k - s.walls.size()];
+    CHECK(w.gid == static_cast<std::int64_t>(k + 1));
+    CHECK(w.name == e.run.walls[k].wall.name);
+    CHECK(w.placed_after == (k < s.walls.size() ? "" : io::pullout_foundation));
   }
   // The sheet waits for the foundation, its head held until the pull starts.
   REQUIRE(s.sheets.chains.size() == 1);
@@ -192,7 +201,7 @@ TEST_CASE("a pull-out spec builds its walls, sheet and the foundation's first la
   CHECK(s.sheets.x[0] == e.run.sheets[0].points.front());
   // The foundation's first layer is placed, gids after the walls; the backfill waits.
   const io::SampleSpec& foundation = setup.samples[0];
-  CHECK(foundation.gid_first == static_cast<std::int64_t>(s.walls.size() + 1));
+  CHECK(foundation.gid_first == static_cast<std::int64_t>(e.run.walls.size() + 1));
   CHECK(foundation.first_layer_placed);
   CHECK_FALSE(setup.samples[1].first_layer_placed);
   CHECK(setup.samples[1].gid_first == foundation.gid_last);
