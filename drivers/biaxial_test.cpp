@@ -242,8 +242,14 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   const double peak_q = peak.has_peak() ? peak.peak() : peak.raw_peak();
   const double peak_strain = peak.has_peak() ? peak.peak_x() : peak.raw_peak_x();
   if (result)
-    *result = {b.sigma3,  peak_q,  peak_strain, peak.raw_peak(), end_q_sum / static_cast<double>(end_steps),
-               porosity0, inertial};
+    *result = {b.sigma3,
+               peak_q,
+               peak_strain,
+               peak.raw_peak(),
+               end_q_sum / static_cast<double>(end_steps),
+               porosity0,
+               inertial,
+               run.prepared.front().bulk_porosity.value_or(std::nan(""))};
   if (mpi.rank() == 0) {
     std::printf(
         "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "

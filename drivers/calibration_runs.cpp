@@ -39,13 +39,13 @@ int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::
 }
 
 // BiaxialResult as a flat row of doubles for the reduction, and back.
-constexpr int result_fields = 7;
+constexpr int result_fields = 8;
 void pack(const BiaxialResult& r, double* v) {
-  const double values[result_fields] = {r.sigma3, r.peak_q,   r.peak_strain,    r.raw_peak_q,
-                                        r.end_q,  r.porosity, r.inertial_number};
+  const double values[result_fields] = {r.sigma3, r.peak_q,   r.peak_strain,     r.raw_peak_q,
+                                        r.end_q,  r.porosity, r.inertial_number, r.bulk_porosity};
   std::copy(values, values + result_fields, v);
 }
-BiaxialResult unpack(const double* v) { return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]}; }
+BiaxialResult unpack(const double* v) { return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}; }
 
 void print_fit(const char* state, const core::MohrCoulombFit& fit) {
   std::printf("%s: c = %.2f ± %.2f kPa, φ = %.2f ± %.2f° (%d samples)\n", state, fit.cohesion / kPa,
@@ -125,21 +125,23 @@ void report_calibration_pass(const CalibrationPlan& plan, const CalibrationPass&
   const std::string csv = (folder / "states.csv").string();
   std::ofstream out(csv);
   out << "sigma3_kPa,seed,peak_sigma1_kPa,peak_axial_strain,end_sigma1_kPa,porosity,inertial_number,"
-         "raw_peak_sigma1_kPa\n";
+         "raw_peak_sigma1_kPa,bulk_porosity\n";
   std::printf(
-      "\n  peak: the moving mean of the deviator over %.3g %% of axial strain; raw: the largest single step's\n",
+      "\n  peak: the moving mean of the deviator over %.3g %% of axial strain; raw: the largest single step's;\n"
+      "  porosity: in the box the walls closed to, after consolidation; bulk: the soil's measure, when prepared\n",
       100.0 * plan.biaxial.biaxial.peak_window);
-  std::printf("  σ3 (kPa)  seed  porosity  peak σ1 (kPa)  at ε1    end σ1 (kPa)  raw peak σ1 (kPa)\n");
+  std::printf("  σ3 (kPa)  seed  porosity    bulk  peak σ1 (kPa)  at ε1    end σ1 (kPa)  raw peak σ1 (kPa)\n");
   double bias = 0.0;
   for (const CalibrationTest& t : pass.tests) {
     const BiaxialResult& r = t.result;
     const double peak_sigma1 = (r.sigma3 + r.peak_q) / kPa, end_sigma1 = (r.sigma3 + r.end_q) / kPa;
     const double raw_sigma1 = (r.sigma3 + r.raw_peak_q) / kPa;
     bias += (r.raw_peak_q / r.peak_q - 1.0) / static_cast<double>(pass.tests.size());
-    std::printf("  %8.1f  %4lld  %8.4f  %13.1f  %6.4f  %13.1f  %17.1f\n", t.sigma3_kPa, static_cast<long long>(t.seed),
-                r.porosity, peak_sigma1, r.peak_strain, end_sigma1, raw_sigma1);
+    std::printf("  %8.1f  %4lld  %8.4f  %6.4f  %13.1f  %6.4f  %13.1f  %17.1f\n", t.sigma3_kPa,
+                static_cast<long long>(t.seed), r.porosity, r.bulk_porosity, peak_sigma1, r.peak_strain, end_sigma1,
+                raw_sigma1);
     out << t.sigma3_kPa << ',' << t.seed << ',' << peak_sigma1 << ',' << r.peak_strain << ',' << end_sigma1 << ','
-        << r.porosity << ',' << r.inertial_number << ',' << raw_sigma1 << '\n';
+        << r.porosity << ',' << r.inertial_number << ',' << raw_sigma1 << ',' << r.bulk_porosity << '\n';
   }
   std::printf("  the raw maximum of q lies %.1f %% above its moving-mean peak (mean over the tests)\n", 100.0 * bias);
   for (const double s3 : plan.sigma3_kPa) {

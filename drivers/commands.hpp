@@ -44,8 +44,9 @@ struct BiaxialResult {
   double peak_strain = 0.0;  // axial strain at the middle of that window
   double raw_peak_q = 0.0;   // Pa: the largest deviator of any one step
   double end_q = 0.0;        // Pa: mean deviator over the last tenth of the axial strain (large-strain state)
-  double porosity = 0.0;     // after consolidation
+  double porosity = 0.0;     // after consolidation, in the box the walls closed to
   double inertial_number = 0.0;
+  double bulk_porosity = 0.0;  // a soil's sample: in its bulk when prepared (the soil's state's measure); else NaN
 };
 int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, BiaxialResult* result = nullptr);
 int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);

@@ -65,6 +65,8 @@ struct VerticalBalance {
   double floor_share() const { return floor / (weight + surcharge); }
 };
 
+constexpr double floor_share_tolerance = 0.01;  // of the floor share at equilibrium
+
 VerticalBalance vertical_balance(const core::Engine& engine) {
   const core::SystemState& s = engine.state();
   core::ExactSum mass;
@@ -129,7 +131,11 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   hooks.after_preparation = [&](PreparedRun& run) {
     run.engine->release_held_nodes();
     if (spec.surcharge) lower_surcharge_plate(run, *spec.surcharge);
-    const Settled settled = settle(*run.engine, spec.equilibrium);
+    // At rest: the unbalanced-force ratio is small while the soil still settles slowly,
+    // so equilibrium also asks the floor to carry the soil's weight and the surcharge.
+    const Settled settled = settle(*run.engine, spec.equilibrium, 0, [&run] {
+      return std::abs(vertical_balance(*run.engine).floor_share() - 1.0) <= floor_share_tolerance;
+    });
     equilibrium_steps = settled.steps;
     equilibrium_reached = settled.settled;
     balance = vertical_balance(*run.engine);

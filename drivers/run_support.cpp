@@ -191,9 +191,9 @@ io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communic
                   static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
     std::string report = text;
     if (r.target_porosity) {
-      std::snprintf(text, sizeof text,
-                    " bulk_porosity=%.6f target_porosity=%.6f preparation_friction_deg=%.6g deposits=%d",
-                    *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, r.friction_trials);
+      std::snprintf(text, sizeof text, " bulk_porosity=%.6f target_porosity=%.6f preparation_friction_deg=%.6g %s=%d",
+                    *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree,
+                    trials_key(io::preparation_method(r.method)), r.friction_trials);
       report += text;
     }
     if (r.excavated > 0) report += " excavated=" + std::to_string(r.excavated);

@@ -12,7 +12,7 @@
 #include <string_view>
 
 #include "core/storage/units.hpp"
-#include "drivers/deposition_friction.hpp"
+#include "drivers/preparation_friction.hpp"
 #include "drivers/run_loop.hpp"
 
 namespace geospar::drivers {
@@ -81,7 +81,8 @@ double solid_area(core::Engine& engine, const io::SampleSpec& sample, double lev
   return engine.global_sum(area);
 }
 
-Settled settle(core::Engine& engine, const io::SettleCriterion& c, std::int64_t min_steps) {
+Settled settle(core::Engine& engine, const io::SettleCriterion& c, std::int64_t min_steps,
+               const std::function<bool()>& also) {
   Settled r;
   Stage stage;
   stage.max_steps = c.max_steps;
@@ -89,7 +90,8 @@ Settled settle(core::Engine& engine, const io::SettleCriterion& c, std::int64_t 
   stage.check_every = c.check_every;
   stage.until = [&] {
     r.unbalanced_force = engine.diagnostics().unbalanced_force;
-    return r.unbalanced_force < c.unbalanced_force && servos_on_target(engine.state(), c.stress_tolerance);
+    return r.unbalanced_force < c.unbalanced_force && servos_on_target(engine.state(), c.stress_tolerance) &&
+           (!also || also());
   };
   const StageResult done = run_stage(engine, stage);
   r.steps = done.steps;
@@ -387,12 +389,13 @@ Prepared densify_and_level(core::Engine& engine, io::SampleSpec& sample, std::op
   return p;
 }
 
-// A soil's deposit at the friction that gives its porosity (deposition_friction.hpp):
-// deposited from the same start at each friction the search proposes, until its bulk
-// porosity is within half the tolerance (the deposits made on it later compact it a
-// little; the other half is theirs) or sample.friction_trials deposits were made; the
-// nearest is kept (made once more when it was not the last). `r` gets the friction and
-// the number of deposits made; `talk` prints a line per deposit.
+// A soil's deposit or servo-compacted sample at the friction that gives its porosity
+// (preparation_friction.hpp): prepared from the same start at each friction the search
+// proposes, until its bulk porosity is within half the tolerance (the deposits made on a
+// deposit later compact it a little; the other half is theirs) or sample.friction_trials
+// preparations were made; the nearest is kept (made once more when it was not the last).
+// `r` gets the friction and the number of preparations made; `talk` prints a line per
+// preparation.
 constexpr double search_tolerance = 0.5 * io::porosity_tolerance;
 Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, PreparationReport& r, bool talk) {
   const double target = *sample.target_porosity;
@@ -447,6 +450,10 @@ std::int64_t excavate(core::Engine& engine, io::SampleSpec& sample) {
 
 }  // namespace
 
+const char* trials_key(io::PreparationMethod method) {
+  return method == io::PreparationMethod::compaction ? "compactions" : "deposits";
+}
+
 std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk) {
   std::vector<PreparationReport> reports;
   const core::SystemState& s = engine.state();
@@ -495,8 +502,9 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
       char state[192] = "";
       if (r.target_porosity)
         std::snprintf(state, sizeof state,
-                      " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g deposits=%d",
-                      *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, r.friction_trials);
+                      " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g %s=%d", *r.bulk_porosity,
+                      *r.target_porosity, *r.preparation_friction / units::degree, trials_key(sample.method),
+                      r.friction_trials);
       if (r.excavated > 0)
         std::snprintf(state + std::strlen(state), sizeof state - std::strlen(state), " excavated=%lld",
                       static_cast<long long>(r.excavated));

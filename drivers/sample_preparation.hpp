@@ -9,18 +9,22 @@
 //   deposition     settle under gravity; each further layer is inserted in a band just
 //                  above the deposit and settles in turn, as a trench is backfilled; a
 //                  soil's deposit is made again from the same start at the friction
-//                  the search of deposition_friction.hpp proposes until its bulk
+//                  the search of preparation_friction.hpp proposes until its bulk
 //                  porosity is the soil's (at most friction_trials deposits)
-//   compaction     settle with the deck's (servo) walls closing on the loose sample
+//   compaction     settle with the deck's (servo) walls closing on the loose sample; a
+//                  soil's sample is compacted again from the same start as a soil's
+//                  deposit is deposited again, until its bulk porosity is the soil's
 //   none           settle
 // With trim_above, the bodies reaching above that level are then removed (the surface
-// levelled off) and the sample settles again. When a sample is prepared, the formwork
-// walls removed after it go and the sheets laid after it are laid.
+// levelled off) and the sample settles again. With an excavation, its trench is then dug
+// (after the sample's measures). When a sample is prepared, the walls placed after it are
+// placed, the formwork walls removed after it go and the sheets laid after it are laid.
 // During its preparation a sample's grain contacts use the preparation friction (a soil's
 // deposit is levelled off at its contact friction). All of it is collective: every rank
 // calls it with the same samples.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -40,7 +44,7 @@ struct PreparationReport {
   std::optional<double> bulk_porosity;         // with a soil: in its bulk (bulk_porosity())
   std::optional<double> target_porosity;       // the soil's
   std::optional<double> preparation_friction;  // a soil's sample: the contact friction it was prepared at, rad
-  int friction_trials = 1;                     // deposits made to find it (deposition_friction.hpp)
+  int friction_trials = 1;                     // deposits or compactions made to find it (preparation_friction.hpp)
   std::int64_t excavated = 0;                  // clusters removed by its excavation (SampleSpec::excavation)
   double window_area = 0.0;                    // m²
   double density = 0.0;                        // solid density at the end, kg/m³
@@ -56,14 +60,19 @@ struct Settled {
   bool settled = false;
 };
 
-// Steps until the unbalanced-force ratio is below the criterion and every servo wall
-// is on target (checked every check_every steps) after at least min_steps, or max_steps.
-Settled settle(core::Engine& engine, const io::SettleCriterion& criterion, std::int64_t min_steps = 0);
+// Steps until the unbalanced-force ratio is below the criterion, every servo wall is on
+// target and `also` (when given; collective) holds, checked every check_every steps,
+// after at least min_steps, or max_steps.
+Settled settle(core::Engine& engine, const io::SettleCriterion& criterion, std::int64_t min_steps = 0,
+               const std::function<bool()>& also = {});
 
 // Global Σ of the areas (mass over density) of the sample's bodies whose centroid is
 // at or below `level`, m². Collective.
 double solid_area(core::Engine& engine, const io::SampleSpec& sample,
                   double level = std::numeric_limits<double>::infinity());
+
+// The report's name for the number of preparations a search made ("deposits", "compactions").
+const char* trials_key(io::PreparationMethod method);
 
 // Prepares the samples in deck order. `talk`: print one line per sample.
 std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk);

@@ -96,6 +96,8 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
     sample.target_porosity = soil->porosity;
     sample.tan_friction = deposition ? soil->tan_deposition_friction : soil->tan_compaction_friction;
     if (deposition && sample.tan_friction) sample.friction_trials = soil->deposition_trials;
+    if (sample.method == PreparationMethod::compaction && sample.tan_friction)
+      sample.friction_trials = soil->compaction_trials;
     sample.unit_weight = soil->unit_weight;
   } else {
     sample.porosity =

@@ -67,8 +67,9 @@ struct SampleSpec {
   int layers = 1;
   double fill_height = 0.0;            // deposition: the level the sample fills to, m
   std::optional<double> tan_friction;  // contact friction during preparation (default: the contact table's)
-  // A deposit with a target_porosity: the most deposits tried, the friction searched
-  // from tan_friction on until its bulk porosity reaches the target (1: no search).
+  // A deposit or a servo compaction with a target_porosity: the most preparations tried,
+  // the friction searched from tan_friction on until its bulk porosity reaches the target
+  // (1: no search).
   int friction_trials = 1;
   std::optional<double> unit_weight;  // N/m³: sets the solid density after preparation
   std::optional<double> trim_above;   // m: after densifying, bodies reaching above this level are removed

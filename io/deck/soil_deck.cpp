@@ -18,9 +18,13 @@ std::optional<SoilState> read_soil_state(const DeckTable& root, const std::strin
   s.porosity = t.real("porosity", {0.05, 0.95, false, false},
                       "the porosity every preparation of the soil reaches (2D, solid area over the deposit's)");
   const Range angle = Range::half_open(0.0, std::numbers::pi / 2.0);
-  if (const auto friction = t.real_unit_opt("compaction_friction", "deg", units::degree, angle,
-                                            "the contact friction angle while the soil is compacted or grown"))
+  if (const auto friction =
+          t.real_unit_opt("compaction_friction", "deg", units::degree, angle,
+                          "the contact friction angle a servo compaction is first tried at (and a radius growth's)"))
     s.tan_compaction_friction = std::tan(*friction);
+  s.compaction_trials = static_cast<int>(t.integer_or(
+      "compaction_trials", s.compaction_trials, 1, 50,
+      "the most servo compactions tried, each at a friction the last ones suggest, until one reaches the porosity"));
   if (const auto friction = t.real_unit_opt("deposition_friction", "deg", units::degree, angle,
                                             "the contact friction angle a deposit of the soil is first tried at"))
     s.tan_deposition_friction = std::tan(*friction);

@@ -1,11 +1,12 @@
 // A soil's state, defined once beside its contacts (drivers/decks/soils/*.toml, included
 // by the biaxial, calibration and pull-out decks that use it): the porosity every
-// preparation of it must reach, the contact friction each preparation uses to reach it
-// (servo compaction of a biaxial sample, gravity deposition of a pull-out's layers),
+// preparation of it must reach, the contact friction each preparation is first tried at
+// and how often it may be tried again to reach it (servo compaction of a biaxial sample,
+// gravity deposition of a pull-out's layers),
 // its unit weight, and the Mohr–Coulomb c and φ its calibration gave at that porosity.
 // Documented in io/deck/README.md ("[soils.<material>]").
 //
-//   [soils.<material>]  porosity, compaction_friction_deg, deposition_friction_deg,
+//   [soils.<material>]  porosity, compaction_friction_deg, compaction_trials, deposition_friction_deg,
 //                       deposition_trials, unit_weight_kN_m3, friction_angle_deg, cohesion_kPa
 #pragma once
 
@@ -22,7 +23,9 @@ inline constexpr double porosity_tolerance = 0.005;
 struct SoilState {
   std::string where;                              // "file:line: key 'soils.sand'": where it is defined
   double porosity = 0.0;                          // the state every preparation reaches (±porosity_tolerance)
-  std::optional<double> tan_compaction_friction;  // tan of the contact friction in every preparation but deposition
+  std::optional<double> tan_compaction_friction;  // tan of the contact friction a compaction is first tried at
+                                                  // (a radius growth's: not searched)
+  int compaction_trials = 6;                      // servo compactions tried at most to reach `porosity` (1: no search)
   std::optional<double> tan_deposition_friction;  // tan of the contact friction a deposit is first tried at
   int deposition_trials = 6;                      // deposits tried at most to reach `porosity` (1: no search)
   std::optional<double> unit_weight;              // N/m³: sets the solid density after preparation

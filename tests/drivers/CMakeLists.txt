@@ -57,7 +57,7 @@ set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The search of a deposit's preparation friction, on porosity curves of its own.
-geospar_add_test(test_deposition_friction SOURCES test_deposition_friction.cpp LIBS geospar::scenarios)
+geospar_add_test(test_preparation_friction SOURCES test_preparation_friction.cpp LIBS geospar::scenarios)
 
 # The preparation procedures called through the scenarios library, on one rank and two.
 geospar_add_mpi_test(test_preparation_procedures SOURCES test_preparation_procedures.cpp LIBS geospar::scenarios

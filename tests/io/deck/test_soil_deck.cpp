@@ -95,23 +95,28 @@ TEST_CASE("a sample of the soil's material takes its state", "[io][deck]") {
     CHECK(s.porosity == 0.185);
     CHECK(*s.tan_friction == Approx(std::tan(degrees(friction))));
     CHECK(*s.unit_weight == Approx(16.7e3));
-    CHECK(s.friction_trials == (std::string(method) == "deposition" ? 6 : 1));  // a deposit's friction is searched
+    CHECK(s.friction_trials == 6);  // a deposit's and a servo compaction's friction are searched
   }
 }
 
-TEST_CASE("a soil's deposition trials are a count from 1 to 50", "[io][deck]") {
-  const auto with = [](const std::string& line) {
-    std::string text = soil;
-    text.insert(text.find("deposition_friction_deg"), line + "\n");
-    return Deck::from_string(text, "soil.toml");
-  };
-  Deck one = with("deposition_trials = 1");
-  CHECK(geospar::io::read_soil_state(one.root(), "sand")->deposition_trials == 1);
-  for (const std::string bad : {"deposition_trials = 0", "deposition_trials = 51", "deposition_trials = 2.5"}) {
-    Deck deck = with(bad);
-    const std::string message = message_of([&] { geospar::io::read_soil_state(deck.root(), "sand"); });
-    INFO(message);
-    CHECK_THAT(message, Catch::Matchers::Contains("soils.sand.deposition_trials"));
+TEST_CASE("a soil's deposition and compaction trials are counts from 1 to 50", "[io][deck]") {
+  for (const std::string key : {"deposition_trials", "compaction_trials"}) {
+    INFO(key);
+    const auto with = [](const std::string& line) {
+      std::string text = soil;
+      text.insert(text.find("deposition_friction_deg"), line + "\n");
+      return Deck::from_string(text, "soil.toml");
+    };
+    Deck one = with(key + " = 1");
+    const auto state = geospar::io::read_soil_state(one.root(), "sand");
+    CHECK((key == "deposition_trials" ? state->deposition_trials : state->compaction_trials) == 1);
+    CHECK((key == "deposition_trials" ? state->compaction_trials : state->deposition_trials) == 6);
+    for (const std::string bad : {" = 0", " = 51", " = 2.5"}) {
+      Deck deck = with(key + bad);
+      const std::string message = message_of([&] { geospar::io::read_soil_state(deck.root(), "sand"); });
+      INFO(message);
+      CHECK_THAT(message, Catch::Matchers::Contains("soils.sand." + key));
+    }
   }
 }
 

@@ -1,4 +1,4 @@
-// The search of a deposit's preparation friction (drivers/deposition_friction.hpp) on
+// The search of a deposit's preparation friction (drivers/preparation_friction.hpp) on
 // porosity curves given here: a linear n(φ) is solved by the secant in one proposal,
 // one-sided trials halve or double the friction up to the cap or extrapolate the
 // secant within those steps, and the search ends when the cap is reached without a
@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "drivers/deposition_friction.hpp"
+#include "drivers/preparation_friction.hpp"
 
 using geospar::drivers::best_trial;
 using geospar::drivers::FrictionTrial;

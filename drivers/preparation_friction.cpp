@@ -1,5 +1,5 @@
-// The next preparation friction of a deposit's search (deposition_friction.hpp).
-#include "drivers/deposition_friction.hpp"
+// The next preparation friction of a sample's search (preparation_friction.hpp).
+#include "drivers/preparation_friction.hpp"
 
 #include <algorithm>
 #include <cmath>
