@@ -55,6 +55,7 @@ SheetContactGeometry sheet_contact_geometry(const SheetStore& s, std::size_t e, 
   const double dist = away.norm();
   g.normal = dist > 0.0 ? Vec2(away / dist) : Vec2(static_cast<double>(side) * n_left);
   g.overlap = r + h - dist;
+  g.at_node = true;
   return g;
 }
 

@@ -16,7 +16,8 @@
 // times the pair's remembered side σ = ±1, and the overlap r + h − σ·d, d the signed
 // distance from the element's line: a disc whose centre crosses the line is pushed
 // back to its side, never through a thin sheet. Beyond an end the normal points from
-// the node to the disc and the overlap is r + h − |x − node|.
+// the node to the disc and the overlap is r + h − |x − node|; there the disc may pass
+// round the node to either side, so its pair takes the side it is on (at_node).
 #pragma once
 
 #include <cstdint>
@@ -30,6 +31,7 @@ struct SheetContactGeometry {
   Vec2 normal = Vec2::UnitY();  // unit, from the sheet to the disc
   double overlap = 0.0;         // > 0 when touching
   double s = 0.0;               // contact point parameter on the element, [0, 1]
+  bool at_node = false;         // beyond an end of the element: the contact is with the node
 };
 
 // Raw parameter u of point x on element e.

@@ -117,10 +117,14 @@ void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, 
     if (first == last) continue;
     const Vec2& x = discs.x[d];
     const double r = discs.radius[d];
-    // 1. Geometry with the joint rule.
-    for (std::size_t p = first; p < last; ++p)
-      pairs.geometry[p] =
-          sheet_contact_geometry(sheets, static_cast<std::size_t>(pairs.element[p]), x, r, pairs.side[p]);
+    // 1. Geometry with the joint rule. A disc on a node beyond an element's end is on
+    //    the side it is on now: it may pass round the node (a free end, the wedge
+    //    outside a bend) and enter the element's range from either side.
+    for (std::size_t p = first; p < last; ++p) {
+      const auto e = static_cast<std::size_t>(pairs.element[p]);
+      pairs.geometry[p] = sheet_contact_geometry(sheets, e, x, r, pairs.side[p]);
+      if (pairs.geometry[p].at_node) pairs.side[p] = static_cast<std::int8_t>(side_of(sheets, e, x));
+    }
     // 2. Hand-over: a pair that starts touching takes the history of a neighbour
     //    element's pair that touched last step and no longer handles the disc.
     for (std::size_t p = first; p < last; ++p) {

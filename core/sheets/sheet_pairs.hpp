@@ -3,8 +3,9 @@
 // (CSR), each disc's elements in gid order. A pair keeps across steps and list
 // rebuilds (by disc gid, element gid) its contact history and its side σ: the side
 // of the element's line the disc is on, re-read from the geometry every step the
-// pair does not touch and frozen while it touches (sheet_contact.hpp), so a disc
-// meets a thin sheet from the side it came from.
+// pair does not touch or touches the node beyond an end, and frozen while it touches
+// the element within its range (sheet_contact.hpp), so a disc meets a thin sheet from
+// the side it came from.
 //
 // Force of a touching pair: the linear law (linear_law.hpp) of the pair's contact
 // table row (sheet material, disc material), with n from the sheet to the disc,

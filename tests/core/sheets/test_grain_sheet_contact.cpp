@@ -1,7 +1,8 @@
 // Grains on sheets (DESIGN §2.6): the contact force of a disc on an element is split
 // (1 − s)·f, s·f onto its nodes with −f on the disc; a disc sliding along a straight
 // chain keeps exactly one contact and a constant normal force across the nodes; a
-// disc thrown hard at a sheet of zero thickness bounces back instead of passing.
+// disc thrown hard at a sheet of zero thickness bounces back instead of passing; a disc
+// that passes round a free end meets the sheet from the side it came round to.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -139,6 +140,41 @@ TEST_CASE("a disc thrown at a sheet of zero thickness does not pass through it",
     CHECK(s.bodies.x[k].y() > 2.0 * r);                    // …and the disc went back up
     CHECK(s.bodies.v[k].y() == Approx(v0).epsilon(1e-3));  // elastic rebound
   }
+}
+
+TEST_CASE("a disc that passes round a sheet's free end meets it from the side it came round to", "[sheets][contact]") {
+  // A contact so soft that it does not deflect the disc: its centre runs straight from
+  // above the end's extension (touching the end node, u > 1), across that extension
+  // beyond the end, and into the element's range below its line, touching all the way.
+  // Below the line its overlap is r + h − |d| (pushed down, away from the sheet), not
+  // r + h + |d| (pushed up through it) as if it had crossed the sheet.
+  Bench b;
+  const double kn = 0.01;  // N/m per m: the forces are negligible beside the disc's inertia
+  add_sheet_materials(b, core::ContactParams{kn, 0.5 * kn, 0.0, 0.0, 0.0});
+  const double r = 0.01, h = 0.0005, L = 0.1;
+  add_fixed_sheet(b, {Vec2(0.0, 0.0), Vec2(L, 0.0)}, L, 2.0 * h);  // one element, both ends free of others
+  const Vec2 from(L + 0.5 * r, 0.4 * r), to(L - 0.3 * r, -0.5 * r);
+  const double duration = 0.1;
+  test::add_disc(b.s, 1, from, r, b.grain, (to - from) / duration);
+  b.s.params.gravity = Vec2::Zero();
+  b.s.params.skin = 0.2 * r;
+  b.s.params.dt = 1.0e-4;
+  core::Engine e = core::serial_engine(std::move(b.s));
+  const core::SystemState& s = e.state();
+  const std::size_t k = test::body_index(s, 1);
+  bool crossed_beyond_end = false;
+  for (int step = 0; step < 1000; ++step) {
+    e.step();
+    REQUIRE(touching_pairs(s) == 1);  // in contact all the way
+    const Vec2 x = s.bodies.x[k];
+    crossed_beyond_end = crossed_beyond_end || (x.y() < 0.0 && x.x() > L);
+  }
+  const Vec2 x = s.bodies.x[k];
+  REQUIRE((x - to).norm() < 1e-3 * r);  // undeflected
+  REQUIRE(crossed_beyond_end);          // it went round the end, not through the element
+  const Vec2 f = s.sheet_pairs().force[0];
+  CHECK(f.y() == Approx(-kn * (r + h + x.y())).epsilon(0.01));  // down: overlap r + h − |d| (a step before)
+  CHECK(f.x() == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("a sheet's interface sums its contacts' normal forces and counts those that slide", "[sheets][contact]") {
