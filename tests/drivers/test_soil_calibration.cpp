@@ -4,8 +4,8 @@
 // Table 1: the sand's peak envelope within 3° of φ = 41° and 5 kPa of c = 0, the silt's
 // within 3° of φ = 34° and 5 kPa of c = 13 kPa (the shipped calibrations, 4000 clusters
 // × 3 seeds, are in tests/validation/README.md, "Calibration"). Each sample is compacted
-// again at the friction the search proposes until its bulk porosity is the soil's (0.185
-// sand, 0.180 silt) within ±0.0025, at most 6 times: states.csv reports it, and it is
+// again at the friction the search proposes until its bulk porosity is the soil's (0.180
+// for both) within ±0.0025, at most 6 times: states.csv reports it, and it is
 // checked within the soil's tolerance ±0.005 (the nearest compaction is kept when none
 // lies within the search's band). The porosity of the box the walls closed to is also
 // reported, looser by the bands along the walls: within 0.17–0.21. A physics run: the
@@ -59,7 +59,7 @@ Envelope calibrate(const std::string& soil, double soil_porosity) {
 }  // namespace
 
 TEST_CASE("the shipped sand calibrated small gives Table 1's sand", "[calibrate][soil]") {
-  const Envelope e = calibrate("sand", 0.185);
+  const Envelope e = calibrate("sand", 0.180);
   CHECK(e.phi_deg == Approx(41.0).margin(3.0));
   CHECK(e.c_kPa == Approx(0.0).margin(5.0));
 }
