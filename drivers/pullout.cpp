@@ -1,7 +1,8 @@
 // geospar pullout DECK (deck kind "pullout"; the paper's §3): the anchorage geometry
 // expanded into box, soil and sheet (io/deck/pullout_deck.hpp) → foundation deposited in
-// layers and levelled → sheet laid → backfill and cover deposited and levelled →
-// formwork out, sheet released, equilibrium → cohesion → head pulled at constant speed to
+// layers and levelled → trench dug, its faces held by formwork → sheet laid → backfill and
+// cover deposited and levelled → formwork out, sheet released, equilibrium (the floor
+// carrying the soil's weight) → cohesion → head pulled at constant speed to
 // the displacement limit. Reports the tension–displacement curve, T_max and the
 // frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp).
 #include <algorithm>

@@ -1,7 +1,8 @@
 // The geometry of a pull-out deck (kind "pullout", drivers/pullout.cpp), expanded into
-// specs: the box walls and the trench's formwork (WallSpecs), the foundation and the
-// backfill (SampleSpecs: the user's [soil] read as a sample, deposited in layers and
-// levelled off), the sheet (a SheetLayout: the user's [sheet], laid on the levelled
+// specs: the box walls and the trench's formwork (WallSpecs, placed when the trench is
+// dug), the foundation and the backfill (SampleSpecs: the user's [soil] read as a sample,
+// deposited in layers and levelled off; the foundation in the whole box, its trench then
+// dug), the sheet (a SheetLayout: the user's [sheet], laid on the levelled
 // foundation). Every key is documented in io/deck/README.md ("Pull-out deck").
 //
 //   [anchorage]  shape (runout | L | V), runout_length, cover_height, soil_friction_deg
