@@ -1,16 +1,18 @@
 // geospar pullout DECK (deck kind "pullout"; the paper's §3): the anchorage geometry
 // expanded into box, soil and sheet (io/deck/pullout_deck.hpp) → foundation deposited in
-// layers and levelled → trench dug, its faces held by formwork → sheet laid → backfill and
-// cover deposited and levelled → formwork out, sheet released, equilibrium (the floor
-// carrying the soil's weight) → cohesion → head pulled at constant speed to
-// the displacement limit. Reports the tension–displacement curve, T_max and the
-// frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp).
+// layers and levelled → trench dug, its faces held by formwork → sheet laid → the
+// trench's backfill deposited and levelled at s → the cover deposited and levelled →
+// formwork out, sheet released, equilibrium (the floor carrying the soil's weight) →
+// cohesion → head pulled at constant speed to the displacement limit. Reports the
+// tension–displacement curve, T_max and the frictional limit-equilibrium estimate
+// (core/anchorage/anchorage_capacity.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/anchorage/anchorage_capacity.hpp"
@@ -81,29 +83,22 @@ VerticalBalance vertical_balance(const core::Engine& engine) {
   return b;
 }
 
-// The soil's state where it is pulled through: the bulk porosity (bulk_porosity) of the
-// foundation, of the backfill in the trench and of the cover, at equilibrium. Empty
-// without a soil state ([soils.<material>]); a zone without bulk (a run-out has no
-// trench) is left out. Collective.
+// The soil's state where it is pulled through: the bulk porosity (bulk_porosity) of each
+// deposit at equilibrium — the foundation (round its trench), the trench's backfill (an L
+// or a V) and the cover. Empty without a soil state ([soils.<material>]); a deposit
+// without bulk is left out. Collective.
 struct ZonePorosity {
-  const char* zone;
+  std::string zone;  // the sample's name, "cover" for the backfill over the sheet
   double porosity;
 };
 
-std::vector<ZonePorosity> soil_zones(PreparedRun& run, const io::PulloutSpec& spec) {
+std::vector<ZonePorosity> soil_zones(PreparedRun& run) {
   std::vector<ZonePorosity> zones;
-  const io::SampleSpec& foundation = run.samples.front();
-  const io::SampleSpec& backfill = run.samples.back();
-  if (!foundation.target_porosity) return zones;
-  const double s = spec.geometry.surface();
-  const double inf = std::numeric_limits<double>::infinity();
-  const auto add = [&](const char* zone, const io::SampleSpec& sample, double y_lo, double y_hi) {
-    const BulkPorosity b = bulk_porosity(*run.engine, sample, y_lo, y_hi);
-    if (b.area > 0.0) zones.push_back({zone, b.porosity});
-  };
-  add("foundation", foundation, -inf, s);
-  add("trench_backfill", backfill, -inf, s);
-  add("cover", backfill, s, inf);
+  if (!run.samples.front().target_porosity) return zones;
+  for (const io::SampleSpec& sample : run.samples) {
+    const BulkPorosity b = bulk_porosity(*run.engine, sample);
+    if (b.area > 0.0) zones.push_back({sample.name == io::pullout_backfill ? "cover" : sample.name, b.porosity});
+  }
   return zones;
 }
 
@@ -140,7 +135,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     equilibrium_steps = settled.steps;
     equilibrium_reached = settled.settled;
     balance = vertical_balance(*run.engine);
-    zones = soil_zones(run, spec);
+    zones = soil_zones(run);
     preparation_damping = run.engine->state().params.local_damping;
     if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
@@ -193,7 +188,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   if (talk && !zones.empty()) {
     const double target = *run.samples.front().target_porosity;
     std::printf("geospar pullout: the soil at equilibrium, bulk porosity (the soil's %.4f):", target);
-    for (const ZonePorosity& z : zones) std::printf(" %s=%.4f", z.zone, z.porosity);
+    for (const ZonePorosity& z : zones) std::printf(" %s=%.4f", z.zone.c_str(), z.porosity);
     std::printf("\n");
     for (const ZonePorosity& z : zones) warn_porosity(z.zone, z.porosity, target);
   }
@@ -224,7 +219,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                      {"pullout.equilibrium_steps", std::to_string(equilibrium_steps)},
                      {"pullout.preparation_local_damping", io::exact_number(preparation_damping)}});
   for (const ZonePorosity& z : zones)
-    meta.extra.emplace_back(std::string("pullout.bulk_porosity.") + z.zone, io::exact_number(z.porosity));
+    meta.extra.emplace_back("pullout.bulk_porosity." + z.zone, io::exact_number(z.porosity));
   io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
 
   // ---- the pull: T_max and the head displacement u followed at every row ----

@@ -102,13 +102,23 @@ Settled settle(core::Engine& engine, const io::SettleCriterion& c, std::int64_t 
 namespace {
 
 // The lowest point of the deposit's free surface: the minimum over columns of width
-// `column` of the highest disc point in each (columns with no disc are skipped).
+// `column` of the highest disc point in each (columns with no disc are skipped, and so
+// are those over an excavation's trench: its surface is the level round the trench).
 double lowest_surface(core::Engine& engine, const io::SampleSpec& sample, double column) {
   const core::SystemState& s = engine.state();
   core::Vec2 lo, hi;
   core::polygon_bounds(sample.fill.region, lo, hi);
   const auto columns = static_cast<std::size_t>(std::ceil((hi.x() - lo.x()) / column));
   std::vector<double> top(std::max<std::size_t>(columns, 1), -std::numeric_limits<double>::infinity());
+  std::vector<bool> over_trench(top.size(), false);
+  if (sample.excavation) {
+    core::Vec2 trench_lo, trench_hi;
+    core::polygon_bounds(sample.excavation->trench, trench_lo, trench_hi);
+    for (std::size_t c = 0; c < top.size(); ++c) {
+      const double x0 = lo.x() + static_cast<double>(c) * column;
+      over_trench[c] = x0 < trench_hi.x() && x0 + column > trench_lo.x();
+    }
+  }
   for (std::size_t d = 0; d < s.owned_discs(); ++d) {
     if (!in_sample(sample, s.bodies.gid[static_cast<std::size_t>(s.discs.body[d])])) continue;
     const double c = std::clamp((s.discs.x[d].x() - lo.x()) / column, 0.0, static_cast<double>(top.size() - 1));
@@ -117,8 +127,8 @@ double lowest_surface(core::Engine& engine, const io::SampleSpec& sample, double
   }
   engine.global_max(top);
   double lowest = std::numeric_limits<double>::infinity();
-  for (const double t : top)
-    if (t > -std::numeric_limits<double>::infinity()) lowest = std::min(lowest, t);
+  for (std::size_t c = 0; c < top.size(); ++c)
+    if (top[c] > -std::numeric_limits<double>::infinity() && !over_trench[c]) lowest = std::min(lowest, top[c]);
   return lowest;
 }
 
@@ -393,9 +403,9 @@ Prepared densify_and_level(core::Engine& engine, io::SampleSpec& sample, std::op
 // (preparation_friction.hpp): prepared from the same start at each friction the search
 // proposes, until its bulk porosity is within half the tolerance (the deposits made on a
 // deposit later compact it a little; the other half is theirs) or sample.friction_trials
-// preparations were made; the nearest is kept (made once more when it was not the last).
-// `r` gets the friction and the number of preparations made; `talk` prints a line per
-// preparation.
+// preparations were made; the nearest is kept (its state restored when it was not the
+// last: Engine::restore continues it bit for bit). `r` gets its friction and the number
+// of preparations made; `talk` prints a line per preparation.
 constexpr double search_tolerance = 0.5 * io::porosity_tolerance;
 Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, PreparationReport& r, bool talk) {
   const double target = *sample.target_porosity;
@@ -403,34 +413,41 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
   const int material = sample.fill.material;
   const double cap = std::atan(engine.state().table(material, material).tan_friction);
   std::vector<FrictionTrial> trials;
-  std::optional<double> friction = std::atan(*sample.tan_friction);
+  double friction = std::atan(*sample.tan_friction);
   Prepared p;
-  bool replay = false;  // the nearest trial made again: the last deposit
+  std::optional<core::SystemState> nearest_state;  // of the nearest trial so far, when a later one is made
+  Prepared nearest_prepared;
   while (true) {
-    p = densify_and_level(engine, sample, std::tan(*friction), true);
+    p = densify_and_level(engine, sample, std::tan(friction), true);
     const BulkPorosity bulk = bulk_porosity(engine, sample);
-    trials.push_back({*friction, bulk.porosity});
+    trials.push_back({friction, bulk.porosity});
     if (talk)
       std::printf(
           "geospar prepare: sample=%s trial=%zu preparation_friction_deg=%.4g bulk_porosity=%.4f "
           "target_porosity=%.4f steps=%lld\n",
-          sample.name.c_str(), trials.size(), *friction / units::degree, bulk.porosity, target,
+          sample.name.c_str(), trials.size(), friction / units::degree, bulk.porosity, target,
           static_cast<long long>(p.steps));
     // No bulk to measure (a deposit thinner than its edge bands): nothing to search on.
-    if (replay || bulk.area == 0.0 || std::abs(bulk.porosity - target) <= search_tolerance) break;
-    if (static_cast<int>(trials.size()) < sample.friction_trials)
-      friction = next_friction(trials, target, cap);
-    else
-      friction.reset();
-    if (!friction) {  // no trial left: the nearest, made again unless it was the last
-      const FrictionTrial& best = best_trial(trials, target);
-      if (&best == &trials.back()) break;
-      friction = best.friction;
-      replay = true;
+    if (bulk.area == 0.0 || std::abs(bulk.porosity - target) <= search_tolerance) break;
+    std::optional<double> next;
+    if (static_cast<int>(trials.size()) < sample.friction_trials) next = next_friction(trials, target, cap);
+    const FrictionTrial& nearest = best_trial(trials, target);
+    if (!next) {  // no trial left: the nearest kept
+      if (&nearest != &trials.back()) {
+        engine.restore(*nearest_state);
+        p = nearest_prepared;
+      }
+      r.preparation_friction = nearest.friction;
+      break;
     }
+    if (&nearest == &trials.back()) {
+      nearest_state = engine.state();
+      nearest_prepared = p;
+    }
+    friction = *next;
     engine.restore(start);
   }
-  r.preparation_friction = trials.back().friction;
+  if (!r.preparation_friction) r.preparation_friction = trials.back().friction;
   r.friction_trials = static_cast<int>(trials.size());
   return p;
 }

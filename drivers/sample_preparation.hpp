@@ -87,7 +87,8 @@ double measure_porosity(core::Engine& engine, const io::SampleSpec& sample, doub
 
 // Porosity of a sample's bulk: its measuring window (the box of its discs for
 // compaction; for deposition the region below the lowest point of its free surface,
-// which a levelled deposit has at or below its level; else the region), cut to
+// which a levelled deposit has at or below its level, and which an excavated one has
+// round its trench; else the region), cut to
 // y_lo ≤ y ≤ y_hi, without a band of one large-disc diameter along every edge (the
 // layer a wall, a sheet or a free surface loosens), sampled on a square grid of a
 // quarter of the small disc radius: the share of the grid points no disc covers (of

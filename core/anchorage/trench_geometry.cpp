@@ -97,20 +97,13 @@ Vec2 intersect(const Vec2& p, const Vec2& u, const Vec2& q, const Vec2& w) {
   return p + t * u;
 }
 
-// The run-out's surface and the trench's faces from the front wall to `end_x` (the back
-// wall, or the end of the sheet's path when `sheet`), as the sheet or the backfill meets them.
-std::vector<Vec2> soil_surface(const AnchorageGeometry& g, bool sheet) {
-  const double s = g.surface();
-  std::vector<Vec2> line = {{0.0, s}};
+// The line the sheet follows: the run-out's surface from the front wall, then the
+// trench's faces (L: the near face down to the bottom; V: both faces).
+std::vector<Vec2> sheet_line(const AnchorageGeometry& g) {
+  std::vector<Vec2> line = {{0.0, g.surface()}, {g.runout_length, g.surface()}};
   const std::vector<Vec2> trench = trench_outline(g);
-  if (sheet) {
-    line.emplace_back(g.runout_length, s);
-    if (g.shape == AnchorageShape::l_shaped) line.push_back(trench[1]);  // down the near face only
-    if (g.shape == AnchorageShape::v_shaped) line.insert(line.end(), trench.begin() + 1, trench.end());
-  } else {
-    line.insert(line.end(), trench.begin(), trench.end());
-    line.emplace_back(g.box_length(), s);
-  }
+  if (g.shape == AnchorageShape::l_shaped) line.push_back(trench[1]);  // down the near face only
+  if (g.shape == AnchorageShape::v_shaped) line.insert(line.end(), trench.begin() + 1, trench.end());
   return line;
 }
 
@@ -134,18 +127,24 @@ std::vector<Vec2> offset_polyline(const std::vector<Vec2>& line, double offset) 
   return moved;
 }
 
-Polygon backfill_region(const AnchorageGeometry& g, double top, double clearance) {
-  const double W = g.box_length();
+Polygon trench_backfill_region(const AnchorageGeometry& g, double top, double clearance) {
   Polygon p;
-  p.vertices = offset_polyline(soil_surface(g, false), clearance);
-  p.vertices.front().x() = 0.0;  // the band's ends stay on the box walls
-  p.vertices.back().x() = W;
-  p.vertices.insert(p.vertices.end(), {{W, top}, {0.0, top}});
+  const std::vector<Vec2> trench = trench_outline(g);
+  if (trench.empty()) return p;
+  p.vertices = offset_polyline(trench, clearance);  // down the near face, up the far one
+  p.vertices.insert(p.vertices.end(), {{p.vertices.back().x(), top}, {p.vertices.front().x(), top}});
+  return p;
+}
+
+Polygon cover_region(const AnchorageGeometry& g, double top, double clearance) {
+  const double W = g.box_length(), bottom = g.surface() + clearance;
+  Polygon p;
+  p.vertices = {{0.0, bottom}, {W, bottom}, {W, top}, {0.0, top}};
   return p;
 }
 
 std::vector<Vec2> sheet_path(const AnchorageGeometry& g, double offset) {
-  std::vector<Vec2> moved = offset_polyline(soil_surface(g, true), offset);
+  std::vector<Vec2> moved = offset_polyline(sheet_line(g), offset);
   if (moved.size() > 2) {  // off the trench bottom (L) or the surface (V)
     const Vec2 d = (moved[moved.size() - 1] - moved[moved.size() - 2]).normalized();
     moved.back() -= offset * d;

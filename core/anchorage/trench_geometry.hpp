@@ -69,10 +69,14 @@ Polygon trench_cut(const AnchorageGeometry& g, double top);
 // segments meet is their lines' intersection.
 std::vector<Vec2> offset_polyline(const std::vector<Vec2>& line, double offset);
 
-// The backfill: the trench and the cover band up to `top` (> s), the box width, its
-// bottom `clearance` above the foundation's surface and inside the trench's faces (clear
-// of the sheet laid there).
-Polygon backfill_region(const AnchorageGeometry& g, double top, double clearance);
+// The trench's backfill: the trench inside its faces and above its bottom moved in by
+// `clearance` (clear of the sheet laid on a face), rising vertically from its moved top
+// corners to `top` (> s), where its grains are inserted. Empty for a run-out.
+Polygon trench_backfill_region(const AnchorageGeometry& g, double top, double clearance);
+
+// The cover: the box width from `clearance` above the foundation's surface s (above the
+// sheet, and above the trench's backfill levelled at s) up to `top`.
+Polygon cover_region(const AnchorageGeometry& g, double top, double clearance);
 
 // The sheet's polyline: the head at the front wall, the run-out, then the trench faces
 // (L: the near face down to the bottom; V: both faces), moved by `offset` to the

@@ -132,7 +132,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     }
   }
   const std::int64_t seed =
-      soil.table("clusters", "the soil's clusters").integer_or("seed", 1, 0, INT64_MAX - 1, "the foundation's seed");
+      soil.table("clusters", "the soil's clusters").integer_or("seed", 1, 0, INT64_MAX - 2, "the foundation's seed");
   if (const auto prep = soil.table_opt("preparation"))
     for (const char* key : {"method", "layers", "fill_height", "trim_above"})
       if (prep->has(key)) throw prep->error(key, "set by the pull-out geometry (deposition levelled at its surfaces)");
@@ -158,7 +158,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   for (const auto& [a, b] : core::trench_faces(g))
     run.walls.push_back(face_formwork("formwork.trench" + std::to_string(k++), wall_material, a, b));
 
-  // ---- the samples: the foundation, then the backfill over the laid sheet ----
+  // ---- the samples: the foundation, then the trench's backfill and the cover over the laid sheet ----
   const auto layers = [layer](double height) { return std::max(1, static_cast<int>(std::ceil(height / layer))); };
   const double trench_bottom = g.has_trench() ? s - g.trench_depth : s;
   const auto generated = [&](const char* name, core::Polygon region, std::int64_t sample_seed, int sample_layers,
@@ -182,8 +182,13 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   if (g.has_trench())
     run.samples.back().excavation = io::SampleSpec::Excavation{written(core::trench_cut(g, foundation_top)),
                                                                written(core::foundation_region(g, foundation_top))};
-  generated(pullout_backfill, core::backfill_region(g, backfill_top, 2.0 * thickness), seed + 1,
-            layers(backfill_fill - trench_bottom), backfill_fill, top);
+  // A trench is backfilled up to s and levelled there, then covered: two deposits, each
+  // prepared to the soil's state on its own between the walls that hold it.
+  if (g.has_trench())
+    generated(pullout_trench_backfill, core::trench_backfill_region(g, foundation_top, 2.0 * thickness), seed + 2,
+              layers(foundation_fill - trench_bottom), foundation_fill, s);
+  generated(pullout_backfill, core::cover_region(g, backfill_top, 2.0 * thickness), seed + 1, layers(backfill_fill - s),
+            backfill_fill, top);
 
   // ---- the sheet: laid on the levelled foundation, its head pulled out through the front wall ----
   GeneratedSheet laid;

@@ -1,9 +1,9 @@
 // The geometry of a pull-out deck (kind "pullout", drivers/pullout.cpp), expanded into
 // specs: the box walls and the trench's formwork (WallSpecs, placed when the trench is
-// dug), the foundation and the backfill (SampleSpecs: the user's [soil] read as a sample,
-// deposited in layers and levelled off; the foundation in the whole box, its trench then
-// dug), the sheet (a SheetLayout: the user's [sheet], laid on the levelled
-// foundation). Every key is documented in io/deck/README.md ("Pull-out deck").
+// dug), the foundation, the trench's backfill (an L or a V) and the cover (SampleSpecs:
+// the user's [soil] read as a sample, deposited in layers and levelled off; the
+// foundation in the whole box, its trench then dug), the sheet (a SheetLayout: the
+// user's [sheet], laid on the levelled foundation). Every key is documented in io/deck/README.md ("Pull-out deck").
 //
 //   [anchorage]  shape (runout | L | V), runout_length, cover_height, soil_friction_deg
 //   [trench]     depth, width
@@ -13,8 +13,8 @@
 //   [surcharge]  stress_kPa, gain, integral_gain, max_speed: a servo plate on the cover (optional)
 //   [sheet]      what a [[sheets]] table takes but points and pull (copied in)
 //   [soil]       layer_thickness, and what a [[sample]] table takes but name, region and
-//                the deposition's method, layers, fill_height, trim_above (copied into both samples;
-//                the backfill's seed is the foundation's + 1)
+//                the deposition's method, layers, fill_height, trim_above (copied into every sample;
+//                the cover's seed is the foundation's + 1, the trench's backfill's + 2)
 #pragma once
 
 #include <optional>
@@ -51,7 +51,8 @@ struct PulloutSpec {
 // The names of what the expansion makes.
 inline constexpr const char* pullout_sheet = "sheet";
 inline constexpr const char* pullout_foundation = "foundation";
-inline constexpr const char* pullout_backfill = "backfill";
+inline constexpr const char* pullout_trench_backfill = "trench_backfill";  // an L's or a V's
+inline constexpr const char* pullout_backfill = "backfill";                // the cover
 inline constexpr const char* pullout_surcharge = "surcharge";
 inline constexpr const char* pullout_floor = "floor";
 

@@ -111,22 +111,23 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
 
 TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in the foundation", "[pullout]") {
   // pullout-L-soil.toml (L = 0.5 m, then a trench D = 0.12 m, B = 0.2 m; s = 0.22 m), one
-  // step after equilibrium. Each deposit's preparation friction is searched from 4.5°
-  // until its bulk porosity is the soil's 0.185 within ±0.0025, and each is within ±0.005
-  // of it. The foundation is deposited in the whole box and its trench dug: a foundation
-  // deposited around the trench keeps a void under the trench's bottom, which its
-  // backfill falls into when the formwork goes (+0.05 in the trench at equilibrium;
-  // tests/validation/README.md, "The trench excavated"). At equilibrium, after the
-  // formwork is out and the sheet free, the foundation below the trench and the cover lie
-  // within ±0.01 of the soil's (on this coarse deck the equilibrium moves them by up to
-  // 0.005), and the trench's backfill within ±0.025: its window holds about 100 clusters,
-  // and its porosity scatters by ±0.02 between packings. The driver's measure is checked
-  // against the tests' own grid sampler on snapshot 0 (the state at equilibrium) in the
-  // windows the driver describes — one large-disc diameter, 20 mm, inside the floor, the
-  // side walls, the trench's faces and the backfill's bottom (two sheet thicknesses, 4 mm,
-  // inside the foundation's surface), and below the lowest point of each deposit's surface
-  // (the minimum over columns 40 mm wide of the highest point of its discs; the backfill's
-  // gids follow the foundation's, and its discs include those above the sheet) — within 0.003.
+  // step after equilibrium. The foundation is deposited in the whole box and its trench
+  // dug (a foundation deposited around the trench keeps a void under the trench's bottom,
+  // which its backfill falls into when the formwork goes: tests/validation/README.md, "The
+  // trench excavated"); then the trench is backfilled and levelled at s, and the cover
+  // deposited over it, each a deposit of its own. Each deposit's preparation friction is
+  // searched from 4.5° until its bulk porosity is the soil's 0.185 within ±0.0025, at most
+  // three deposits (the nearest kept). The foundation and the cover are within ±0.005 of
+  // it; the trench's backfill within ±0.01: its window holds about 20 large clusters, and
+  // its porosity jumps by up to 0.03 between deposits 0.5° of friction apart (the
+  // shipped decks' trenches are checked within ±0.005 in the validation record). At
+  // equilibrium, the formwork out and the sheet free, each lies within ±0.01 of the soil's.
+  // The driver's measure is checked against the tests' own grid sampler on snapshot 0
+  // (the state at equilibrium) in the windows the driver describes — one large-disc
+  // diameter, 20 mm, inside the floor, the side walls, the trench's faces and the
+  // backfill's bottom (two sheet thicknesses, 4 mm, off the foundation), and below the
+  // lowest point of each deposit's surface (the least over columns 40 mm wide of the
+  // highest point of its discs; the foundation's round its trench) — within 0.003.
   const auto dir = geospar::test::fresh_dir("pullout-soil");
   const auto h5 = dir / "soil.h5";
   const std::string out = geospar::test::run_geospar_ok(
@@ -140,31 +141,57 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
   const auto reported = [&](const std::string& zone) {
     return std::stod(geospar::test::root_attribute(h5, "pullout.bulk_porosity." + zone));
   };
-  std::int64_t backfill_first = INT64_MAX;  // the lowest gid above the sheet on the run-out
-  for (const auto& [gid, x] : start.position)
-    if (x.x() < L && x.y() > s + clearance) backfill_first = std::min(backfill_first, gid);
-  const auto lowest_surface = [&](bool foundation) {
-    std::map<int, double> top;  // column (40 mm) → its highest disc point
+  // The deposits' gids follow one another: foundation, trench backfill, cover. The cover's
+  // first is the lowest above the sheet on the run-out; the trench's the lowest with its
+  // centre in the dug trench (no foundation disc is left there).
+  std::int64_t cover_first = INT64_MAX, trench_first = INT64_MAX;
+  for (const auto& [gid, x] : start.position) {
+    if (x.x() < L && x.y() > s + clearance) cover_first = std::min(cover_first, gid);
+    if (x.x() > L && x.x() < L + B && x.y() > s - D && x.y() < s) trench_first = std::min(trench_first, gid);
+  }
+  REQUIRE(trench_first < cover_first);
+  // The lowest point of a deposit's surface: over columns 40 mm wide from x0, the least of
+  // their highest disc points; the foundation's skips the columns over the trench.
+  const auto lowest_surface = [&](std::int64_t gid_lo, std::int64_t gid_hi, double x0, bool skip_trench) {
+    std::map<int, double> top;  // column → its highest disc point
     for (const auto& [gid, x] : start.position) {
+      if (gid < gid_lo || gid >= gid_hi) continue;
       const double y = x.y() + start.radius.at(gid);
-      if ((gid < backfill_first) != foundation) continue;
-      const int column = static_cast<int>(x.x() / 0.04);
+      const int column = static_cast<int>(std::floor((x.x() - x0) / 0.04));
       top[column] = std::max(top.count(column) ? top[column] : y, y);
     }
     double lowest = 1.0;
-    for (const auto& [column, y] : top) lowest = std::min(lowest, y);
+    for (const auto& [column, y] : top) {
+      const double c0 = x0 + 0.04 * column;
+      if (!(skip_trench && c0 < L + B && c0 + 0.04 > L)) lowest = std::min(lowest, y);
+    }
     return lowest;
   };
-  const double foundation_top = lowest_surface(true), cover_top = lowest_surface(false);
-  CHECK(foundation_top < s - D + 0.005);  // the trench's excavated bottom
+  const double foundation_top = lowest_surface(0, trench_first, 0.0, true);
+  const double trench_top = lowest_surface(trench_first, cover_first, L + clearance, false);
+  const double cover_top = lowest_surface(cover_first, INT64_MAX, 0.0, false);
+  CHECK(foundation_top < s + 0.005);
+  CHECK(foundation_top > s - 0.02);
+  CHECK(trench_top < s + 0.005);
   CHECK(cover_top < s + 0.15);
   const auto sampled = [&](const geospar::core::Polygon& window, double step = 4e-4) {
     return geospar::test::sampled_porosity(window, start, step);
   };
-  CHECK(sampled(box(margin, W - margin, margin, foundation_top - margin)) ==
-        Approx(reported("foundation")).margin(0.003));
-  CHECK(sampled(box(L + clearance + margin, L + B - clearance - margin, s - D + clearance + margin, s - margin),
-                2e-4) == Approx(reported("trench_backfill")).margin(0.003));
+  // The foundation round its trench: the box without the trench, one margin in from both
+  // (the driver's band round the trench's bottom corners is a quarter disc; here a square).
+  const double f = foundation_top - margin, b = s - D - margin;
+  const geospar::core::Polygon foundation{{{margin, margin},
+                                           {W - margin, margin},
+                                           {W - margin, f},
+                                           {L + B + margin, f},
+                                           {L + B + margin, b},
+                                           {L - margin, b},
+                                           {L - margin, f},
+                                           {margin, f}}};
+  CHECK(sampled(foundation) == Approx(reported("foundation")).margin(0.003));
+  CHECK(
+      sampled(box(L + clearance + margin, L + B - clearance - margin, s - D + clearance + margin, trench_top - margin),
+              2e-4) == Approx(reported("trench_backfill")).margin(0.003));
   CHECK(sampled(box(margin, W - margin, s + clearance + margin, cover_top - margin)) ==
         Approx(reported("cover")).margin(0.003));
   const auto prepared = [&](const std::string& sample, const std::string& key) {  // "… key=<value> …" of its report
@@ -174,9 +201,10 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
     return std::stod(report.substr(at + key.size() + 2));
   };
   CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.005));
+  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.01));
   CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
   CHECK(prepared("foundation", "excavated") > 0.0);  // the trench's clusters removed
   CHECK(reported("foundation") == Approx(0.185).margin(0.01));
-  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.025));
+  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.01));
   CHECK(reported("cover") == Approx(0.185).margin(0.01));
 }

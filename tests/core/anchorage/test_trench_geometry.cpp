@@ -37,7 +37,7 @@ double trench_area(const AnchorageGeometry& g) {
 
 }  // namespace
 
-TEST_CASE("the foundation and the backfill tile the box below the cover's top", "[anchorage]") {
+TEST_CASE("the foundation, the trench's backfill and the cover tile the box below the cover's top", "[anchorage]") {
   for (const AnchorageShape shape : {AnchorageShape::runout, AnchorageShape::l_shaped, AnchorageShape::v_shaped}) {
     const AnchorageGeometry g = geometry(shape);
     INFO(anchorage_keyword(shape));
@@ -45,12 +45,20 @@ TEST_CASE("the foundation and the backfill tile the box below the cover's top", 
     const double s = g.surface(), W = g.box_length(), top = g.cover_top();
     CHECK(W == Approx(g.has_trench() ? 1.5 : 1.2));
     const Polygon foundation = foundation_region(g, s);
-    const Polygon backfill = backfill_region(g, top, 0.0);
+    const Polygon trench = trench_backfill_region(g, s + 0.1, 0.0);  // its columns rise 0.1 m above s
+    const Polygon cover = cover_region(g, top, 0.0);
     REQUIRE(polygon_problem(foundation).empty());
-    REQUIRE(polygon_problem(backfill).empty());
+    REQUIRE(polygon_problem(cover).empty());
     CHECK(polygon_area(foundation) == Approx(W * s - trench_area(g)));
-    CHECK(polygon_area(backfill) == Approx(W * g.cover_height + trench_area(g)));
-    CHECK(polygon_area(foundation) + polygon_area(backfill) == Approx(W * top));
+    CHECK(polygon_area(cover) == Approx(W * g.cover_height));
+    if (g.has_trench()) {
+      REQUIRE(polygon_problem(trench).empty());
+      CHECK(polygon_area(trench) == Approx(trench_area(g) + 0.1 * g.trench_width));
+      CHECK(polygon_contains(trench, {g.runout_length + 0.5 * g.trench_width, s - 0.25 * g.trench_depth}));
+    } else {
+      CHECK(trench.vertices.empty());
+    }
+    CHECK(polygon_area(foundation) + trench_area(g) + polygon_area(cover) == Approx(W * top));
     // Deposited above s, the foundation keeps out of the trench's columns.
     const Polygon tall = foundation_region(g, s + 0.1);
     REQUIRE(polygon_problem(tall).empty());
@@ -76,15 +84,16 @@ TEST_CASE("the foundation and the backfill tile the box below the cover's top", 
   }
 }
 
-TEST_CASE("the backfill's clearance moves its bottom off the soil by that distance", "[anchorage]") {
+TEST_CASE("the clearance moves the trench's backfill and the cover off the soil by that distance", "[anchorage]") {
   const AnchorageGeometry g = geometry(AnchorageShape::l_shaped);
-  const double c = 0.004;
-  const Polygon backfill = backfill_region(g, g.cover_top(), c);
-  REQUIRE(polygon_problem(backfill).empty());
-  // The cover band loses c of its height, the trench c on three sides.
+  const double c = 0.004, s = g.surface();
+  // The trench loses c on its three faces; above s its columns rise B − 2c wide.
   const double B = g.trench_width, D = g.trench_depth, W = g.box_length();
-  const double expected = W * (g.cover_height - c) + (B - 2.0 * c) * D;
-  CHECK(polygon_area(backfill) == Approx(expected).epsilon(1e-12));
+  const Polygon trench = trench_backfill_region(g, s + 0.1, c);
+  REQUIRE(polygon_problem(trench).empty());
+  CHECK(polygon_area(trench) == Approx((B - 2.0 * c) * (D - c + 0.1)).epsilon(1e-12));
+  const Polygon cover = cover_region(g, g.cover_top(), c);
+  CHECK(polygon_area(cover) == Approx(W * (g.cover_height - c)).epsilon(1e-12));
 }
 
 TEST_CASE("the sheet follows the run-out and the trench's faces at the offset", "[anchorage]") {

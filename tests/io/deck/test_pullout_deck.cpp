@@ -1,5 +1,5 @@
 // The pull-out deck's expansion (io/deck/pullout_deck.hpp): an L-shaped anchorage
-// becomes the box walls, the trench formwork, the two deposited samples and the sheet
+// becomes the box walls, the trench formwork, the three deposited samples and the sheet
 // laid along the trench, its head pulled at the angle β; a [surcharge] adds the plate that
 // will hold q on the cover; tables the expansion makes itself are refused in the user's deck;
 // a soil state ([soils.<material>]) gives the samples' porosity and the estimate's φ.
@@ -138,10 +138,12 @@ TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulle
   CHECK_FALSE(spec.surcharge);
 
   // The samples: the user's [soil] read as each, the geometry's region, seed, layers and levels set.
-  REQUIRE(e.run.samples.size() == 2);
+  REQUIRE(e.run.samples.size() == 3);
   const io::SampleSpec& foundation = e.run.samples[0];
-  const io::SampleSpec& backfill = e.run.samples[1];
+  const io::SampleSpec& trench = e.run.samples[1];
+  const io::SampleSpec& backfill = e.run.samples[2];
   CHECK(foundation.name == io::pullout_foundation);
+  CHECK(trench.name == io::pullout_trench_backfill);
   CHECK(backfill.name == io::pullout_backfill);
   CHECK(foundation.method == io::PreparationMethod::deposition);
   CHECK(foundation.fill.region.vertices == core::box_region(g, s + 5.0 * layer).vertices);
@@ -152,10 +154,19 @@ TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulle
   CHECK(foundation.fill_height == s + layer);
   CHECK(foundation.trim_above == s);
   CHECK(foundation.layers == static_cast<int>(std::ceil((s + layer) / layer)));
+  // The trench's backfill: inside its faces (clear of the sheet by two thicknesses), up to
+  // a layer above s and levelled at s; then the cover over it and the run-out.
+  CHECK_FALSE(trench.excavation);
+  CHECK(trench.fill.region.vertices == core::trench_backfill_region(g, s + 5.0 * layer, 0.004).vertices);
+  CHECK(trench.fill_height == s + layer);
+  CHECK(trench.trim_above == s);
+  CHECK(trench.layers == static_cast<int>(std::ceil((g.trench_depth + layer) / layer)));
+  CHECK(backfill.fill.region.vertices == core::cover_region(g, top + 5.0 * layer, 0.004).vertices);
   CHECK(backfill.fill_height == top + layer);
   CHECK(backfill.trim_above == top);
   CHECK(foundation.fill.seed == 1);
-  CHECK(backfill.fill.seed == 2);      // the backfill's own packing
+  CHECK(backfill.fill.seed == 2);      // the cover's own packing
+  CHECK(trench.fill.seed == 3);        // and the trench's
   CHECK(foundation.porosity == 0.25);  // the user's [soil.preparation]
   CHECK(backfill.porosity == 0.25);
   CHECK(foundation.fill.mix.radius == 0.01);
@@ -205,6 +216,7 @@ TEST_CASE("a pull-out spec builds its walls, sheet and the foundation's first la
   CHECK(foundation.first_layer_placed);
   CHECK_FALSE(setup.samples[1].first_layer_placed);
   CHECK(setup.samples[1].gid_first == foundation.gid_last);
+  CHECK(setup.samples[2].gid_first == setup.samples[1].gid_last);
   CHECK(static_cast<std::int64_t>(s.bodies.size()) == io::layer_count(foundation, 0));
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     CHECK(s.bodies.gid[i] >= foundation.gid_first);
@@ -267,7 +279,7 @@ TEST_CASE("a soil state gives the pull-out its porosity target and φ, once", "[
     io::RunSpec run = io::read_run_spec(deck.root(), "pullout");
     const io::PulloutSpec spec = io::expand_pullout(deck.root(), run);
     CHECK(*spec.soil_friction == Approx(38.0 * std::numbers::pi / 180.0));
-    REQUIRE(run.samples.size() == 2);
+    REQUIRE(run.samples.size() == 3);  // foundation, the trench's backfill, the cover
     for (const io::SampleSpec& s : run.samples) {
       CHECK(s.target_porosity == 0.185);
       CHECK(*s.tan_friction == Approx(std::tan(10.0 * std::numbers::pi / 180.0)));
