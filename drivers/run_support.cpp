@@ -196,7 +196,9 @@ io::RunMetadata run_metadata(const RunOptions& options, const parallel::Communic
                     trials_key(io::preparation_method(r.method)), r.friction_trials);
       report += text;
     }
-    if (r.excavated > 0) report += " excavated=" + std::to_string(r.excavated);
+    if (r.excavated > 0 || r.cut > 0)
+      report += " excavated=" + std::to_string(r.excavated) + " cut=" + std::to_string(r.cut);
+    report += " gids=" + std::to_string(r.gid_first) + "-" + std::to_string(r.gid_last);
     meta.extra.emplace_back("sample." + r.name, report);
   }
   return meta;

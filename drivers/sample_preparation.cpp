@@ -452,17 +452,18 @@ Prepared search_friction(core::Engine& engine, io::SampleSpec& sample, Preparati
   return p;
 }
 
-// Digs the sample's trench (SampleSpec::excavation): removes its bodies with a disc
-// overlapping the trench, and the sample lies in the excavated region from then on.
-// Returns the number of clusters removed.
-std::int64_t excavate(core::Engine& engine, io::SampleSpec& sample) {
+// Digs the sample's trench (SampleSpec::excavation): takes away its discs that overlap
+// the trench, so that a cluster straddling the face keeps its disc outside it (a face cut
+// through whole clusters would keep their holes, up to a cluster long, behind the
+// formwork); the sample lies in the excavated region from then on.
+core::CutCount excavate(core::Engine& engine, io::SampleSpec& sample) {
   const core::Polygon& trench = sample.excavation->trench;
-  const std::int64_t removed =
-      engine.remove_bodies(sample.gid_first, sample.gid_last, [&trench](const core::Vec2& c, double r) {
+  const core::CutCount count =
+      engine.cut_bodies(sample.gid_first, sample.gid_last, [&trench](const core::Vec2& c, double r) {
         return core::polygon_contains(trench, c) || core::distance_to_boundary(trench, c) < r;
       });
   sample.fill.region = sample.excavation->region;
-  return removed;
+  return count;
 }
 
 }  // namespace
@@ -512,7 +513,9 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
     }
     // Measured on the levelled deposit; then its trench is dug.
     if (sample.excavation) {
-      r.excavated = excavate(engine, sample);
+      const core::CutCount dug = excavate(engine, sample);
+      r.excavated = dug.removed;
+      r.cut = dug.cut;
       r.clusters -= r.excavated;
     }
     if (talk) {
@@ -522,9 +525,9 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
                       " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g %s=%d", *r.bulk_porosity,
                       *r.target_porosity, *r.preparation_friction / units::degree, trials_key(sample.method),
                       r.friction_trials);
-      if (r.excavated > 0)
-        std::snprintf(state + std::strlen(state), sizeof state - std::strlen(state), " excavated=%lld",
-                      static_cast<long long>(r.excavated));
+      if (r.excavated > 0 || r.cut > 0)
+        std::snprintf(state + std::strlen(state), sizeof state - std::strlen(state), " excavated=%lld cut=%lld",
+                      static_cast<long long>(r.excavated), static_cast<long long>(r.cut));
       std::printf(
           "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f%s unit_weight_kN_per_m3=%.3f "
           "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
@@ -532,6 +535,8 @@ std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector
           r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
       if (r.target_porosity) warn_porosity(r.name, *r.bulk_porosity, *r.target_porosity);
     }
+    r.gid_first = sample.gid_first;
+    r.gid_last = sample.gid_last;
     reports.push_back(r);
     // What waited for this sample: the walls that hold its excavation's faces are placed,
     // its formwork goes, the sheets laid on it are laid.

@@ -17,7 +17,8 @@
 //   none           settle
 // With trim_above, the bodies reaching above that level are then removed (the surface
 // levelled off) and the sample settles again. With an excavation, its trench is then dug
-// (after the sample's measures). When a sample is prepared, the walls placed after it are
+// (after the sample's measures): its discs overlapping the trench are taken away, a
+// cluster straddling a face keeping its disc outside it. When a sample is prepared, the walls placed after it are
 // placed, the formwork walls removed after it go and the sheets laid after it are laid.
 // During its preparation a sample's grain contacts use the preparation friction (a soil's
 // deposit is levelled off at its contact friction). All of it is collective: every rank
@@ -46,6 +47,8 @@ struct PreparationReport {
   std::optional<double> preparation_friction;  // a soil's sample: the contact friction it was prepared at, rad
   int friction_trials = 1;                     // deposits or compactions made to find it (preparation_friction.hpp)
   std::int64_t excavated = 0;                  // clusters removed by its excavation (SampleSpec::excavation)
+  std::int64_t cut = 0;                        // clusters it cut: their discs outside the trench kept
+  std::int64_t gid_first = 0, gid_last = 0;    // its bodies' and discs' gids lie in [gid_first, gid_last)
   double window_area = 0.0;                    // m²
   double density = 0.0;                        // solid density at the end, kg/m³
   double unit_weight = 0.0;                    // ρs·g·(1 − n), N/m³

@@ -1,1 +1,1 @@
-target_sources(geospar_core PRIVATE add_body.cpp cluster_fill.cpp lattice_fill.cpp polygon.cpp)
+target_sources(geospar_core PRIVATE add_body.cpp cluster_fill.cpp cut_bodies.cpp lattice_fill.cpp polygon.cpp)

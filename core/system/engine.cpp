@@ -6,8 +6,10 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "core/sheets/element_forces.hpp"
 #include "core/storage/rigid_layout.hpp"
@@ -233,6 +235,26 @@ std::int64_t Engine::remove_bodies(std::int64_t gid_first, std::int64_t gid_last
   rebuild_in_place(nullptr);
   domain_->sum(std::span(&removed, 1));
   return removed;
+}
+
+CutCount Engine::cut_bodies(std::int64_t gid_first, std::int64_t gid_last,
+                            const std::function<bool(const Vec2&, double)>& removes) {
+  SystemState& s = state_;
+  s.remember_contacts();  // contacts are keyed by gids: the removed discs' are never looked up
+  s.drop_ghosts();
+  std::vector<char> drop(s.discs.size(), 0);
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
+    const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
+    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
+      drop[d] = removes(s.discs.x[d], s.discs.radius[d]) ? 1 : 0;
+  }
+  CutCount count = core::cut_bodies(s.bodies, s.discs, drop, s.table);
+  s.owned_bodies = s.bodies.size();
+  rebuild_in_place(nullptr);
+  std::int64_t counts[2] = {count.removed, count.cut};
+  domain_->sum(std::span(counts, 2));
+  return {counts[0], counts[1]};
 }
 
 void Engine::scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "core/bodies/cut_bodies.hpp"
 #include "core/system/domain.hpp"
 #include "core/system/step_profile.hpp"
 #include "core/system/system_state.hpp"
@@ -67,6 +68,12 @@ class Engine {
   // the global number removed.
   std::int64_t remove_bodies(std::int64_t gid_first, std::int64_t gid_last,
                              const std::function<bool(const Vec2& centre, double radius)>& removes);
+  // Takes away the discs of the bodies with gid in [gid_first, gid_last) that satisfy
+  // `removes` (a trench dug through the grains that straddle its face): a body that
+  // loses every disc goes, one that loses some is what is left of it (core::cut_bodies:
+  // its gid, the mass properties of its discs left); rebuilds. Returns the global counts.
+  CutCount cut_bodies(std::int64_t gid_first, std::int64_t gid_last,
+                      const std::function<bool(const Vec2& centre, double radius)>& removes);
   // Growth of the bodies with gid in [gid_first, gid_last) by `factor` in every length
   // (SystemState::scale_bodies); the lists are rebuilt when the growth closes the skin.
   void scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last);

@@ -73,8 +73,9 @@ struct SampleSpec {
   int friction_trials = 1;
   std::optional<double> unit_weight;  // N/m³: sets the solid density after preparation
   std::optional<double> trim_above;   // m: after densifying, bodies reaching above this level are removed
-  // A trench dug in the prepared (levelled, measured) sample: its bodies with a disc
-  // overlapping `trench` are removed, and the sample lies in `region` from then on (the
+  // A trench dug in the prepared (levelled, measured) sample: its discs overlapping
+  // `trench` are taken away (Engine::cut_bodies: a body across its face keeps the rest of
+  // its discs), and the sample lies in `region` from then on (the
   // window of its later measures). The walls placed after it (Wall::placed_after) hold
   // the trench's faces.
   struct Excavation {

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -141,23 +142,31 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
   const auto reported = [&](const std::string& zone) {
     return std::stod(geospar::test::root_attribute(h5, "pullout.bulk_porosity." + zone));
   };
-  // The deposits' gids follow one another: foundation, trench backfill, cover. The cover's
-  // first is the lowest above the sheet on the run-out; the trench's the lowest with its
-  // centre in the dug trench (no foundation disc is left there).
-  std::int64_t cover_first = INT64_MAX, trench_first = INT64_MAX;
-  for (const auto& [gid, x] : start.position) {
-    if (x.x() < L && x.y() > s + clearance) cover_first = std::min(cover_first, gid);
-    if (x.x() > L && x.x() < L + B && x.y() > s - D && x.y() < s) trench_first = std::min(trench_first, gid);
-  }
+  // Each deposit's gids, from its report (" gids=<first>-<last>", last excluded).
+  const auto gids = [&](const std::string& sample) {
+    const std::string report = geospar::test::root_attribute(h5, "sample." + sample);
+    const std::size_t at = report.find(" gids=");
+    REQUIRE(at != std::string::npos);
+    long long first = 0, last = 0;
+    REQUIRE(std::sscanf(report.c_str() + at, " gids=%lld-%lld", &first, &last) == 2);
+    return std::pair<std::int64_t, std::int64_t>(first, last);
+  };
+  const auto [trench_first, trench_last] = gids("trench_backfill");
+  const auto [cover_first, cover_last] = gids("backfill");
+  CHECK(gids("foundation").second == trench_first);
+  CHECK(trench_last == cover_first);
   REQUIRE(trench_first < cover_first);
   // The lowest point of a deposit's surface: over columns 40 mm wide from x0, the least of
-  // their highest disc points; the foundation's skips the columns over the trench.
-  const auto lowest_surface = [&](std::int64_t gid_lo, std::int64_t gid_hi, double x0, bool skip_trench) {
+  // their highest disc points (a disc beyond the first or last column counts in it, as a
+  // grain that found its way under the sheet's foot does); the foundation's skips the
+  // columns over the trench.
+  const auto lowest_surface = [&](std::int64_t gid_lo, std::int64_t gid_hi, double x0, double x1, bool skip_trench) {
     std::map<int, double> top;  // column → its highest disc point
+    const int columns = static_cast<int>(std::ceil((x1 - x0) / 0.04 - 1e-9));
     for (const auto& [gid, x] : start.position) {
       if (gid < gid_lo || gid >= gid_hi) continue;
       const double y = x.y() + start.radius.at(gid);
-      const int column = static_cast<int>(std::floor((x.x() - x0) / 0.04));
+      const int column = std::clamp(static_cast<int>(std::floor((x.x() - x0) / 0.04)), 0, columns - 1);
       top[column] = std::max(top.count(column) ? top[column] : y, y);
     }
     double lowest = 1.0;
@@ -167,9 +176,9 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
     }
     return lowest;
   };
-  const double foundation_top = lowest_surface(0, trench_first, 0.0, true);
-  const double trench_top = lowest_surface(trench_first, cover_first, L + clearance, false);
-  const double cover_top = lowest_surface(cover_first, INT64_MAX, 0.0, false);
+  const double foundation_top = lowest_surface(0, trench_first, 0.0, W, true);
+  const double trench_top = lowest_surface(trench_first, trench_last, L + clearance, L + B - clearance, false);
+  const double cover_top = lowest_surface(cover_first, cover_last, 0.0, W, false);
   CHECK(foundation_top < s + 0.005);
   CHECK(foundation_top > s - 0.02);
   CHECK(trench_top < s + 0.005);
