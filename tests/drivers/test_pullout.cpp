@@ -118,11 +118,13 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
   // trench excavated"); then the trench is backfilled and levelled at s, and the cover
   // deposited over it, each a deposit of its own. Each deposit's preparation friction is
   // searched from 4.5° until its bulk porosity is the soil's 0.185 within ±0.0025, at most
-  // three deposits (the nearest kept). The foundation and the cover are within ±0.005 of
-  // it; the trench's backfill within ±0.01: its window holds about 20 large clusters, and
-  // its porosity jumps by up to 0.03 between deposits 0.5° of friction apart (the
-  // shipped decks' trenches are checked within ±0.005 in the validation record). At
-  // equilibrium, the formwork out and the sheet free, each lies within ±0.01 of the soil's.
+  // three deposits (the nearest kept), and each is within ±0.005 of it. The trench's
+  // window holds about 20 large clusters, and its porosity jumps by up to 0.03 between
+  // deposits 0.5° of friction apart: that this one lands within ±0.005 is this packing's
+  // (the shipped decks' trenches are checked in the validation record). The trench is
+  // dug through the clusters: those across its faces keep their discs outside (`cut`).
+  // At equilibrium, the formwork out and the sheet free, each lies within ±0.01 of the
+  // soil's.
   // The driver's measure is checked against the tests' own grid sampler on snapshot 0
   // (the state at equilibrium) in the windows the driver describes — one large-disc
   // diameter, 20 mm, inside the floor, the side walls, the trench's faces and the
@@ -210,9 +212,10 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
     return std::stod(report.substr(at + key.size() + 2));
   };
   CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.005));
-  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.01));
+  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
   CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
   CHECK(prepared("foundation", "excavated") > 0.0);  // the trench's clusters removed
+  CHECK(prepared("foundation", "cut") > 0.0);        // and those across its faces cut
   CHECK(reported("foundation") == Approx(0.185).margin(0.01));
   CHECK(reported("trench_backfill") == Approx(0.185).margin(0.01));
   CHECK(reported("cover") == Approx(0.185).margin(0.01));
