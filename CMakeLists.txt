@@ -57,14 +57,15 @@ if(GEOSPAR_SANITIZE)
   target_link_options(geospar_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-# ---- version header: version, git SHA, features ----
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE GEOSPAR_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT GEOSPAR_GIT_SHA)
-  set(GEOSPAR_GIT_SHA "unknown")
-endif()
+# ---- version headers: version and features (at configure time), git SHA (at every
+# build: a rebuild after a commit names that commit) ----
+set(GEOSPAR_GIT_SHA_HEADER ${CMAKE_BINARY_DIR}/generated/geospar/git_sha.hpp)
+add_custom_target(geospar_git_sha ALL
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${GEOSPAR_GIT_SHA_HEADER}
+                          -P ${CMAKE_SOURCE_DIR}/io/config/write_git_sha.cmake
+                  BYPRODUCTS ${GEOSPAR_GIT_SHA_HEADER}
+                  COMMENT "geospar: the source tree's commit"
+                  VERBATIM)
 if(GEOSPAR_ENABLE_OPENMP)
   set(GEOSPAR_ENABLE_OPENMP_BOOL true)
 else()

@@ -9,6 +9,7 @@ target_sources(geospar_scenarios PRIVATE
   performance_report.cpp bench_disc_bed.cpp bench_scenarios.cpp diff_command.cpp)
 target_link_libraries(geospar_scenarios PUBLIC geospar::io geospar_flags)
 target_include_directories(geospar_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+add_dependencies(geospar_scenarios geospar_git_sha)  # geospar/git_sha.hpp, before its sources compile
 
 add_executable(geospar main.cpp)
 target_link_libraries(geospar PRIVATE geospar::scenarios CLI11::CLI11 geospar_flags)
