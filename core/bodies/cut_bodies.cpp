@@ -55,11 +55,9 @@ CutCount cut_bodies(BodyStore& bodies, DiscStore& discs, const std::vector<char>
   std::vector<char> scratch;
   discs.permute(disc_order, scratch);
   discs.resize(kept_discs);
-  std::int32_t next = 0;
+  std::int32_t next = 0;  // keep_bodies reads each body's first disc, and rewrites disc.body
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     bodies.disc_begin[k] = next;
-    for (std::int32_t d = next; d < next + bodies.disc_count[k]; ++d)
-      discs.body[static_cast<std::size_t>(d)] = static_cast<std::int32_t>(k);
     next += bodies.disc_count[k];
   }
   std::vector<std::int32_t> order, body_discs;

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "core/sheets/element_forces.hpp"
-#include "core/storage/rigid_layout.hpp"
 
 namespace geospar::core {
 
@@ -214,47 +213,54 @@ int Engine::place_walls(const std::string& after_sample) {
   return placed;
 }
 
-std::int64_t Engine::remove_bodies(std::int64_t gid_first, std::int64_t gid_last,
-                                   const std::function<bool(const Vec2&, double)>& removes) {
-  SystemState& s = state_;
-  s.remember_contacts();  // contacts are keyed by gids: the removed bodies' are never looked up
-  s.drop_ghosts();
-  std::vector<char> keep(s.bodies.size(), 1);
-  std::int64_t removed = 0;
+namespace {
+
+// 1 for each disc of the bodies with gid in [gid_first, gid_last) that `marks` holds for
+// (its centre, its radius); with `whole_bodies`, for every disc of a body one of whose
+// discs it holds for. The state holds no ghosts.
+std::vector<char> marked_discs(const SystemState& s, std::int64_t gid_first, std::int64_t gid_last,
+                               const std::function<bool(const Vec2&, double)>& marks, bool whole_bodies) {
+  std::vector<char> marked(s.discs.size(), 0);
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
     const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
-    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
-      if (removes(s.discs.x[d], s.discs.radius[d])) keep[k] = 0;
-    removed += keep[k] ? 0 : 1;
+    const auto last = first + static_cast<std::size_t>(s.bodies.disc_count[k]);
+    bool any = false;
+    for (std::size_t d = first; d < last; ++d) {
+      marked[d] = marks(s.discs.x[d], s.discs.radius[d]) ? 1 : 0;
+      any = any || marked[d];
+    }
+    if (whole_bodies && any)
+      std::fill(marked.begin() + static_cast<std::ptrdiff_t>(first), marked.begin() + static_cast<std::ptrdiff_t>(last),
+                1);
   }
-  std::vector<std::int32_t> order, disc_order;
-  std::vector<char> scratch;
-  keep_bodies(s.bodies, s.discs, keep, order, disc_order, scratch);
+  return marked;
+}
+
+}  // namespace
+
+CutCount Engine::take_discs(std::int64_t gid_first, std::int64_t gid_last,
+                            const std::function<bool(const Vec2&, double)>& removes, bool whole_bodies) {
+  SystemState& s = state_;
+  s.remember_contacts();  // contacts are keyed by gids: the removed discs' are never looked up
+  s.drop_ghosts();
+  const CutCount local =
+      core::cut_bodies(s.bodies, s.discs, marked_discs(s, gid_first, gid_last, removes, whole_bodies), s.table);
   s.owned_bodies = s.bodies.size();
   rebuild_in_place(nullptr);
-  domain_->sum(std::span(&removed, 1));
-  return removed;
+  std::int64_t counts[2] = {local.removed, local.cut};
+  domain_->sum(std::span(counts, 2));
+  return {counts[0], counts[1]};
+}
+
+std::int64_t Engine::remove_bodies(std::int64_t gid_first, std::int64_t gid_last,
+                                   const std::function<bool(const Vec2&, double)>& removes) {
+  return take_discs(gid_first, gid_last, removes, true).removed;
 }
 
 CutCount Engine::cut_bodies(std::int64_t gid_first, std::int64_t gid_last,
                             const std::function<bool(const Vec2&, double)>& removes) {
-  SystemState& s = state_;
-  s.remember_contacts();  // contacts are keyed by gids: the removed discs' are never looked up
-  s.drop_ghosts();
-  std::vector<char> drop(s.discs.size(), 0);
-  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-    if (s.bodies.gid[k] < gid_first || s.bodies.gid[k] >= gid_last) continue;
-    const auto first = static_cast<std::size_t>(s.bodies.disc_begin[k]);
-    for (std::size_t d = first; d < first + static_cast<std::size_t>(s.bodies.disc_count[k]); ++d)
-      drop[d] = removes(s.discs.x[d], s.discs.radius[d]) ? 1 : 0;
-  }
-  CutCount count = core::cut_bodies(s.bodies, s.discs, drop, s.table);
-  s.owned_bodies = s.bodies.size();
-  rebuild_in_place(nullptr);
-  std::int64_t counts[2] = {count.removed, count.cut};
-  domain_->sum(std::span(counts, 2));
-  return {counts[0], counts[1]};
+  return take_discs(gid_first, gid_last, removes, false);
 }
 
 void Engine::scale_bodies(double factor, std::int64_t gid_first, std::int64_t gid_last) {

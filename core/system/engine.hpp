@@ -120,6 +120,9 @@ class Engine {
  private:
   void rebuild();                                // migrate and build everything
   void rebuild_in_place(SystemState* incoming);  // bodies where they are (+ incoming), then the forces
+  // remove_bodies (whole_bodies) and cut_bodies: the discs `removes` marks taken away; rebuilds.
+  CutCount take_discs(std::int64_t gid_first, std::int64_t gid_last,
+                      const std::function<bool(const Vec2& centre, double radius)>& removes, bool whole_bodies);
   void build_lists();        // owned bodies final: sort them, build the halo (bodies, sheet pieces), the lists
   void evaluate_contacts();  // every contact force (no forward), the wall resultants, the sheet node sums
   void compute_forces(bool forward_ghosts, PhaseClock& clock);  // the contact phase
