@@ -1,1 +1,1 @@
-target_sources(geospar_core PRIVATE system_state.cpp engine.cpp serial_domain.cpp)
+target_sources(geospar_core PRIVATE system_state.cpp engine.cpp state_archive.cpp serial_domain.cpp)

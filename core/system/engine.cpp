@@ -31,6 +31,17 @@ void Engine::prepare() {
   evaluate_contacts();
 }
 
+void Engine::resume(RememberedContacts contacts) {
+  SystemState& s = state_;
+  if (!(s.params.skin > 0.0)) throw std::invalid_argument("the Verlet skin must be > 0");
+  s.table.check_complete();
+  s.owned_bodies = s.bodies.size();
+  domain_->decompose(s);
+  s.pair_builder().remembered() = std::move(contacts.discs);
+  s.sheet_pair_builder().remembered() = std::move(contacts.sheets);
+  build_lists();
+}
+
 void Engine::step() {
   SystemState& s = state_;
   PhaseClock clock(true);

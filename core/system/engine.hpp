@@ -12,6 +12,7 @@
 
 #include "core/bodies/cut_bodies.hpp"
 #include "core/system/domain.hpp"
+#include "core/system/state_archive.hpp"
 #include "core/system/step_profile.hpp"
 #include "core/system/system_state.hpp"
 
@@ -26,6 +27,11 @@ class Engine {
   // motion), so critical_time_step() sees them. Throws std::invalid_argument (every
   // rank alike) for a skin ≤ 0 or an incomplete contact table.
   void prepare();
+  // Collective, instead of prepare() for a state saved between two steps and read back
+  // as a set-up (state_archive.hpp): decompose, the lists built with `contacts`' histories,
+  // no force evaluated (the next step evaluates them as it would have). The steps after
+  // it are those that followed the saved state, bit for bit, on any number of ranks.
+  void resume(RememberedContacts contacts);
 
   // One step. The verbs, in this order:
   //   1. rebuild check: the largest displacement of discs, walls and sheet nodes since

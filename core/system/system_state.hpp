@@ -167,6 +167,11 @@ class SystemState {
   void place_ghost_discs();  // after a forward update of ghost bodies
   void move_walls();         // kinematic and servo walls (servo uses the global wall sums)
   void advance_clock();      // step counter and time
+  // The clock of a saved state read back (state_archive.hpp).
+  void restore_clock(std::int64_t step, double time) {
+    step_ = step;
+    time_ = time;
+  }
 
   DiagnosticSums diagnostic_sums() const;
   BondActivation mark_bonds();        // the activation's phase: bonds made here, not yet counted

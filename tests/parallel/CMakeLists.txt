@@ -10,5 +10,7 @@ geospar_add_mpi_test(test_servo_switch SOURCES domain/test_servo_switch.cpp LIBS
                      RANKS 1 2 THREADS 1)
 geospar_add_mpi_test(test_engine_restore SOURCES domain/test_engine_restore.cpp LIBS geospar::parallel
                      RANKS 1 2 3 THREADS 1 2)
+geospar_add_mpi_test(test_engine_resume SOURCES domain/test_engine_resume.cpp LIBS geospar::parallel
+                     RANKS 1 2 3 THREADS 1 2)
 geospar_add_mpi_test(test_engine_excavation SOURCES domain/test_engine_excavation.cpp LIBS geospar::parallel
                      RANKS 1 2 3 THREADS 1 2)
