@@ -1,5 +1,6 @@
 // The subcommands of the geospar executable; each returns the process exit status
-// (0 success, 1 run-time failure, 2 bad deck or arguments).
+// (0 success, 1 run-time failure, 2 bad deck, arguments or checkpoint, 75 stopped by a
+// signal after writing a checkpoint: drivers/stop_signals.hpp).
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,11 @@ struct RunOptions {
   bool check = false;
   // The recorded loop's Performance printed at its end also when quiet (geospar bench).
   bool performance = false;
+  // Checkpoints of the recorded loop (drivers/run_loop.hpp): every N steps, every M minutes
+  // of wall time (0: never); a restart from one (its output goes on where it was).
+  std::int64_t checkpoint_every = 0;
+  double checkpoint_minutes = 0.0;
+  std::string restart;
   std::string command_line;
 };
 

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "drivers/commands.hpp"
+#include "drivers/stop_signals.hpp"
 #include "geospar/build_info.hpp"
 #include "parallel/mpi/errors.hpp"
 #include "parallel/mpi/mpi_session.hpp"
@@ -43,6 +44,19 @@ int main(int argc, char** argv) {
   };
   const char* h5_help = "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)";
   geospar::drivers::RunOptions run, biaxial, calibration, pull;
+  // Checkpoints and restarts, for the runs with a recorded loop (drivers/run_loop.hpp).
+  const auto add_checkpoint_options = [](CLI::App* cmd, geospar::drivers::RunOptions& options) {
+    cmd->add_option("--checkpoint-every", options.checkpoint_every,
+                    "Write a checkpoint every N steps of the recorded run (<output stem>.ckpt-<step>.h5; the newest "
+                    "two are kept)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--checkpoint-minutes", options.checkpoint_minutes,
+                    "Write a checkpoint every M minutes of wall time (what a cluster job sets)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--restart", options.restart,
+                    "Go on from a checkpoint of this deck (any number of ranks); its output file goes on where it was")
+        ->check(CLI::ExistingFile);
+  };
   auto* run_cmd = add_run_command("run", "Run a deck (its `kind` says which test)", run, "TOML deck", h5_help,
                                   "Override a deck key: --set run.steps=1000 (repeatable)",
                                   "Run N steps after the sample preparation (default: run.steps)");
@@ -57,6 +71,9 @@ int main(int argc, char** argv) {
   auto* pullout_cmd = add_run_command("pullout", "Pull-out of a geosynthetic anchorage (deck kind \"pullout\")", pull,
                                       "TOML deck", h5_help, "Override a deck key: --set trench.depth=0.4 (repeatable)",
                                       "Pull N steps (default: to pull.max_displacement)");
+  add_checkpoint_options(run_cmd, run);
+  add_checkpoint_options(biaxial_cmd, biaxial);
+  add_checkpoint_options(pullout_cmd, pull);
 
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
@@ -100,6 +117,8 @@ int main(int argc, char** argv) {
   }
   // An exception that escapes a driver was raised on some ranks only (collective
   // errors are handled inside the drivers): abort them all rather than hang.
+  // A stop signal checkpoints a run with a recorded loop (drivers/stop_signals.hpp).
+  if (*run_cmd || *biaxial_cmd || *pullout_cmd) geospar::drivers::install_stop_signals();
   try {
     if (*run_cmd) return geospar::drivers::run_any(run, mpi);
     if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);

@@ -3,11 +3,13 @@
 // same bodies; the decomposition then keeps on each rank the bodies of its cells.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "drivers/commands.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
+#include "drivers/stop_signals.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
@@ -30,7 +32,16 @@ int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
     return status;
   if (kind == "pullout") return pullout(options, mpi, *deck);
   if (kind == "biaxial") return biaxial_test(options, mpi, *deck);
-  if (kind == "calibration") return calibrate(options, mpi, *deck);
+  if (kind == "calibration") {
+    if (!options.restart.empty() || options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0) {
+      parallel::report_collective_error(mpi.comm(), options.deck +
+                                                        ": a calibration takes no --checkpoint-every, "
+                                                        "--checkpoint-minutes or --restart (it writes no checkpoints)");
+      return 2;
+    }
+    restore_default_stop_signals();
+    return calibrate(options, mpi, *deck);
+  }
   return run_deck(options, mpi, *deck);
 }
 
@@ -47,7 +58,9 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
       status != 0)
     return status;
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, spec, resolved, {}, run); status != 0 || options.check)
+  if (const int status = options.restart.empty() ? prepare_run(options, mpi, spec, resolved, {}, run)
+                                                 : resume_run(options, mpi, spec, resolved, "simulation", run);
+      status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();
@@ -57,7 +70,10 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
   print_banner(run, mpi, talk);
 
   // ---- output, run ----
-  io::OutputFile out(mpi.comm(), output_path(options, mpi), run_metadata(options, mpi, run, "simulation"));
+  const std::unique_ptr<io::OutputFile> output =
+      open_output(options, mpi, run, run_metadata(options, mpi, run, "simulation"));
+  if (!output) return 2;
+  io::OutputFile& out = *output;
   LoopSettings loop;
   loop.last_step = last_step;
   loop.series_every = control.series_every;
@@ -65,12 +81,16 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
   loop.progress_label = "kinetic energy";
   loop.talk = talk;
   loop.measure_performance = !options.quiet || options.performance;
+  core::ByteWriter run_values;
+  write_run_values(run_values, run);
+  loop.checkpoints = loop_checkpoints(options, run, "simulation", std::move(run_values));
   LoopHooks hooks;
   if (control.until_unbalanced_force)
     hooks.on_row = [&](const core::Diagnostics& row) {
       return RowAction{row.unbalanced_force < *control.until_unbalanced_force, false};
     };
   const LoopSummary summary = run_loop(engine, out, loop, hooks);
+  if (summary.interrupted) return report_checkpointed("geospar run", engine, mpi, out.path());
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar run", *summary.performance);
 
   // ---- report ----

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drivers/stop_signals.hpp"
+#include "io/checkpoint/checkpoint_file.hpp"
 #include "io/log/progress.hpp"
 #include "io/output/system_snapshot.hpp"
 #include "parallel/mpi/errors.hpp"
@@ -28,11 +30,22 @@ StageResult run_stage(core::Engine& engine, const Stage& stage) {
   return r;
 }
 
+namespace {
+
+// Steps between the polls of the stop signals and the wall clock (a global max).
+constexpr std::int64_t poll_every = 10;
+
+// The loop's own values in a checkpoint's driver stream.
+void save_loop(core::ByteWriter& out, const LoopSummary& summary) { out.put(summary.snapshots); }
+void load_loop(core::ByteReader& in, LoopSummary& summary) { in.get(summary.snapshots); }
+
+}  // namespace
+
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings, const LoopHooks& hooks) {
   LoopSummary summary;
+  const LoopCheckpoints& checkpoints = settings.checkpoints;
   std::vector<io::SeriesColumn> columns = io::series_columns(engine.state());
   columns.insert(columns.end(), hooks.extra_columns.begin(), hooks.extra_columns.end());
-  out.define_timeseries(io::column_names(columns), io::column_units(columns));
   io::SystemSnapshot snapshot;
   std::vector<double> row;
   engine.reset_profile();
@@ -52,11 +65,33 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
     clock.lap(summary.output_s);
     ++summary.snapshots;
   };
-  write_snapshot();
-  record_row();
+  auto write_checkpoint = [&] {
+    core::PhaseClock clock(true);
+    core::ByteWriter driver;
+    driver.append(checkpoints.driver_prefix);
+    save_loop(driver, summary);
+    if (hooks.save_state) hooks.save_state(driver);
+    io::write_checkpoint(out, io::checkpoint_path(out.path(), engine.step_index()), checkpoints.kind,
+                         checkpoints.resolved_deck, engine.state(), driver.bytes());
+    double seconds = 0.0;
+    clock.lap(seconds);
+    summary.output_s += seconds;
+    summary.checkpoint_s = seconds;
+    ++summary.checkpoints;
+  };
+  if (checkpoints.resume) {
+    load_loop(*checkpoints.resume, summary);
+    if (hooks.load_state) hooks.load_state(*checkpoints.resume);
+    checkpoints.resume->expect_end();
+  } else {
+    out.define_timeseries(io::column_names(columns), io::column_units(columns));
+    write_snapshot();
+    record_row();
+  }
 
   const std::int64_t end = settings.progress_end > 0 ? settings.progress_end : settings.last_step;
   io::Progress progress(engine.step_index(), end, settings.talk);
+  double last_checkpoint_s = 0.0;  // on the loop's clock
   Stage stage;
   stage.max_steps = std::max<std::int64_t>(0, settings.last_step - engine.step_index());
   stage.after_step = [&] {
@@ -67,15 +102,34 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
     stop = stop || action.stop;
     const bool periodic = settings.snapshot_every > 0 && step % settings.snapshot_every == 0;
     if ((action.snapshot || periodic) && step < settings.last_step) write_snapshot();
+    // A signal, or the wall clock's checkpoint: every rank agrees through one max.
+    bool due = checkpoints.every_steps > 0 && step % checkpoints.every_steps == 0;
+    bool signalled = false;
+    if (step % poll_every == 0) {
+      const bool clock_due = checkpoints.every_minutes > 0.0 &&
+                             progress.elapsed_s() - last_checkpoint_s >= 60.0 * checkpoints.every_minutes;
+      double flags[2] = {stop_signal() != 0 ? 1.0 : 0.0, clock_due ? 1.0 : 0.0};
+      engine.global_max(flags);
+      signalled = flags[0] > 0.0;
+      due = due || signalled || flags[1] > 0.0;
+    }
+    const bool ends = stop || step >= settings.last_step;
+    if (due && !ends) {
+      write_checkpoint();
+      last_checkpoint_s = progress.elapsed_s();
+      summary.interrupted = signalled;
+    }
     // The value of the last row: no collective call on rank 0 alone.
     if (progress.due(step))
       progress.print(step, engine.time(), settings.progress_label,
                      hooks.progress_value ? hooks.progress_value(summary.last_row) : summary.last_row.kinetic_energy);
-    return stop;
+    return stop || summary.interrupted;
   };
   run_stage(engine, stage);
-  if (engine.step_index() % settings.series_every != 0) record_row();
-  write_snapshot();
+  if (!summary.interrupted) {
+    if (engine.step_index() % settings.series_every != 0) record_row();
+    write_snapshot();
+  }
   out.close();
   summary.elapsed_s = progress.elapsed_s();
   if (settings.measure_performance)

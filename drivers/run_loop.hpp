@@ -2,8 +2,8 @@
 // step limits, a stop criterion checked every so many steps, hooks before and after each
 // step; preparation stages (growth, settling, deposition), equilibria and the bench run
 // it as it is. run_loop is run_stage with the recorded part of a run (simulation,
-// biaxial shear, pull-out): time-series rows, snapshots, progress with ETA. A driver
-// adds what is its own through hooks; the loop is where checkpoints plug in.
+// biaxial shear, pull-out): time-series rows, snapshots, progress with ETA, checkpoints
+// and the stop signals (stop_signals.hpp). A driver adds what is its own through hooks.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/storage/byte_archive.hpp"
 #include "core/system/engine.hpp"
 #include "drivers/performance_report.hpp"
 #include "io/output/output_file.hpp"
@@ -43,6 +44,22 @@ struct StageResult {
 // Steps `engine` through `stage`. Collective when `until` or the hooks are.
 StageResult run_stage(core::Engine& engine, const Stage& stage);
 
+// Checkpoints of the recorded loop (io/checkpoint/checkpoint_file.hpp), at
+// <output stem>.ckpt-<step>.h5: every so many steps, every so many minutes of wall time,
+// and when a stop signal arrives. The driver's stream in a checkpoint is `driver_prefix`
+// (what the driver keeps from before the loop), then the loop's own values, then
+// LoopHooks::save_state's.
+struct LoopCheckpoints {
+  std::int64_t every_steps = 0;  // 0: none
+  double every_minutes = 0.0;    // 0: none
+  std::string kind;              // of the run, and its resolved deck: a restart checks both
+  std::string resolved_deck;
+  std::vector<char> driver_prefix;
+  // A restart: the checkpoint's driver stream, read up to the loop's values; `out` is the
+  // reopened output. The loop reads its values and LoopHooks::load_state the hooks'.
+  core::ByteReader* resume = nullptr;
+};
+
 struct LoopSettings {
   std::int64_t last_step = std::numeric_limits<std::int64_t>::max();  // stop at this step at the latest
   std::int64_t progress_end = 0;                                      // the step the ETA aims at (default: last_step)
@@ -51,6 +68,7 @@ struct LoopSettings {
   std::string progress_label;                                         // the monitored value's name in progress lines
   bool talk = false;                                                  // progress lines (rank 0, not quiet)
   bool measure_performance = false;  // the summary's Performance (collective: the same on every rank)
+  LoopCheckpoints checkpoints;
 };
 
 // What a row asks of the loop.
@@ -69,6 +87,9 @@ struct LoopHooks {
   std::function<bool()> after_step;
   // The monitored value of a progress line (default: kinetic energy of the last row).
   std::function<double(const core::Diagnostics& last_row)> progress_value;
+  // The hooks' own state in a checkpoint, and read back on a restart (in the same order).
+  std::function<void(core::ByteWriter&)> save_state;
+  std::function<void(core::ByteReader&)> load_state;
 };
 
 struct LoopSummary {
@@ -77,14 +98,20 @@ struct LoopSummary {
   double elapsed_s = 0.0;                  // wall time of the loop
   double output_s = 0.0;                   // of it, this rank's time in rows and snapshots
   std::optional<Performance> performance;  // with settings.measure_performance
+  std::int64_t checkpoints = 0;            // written by this loop
+  double checkpoint_s = 0.0;               // wall time of the last one
+  bool interrupted = false;                // a stop signal ended it after a checkpoint (no closing row)
 };
 
 // Defines the time series of `out` (io::series_columns and the driver's), writes a
-// snapshot and a row of the state now, then steps until last_step or a hook stops it:
-// a row every series_every steps, a snapshot every snapshot_every steps (before the
-// last step) and when a row asks for one; then a closing row (unless this step had
-// one) and a closing snapshot, and closes `out`. The engine's profile covers the loop. A row whose kinetic energy is
-// not finite is a local fatal error (the run diverged). Collective.
+// snapshot and a row of the state now (a restart: `out` reopened, neither), then steps
+// until last_step or a hook stops it: a row every series_every steps, a snapshot every
+// snapshot_every steps (before the last step) and when a row asks for one, a checkpoint
+// when due (after the step's row and snapshot); then a closing row (unless this step
+// had one) and a closing snapshot, and closes `out`. A stop signal ends the loop after
+// a checkpoint of the step it arrived in, without the closing row and snapshot
+// (summary.interrupted). The engine's profile covers the loop. A row whose kinetic
+// energy is not finite is a local fatal error (the run diverged). Collective.
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
                      const LoopHooks& hooks = {});
 

@@ -10,6 +10,7 @@
 #include "core/contact/bond_models.hpp"
 #include "core/sheets/element_forces.hpp"
 #include "core/storage/units.hpp"
+#include "drivers/stop_signals.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/deck/system_deck.hpp"
@@ -91,6 +92,8 @@ int collective_status(const RunOptions& options, const parallel::Communicator& m
     parallel::report_collective_error(mpi.comm(), e.what());
   } catch (const std::invalid_argument& e) {
     parallel::report_collective_error(mpi.comm(), options.deck + ": " + e.what());
+  } catch (const io::CheckpointError& e) {
+    parallel::report_collective_error(mpi.comm(), e.what());
   }
   return 2;
 }
@@ -131,6 +134,84 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
   if (status != 0 || options.check) return status;
   run.prepare_steps = run.engine->step_index();
   return 0;
+}
+
+void write_run_values(core::ByteWriter& out, const PreparedRun& run) {
+  out.put(run.prepare_steps);
+  out.put(run.dt_critical);
+}
+
+int resume_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
+               const std::string& resolved, const std::string& kind, PreparedRun& run) {
+  const int status = collective_status(options, mpi, [&] {
+    run.title = spec.title;
+    run.control = spec.control;
+    run.resolved = resolved;
+    const io::Checkpoint& c = run.checkpoint.emplace(io::read_checkpoint(mpi.comm(), options.restart));
+    if (c.kind != kind)
+      throw io::CheckpointError("the checkpoint " + options.restart + " is of a " + c.kind + " run, not a " + kind);
+    if (c.resolved_deck != resolved)
+      throw io::CheckpointError("the checkpoint " + options.restart + " is of another deck than " + options.deck +
+                                " (with its --set values)");
+    core::ResumedState state = c.state();
+    run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(state.setup), spec.decomposition));
+    run.engine->resume(std::move(state.contacts));
+    core::ByteReader& in = run.resume.emplace(c.driver, "checkpoint /driver");
+    try {
+      in.get(run.prepare_steps);
+      in.get(run.dt_critical);
+    } catch (const core::ArchiveError& e) {
+      throw io::CheckpointError(e.what());
+    }
+    if (mpi.rank() == 0 && !options.quiet) {
+      std::printf("geospar: restart from %s: step %lld, t = %.6g s, written on %d rank(s) by geospar %s (%s)\n",
+                  options.restart.c_str(), static_cast<long long>(c.step), c.time, c.ranks, c.version.c_str(),
+                  c.git_sha.c_str());
+      if (c.git_sha != build_info::git_sha)
+        std::printf("geospar: warning: this is geospar %s (%s): the run goes on, but not bit for bit as the first\n",
+                    build_info::version, build_info::git_sha);
+    }
+    if (options.check && mpi.rank() == 0)
+      std::printf("geospar check: %s: kind %s, checkpoint %s at step %lld: ok\n", options.deck.c_str(), kind.c_str(),
+                  options.restart.c_str(), static_cast<long long>(c.step));
+    return 0;
+  });
+  return status;
+}
+
+LoopCheckpoints loop_checkpoints(const RunOptions& options, PreparedRun& run, const std::string& kind,
+                                 core::ByteWriter prefix) {
+  LoopCheckpoints c;
+  c.every_steps = options.checkpoint_every;
+  c.every_minutes = options.checkpoint_minutes;
+  c.kind = kind;
+  c.resolved_deck = run.resolved;
+  c.driver_prefix = prefix.take();
+  c.resume = run.resume ? &*run.resume : nullptr;
+  return c;
+}
+
+std::unique_ptr<io::OutputFile> open_output(const RunOptions& options, const parallel::Communicator& mpi,
+                                            const PreparedRun& run, const io::RunMetadata& meta) {
+  if (!run.checkpoint) return std::make_unique<io::OutputFile>(mpi.comm(), output_path(options, mpi), meta);
+  try {
+    return std::make_unique<io::OutputFile>(mpi.comm(), run.checkpoint->output, run.resolved);
+  } catch (const std::exception& e) {
+    parallel::report_collective_error(mpi.comm(), "restart from " + options.restart + ": " + e.what());
+    return nullptr;
+  }
+}
+
+int report_checkpointed(const std::string& command, const core::Engine& engine, const parallel::Communicator& mpi,
+                        const std::string& output) {
+  if (mpi.rank() == 0)
+    std::printf(
+        "%s: stopped by signal %d at step %lld, checkpoint %s written: not finished (status %d); go on with "
+        "--restart %s\n",
+        command.c_str(), stop_signal(), static_cast<long long>(engine.step_index()),
+        io::checkpoint_path(output, engine.step_index()).c_str(), status_checkpointed,
+        io::checkpoint_path(output, engine.step_index()).c_str());
+  return status_checkpointed;
 }
 
 void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, bool talk) {

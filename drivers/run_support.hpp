@@ -10,8 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "core/storage/byte_archive.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/run_loop.hpp"
 #include "drivers/sample_preparation.hpp"
+#include "io/checkpoint/checkpoint_file.hpp"
 #include "io/deck/system_deck.hpp"
 #include "io/output/output_file.hpp"
 #include "parallel/domain/mpi_domain.hpp"
@@ -27,6 +30,10 @@ struct PreparedRun {
   std::string title;
   double dt_critical = 0.0;  // s, after preparation
   std::int64_t prepare_steps = 0;
+  // A restart: the checkpoint, and its driver stream after the run's values (resume_run):
+  // the driver reads its own values from it, then the loop (LoopCheckpoints::resume).
+  std::optional<io::Checkpoint> checkpoint;
+  std::optional<core::ByteReader> resume;
 };
 
 struct RunHooks {
@@ -59,6 +66,30 @@ int collective_status(const RunOptions& options, const parallel::Communicator& m
 // the samples are prepared, and the driver then returns too.
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
                 const std::string& resolved, const RunHooks& hooks, PreparedRun& run);
+
+// A restart (options.restart) instead of prepare_run: the checkpoint read and checked
+// against this run (its kind and resolved deck `resolved`), the engine resumed from it,
+// run.prepare_steps and dt_critical read back (write_run_values). Returns 0, or 2 after
+// reporting once a checkpoint that cannot be used. With options.check it stops there.
+int resume_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
+               const std::string& resolved, const std::string& kind, PreparedRun& run);
+// What a checkpoint keeps of the PreparedRun, first in the driver's stream.
+void write_run_values(core::ByteWriter& out, const PreparedRun& run);
+
+// The loop's checkpoint settings from the options: the driver's values before the loop
+// (`prefix`: write_run_values and the driver's), the resume stream on a restart.
+LoopCheckpoints loop_checkpoints(const RunOptions& options, PreparedRun& run, const std::string& kind,
+                                 core::ByteWriter prefix);
+
+// The output file of the run: created with `meta`, or on a restart the checkpoint's
+// output reopened. nullptr after reporting once an output that cannot be reopened.
+std::unique_ptr<io::OutputFile> open_output(const RunOptions& options, const parallel::Communicator& mpi,
+                                            const PreparedRun& run, const io::RunMetadata& meta);
+
+// A run a stop signal ended after its checkpoint: says so on rank 0 (the checkpoint and
+// how to go on) and returns status_checkpointed.
+int report_checkpointed(const std::string& command, const core::Engine& engine, const parallel::Communicator& mpi,
+                        const std::string& output);
 
 // The banner of a run on rank 0 (version, ranks × threads, bodies, walls, dt, bonds).
 void print_banner(const PreparedRun& run, const parallel::Communicator& mpi, bool talk);

@@ -6,7 +6,10 @@ target_include_directories(geospar_io PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINAR
 target_compile_definitions(geospar_io PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(geospar_io PUBLIC geospar::parallel tomlplusplus::tomlplusplus ${HDF5_LIBRARIES})
 
+add_dependencies(geospar_io geospar_git_sha)  # geospar/git_sha.hpp (io/checkpoint), before its sources compile
+
 add_subdirectory(deck)
 add_subdirectory(output)
+add_subdirectory(checkpoint)
 add_subdirectory(diff)
 add_subdirectory(log)

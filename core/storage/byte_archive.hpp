@@ -1,5 +1,5 @@
 // A byte stream of a state, to save it and read it back bit for bit (checkpoints):
-// values of trivially copyable types in native layout, vectors and strings with their
+// plain data in native layout, vectors and strings with their
 // length first. The reader checks every length against what is left and throws
 // ArchiveError instead of reading past the end (a damaged or foreign stream).
 #pragma once
@@ -48,6 +48,8 @@ class ByteWriter {
     put(static_cast<std::uint8_t>(value.has_value()));
     if (value) put(*value);
   }
+
+  void append(const std::vector<char>& raw) { bytes_.insert(bytes_.end(), raw.begin(), raw.end()); }
 
   const std::vector<char>& bytes() const { return bytes_; }
   std::vector<char> take() { return std::move(bytes_); }

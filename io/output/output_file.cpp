@@ -1,6 +1,7 @@
 // Parallel HDF5 output of one run (metadata, time series, snapshots) with its XDMF and CSV.
 #include "io/output/output_file.hpp"
 
+#include "io/output/h5_attributes.hpp"
 #include "io/output/h5_check.hpp"
 #include "io/output/timeseries_csv.hpp"
 #include "io/output/xdmf_writer.hpp"
@@ -88,30 +89,6 @@ void validate_extra(const RunMetadata& meta) {
   }
 }
 
-// Fixed-length, null-terminated UTF-8 string type holding `length` bytes of text.
-H5Id string_type(std::size_t length) {
-  H5Id type{GEOSPAR_H5(H5Tcopy(H5T_C_S1)), H5Tclose};
-  GEOSPAR_H5(H5Tset_size(type.get(), length + 1));
-  GEOSPAR_H5(H5Tset_strpad(type.get(), H5T_STR_NULLTERM));
-  GEOSPAR_H5(H5Tset_cset(type.get(), H5T_CSET_UTF8));
-  return type;
-}
-
-void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
-  H5Id type = string_type(value.size());
-  H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
-  H5Id attribute{GEOSPAR_H5(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT)),
-                 H5Aclose};
-  GEOSPAR_H5(H5Awrite(attribute.get(), type.get(), value.c_str()));
-}
-
-template <class T>
-void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type, T value) {
-  H5Id space{GEOSPAR_H5(H5Screate(H5S_SCALAR)), H5Sclose};
-  H5Id attribute{GEOSPAR_H5(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT)), H5Aclose};
-  GEOSPAR_H5(H5Awrite(attribute.get(), memory_type, &value));
-}
-
 // FNV-1a over the parts of a snapshot table that every rank must pass identically.
 class SchemaHash {
  public:
@@ -188,6 +165,9 @@ std::string table_problem(const SnapshotTable& table, std::size_t& rows) {
 
 struct OutputFile::Impl {
   Impl(MPI_Comm comm_in, const std::string& path, std::string xdmf_file, std::string csv_file, const RunMetadata& meta);
+  // Reopens a checkpointed run's file (OutputFile's reopening constructor).
+  Impl(MPI_Comm comm_in, const OutputProgress& at, const std::string& resolved_deck, std::string xdmf_file,
+       std::string csv_file);
 
   void require_open(const char* call) const {
     if (closed) throw std::logic_error(std::string("OutputFile::") + call + " after close()");
@@ -203,6 +183,10 @@ struct OutputFile::Impl {
                     hsize_t rows, hsize_t total, hid_t file_type, hid_t memory_type);
   void write_xdmf();
   void close();
+  H5Id file_access() const;  // parallel (MPI-IO) access on comm
+  void make_properties();    // transfer, contiguous, ordered
+  void reopen_timeseries(const OutputProgress& at);
+  void reopen_snapshots(const OutputProgress& at);
 
   MPI_Comm comm;
   int rank = 0;
@@ -219,6 +203,13 @@ struct OutputFile::Impl {
   std::vector<std::vector<double>> pending;  // pending[c]: buffered rows of column c
   std::size_t pending_rows = 0;
   hsize_t written_rows = 0;  // rows already in the datasets
+  // Their length. It only grows while the file is open (a reopened file's may hold rows
+  // beyond written_rows, which are written again) and is cut to written_rows at close:
+  // HDF5 fills the part of a chunk a shrink cuts off, and in parallel mode that fill
+  // may land after rows written into the same chunk since.
+  hsize_t extent = 0;
+  std::vector<std::string> names, units;      // of the time-series columns
+  std::vector<std::vector<double>> all_rows;  // rank 0: all_rows[c], every row of column c so far
 
   std::map<std::string, std::int64_t> snapshot_counts;  // entity → snapshots written
 
@@ -242,20 +233,9 @@ OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xd
   const RunMetadata meta = bcast_metadata(comm, meta_in);
   validate_extra(meta);
 
-  H5Id access{GEOSPAR_H5(H5Pcreate(H5P_FILE_ACCESS)), H5Pclose};
-  GEOSPAR_H5(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL));
-  // 1.8 object headers: attributes beyond 64 KiB go to dense storage; readable by HDF5 >= 1.8.
-  GEOSPAR_H5(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18));
-  GEOSPAR_H5(H5Pset_all_coll_metadata_ops(access.get(), true));
-  GEOSPAR_H5(H5Pset_coll_metadata_write(access.get(), true));
+  const H5Id access = file_access();
   file = H5Id{GEOSPAR_H5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get())), H5Fclose};
-
-  transfer = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_XFER)), H5Pclose};
-  GEOSPAR_H5(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE));
-  contiguous = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
-  GEOSPAR_H5(H5Pset_fill_time(contiguous.get(), H5D_FILL_TIME_NEVER));
-  ordered = H5Id{GEOSPAR_H5(H5Pcreate(H5P_GROUP_CREATE)), H5Pclose};
-  GEOSPAR_H5(H5Pset_link_creation_order(ordered.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED));
+  make_properties();
 
   const hid_t root = file.get();
   write_string_attribute(root, "deck_path", meta.deck_path);
@@ -289,13 +269,129 @@ OutputFile::Impl::Impl(MPI_Comm comm_in, const std::string& path, std::string xd
   snapshots_group = H5Id{GEOSPAR_H5(H5Gcreate2(root, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)), H5Gclose};
 }
 
+H5Id OutputFile::Impl::file_access() const {
+  H5Id access{GEOSPAR_H5(H5Pcreate(H5P_FILE_ACCESS)), H5Pclose};
+  GEOSPAR_H5(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL));
+  // 1.8 object headers: attributes beyond 64 KiB go to dense storage; readable by HDF5 >= 1.8.
+  GEOSPAR_H5(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18));
+  GEOSPAR_H5(H5Pset_all_coll_metadata_ops(access.get(), true));
+  GEOSPAR_H5(H5Pset_coll_metadata_write(access.get(), true));
+  return access;
+}
+
+void OutputFile::Impl::make_properties() {
+  transfer = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_XFER)), H5Pclose};
+  GEOSPAR_H5(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE));
+  contiguous = H5Id{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
+  GEOSPAR_H5(H5Pset_fill_time(contiguous.get(), H5D_FILL_TIME_NEVER));
+  ordered = H5Id{GEOSPAR_H5(H5Pcreate(H5P_GROUP_CREATE)), H5Pclose};
+  GEOSPAR_H5(H5Pset_link_creation_order(ordered.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED));
+}
+
+OutputFile::Impl::Impl(MPI_Comm comm_in, const OutputProgress& at, const std::string& resolved_deck,
+                       std::string xdmf_file, std::string csv_file)
+    : comm(comm_in),
+      xdmf_path(std::move(xdmf_file)),
+      csv_path(std::move(csv_file)),
+      xdmf(std::filesystem::path(at.path).filename().string()) {
+  GEOSPAR_MPI(MPI_Comm_rank(comm, &rank));
+  GEOSPAR_MPI(MPI_Comm_size(comm, &size));
+  const H5Id access = file_access();
+  {  // a missing or damaged file: HDF5's own error stack would only repeat the message
+    H5E_auto2_t handler = nullptr;
+    void* data = nullptr;
+    H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    file = H5Id{H5Fopen(at.path.c_str(), H5F_ACC_RDWR, access.get()), H5Fclose};
+    H5Eset_auto2(H5E_DEFAULT, handler, data);
+  }
+  if (!file.valid()) throw std::runtime_error("cannot open the run's output " + at.path + " (missing or damaged)");
+  if (read_string_attribute(file.get(), "resolved_deck") != resolved_deck)
+    throw std::runtime_error(at.path + " is the output of another deck");
+  make_properties();
+  timeseries_group = H5Id{GEOSPAR_H5(H5Gopen2(file.get(), "timeseries", H5P_DEFAULT)), H5Gclose};
+  snapshots_group = H5Id{GEOSPAR_H5(H5Gopen2(file.get(), "snapshots", H5P_DEFAULT)), H5Gclose};
+  reopen_timeseries(at);
+  reopen_snapshots(at);
+  if (rank == 0) {
+    core::ByteReader grids(at.xdmf, "XDMF index");
+    xdmf.restore(grids);
+    grids.expect_end();
+    write_xdmf();
+    try {
+      csv.open(csv_path, names, units);
+      csv.append(at.rows, static_cast<std::size_t>(written_rows));
+    } catch (const std::exception& error) {
+      defer(error);
+      csv.abandon();
+    }
+  }
+}
+
+void OutputFile::Impl::reopen_timeseries(const OutputProgress& at) {
+  names = at.names;
+  units = at.units;
+  const hsize_t rows = at.rows.empty() ? 0 : at.rows.front().size();
+  for (const std::string& name : names) {
+    if (GEOSPAR_H5(H5Lexists(timeseries_group.get(), name.c_str(), H5P_DEFAULT)) <= 0)
+      throw std::runtime_error(at.path + " has no time-series column '" + name + "'");
+    timeseries.emplace_back(GEOSPAR_H5(H5Dopen2(timeseries_group.get(), name.c_str(), H5P_DEFAULT)), H5Dclose);
+    H5Id space{GEOSPAR_H5(H5Dget_space(timeseries.back().get())), H5Sclose};
+    hsize_t length = 0;
+    GEOSPAR_H5(H5Sget_simple_extent_dims(space.get(), &length, nullptr));
+    extent = std::max(extent, std::max(length, rows));
+  }
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const hid_t dataset = timeseries[c].get();
+    GEOSPAR_H5(H5Dset_extent(dataset, &extent));
+    if (rows == 0) continue;
+    H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
+    H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
+    const hsize_t first = 0;
+    if (rank == 0) {
+      GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &rows, nullptr));
+    } else {
+      GEOSPAR_H5(H5Sselect_none(file_space.get()));
+      GEOSPAR_H5(H5Sselect_none(memory_space.get()));
+    }
+    GEOSPAR_H5(
+        H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), transfer.get(), at.rows[c].data()));
+  }
+  written_rows = rows;
+  pending.assign(names.size(), {});
+  if (rank == 0) all_rows = at.rows;
+  timeseries_defined = true;
+}
+
+void OutputFile::Impl::reopen_snapshots(const OutputProgress& at) {
+  for (const auto& [entity, count] : at.snapshots) {
+    if (GEOSPAR_H5(H5Lexists(snapshots_group.get(), entity.c_str(), H5P_DEFAULT)) <= 0)
+      throw std::runtime_error(at.path + " has no snapshots of '" + entity + "'");
+    H5Id group{GEOSPAR_H5(H5Gopen2(snapshots_group.get(), entity.c_str(), H5P_DEFAULT)), H5Gclose};
+    H5G_info_t info;
+    GEOSPAR_H5(H5Gget_info(group.get(), &info));
+    if (info.nlinks < static_cast<hsize_t>(count))
+      throw std::runtime_error(at.path + " holds fewer snapshots of '" + entity + "' than the checkpoint");
+    // The snapshots taken after the checkpoint are taken again.
+    for (auto index = static_cast<hsize_t>(count); index < info.nlinks; ++index) {
+      char name[24];
+      std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(index));
+      GEOSPAR_H5(H5Ldelete(group.get(), name, H5P_DEFAULT));
+    }
+    snapshot_counts[entity] = count;
+  }
+}
+
 void OutputFile::Impl::flush_timeseries() {
   if (pending_rows == 0) return;
   const hsize_t rows = pending_rows;
   const hsize_t new_size = written_rows + rows;
+  if (new_size > extent) {
+    for (const H5Id& dataset : timeseries) GEOSPAR_H5(H5Dset_extent(dataset.get(), &new_size));
+    extent = new_size;
+  }
   for (std::size_t c = 0; c < timeseries.size(); ++c) {
     const hid_t dataset = timeseries[c].get();
-    GEOSPAR_H5(H5Dset_extent(dataset, &new_size));
     H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
     H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
     if (rank == 0) {
@@ -359,6 +455,8 @@ void OutputFile::Impl::close() {
   if (closed) return;
   closed = true;
   flush_timeseries();
+  if (extent != written_rows)
+    for (const H5Id& dataset : timeseries) GEOSPAR_H5(H5Dset_extent(dataset.get(), &written_rows));
   for (H5Id& dataset : timeseries) dataset.close("H5Dclose(time-series dataset)");
   timeseries.clear();
   timeseries_group.close("H5Gclose(/timeseries)");
@@ -381,6 +479,47 @@ void OutputFile::Impl::close() {
     bcast_string(comm, deferred_error);
     throw std::runtime_error("OutputFile: " + deferred_error);
   }
+}
+
+void write_progress(core::ByteWriter& out, const OutputProgress& p) {
+  out.put(p.path);
+  out.put(static_cast<std::uint64_t>(p.names.size()));
+  for (std::size_t c = 0; c < p.names.size(); ++c) {
+    out.put(p.names[c]);
+    out.put(p.units[c]);
+    out.put(c < p.rows.size() ? p.rows[c] : std::vector<double>{});
+  }
+  out.put(static_cast<std::uint64_t>(p.snapshots.size()));
+  for (const auto& [entity, count] : p.snapshots) {
+    out.put(entity);
+    out.put(count);
+  }
+  out.put(p.xdmf);
+}
+
+OutputProgress read_progress(core::ByteReader& in) {
+  OutputProgress p;
+  in.get(p.path);
+  const auto columns = in.get<std::uint64_t>();
+  if (columns > in.left()) in.fail("more columns than bytes");
+  p.names.resize(columns);
+  p.units.resize(columns);
+  p.rows.resize(columns);
+  for (std::size_t c = 0; c < columns; ++c) {
+    in.get(p.names[c]);
+    in.get(p.units[c]);
+    in.get(p.rows[c]);
+    if (p.rows[c].size() != p.rows.front().size()) in.fail("time-series columns of different lengths");
+  }
+  const auto entities = in.get<std::uint64_t>();
+  if (entities > in.left()) in.fail("more snapshot entities than bytes");
+  p.snapshots.resize(entities);
+  for (auto& [entity, count] : p.snapshots) {
+    in.get(entity);
+    in.get(count);
+  }
+  in.get(p.xdmf);
+  return p;
 }
 
 OutputFile::OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta) : impl_(nullptr), path_(path) {
@@ -432,6 +571,9 @@ void OutputFile::define_timeseries(const std::vector<std::string>& names, const 
   }
   m.pending.assign(names.size(), {});
   for (std::vector<double>& column : m.pending) column.reserve(timeseries_block_rows);
+  m.names = names;
+  m.units = units;
+  if (m.rank == 0) m.all_rows.assign(names.size(), {});
   m.timeseries_defined = true;
 
   if (m.rank == 0) {
@@ -455,6 +597,8 @@ void OutputFile::append_timeseries(std::span<const double> values) {
                                 std::to_string(m.pending.size()) + " columns");
   }
   for (std::size_t c = 0; c < values.size(); ++c) m.pending[c].push_back(values[c]);
+  if (m.rank == 0)
+    for (std::size_t c = 0; c < values.size(); ++c) m.all_rows[c].push_back(values[c]);
   if (++m.pending_rows == timeseries_block_rows) m.flush_timeseries();
 }
 
@@ -558,7 +702,34 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   }
 }
 
+OutputFile::OutputFile(MPI_Comm comm, const OutputProgress& at, const std::string& resolved_deck)
+    : impl_(nullptr), path_(at.path) {
+  auto impl = std::make_unique<Impl>(comm, at, resolved_deck, xdmf_path(), csv_path());
+  impl_ = impl.release();
+}
+
+OutputProgress OutputFile::progress() {
+  Impl& m = *impl_;
+  m.require_open("progress");
+  m.flush_timeseries();
+  GEOSPAR_H5(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL));
+  OutputProgress p;
+  p.path = path_;
+  p.names = m.names;
+  p.units = m.units;
+  p.rows = m.all_rows;
+  p.snapshots.assign(m.snapshot_counts.begin(), m.snapshot_counts.end());
+  if (m.rank == 0) {
+    core::ByteWriter grids;
+    m.xdmf.save(grids);
+    p.xdmf = grids.take();
+  }
+  return p;
+}
+
 void OutputFile::close() { impl_->close(); }
+
+MPI_Comm OutputFile::comm() const { return impl_->comm; }
 
 std::string OutputFile::xdmf_path() const { return std::filesystem::path(path_).replace_extension(".xdmf").string(); }
 

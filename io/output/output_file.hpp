@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/storage/byte_archive.hpp"
+
 namespace geospar::io {
 
 // What a run records about itself; written as root attributes of the file.
@@ -56,6 +58,18 @@ struct SnapshotTable {
   std::vector<std::string> cell_columns;
 };
 
+// What a checkpoint keeps of an output file, to reopen it where the run was: the time
+// series so far, the snapshots written of each entity and the XDMF index's grids.
+struct OutputProgress {
+  std::string path;
+  std::vector<std::string> names, units;                        // the time-series columns
+  std::vector<std::vector<double>> rows;                        // rows[c]: every row of column c so far
+  std::vector<std::pair<std::string, std::int64_t>> snapshots;  // entity, snapshots written
+  std::vector<char> xdmf;                                       // XdmfWriter::save
+};
+void write_progress(core::ByteWriter& out, const OutputProgress& progress);
+OutputProgress read_progress(core::ByteReader& in);  // throws core::ArchiveError
+
 // Every call marked collective is made by every rank of `comm`, in the same order; `comm`
 // must outlive the object, which must be closed (or destroyed) before MPI_Finalize.
 class OutputFile {
@@ -63,6 +77,13 @@ class OutputFile {
   // Collective. Creates (truncates) `path` and writes `meta` as attributes (rank 0's `meta`,
   // broadcast, so every rank writes the same). The XDMF and CSV go beside `path`.
   OutputFile(MPI_Comm comm, const std::string& path, const RunMetadata& meta);
+  // Collective. Reopens the output of a checkpointed run (`at`, rank 0's, broadcast): its
+  // time series cut back to the checkpoint's rows and written again from them (the CSV
+  // too), the snapshots after the checkpoint's removed, the XDMF index the checkpoint's.
+  // The time series is defined. Throws std::runtime_error on every rank when the file
+  // cannot be opened, holds another run (`resolved_deck`) or fewer snapshots or columns
+  // than the checkpoint.
+  OutputFile(MPI_Comm comm, const OutputProgress& at, const std::string& resolved_deck);
   ~OutputFile();  // closes the file (writes the XDMF if not yet done)
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
@@ -79,12 +100,17 @@ class OutputFile {
   // std::invalid_argument. The XDMF is rewritten (rank 0) after every snapshot.
   void write_snapshot(std::int64_t step, double time, const SnapshotTable& table);
 
+  // Collective. Flushes the time series and the file (a killed run's file is readable up
+  // to here) and returns what a checkpoint keeps of it (the rows on rank 0 only).
+  OutputProgress progress();
+
   // Collective. Flushes, writes the XDMF (rank 0) and the CSV of the time series, closes.
   // (Rank 0 appends to the CSV as rows are flushed; it exists if define_timeseries was called.)
   // A CSV or XDMF write failure on rank 0 is raised here, on every rank, as std::runtime_error.
   void close();
 
   const std::string& path() const { return path_; }
+  MPI_Comm comm() const;
   std::string xdmf_path() const;  // path with .h5 replaced by .xdmf
   std::string csv_path() const;   // path with .h5 replaced by .csv
 

@@ -147,4 +147,28 @@ void XdmfWriter::write(const std::string& xdmf_path) const {
   if (std::rename(temporary.c_str(), xdmf_path.c_str()) != 0) fail("rename");
 }
 
+void XdmfWriter::save(core::ByteWriter& out) const {
+  out.put(static_cast<std::uint64_t>(entities_.size()));
+  for (std::size_t e = 0; e < entities_.size(); ++e) {
+    out.put(entities_[e]);
+    out.put(static_cast<std::uint64_t>(grids_[e].size()));
+    for (const std::string& grid : grids_[e]) out.put(grid);
+  }
+}
+
+void XdmfWriter::restore(core::ByteReader& in) {
+  entities_.clear();
+  grids_.clear();
+  const auto entities = in.get<std::uint64_t>();
+  if (entities > in.left()) in.fail("more XDMF entities than bytes");
+  for (std::uint64_t e = 0; e < entities; ++e) {
+    entities_.emplace_back();
+    in.get(entities_.back());
+    const auto grids = in.get<std::uint64_t>();
+    if (grids > in.left()) in.fail("more XDMF grids than bytes");
+    grids_.emplace_back(static_cast<std::size_t>(grids));
+    for (std::string& grid : grids_.back()) in.get(grid);
+  }
+}
+
 }  // namespace geospar::io

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/storage/byte_archive.hpp"
+
 namespace geospar::io {
 
 // One dataset of a snapshot group, as the XDMF needs to describe it.
@@ -59,6 +61,10 @@ class XdmfWriter {
   // Writes every grid kept so far to `xdmf_path` (through a temporary file and a rename, so a
   // reader never sees a half-written index). Throws std::runtime_error on I/O failure.
   void write(const std::string& xdmf_path) const;
+  // The grids kept so far, saved and read back (a restarted run's index goes on from
+  // the checkpoint's). restore throws core::ArchiveError for a damaged stream.
+  void save(core::ByteWriter& out) const;
+  void restore(core::ByteReader& in);
 
  private:
   std::string h5_name_;

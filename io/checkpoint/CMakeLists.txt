@@ -1,0 +1,1 @@
+target_sources(geospar_io PRIVATE checkpoint_file.cpp)
