@@ -7,6 +7,7 @@
 // over the current length of the sample side it bears on.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "core/diagnostics/moving_mean_peak.hpp"
@@ -91,6 +92,47 @@ struct BoxState {
   double sigma1 = 0.0, sigma3 = 0.0;  // Pa: top wall; mean of the side walls
 };
 
+// The shear's start, kept in a checkpoint's driver stream (after write_run_values):
+// the box then, the solid area and porosity, the inertial number, the consolidation.
+struct ShearStart {
+  BoxState box;
+  double area_solid = 0.0, porosity0 = 0.0, inertial = 0.0;
+  std::int64_t consolidation_steps = 0;
+  bool consolidated = false;
+  double bulk_porosity = 0.0;  // the sample's when prepared (NaN without a soil state)
+};
+
+void write_shear_start(core::ByteWriter& out, const ShearStart& s) {
+  out.put(s.box.width);
+  out.put(s.box.height);
+  out.put(s.box.sigma1);
+  out.put(s.box.sigma3);
+  out.put(s.area_solid);
+  out.put(s.porosity0);
+  out.put(s.inertial);
+  out.put(s.consolidation_steps);
+  out.put(static_cast<std::uint8_t>(s.consolidated));
+  out.put(s.bulk_porosity);
+}
+
+// Throws io::CheckpointError for a stream that does not read back.
+void read_shear_start(core::ByteReader& in, ShearStart& s) {
+  try {
+    in.get(s.box.width);
+    in.get(s.box.height);
+    in.get(s.box.sigma1);
+    in.get(s.box.sigma3);
+    in.get(s.area_solid);
+    in.get(s.porosity0);
+    in.get(s.inertial);
+    in.get(s.consolidation_steps);
+    s.consolidated = in.get<std::uint8_t>() != 0;
+    in.get(s.bulk_porosity);
+  } catch (const core::ArchiveError& e) {
+    throw io::CheckpointError(e.what());
+  }
+}
+
 BoxState box_state(const core::SystemState& s, const BoxWalls& b) {
   const core::WallStore& w = s.walls;
   return {w[b.right].a.x() - w[b.left].a.x(), w[b.top].a.y() - w[b.bottom].a.y(), w[b.top].normal_stress(),
@@ -149,7 +191,9 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
     consolidated = c.settled;
   };
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, run_spec, spec.resolved, hooks, run); status != 0 || options.check)
+  if (const int status = options.restart.empty() ? prepare_run(options, mpi, run_spec, spec.resolved, hooks, run)
+                                                 : resume_run(options, mpi, run_spec, spec.resolved, "biaxial", run);
+      status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();
@@ -157,32 +201,50 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   print_banner(run, mpi, talk);
 
   // ---- shear: top wall at constant axial strain rate, bottom fixed, sides at σ3 ----
-  const BoxState start = box_state(system, box);
-  const double area_solid = solid_area(engine, run.samples.front());  // the one sample: every body
-  const double porosity0 = 1.0 - area_solid / (start.width * start.height);
-  engine.edit_walls([&](core::WallStore& walls) {
-    walls[box.bottom].motion = core::WallMotion::fixed;
-    walls[box.top].motion = core::WallMotion::kinematic;
-    walls[box.top].velocity = core::Vec2(0.0, -b.strain_rate * start.height);
-  });
-  // Inertial number I = ε̇·d·√(ρs/σ3), d the mean disc diameter.
-  const io::SampleSpec& sample = run.samples.front();
-  core::ExactSum diameters;
-  for (std::size_t i = 0; i < system.owned_discs(); ++i) diameters.add(2.0 * system.discs.radius[i]);
-  const double d = engine.global_sum(diameters) / static_cast<double>(engine.diagnostics().discs);
-  const double inertial = b.strain_rate * d * std::sqrt(system.table.density(sample.fill.material) / b.sigma3);
+  ShearStart shear;
+  if (run.resume) {
+    if (const int status = collective_status(options, mpi, [&] { return read_shear_start(*run.resume, shear), 0; });
+        status != 0)
+      return status;
+  } else {
+    shear.box = box_state(system, box);
+    shear.area_solid = solid_area(engine, run.samples.front());  // the one sample: every body
+    shear.porosity0 = 1.0 - shear.area_solid / (shear.box.width * shear.box.height);
+    engine.edit_walls([&](core::WallStore& walls) {
+      walls[box.bottom].motion = core::WallMotion::fixed;
+      walls[box.top].motion = core::WallMotion::kinematic;
+      walls[box.top].velocity = core::Vec2(0.0, -b.strain_rate * shear.box.height);
+    });
+    // Inertial number I = ε̇·d·√(ρs/σ3), d the mean disc diameter.
+    const io::SampleSpec& sample = run.samples.front();
+    core::ExactSum diameters;
+    for (std::size_t i = 0; i < system.owned_discs(); ++i) diameters.add(2.0 * system.discs.radius[i]);
+    const double d = engine.global_sum(diameters) / static_cast<double>(engine.diagnostics().discs);
+    shear.inertial = b.strain_rate * d * std::sqrt(system.table.density(sample.fill.material) / b.sigma3);
+    shear.consolidation_steps = consolidation_steps;
+    shear.consolidated = consolidated;
+    shear.bulk_porosity = run.prepared.front().bulk_porosity.value_or(std::nan(""));
+  }
+  const BoxState& start = shear.box;
+  const double area_solid = shear.area_solid, porosity0 = shear.porosity0, inertial = shear.inertial;
+  core::ByteWriter prefix;
+  write_run_values(prefix, run);
+  write_shear_start(prefix, shear);
   if (talk)
     std::printf(
         "consolidated to sigma3 = %.4g kPa in %lld steps (%s); porosity %.4f; shearing at %.3g 1/s "
         "(inertial number %.2e) to axial strain %.3g; local damping %g\n",
-        b.sigma3 / kPa, static_cast<long long>(consolidation_steps), consolidated ? "settled" : "NOT settled",
-        porosity0, b.strain_rate, inertial, b.axial_strain_limit, system.params.local_damping);
+        b.sigma3 / kPa, static_cast<long long>(shear.consolidation_steps),
+        shear.consolidated ? "settled" : "NOT settled", porosity0, b.strain_rate, inertial, b.axial_strain_limit,
+        system.params.local_damping);
 
   // ---- output ----
   io::RunMetadata meta = run_metadata(options, mpi, run, "biaxial");
   meta.extra.emplace_back("sigma3", io::exact_number(b.sigma3));
   meta.extra.emplace_back("inertial_number", io::exact_number(inertial));
-  io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
+  const std::unique_ptr<io::OutputFile> output = open_output(options, mpi, run, meta);
+  if (!output) return 2;
+  io::OutputFile& out = *output;
 
   // ---- run: the deviator's moving mean and its peak are followed every step ----
   auto axial_strain = [&](const BoxState& now) { return 1.0 - now.height / start.height; };
@@ -193,8 +255,8 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   double end_q_sum = 0.0;  // over the steps of the last tenth of the axial strain
   std::int64_t end_steps = 0;
   LoopSettings loop;
-  loop.progress_end = system.step_index() + shear_steps;
-  if (options.steps) loop.last_step = system.step_index() + *options.steps;
+  loop.progress_end = run.prepare_steps + shear_steps;
+  if (options.steps) loop.last_step = run.prepare_steps + *options.steps;
   loop.series_every = run.control.series_every;
   loop.snapshot_every = run.control.snapshot_every;
   loop.progress_label = "axial strain";
@@ -233,7 +295,21 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
            return read(box_state(s, box));
          }});
   loop_hooks.progress_value = [&](const core::Diagnostics&) { return strain; };
+  loop_hooks.save_state = [&](core::ByteWriter& state) {
+    peak.save(state);
+    state.put(strain);
+    state.put(end_q_sum);
+    state.put(end_steps);
+  };
+  loop_hooks.load_state = [&](core::ByteReader& state) {
+    peak.restore(state);
+    state.get(strain);
+    state.get(end_q_sum);
+    state.get(end_steps);
+  };
+  loop.checkpoints = loop_checkpoints(options, run, "biaxial", std::move(prefix));
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
+  if (summary.interrupted) return report_checkpointed("geospar biaxial", engine, mpi, out.path());
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar biaxial shear", *summary.performance);
   const core::Diagnostics& last = summary.last_row;
 
@@ -242,14 +318,8 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   const double peak_q = peak.has_peak() ? peak.peak() : peak.raw_peak();
   const double peak_strain = peak.has_peak() ? peak.peak_x() : peak.raw_peak_x();
   if (result)
-    *result = {b.sigma3,
-               peak_q,
-               peak_strain,
-               peak.raw_peak(),
-               end_q_sum / static_cast<double>(end_steps),
-               porosity0,
-               inertial,
-               run.prepared.front().bulk_porosity.value_or(std::nan(""))};
+    *result = {b.sigma3,  peak_q,   peak_strain,        peak.raw_peak(), end_q_sum / static_cast<double>(end_steps),
+               porosity0, inertial, shear.bulk_porosity};
   if (mpi.rank() == 0) {
     std::printf(
         "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "

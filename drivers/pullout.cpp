@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -90,6 +91,7 @@ VerticalBalance vertical_balance(const core::Engine& engine) {
 struct ZonePorosity {
   std::string zone;  // the sample's name, "cover" for the backfill over the sheet
   double porosity;
+  double target;  // the soil's
 };
 
 std::vector<ZonePorosity> soil_zones(PreparedRun& run) {
@@ -97,9 +99,58 @@ std::vector<ZonePorosity> soil_zones(PreparedRun& run) {
   if (!run.samples.front().target_porosity) return zones;
   for (const io::SampleSpec& sample : run.samples) {
     const BulkPorosity b = bulk_porosity(*run.engine, sample);
-    if (b.area > 0.0) zones.push_back({sample.name == io::pullout_backfill ? "cover" : sample.name, b.porosity});
+    if (b.area > 0.0)
+      zones.push_back({sample.name == io::pullout_backfill ? "cover" : sample.name, b.porosity,
+                       *run.samples.front().target_porosity});
   }
   return zones;
+}
+
+// What the pull and its report keep of the preparation, in a checkpoint's driver stream
+// (after write_run_values) and read back on a restart. read_preparation throws
+// io::CheckpointError for a stream that does not read back.
+void write_preparation(core::ByteWriter& out, std::int64_t equilibrium_steps, bool equilibrium_reached,
+                       const VerticalBalance& balance, const std::vector<ZonePorosity>& zones,
+                       double preparation_damping, double unit_weight, double tan_delta) {
+  out.put(equilibrium_steps);
+  out.put(static_cast<std::uint8_t>(equilibrium_reached));
+  out.put(balance.weight);
+  out.put(balance.surcharge);
+  out.put(balance.floor);
+  out.put(static_cast<std::uint64_t>(zones.size()));
+  for (const ZonePorosity& z : zones) {
+    out.put(z.zone);
+    out.put(z.porosity);
+    out.put(z.target);
+  }
+  out.put(preparation_damping);
+  out.put(unit_weight);
+  out.put(tan_delta);
+}
+
+void read_preparation(core::ByteReader& in, std::int64_t& equilibrium_steps, bool& equilibrium_reached,
+                      VerticalBalance& balance, std::vector<ZonePorosity>& zones, double& preparation_damping,
+                      double& unit_weight, double& tan_delta) {
+  try {
+    in.get(equilibrium_steps);
+    equilibrium_reached = in.get<std::uint8_t>() != 0;
+    in.get(balance.weight);
+    in.get(balance.surcharge);
+    in.get(balance.floor);
+    const auto count = in.get<std::uint64_t>();
+    if (count > in.left()) in.fail("more zones than bytes");
+    zones.resize(static_cast<std::size_t>(count));
+    for (ZonePorosity& z : zones) {
+      in.get(z.zone);
+      in.get(z.porosity);
+      in.get(z.target);
+    }
+    in.get(preparation_damping);
+    in.get(unit_weight);
+    in.get(tan_delta);
+  } catch (const core::ArchiveError& e) {
+    throw io::CheckpointError(e.what());
+  }
 }
 
 }  // namespace
@@ -150,19 +201,37 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
       status != 0)
     return status;
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, run_spec, resolved, hooks, run); status != 0 || options.check)
+  if (const int status = options.restart.empty() ? prepare_run(options, mpi, run_spec, resolved, hooks, run)
+                                                 : resume_run(options, mpi, run_spec, resolved, "pullout", run);
+      status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();
   const bool talk = mpi.rank() == 0 && !options.quiet;
 
   // ---- the analytic estimate, from the backfill's unit weight and the interface friction ----
-  const PreparationReport& backfill = report_of(run, io::pullout_backfill);
-  const int soil = run.samples.back().fill.material;
-  const int sheet_material = system.sheets.chains.front().material;
-  const double tan_delta = system.table(soil, sheet_material).tan_friction;
+  double unit_weight = 0.0, tan_delta = 0.0;
+  if (run.resume) {
+    if (const int status = collective_status(options, mpi,
+                                             [&] {
+                                               read_preparation(*run.resume, equilibrium_steps, equilibrium_reached,
+                                                                balance, zones, preparation_damping, unit_weight,
+                                                                tan_delta);
+                                               return 0;
+                                             });
+        status != 0)
+      return status;
+  } else {
+    unit_weight = report_of(run, io::pullout_backfill).unit_weight;
+    const int soil = run.samples.back().fill.material;
+    tan_delta = system.table(soil, system.sheets.chains.front().material).tan_friction;
+  }
+  core::ByteWriter prefix;
+  write_run_values(prefix, run);
+  write_preparation(prefix, equilibrium_steps, equilibrium_reached, balance, zones, preparation_damping, unit_weight,
+                    tan_delta);
   const double surcharge = spec.surcharge ? spec.surcharge->target_stress : 0.0;
-  const core::SoilStresses stresses{backfill.unit_weight, surcharge, spec.soil_friction.value_or(0.0)};
+  const core::SoilStresses stresses{unit_weight, surcharge, spec.soil_friction.value_or(0.0)};
   const core::AnchorageCapacity analytic =
       core::anchorage_capacity(spec.geometry, stresses, tan_delta, spec.head_angle);
 
@@ -186,7 +255,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
         balance.floor * 1e-3, balance.weight * 1e-3, balance.surcharge * 1e-3, balance.floor_share());
 
   if (talk && !zones.empty()) {
-    const double target = *run.samples.front().target_porosity;
+    const double target = zones.front().target;
     std::printf("geospar pullout: the soil at equilibrium, bulk porosity (the soil's %.4f):", target);
     for (const ZonePorosity& z : zones) std::printf(" %s=%.4f", z.zone.c_str(), z.porosity);
     std::printf("\n");
@@ -207,7 +276,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                      {"pullout.analytic_legs_N_per_m", io::exact_number(analytic.legs)},
                      {"pullout.analytic_with_bend_gain_N_per_m", io::exact_number(analytic.with_bend_gain)},
                      {"pullout.analytic_source", "frictional limit equilibrium (no gain at the bends)"},
-                     {"pullout.unit_weight_N_per_m3", io::exact_number(backfill.unit_weight)},
+                     {"pullout.unit_weight_N_per_m3", io::exact_number(unit_weight)},
                      {"pullout.surcharge_Pa", io::exact_number(surcharge)},
                      {"pullout.tan_delta", io::exact_number(tan_delta)},
                      {"pullout.profile_displacements", profiles},
@@ -220,7 +289,9 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                      {"pullout.preparation_local_damping", io::exact_number(preparation_damping)}});
   for (const ZonePorosity& z : zones)
     meta.extra.emplace_back("pullout.bulk_porosity." + z.zone, io::exact_number(z.porosity));
-  io::OutputFile out(mpi.comm(), output_path(options, mpi), meta);
+  const std::unique_ptr<io::OutputFile> output = open_output(options, mpi, run, meta);
+  if (!output) return 2;
+  io::OutputFile& out = *output;
 
   // ---- the pull: T_max and the head displacement u followed at every row ----
   std::optional<core::Vec2> head0;  // the head's position at the first row, where u = 0
@@ -250,7 +321,23 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     return action;
   };
   loop_hooks.progress_value = [](const core::Diagnostics& row) { return row.sheets.front().pull_tension; };
+  loop_hooks.save_state = [&](core::ByteWriter& state) {
+    state.put(head0);
+    state.put(t_max);
+    state.put(u_at_t_max);
+    state.put(u);
+    state.put(static_cast<std::uint64_t>(next_profile));
+  };
+  loop_hooks.load_state = [&](core::ByteReader& state) {
+    state.get(head0);
+    state.get(t_max);
+    state.get(u_at_t_max);
+    state.get(u);
+    next_profile = static_cast<std::size_t>(state.get<std::uint64_t>());
+  };
+  loop.checkpoints = loop_checkpoints(options, run, "pullout", std::move(prefix));
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
+  if (summary.interrupted) return report_checkpointed("geospar pullout", engine, mpi, out.path());
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar pullout pull", *summary.performance);
 
   // ---- report: the last line is the result ----
@@ -266,7 +353,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     std::printf(
         "T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
         "unit_weight_kN_per_m3=%.3f\n",
-        t_max * 1e-3, u_at_t_max, analytic.total * 1e-3, backfill.unit_weight * 1e-3);
+        t_max * 1e-3, u_at_t_max, analytic.total * 1e-3, unit_weight * 1e-3);
   }
   return 0;
 }

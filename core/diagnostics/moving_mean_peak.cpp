@@ -1,5 +1,7 @@
 #include "core/diagnostics/moving_mean_peak.hpp"
 
+#include <vector>
+
 namespace geospar::core {
 
 void MovingMeanPeak::add(double x, double y) {
@@ -22,6 +24,32 @@ void MovingMeanPeak::add(double x, double y) {
     peak_x_ = 0.5 * (window_.front().first + x);
     has_peak_ = true;
   }
+}
+
+void MovingMeanPeak::save(ByteWriter& out) const {
+  out.put(width_);
+  out.put(std::vector<std::pair<double, double>>(window_.begin(), window_.end()));
+  out.put(sum_);
+  out.put(static_cast<std::uint8_t>(has_peak_));
+  out.put(peak_);
+  out.put(peak_x_);
+  out.put(raw_peak_);
+  out.put(raw_peak_x_);
+  out.put(static_cast<std::uint64_t>(samples_));
+}
+
+void MovingMeanPeak::restore(ByteReader& in) {
+  in.get(width_);
+  std::vector<std::pair<double, double>> window;
+  in.get(window);
+  window_.assign(window.begin(), window.end());
+  in.get(sum_);
+  has_peak_ = in.get<std::uint8_t>() != 0;
+  in.get(peak_);
+  in.get(peak_x_);
+  in.get(raw_peak_);
+  in.get(raw_peak_x_);
+  samples_ = static_cast<std::size_t>(in.get<std::uint64_t>());
 }
 
 }  // namespace geospar::core

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/diagnostics/exact_sum.hpp"
+#include "core/storage/byte_archive.hpp"
 
 namespace geospar::core {
 
@@ -27,6 +28,11 @@ class MovingMeanPeak {
   double raw_peak() const { return raw_peak_; }
   double raw_peak_x() const { return raw_peak_x_; }
   std::size_t samples() const { return samples_; }
+
+  // Its samples so far, saved and read back (a checkpoint); restore throws ArchiveError
+  // for a stream that does not read back.
+  void save(ByteWriter& out) const;
+  void restore(ByteReader& in);
 
  private:
   double width_;
