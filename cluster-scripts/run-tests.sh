@@ -8,7 +8,9 @@
 # physics runs) and "long" (their code runs there in shorter tests), and its
 # decomposition-invariance test compares 1 rank × 1 thread with 4 × 1 only (the
 # optimised pass runs 1 × 2, 2 × 1, 2 × 2 and 4 × 1; the threaded loops run under the
-# sanitizers in tests/core/storage/test_threaded_loops.cpp). ctest runs tests side by
+# sanitizers in tests/core/storage/test_threaded_loops.cpp), and its restart-identity
+# test restarts the simulation only (the optimised pass also a biaxial shear and two
+# pull-outs). ctest runs tests side by
 # side, one per core (a test of N ranks counts N). CTEST_ARGS (environment) is passed
 # to both ctest runs. Last, a short strong-scaling benchmark prints its efficiencies
 # (cluster-scripts/strong-scaling.sh).
@@ -65,6 +67,7 @@ tail -n 1 build-tests-sanitize/build.log
 
 echo "== sanitizer tests (address, undefined)"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="4x1" \
+  GEOSPAR_RESTART_CASES="simulation" \
   run_tests build-tests-sanitize -LE "physics|long"
 
 echo "== strong scaling (disc bed, 1 → 2 ranks and 1 → 2 threads; figures only, nothing asserted)"

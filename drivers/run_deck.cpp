@@ -32,15 +32,19 @@ int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
     return status;
   if (kind == "pullout") return pullout(options, mpi, *deck);
   if (kind == "biaxial") return biaxial_test(options, mpi, *deck);
-  if (kind == "calibration") {
-    if (!options.restart.empty() || options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0) {
-      parallel::report_collective_error(mpi.comm(), options.deck +
-                                                        ": a calibration takes no --checkpoint-every, "
-                                                        "--checkpoint-minutes or --restart (it writes no checkpoints)");
+  if (kind == "calibration") {  // its biaxial tests are not checkpointed: a signal ends it
+    if (!options.restart.empty()) {
+      parallel::report_collective_error(mpi.comm(),
+                                        options.deck + ": a calibration writes no checkpoints to restart from");
       return 2;
     }
+    if ((options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0) && mpi.rank() == 0)
+      std::printf("geospar run: warning: a calibration writes no checkpoints; --checkpoint-* ignored\n");
     restore_default_stop_signals();
-    return calibrate(options, mpi, *deck);
+    RunOptions without_checkpoints = options;
+    without_checkpoints.checkpoint_every = 0;
+    without_checkpoints.checkpoint_minutes = 0.0;
+    return calibrate(without_checkpoints, mpi, *deck);
   }
   return run_deck(options, mpi, *deck);
 }

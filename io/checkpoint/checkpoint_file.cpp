@@ -139,7 +139,8 @@ Checkpoint read_file(const std::string& path) {
   const hid_t root = file.get();
   Checkpoint c;
   try {
-    if (read_string_attribute(root, "format") != checkpoint_format) throw CheckpointError("not a geospar checkpoint");
+    if (GEOSPAR_H5(H5Aexists(root, "format")) <= 0 || read_string_attribute(root, "format") != checkpoint_format)
+      throw CheckpointError("not a geospar checkpoint");
     const int layout = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT);
     if (layout != checkpoint_layout)
       throw CheckpointError("of layout " + std::to_string(layout) + "; this geospar (" + build_info::version +

@@ -714,7 +714,7 @@ OutputProgress OutputFile::progress() {
   m.flush_timeseries();
   GEOSPAR_H5(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL));
   OutputProgress p;
-  p.path = path_;
+  p.path = std::filesystem::absolute(path_).string();  // a restart may start elsewhere
   p.names = m.names;
   p.units = m.units;
   p.rows = m.all_rows;

@@ -24,6 +24,7 @@ geospar_add_driver_test(test_sheet_pullout)
 geospar_add_driver_test(test_pullout)
 geospar_add_driver_test(test_pullout_ranks)
 geospar_add_driver_test(test_bench)
+geospar_add_driver_test(test_restart_refusals)
 # Physics runs long enough to need the optimised build: the sanitizer pass of
 # cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
 set_tests_properties(test_sheet_pullout test_pullout test_soil_calibration PROPERTIES LABELS physics)
@@ -54,6 +55,26 @@ add_test(NAME decomposition_invariance
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/cohesive-collapse.toml
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks/sheet-trampoline.toml)
 set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Restarts from checkpoints give the output of the run never interrupted, bitwise, at
+# 2 -> 2, 2 -> 1 and 1 -> 3 ranks: a simulation, a biaxial shear, a pull-out and a cohesive
+# pull-out (the sanitizer pass runs the simulation only: GEOSPAR_RESTART_CASES).
+add_test(NAME restart_identity
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_identity.sh $<TARGET_FILE:geospar>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart-identity ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+set_tests_properties(restart_identity PROPERTIES TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Runs interrupted by a signal through mpirun, by SIGKILL, and as a SLURM job before its
+# time limit (cluster-scripts/slurm-run.sbatch with mpirun for srun), then gone on with:
+# bitwise the run never interrupted. Timing-dependent (signals while the run steps): the
+# sanitizer pass skips it.
+add_test(NAME interruptions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interruptions.sh $<TARGET_FILE:geospar>
+                 ${CMAKE_CURRENT_BINARY_DIR}/interruptions ${CMAKE_CURRENT_SOURCE_DIR}/decks
+                 ${PROJECT_SOURCE_DIR}/cluster-scripts/slurm-run.sbatch)
+set_tests_properties(interruptions PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The search of a deposit's preparation friction, on porosity curves of its own.

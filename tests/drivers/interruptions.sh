@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Runs interrupted as a cluster interrupts them (issue R1), each compared bitwise with
+# the run never interrupted (geospar diff) after it went on:
+#   signal: SIGUSR1 to mpirun during a two-rank run's loop: the run writes a checkpoint
+#           and exits with status 75 within a few seconds; a restart on one rank completes.
+#   kill:   SIGKILL to both ranks after their second checkpoint: the output is still
+#           readable (h5ls); a restart from the newest checkpoint completes.
+#   slurm:  cluster-scripts/slurm-run.sbatch with no srun (mpirun stands in), signalled
+#           as SLURM does before a time limit, then run again: the second run goes on
+#           from the first's checkpoint.
+# Usage: interruptions.sh GEOSPAR WORKDIR TEST_DECKS SLURM_SCRIPT
+set -euo pipefail
+geospar=$1
+work=$2
+deck=$3/deposition-servo.toml
+sbatch_script=$4
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
+mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none --mca mpi_yield_when_idle 1)
+long=(--set run.steps=40000 --quiet)
+status=0
+fail() {
+  echo "FAILED: $*"
+  status=1
+}
+
+wait_for() {  # a file pattern, seconds: true when a file matches within them
+  local pattern=$1 deadline=$((SECONDS + $2))
+  until compgen -G "$pattern" > /dev/null; do
+    [ $SECONDS -lt $deadline ] || return 1
+    sleep 0.1
+  done
+}
+
+compare() {  # label, output
+  if "$geospar" diff reference.h5 "$2" > "$1.diff"; then
+    echo "$1: bitwise identical to the run never interrupted"
+  else
+    grep -v "max_abs_diff=0 " "$1.diff" | head -n 20
+    fail "$1: differs from the run never interrupted"
+  fi
+}
+
+"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o reference.h5
+
+# ---- signal ----
+"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o signal.h5 > signal.log 2>&1 &
+runner=$!
+wait_for signal.h5 30 || fail "signal: the run did not start"
+sleep 0.5
+kill -USR1 $runner
+sent=$SECONDS
+code=0
+wait $runner || code=$?
+echo "signal: status $code, $((SECONDS - sent)) s after SIGUSR1"
+[ $code -eq 75 ] || { cat signal.log; fail "signal: status $code, not 75"; }
+[ $((SECONDS - sent)) -le 10 ] || fail "signal: the run took more than 10 s to stop"
+checkpoint=$(ls signal.ckpt-*.h5 | head -n 1)
+"${mpi[@]}" -np 1 "$geospar" run "$deck" "${long[@]}" --restart "$checkpoint"
+compare "signal: restart on 1 rank from $checkpoint" signal.h5
+
+# ---- kill ----
+"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o kill.h5 --checkpoint-every 4000 > kill.log 2>&1 &
+runner=$!
+wait_for "kill.ckpt-8000.h5" 60 || fail "kill: no second checkpoint"
+pkill -KILL -P $runner -f "$geospar" || true
+wait $runner || true
+h5ls -r kill.h5 > /dev/null || fail "kill: the killed run's output is not readable"
+newest=$(ls kill.ckpt-*.h5 | sed 's/.*\.ckpt-\([0-9]*\)\.h5$/\1 &/' | sort -n | tail -n 1 | cut -d' ' -f2-)
+"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" --restart "$newest"
+compare "kill: restart from $newest" kill.h5
+
+# ---- slurm (mpirun stands in for srun) ----
+stand_in=(env PATH="$(dirname "$(command -v mpirun)"):/usr/bin:/bin" GEOSPAR="$geospar" GEOSPAR_RANKS=2
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 bash "$sbatch_script" "$deck" slurm.h5
+  --set run.steps=40000)
+"${stand_in[@]}" > slurm-1.log 2>&1 &
+job=$!
+wait_for slurm.h5 30 || fail "slurm: the job did not start"
+sleep 0.5
+pkill -USR1 -P $job -x mpirun || fail "slurm: no mpirun to signal"
+code=0
+wait $job || code=$?
+[ $code -eq 75 ] || { cat slurm-1.log; fail "slurm: the first job's status $code, not 75"; }
+code=0
+"${stand_in[@]}" > slurm-2.log 2>&1 || code=$?
+[ $code -eq 0 ] || { cat slurm-2.log; fail "slurm: the second job's status $code"; }
+grep -q "going on from" slurm-2.log || fail "slurm: the second job did not restart"
+compare "slurm: a second job going on from the first's checkpoint" slurm.h5
+exit $status
