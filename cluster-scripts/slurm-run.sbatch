@@ -38,7 +38,7 @@ if [ -n "$newest" ]; then
 fi
 
 if command -v srun > /dev/null; then
-  launch=(srun --cpu-bind=cores)
+  launch=(srun --cpu-bind=cores --kill-on-bad-exit=1)  # a rank that dies ends the others
 else
   launch=(mpirun --oversubscribe -np "${GEOSPAR_RANKS:-2}")
 fi

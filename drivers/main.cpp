@@ -5,6 +5,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/system/engine.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/stop_signals.hpp"
 #include "geospar/build_info.hpp"
@@ -128,6 +129,11 @@ int main(int argc, char** argv) {
     if (*bench_cmd->get_subcommand("biaxial")) return geospar::drivers::bench_biaxial(bench_biaxial, mpi);
     if (*bench_cmd->get_subcommand("pullout")) return geospar::drivers::bench_pullout(bench_pullout, mpi);
     if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
+  } catch (const geospar::core::StepFault& e) {  // every rank alike: the run stops, the output closed
+    if (mpi.rank() == 0)
+      std::fprintf(stderr, "geospar: error: the run stopped at step %lld: %s\n", static_cast<long long>(e.step()),
+                   e.what());
+    return 1;
   } catch (const std::exception& e) {
     geospar::parallel::local_fatal(e.what());
   }

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "core/integration/time_step.hpp"
 #include "drivers/stop_signals.hpp"
 #include "io/checkpoint/checkpoint_file.hpp"
 #include "io/log/progress.hpp"
@@ -49,13 +51,27 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
   io::SystemSnapshot snapshot;
   std::vector<double> row;
   engine.reset_profile();
+  core::ExactSum mass;
+  for (std::size_t k = 0; k < engine.state().owned_bodies; ++k) mass.add(engine.state().bodies.mass[k]);
+  const double energy_ceiling =
+      core::kinetic_energy_ceiling(engine.global_sum(mass), engine.state().params.skin, engine.state().params.dt);
   auto record_row = [&] {
     core::PhaseClock clock(true);
     summary.last_row = engine.diagnostics();
-    if (!std::isfinite(summary.last_row.kinetic_energy))
-      parallel::local_fatal("kinetic energy is not finite (the run diverged)", engine.step_index());
     io::column_row(columns, engine.state(), summary.last_row, row);
     out.append_timeseries(row);
+    // The row is global: every rank stops alike, the row that shows it recorded.
+    const double energy = summary.last_row.kinetic_energy;
+    if (!std::isfinite(energy))
+      throw core::StepFault("the kinetic energy is not finite (the run diverged)", engine.step_index());
+    if (energy > energy_ceiling) {
+      char what[256];
+      std::snprintf(what, sizeof what,
+                    "the kinetic energy %.4g J/m is above %.4g J/m, that of every body crossing half the skin in one "
+                    "step (the run diverges: a smaller time step, more damping)",
+                    energy, energy_ceiling);
+      throw core::StepFault(what, engine.step_index());
+    }
     clock.lap(summary.output_s);
     return hooks.on_row ? hooks.on_row(summary.last_row) : RowAction{};
   };
@@ -125,7 +141,13 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
                      hooks.progress_value ? hooks.progress_value(summary.last_row) : summary.last_row.kinetic_energy);
     return stop || summary.interrupted;
   };
-  run_stage(engine, stage);
+  try {
+    run_stage(engine, stage);
+  } catch (const core::StepFault&) {
+    write_snapshot();  // the state the last step left, for the record of what went wrong
+    out.close();
+    throw;
+  }
   if (!summary.interrupted) {
     if (engine.step_index() % settings.series_every != 0) record_row();
     write_snapshot();

@@ -111,7 +111,9 @@ struct LoopSummary {
 // had one) and a closing snapshot, and closes `out`. A stop signal ends the loop after
 // a checkpoint of the step it arrived in, without the closing row and snapshot
 // (summary.interrupted). The engine's profile covers the loop. A row whose kinetic
-// energy is not finite is a local fatal error (the run diverged). Collective.
+// energy is not finite or above core::kinetic_energy_ceiling is a core::StepFault (the
+// run diverges); on a StepFault (the engine's too) the loop writes a snapshot of the
+// state the last step left, closes `out` and throws it on. Collective.
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
                      const LoopHooks& hooks = {});
 

@@ -60,8 +60,9 @@ class Domain {
     max(std::span(&value, 1));
     return value;
   }
-  // A local error (one rank): the message, the step and the gid it concerns; never returns.
-  [[noreturn]] virtual void fatal(const std::string& what, std::int64_t step, std::int64_t gid) const = 0;
+  // Prints a fault this rank found, with the rank, the step and the gid it concerns
+  // (the engine then stops the run on every rank: core::StepFault).
+  virtual void report_local(const std::string& what, std::int64_t step, std::int64_t gid) const = 0;
 
   virtual int ranks() const = 0;
   virtual int repartitions() const = 0;  // load rebalances so far

@@ -46,18 +46,22 @@ void Engine::step() {
   SystemState& s = state_;
   PhaseClock clock(true);
   // A disc that moved a whole skin since the build may have missed a partner, and a
-  // NaN compares false: both are local errors naming the disc.
+  // NaN compares false: both are faults naming the disc.
   const double local_move = s.max_disc_move();
   if (!(local_move < s.params.skin))
-    domain_->fatal(
+    record_fault(
         std::isfinite(local_move)
             ? "a disc moved more than the Verlet skin between list builds (time step too large or skin too small)"
             : "a disc position is not finite (the run diverged)",
-        s.step_index(), s.farthest_moved_disc());
+        s.farthest_moved_disc());
   // Walls are the same everywhere; sheet nodes are not (each rank holds its own).
-  double moves[2] = {local_move, s.max_wall_move()};
+  double moves[3] = {fault_ ? 0.0 : local_move, s.max_wall_move(), fault_ ? 1.0 : 0.0};
   domain_->max(moves);
   clock.lap(profile_.messages_s);
+  if (moves[2] > 0.0) {
+    if (fault_) domain_->report_local(fault_->what, fault_->step, fault_->gid);
+    throw StepFault(fault_ ? fault_->what : "a fault on another rank (its line above)", s.step_index());
+  }
   const bool stale = s.lists_stale(moves[0], moves[1]);
   if (stale) {
     rebuild();
@@ -123,8 +127,12 @@ void Engine::compute_forces(bool forward_ghosts, PhaseClock& clock) {
     s.compute_ghost_forces();
     clock.lap(profile_.contacts_s);
   } catch (const MissingSheetNode& missing) {
-    domain_->fatal(missing.what(), s.step_index(), missing.node_gid());
+    record_fault(missing.what(), missing.node_gid());
   }
+}
+
+void Engine::record_fault(const std::string& what, std::int64_t gid) {
+  if (!fault_) fault_ = Fault{what, state_.step_index(), gid};
 }
 
 void Engine::refresh_walls() {

@@ -8,6 +8,8 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "core/bodies/cut_bodies.hpp"
@@ -17,6 +19,19 @@
 #include "core/system/system_state.hpp"
 
 namespace geospar::core {
+
+// A run-time fault that stops the run (thrown by Engine::step on every rank alike, after
+// the rank that found it printed it with its rank, step and gid through the Domain): a
+// disc that moved a whole skin between list builds, a position that is not finite, a
+// ghost sheet node missing. The state is the one the last step left.
+class StepFault : public std::runtime_error {
+ public:
+  StepFault(const std::string& what, std::int64_t step) : std::runtime_error(what), step_(step) {}
+  std::int64_t step() const { return step_; }
+
+ private:
+  std::int64_t step_;
+};
 
 class Engine {
  public:
@@ -35,8 +50,9 @@ class Engine {
 
   // One step. The verbs, in this order:
   //   1. rebuild check: the largest displacement of discs, walls and sheet nodes since
-  //      the last build, over the ranks; a disc that moved a whole skin or is not
-  //      finite is a local fatal error naming it;
+  //      the last build, and whether a rank found a fault, over the ranks; a disc that
+  //      moved a whole skin or is not finite is a fault naming it; a fault found on any
+  //      rank (here, or in the last step's forces) is a StepFault on every rank;
   //      stale → remember contacts, drop ghosts, migrate, sort owned bodies,
   //              build_halo (bodies, then the sheets' ghost pieces), build lists,
   //              then every contact force;
@@ -47,8 +63,8 @@ class Engine {
   //   3. integrate owned bodies and owned chains; forward: the advanced sheet nodes to
   //      their ghosts; walls move; the clock advances.
   // Disc pairs need no reverse: each pair with an owned disc is computed on every rank
-  // that holds it, in canonical orientation. A missing ghost sheet node is a local fatal
-  // error naming the chain, the node gid, the rank and the step.
+  // that holds it, in canonical orientation. A missing ghost sheet node is a fault naming
+  // the chain, the node gid, the rank and the step (raised at the next step's check).
   void step();
 
   // Global, exact. Refreshes the ghosts (the elastic energy of a pair with a ghost
@@ -138,6 +154,13 @@ class Engine {
   std::unique_ptr<Domain> domain_;
   std::vector<ExactSum> wall_sums_;  // scratch: SystemState::wall_sum_count per wall
   StepProfile profile_;
+  // A fault this rank found, raised on every rank at the next rebuild check.
+  struct Fault {
+    std::string what;
+    std::int64_t step = -1, gid = -1;
+  };
+  std::optional<Fault> fault_;
+  void record_fault(const std::string& what, std::int64_t gid);
 };
 
 }  // namespace geospar::core

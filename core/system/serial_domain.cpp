@@ -1,6 +1,8 @@
 // The single-rank Domain: ownership of everything, and collectives that do nothing.
 #include "core/system/serial_domain.hpp"
 
+#include <cstdio>
+
 #include <stdexcept>
 
 #include "core/storage/rigid_layout.hpp"
@@ -19,8 +21,9 @@ void SerialDomain::insert_owned(SystemState& s, SystemState& incoming) {
   s.owned_bodies = s.bodies.size();
 }
 
-void SerialDomain::fatal(const std::string& what, std::int64_t step, std::int64_t gid) const {
-  throw std::runtime_error("step " + std::to_string(step) + ", gid " + std::to_string(gid) + ": " + what);
+void SerialDomain::report_local(const std::string& what, std::int64_t step, std::int64_t gid) const {
+  std::fprintf(stderr, "geospar: rank 0, step %lld, gid %lld: %s\n", static_cast<long long>(step),
+               static_cast<long long>(gid), what.c_str());
 }
 
 Engine serial_engine(SystemState setup) {

@@ -24,7 +24,7 @@ class SerialDomain final : public Domain {
   void max(std::span<double>) const override {}
   using Domain::max;
   // Throws std::runtime_error "step S, gid G: what" (a test can catch it).
-  [[noreturn]] void fatal(const std::string& what, std::int64_t step, std::int64_t gid) const override;
+  void report_local(const std::string& what, std::int64_t step, std::int64_t gid) const override;
   int ranks() const override { return 1; }
   int repartitions() const override { return 0; }
 };

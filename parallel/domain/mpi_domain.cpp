@@ -89,8 +89,8 @@ void MpiDomain::max(std::span<double> values) const {
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, comm_));
 }
 
-void MpiDomain::fatal(const std::string& what, std::int64_t step, std::int64_t gid) const {
-  local_fatal(what, step, gid);
+void MpiDomain::report_local(const std::string& what, std::int64_t step, std::int64_t gid) const {
+  report_local_error(what, step, gid);
 }
 
 core::Engine mpi_engine(MPI_Comm comm, core::SystemState setup, const DecompositionParams& params) {

@@ -44,7 +44,7 @@ class MpiDomain final : public core::Domain {
   void max(std::span<double> values) const override;
   using Domain::max;
   // Prints "rank R, step S, gid G: what" and aborts every rank (errors.hpp).
-  [[noreturn]] void fatal(const std::string& what, std::int64_t step, std::int64_t gid) const override;
+  void report_local(const std::string& what, std::int64_t step, std::int64_t gid) const override;
   int ranks() const override { return size_; }
   int repartitions() const override { return repartitions_; }
 

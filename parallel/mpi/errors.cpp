@@ -15,7 +15,7 @@ void report_collective_error(MPI_Comm comm, const std::string& message) {
   }
 }
 
-void local_fatal(const std::string& message, std::int64_t step, std::int64_t gid) {
+void report_local_error(const std::string& message, std::int64_t step, std::int64_t gid) {
   int rank = -1;
   int initialized = 0;
   MPI_Initialized(&initialized);
@@ -23,6 +23,12 @@ void local_fatal(const std::string& message, std::int64_t step, std::int64_t gid
   std::fprintf(stderr, "geospar: rank %d, step %lld, gid %lld: %s\n", rank, static_cast<long long>(step),
                static_cast<long long>(gid), message.c_str());
   std::fflush(stderr);
+}
+
+void local_fatal(const std::string& message, std::int64_t step, std::int64_t gid) {
+  report_local_error(message, step, gid);
+  int initialized = 0;
+  MPI_Initialized(&initialized);
   if (initialized) MPI_Abort(MPI_COMM_WORLD, 3);
   std::abort();
 }

@@ -16,7 +16,10 @@ namespace geospar::parallel {
 // message); the caller then returns `status` from main on every rank.
 void report_collective_error(MPI_Comm comm, const std::string& message);
 
-// Prints "geospar: rank R, step S, gid G: message" and aborts every rank.
+// Prints "geospar: rank R, step S, gid G: message" on this rank's stderr.
+void report_local_error(const std::string& message, std::int64_t step = -1, std::int64_t gid = -1);
+
+// Prints it (report_local_error) and aborts every rank.
 [[noreturn]] void local_fatal(const std::string& message, std::int64_t step = -1, std::int64_t gid = -1);
 
 }  // namespace geospar::parallel

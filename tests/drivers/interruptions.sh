@@ -8,6 +8,8 @@
 #   slurm:  cluster-scripts/slurm-run.sbatch with no srun (mpirun stands in), signalled
 #           as SLURM does before a time limit, then run again: the second run goes on
 #           from the first's checkpoint.
+#   a rank dies: SIGKILL to one rank of two; the other must not hang (mpirun ends the
+#           job within 30 s, with a non-zero status).
 # Usage: interruptions.sh GEOSPAR WORKDIR TEST_DECKS SLURM_SCRIPT
 set -euo pipefail
 geospar=$1
@@ -89,4 +91,18 @@ code=0
 [ $code -eq 0 ] || { cat slurm-2.log; fail "slurm: the second job's status $code"; }
 grep -q "going on from" slurm-2.log || fail "slurm: the second job did not restart"
 compare "slurm: a second job going on from the first's checkpoint" slurm.h5
+
+# ---- a rank dies ----
+"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o dies.h5 > dies.log 2>&1 &
+runner=$!
+wait_for dies.h5 30 || fail "a rank dies: the run did not start"
+sleep 0.5
+victim=$(pgrep -P $runner -f "$geospar" | head -n 1)
+kill -KILL "$victim"
+killed=$SECONDS
+code=0
+wait $runner || code=$?
+echo "a rank dies: mpirun ended $((SECONDS - killed)) s after, status $code"
+[ $code -ne 0 ] || fail "a rank dies: status 0"
+[ $((SECONDS - killed)) -le 30 ] || fail "a rank dies: the other rank hung for more than 30 s"
 exit $status

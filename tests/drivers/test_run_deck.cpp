@@ -145,15 +145,16 @@ TEST_CASE("the disc-deposition deck writes HDF5, XDMF and CSV", "[drivers]") {
   CHECK_THAT(xdmf, Catch::Matchers::Contains("demo-0.25.h5:/snapshots/discs/000002/position"));
 }
 
-TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid, never a hang", "[drivers]") {
+TEST_CASE("a disc outrunning the skin stops the run on every rank, named by rank, step and gid", "[drivers]") {
   const fs::path dir = fs::temp_directory_path() / "geospar-test-local-error";
   fs::remove_all(dir);
   const Result r = run("run " + (fs::path(GEOSPAR_DECKS) / "disc-deposition.toml").string() + " -o " +
                            (dir / "out.h5").string() + " --quiet --set physics.skin=2e-6",
                        2);
   INFO(r.output);
-  CHECK(r.status != 0);  // MPI_Abort ended both ranks
+  CHECK(r.status == 1);  // both ranks stopped (no abort), the output closed
   CHECK_THAT(r.output, Catch::Matchers::Contains("a disc moved more than the Verlet skin"));
+  CHECK_THAT(r.output, Catch::Matchers::Contains("geospar: error: the run stopped at step"));
   const auto at = r.output.find("geospar: rank ");
   REQUIRE(at != std::string::npos);
   int rank = -1;
@@ -163,6 +164,11 @@ TEST_CASE("a disc outrunning the skin is a local error naming rank, step and gid
   CHECK((rank == 0 || rank == 1));
   CHECK(step > 0);
   CHECK(gid > 0);
+  // The output is readable, its last snapshot the state the run reached.
+  const hid_t file = H5Fopen((dir / "out.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  CHECK(H5Lexists(file, "/snapshots/discs/000001", H5P_DEFAULT) > 0);
+  H5Fclose(file);
 }
 
 // The shipped decks (drivers/decks): most are too long to run in CI; the test decks

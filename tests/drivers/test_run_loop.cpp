@@ -144,3 +144,39 @@ TEST_CASE("run_loop writes a row every series_every steps, a closing row and its
     CHECK(test::timeseries_column(h5, "row") == std::vector<double>{0.0, 1.0, 2.0, 3.0});
   }
 }
+
+TEST_CASE("a diverging run stops on every rank with a StepFault, the state it reached in a snapshot", "[run_loop]") {
+  const parallel::Communicator mpi = parallel::Communicator::world();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "geospar-test-run-loop";
+  const std::filesystem::path h5 = dir / ("diverging-" + std::to_string(mpi.size()) + ".h5");
+  if (mpi.rank() == 0) std::filesystem::create_directories(dir);
+  MPI_Barrier(mpi.comm());
+  core::Engine engine = disc_bed();
+  // dt = 0.5 s: after one step under g = 1 m/s² every disc moves at 0.5 m/s, 0.25 m a step,
+  // above the ceiling's speed skin/(2·dt) = 0.2 m/s.
+  engine.set_time_step(0.5);
+  io::RunMetadata meta;
+  meta.kind = "simulation";
+  io::OutputFile out(mpi.comm(), h5.string(), meta);
+  drivers::LoopSettings settings;
+  settings.last_step = 10;
+  std::string what;
+  std::int64_t step = -1;
+  try {
+    drivers::run_loop(engine, out, settings);
+  } catch (const core::StepFault& fault) {
+    what = fault.what();
+    step = fault.step();
+  }
+  CHECK_THAT(what, Catch::Matchers::Contains("the kinetic energy"));
+  CHECK(step == 1);
+  MPI_Barrier(mpi.comm());
+  if (mpi.rank() == 0) {  // the first snapshot and the fault's
+    CHECK(test::timeseries_column(h5, "step") == std::vector<double>{0.0, 1.0});
+    const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    CHECK(H5Lexists(file, "/snapshots/discs/000001", H5P_DEFAULT) > 0);
+    CHECK(H5Lexists(file, "/snapshots/discs/000002", H5P_DEFAULT) == 0);
+    H5Fclose(file);
+  }
+}
