@@ -26,8 +26,11 @@
 #include "drivers/calibration_runs.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/run_support.hpp"
+#include "drivers/stop_signals.hpp"
+#include "io/checkpoint/checkpoint_file.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
+#include "parallel/mpi/mpi_check.hpp"
 
 namespace geospar::drivers {
 
@@ -120,7 +123,25 @@ CalibrationDeck read_calibration_deck(const RunOptions& options, io::Deck& deck)
   plan.biaxial = read_biaxial_deck(biaxial);
   if (const auto inverse = c.table_opt("inverse")) out.inverse = read_inverse(*inverse, biaxial);
   deck.check_all_keys_used();
+  plan.resolved = deck.resolved_toml();
   return out;
+}
+
+// The calibration's checkpoint: a record, in its folder, that the folder's tests are
+// this calibration's (io/checkpoint/checkpoint_file.hpp); its tests' records and
+// checkpoints sit beside it.
+constexpr const char* calibration_record_format = "geospar calibration checkpoint";
+std::string calibration_checkpoint(const std::filesystem::path& folder) {
+  return (folder / "calibration.ckpt.h5").string();
+}
+
+// Rank 0's `problem` on every rank: true when it is empty.
+bool agree_on_problem(const parallel::Communicator& mpi, std::string& problem) {
+  unsigned long long size = problem.size();
+  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, mpi.comm()));
+  problem.resize(size);
+  if (size > 0) GEOSPAR_MPI(MPI_Bcast(problem.data(), static_cast<int>(size), MPI_CHAR, 0, mpi.comm()));
+  return problem.empty();
 }
 
 std::filesystem::path output_folder(const RunOptions& options) {
@@ -241,19 +262,58 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::
     return status;
   if (options.check) return check_calibration_plan(deck.plan, options, mpi);
   const bool talk = mpi.rank() == 0;
-  const std::filesystem::path folder = output_folder(options);
+  RunOptions run = options;
+  const bool checkpointing = options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0;
+  if (deck.inverse && (checkpointing || !options.restart.empty())) {  // its passes are not checkpointed
+    if (!options.restart.empty()) {
+      parallel::report_collective_error(mpi.comm(), options.deck + ": an inverse calibration writes no checkpoints");
+      return 2;
+    }
+    if (talk) std::printf("calibrate: warning: an inverse calibration writes no checkpoints; --checkpoint-* ignored\n");
+    run.checkpoint_every = 0;
+    run.checkpoint_minutes = 0.0;
+  }
+  if (deck.inverse) restore_default_stop_signals();
+  // A restart goes on in the folder of its calibration checkpoint.
+  const std::filesystem::path folder =
+      options.restart.empty() ? output_folder(options) : std::filesystem::path(options.restart).parent_path();
+  if (!options.restart.empty()) {
+    std::string problem;
+    if (talk) {
+      try {
+        if (io::read_record(options.restart, calibration_record_format).resolved_deck != deck.plan.resolved)
+          problem = "it is of another calibration deck than " + options.deck + " (with its --set values)";
+      } catch (const io::CheckpointError& e) {
+        problem = e.what();
+      }
+    }
+    if (!agree_on_problem(mpi, problem)) {
+      parallel::report_collective_error(
+          mpi.comm(), "the calibration checkpoint " + options.restart + " cannot be used: " + problem);
+      return 2;
+    }
+  }
   if (talk) {
     std::filesystem::create_directories(folder);
     if (!deck.title.empty()) std::printf("%s\n", deck.title.c_str());
     std::printf("calibration: %zu confining stresses × %zu seeds of %s on %d rank(s)\n", deck.plan.sigma3_kPa.size(),
                 deck.plan.seeds.size(), deck.plan.biaxial_deck.c_str(), mpi.size());
+    if (checkpointing && options.restart.empty())
+      io::write_record(calibration_checkpoint(folder), calibration_record_format, deck.plan.resolved, {});
   }
   MPI_Barrier(mpi.comm());
-  if (deck.inverse) return run_inverse(deck, options, folder, mpi);
+  if (deck.inverse) return run_inverse(deck, run, folder, mpi);
 
   // ---- run and report ----
   CalibrationPass pass;
-  if (const int status = run_calibration_pass(deck.plan, options, folder, mpi, pass); status != 0) return status;
+  if (const int status = run_calibration_pass(deck.plan, run, folder, mpi, pass); status != 0) {
+    if (status == status_checkpointed && talk)
+      std::printf(
+          "calibrate: stopped by signal %d: the tests left checkpoints; not finished (status %d); go on with "
+          "--restart %s\n",
+          stop_signal(), status, calibration_checkpoint(folder).c_str());
+    return status;
+  }
   if (talk) {
     report_calibration_pass(deck.plan, pass, folder);
     print_result_line(pass.peak);

@@ -6,7 +6,10 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/storage/byte_archive.hpp"
 #include "core/storage/units.hpp"
+#include "drivers/stop_signals.hpp"
+#include "io/checkpoint/checkpoint_file.hpp"
 #include "parallel/mpi/errors.hpp"
 #include "parallel/mpi/mpi_check.hpp"
 
@@ -28,14 +31,17 @@ RunOptions test_options(const CalibrationPlan& plan, const RunOptions& options, 
   std::snprintf(text, sizeof text, "sigma3-%g-seed-%lld.h5", test.sigma3_kPa, static_cast<long long>(test.seed));
   run.output = (folder / text).string();
   run.check = options.check;
+  run.checkpoint_every = options.checkpoint_every;
+  run.checkpoint_minutes = options.checkpoint_minutes;
+  if (!options.restart.empty())
+    if (const auto kept = io::checkpoints_of(run.output); !kept.empty()) run.restart = kept.back().second;
   return run;
 }
 
-// The biaxial test of one row, on `part`.
-int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
-             const parallel::Communicator& part, CalibrationTest& test) {
-  return run_biaxial(test_options(plan, options, folder, test), part, test_spec(plan, test.sigma3_kPa, test.seed),
-                     &test.result);
+constexpr const char* test_record_format = "geospar calibration test";
+
+std::string result_record_path(const RunOptions& run) {
+  return std::filesystem::path(run.output).replace_extension(".result.h5").string();
 }
 
 // BiaxialResult as a flat row of doubles for the reduction, and back.
@@ -46,6 +52,51 @@ void pack(const BiaxialResult& r, double* v) {
   std::copy(values, values + result_fields, v);
 }
 BiaxialResult unpack(const double* v) { return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}; }
+
+// A finished test's result, read back from its record on a restart (on `part`'s first
+// rank, then shared): true when there is a record of this calibration and this test.
+bool recorded_result(const CalibrationPlan& plan, const RunOptions& run, const parallel::Communicator& part,
+                     CalibrationTest& test) {
+  double row[result_fields + 1] = {};
+  if (part.rank() == 0 && std::filesystem::exists(result_record_path(run))) {
+    try {
+      const io::Record record = io::read_record(result_record_path(run), test_record_format);
+      core::ByteReader in(record.bytes, result_record_path(run));
+      const auto sigma3_kPa = in.get<double>();
+      const auto seed = in.get<std::int64_t>();
+      for (int k = 0; k < result_fields; ++k) in.get(row[k + 1]);
+      in.expect_end();
+      row[0] = record.resolved_deck == plan.resolved && sigma3_kPa == test.sigma3_kPa && seed == test.seed;
+    } catch (const std::exception&) {
+      row[0] = 0.0;  // damaged: the test runs again (from its checkpoint, if it has one)
+    }
+  }
+  GEOSPAR_MPI(MPI_Bcast(row, result_fields + 1, MPI_DOUBLE, 0, part.comm()));
+  if (row[0] == 0.0) return false;
+  test.result = unpack(row + 1);
+  return true;
+}
+
+// The biaxial test of one row, on `part`; its result recorded when it ends (with
+// checkpoints), or read back from its record (a restart).
+int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
+             const parallel::Communicator& part, CalibrationTest& test) {
+  const RunOptions run = test_options(plan, options, folder, test);
+  if (!options.restart.empty() && recorded_result(plan, run, part, test)) return 0;
+  const int status = run_biaxial(run, part, test_spec(plan, test.sigma3_kPa, test.seed), &test.result);
+  // A calibration with checkpoints, or gone on from one, records its finished tests.
+  const bool recording = options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0 || !options.restart.empty();
+  if (status == 0 && recording && !options.check && part.rank() == 0) {
+    core::ByteWriter out;
+    out.put(test.sigma3_kPa);
+    out.put(test.seed);
+    double row[result_fields];
+    pack(test.result, row);
+    for (const double v : row) out.put(v);
+    io::write_record(result_record_path(run), test_record_format, plan.resolved, out.bytes());
+  }
+  return status;
+}
 
 void print_fit(const char* state, const core::MohrCoulombFit& fit) {
   std::printf("%s: c = %.2f ± %.2f kPa, φ = %.2f ± %.2f° (%d samples)\n", state, fit.cohesion / kPa,
@@ -87,6 +138,13 @@ int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options,
   std::vector<double> results(static_cast<std::size_t>(tests * result_fields), 0.0);
   int status = 0;
   for (int i = group; i < tests && status == 0; i += groups) {
+    // A stop signal: no test begins (the group agrees).
+    double signalled = stop_signal() != 0 ? 1.0 : 0.0;
+    GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &signalled, 1, MPI_DOUBLE, MPI_MAX, part.comm()));
+    if (signalled > 0.0) {
+      status = status_checkpointed;
+      break;
+    }
     CalibrationTest& test = pass.tests[static_cast<std::size_t>(i)];
     status = run_test(plan, options, folder, part, test);
     if (status != 0 || part.rank() != 0) continue;

@@ -22,6 +22,7 @@ struct CalibrationPlan {
   std::vector<std::int64_t> seeds;     // cluster insertion seeds
   std::vector<std::string> overrides;  // the calibration deck's `set`: applied to the biaxial deck when read
   BiaxialDeck biaxial;                 // the biaxial deck's spec; each test a copy with its σ3 and seed
+  std::string resolved;                // the calibration deck, resolved (its tests' records name it)
 };
 
 // The spec of one test of the plan: σ3 (kPa) and the sample's seed set on a copy.
@@ -41,10 +42,15 @@ struct CalibrationPass {
 };
 
 // Runs the plan's tests (their HDF5 files into `folder`, which exists) and fits both
-// envelopes; with options.quiet without a line per test. The ranks split into min(ranks, tests) groups of adjacent
-// ranks; group g runs tests g, g + groups, …; every rank returns every result. A test's result does not depend on its
-// group's size (decomposition invariance), so a pass gives the same numbers at any rank count. Returns 0, a failed
-// test's status, or 2 after reporting a fit that is impossible (collective).
+// envelopes; with options.quiet without a line per test. With options.checkpoint_every
+// or checkpoint_minutes each test writes checkpoints of its shear and, when it ends
+// (also on a restart), a record of its result (<test output stem>.result.h5); with options.restart (the
+// folder's calibration checkpoint, checked by the caller) a test with a record is not
+// run again, one with a checkpoint goes on from its newest. A stop signal ends the pass
+// after every group has checkpointed its test or finished it: status_checkpointed. The ranks split into min(ranks,
+// tests) groups of adjacent ranks; group g runs tests g, g + groups, …; every rank returns every result. A test's
+// result does not depend on its group's size (decomposition invariance), so a pass gives the same numbers at any rank
+// count. Returns 0, a failed test's status, or 2 after reporting a fit that is impossible (collective).
 int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
                          const parallel::Communicator& mpi, CalibrationPass& pass);
 

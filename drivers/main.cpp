@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   add_checkpoint_options(run_cmd, run);
   add_checkpoint_options(biaxial_cmd, biaxial);
   add_checkpoint_options(pullout_cmd, pull);
+  add_checkpoint_options(calibrate_cmd, calibration);
 
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
   // An exception that escapes a driver was raised on some ranks only (collective
   // errors are handled inside the drivers): abort them all rather than hang.
   // A stop signal checkpoints a run with a recorded loop (drivers/stop_signals.hpp).
-  if (*run_cmd || *biaxial_cmd || *pullout_cmd) geospar::drivers::install_stop_signals();
+  if (*run_cmd || *biaxial_cmd || *pullout_cmd || *calibrate_cmd) geospar::drivers::install_stop_signals();
   try {
     if (*run_cmd) return geospar::drivers::run_any(run, mpi);
     if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);

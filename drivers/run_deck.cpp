@@ -9,7 +9,6 @@
 #include "drivers/commands.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
-#include "drivers/stop_signals.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/output/output_file.hpp"
 #include "io/output/system_snapshot.hpp"
@@ -32,20 +31,7 @@ int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
     return status;
   if (kind == "pullout") return pullout(options, mpi, *deck);
   if (kind == "biaxial") return biaxial_test(options, mpi, *deck);
-  if (kind == "calibration") {  // its biaxial tests are not checkpointed: a signal ends it
-    if (!options.restart.empty()) {
-      parallel::report_collective_error(mpi.comm(),
-                                        options.deck + ": a calibration writes no checkpoints to restart from");
-      return 2;
-    }
-    if ((options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0) && mpi.rank() == 0)
-      std::printf("geospar run: warning: a calibration writes no checkpoints; --checkpoint-* ignored\n");
-    restore_default_stop_signals();
-    RunOptions without_checkpoints = options;
-    without_checkpoints.checkpoint_every = 0;
-    without_checkpoints.checkpoint_minutes = 0.0;
-    return calibrate(without_checkpoints, mpi, *deck);
-  }
+  if (kind == "calibration") return calibrate(options, mpi, *deck);
   return run_deck(options, mpi, *deck);
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "core/integration/time_step.hpp"
 #include "drivers/stop_signals.hpp"
@@ -87,10 +88,13 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
     driver.append(checkpoints.driver_prefix);
     save_loop(driver, summary);
     if (hooks.save_state) hooks.save_state(driver);
-    io::write_checkpoint(out, io::checkpoint_path(out.path(), engine.step_index()), checkpoints.kind,
-                         checkpoints.resolved_deck, engine.state(), driver.bytes());
+    const std::string path = io::checkpoint_path(out.path(), engine.step_index());
+    io::write_checkpoint(out, path, checkpoints.kind, checkpoints.resolved_deck, engine.state(), driver.bytes());
     double seconds = 0.0;
     clock.lap(seconds);
+    if (settings.talk)
+      std::printf("checkpoint %s: %.3g MB in %.3g s\n", path.c_str(),
+                  static_cast<double>(std::filesystem::file_size(path)) * 1e-6, seconds);
     summary.output_s += seconds;
     summary.checkpoint_s = seconds;
     ++summary.checkpoints;

@@ -99,11 +99,69 @@ void sync_file(const std::string& path) {
   if (synced != 0) throw std::runtime_error("checkpoint: cannot flush " + path);
 }
 
-void write_file(const std::string& path, const Checkpoint& c) {
+// HDF5's error stack off while a file that may be damaged is read: one message, not its stack.
+struct SilentErrors {
+  H5E_auto2_t handler = nullptr;
+  void* data = nullptr;
+  SilentErrors() {
+    H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~SilentErrors() { H5Eset_auto2(H5E_DEFAULT, handler, data); }
+  SilentErrors(const SilentErrors&) = delete;
+  SilentErrors& operator=(const SilentErrors&) = delete;
+};
+
+// A new file with its `format` and `layout` attributes.
+H5Id create_with_format(const std::string& path, const char* format) {
   H5Id file{GEOSPAR_H5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)), H5Fclose};
-  const hid_t root = file.get();
-  write_string_attribute(root, "format", checkpoint_format);
-  write_scalar_attribute(root, "layout", H5T_STD_I32LE, H5T_NATIVE_INT, checkpoint_layout);
+  write_string_attribute(file.get(), "format", format);
+  write_scalar_attribute(file.get(), "layout", H5T_STD_I32LE, H5T_NATIVE_INT, checkpoint_layout);
+  return file;
+}
+
+// The file opened read-only, its format and layout checked. Throws CheckpointError.
+H5Id open_checked(const std::string& path, const std::string& format) {
+  if (!std::filesystem::is_regular_file(path)) throw CheckpointError("no such file");
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) throw CheckpointError("not an HDF5 file, or a damaged one");
+  H5Id file{id, H5Fclose};
+  try {
+    const hid_t root = file.get();
+    if (GEOSPAR_H5(H5Aexists(root, "format")) <= 0 || read_string_attribute(root, "format") != format)
+      throw CheckpointError("not a " + format);
+    const int layout = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT);
+    if (layout != checkpoint_layout)
+      throw CheckpointError("of layout " + std::to_string(layout) + "; this geospar (" + build_info::version +
+                            ") reads layout " + std::to_string(checkpoint_layout));
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(e.what());
+  }
+  return file;
+}
+
+// `write` fills a file created at path.tmp, which is then flushed and renamed to path.
+template <class Write>
+void write_atomically(const std::string& path, const char* format, Write write) {
+  const std::string temporary = path + ".tmp";
+  try {
+    {
+      H5Id file = create_with_format(temporary, format);
+      write(file.get());
+      file.close("H5Fclose");
+    }
+    sync_file(temporary);
+    std::filesystem::rename(temporary, path);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw;
+  }
+}
+
+void write_file(hid_t root, const Checkpoint& c) {
   write_string_attribute(root, "version", c.version);
   write_string_attribute(root, "git_sha", c.git_sha);
   write_string_attribute(root, "kind", c.kind);
@@ -119,32 +177,14 @@ void write_file(const std::string& path, const Checkpoint& c) {
   write_progress(output, c.output);
   write_bytes(root, "output", output.bytes());
   state.close("H5Gclose(/state)");
-  file.close("H5Fclose(checkpoint)");
 }
 
 Checkpoint read_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw CheckpointError("no such file");
-  H5E_auto2_t handler = nullptr;
-  void* data = nullptr;
-  H5Eget_auto2(H5E_DEFAULT, &handler, &data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // a damaged file: one message, not HDF5's stack
-  struct RestoreHandler {
-    H5E_auto2_t handler;
-    void* data;
-    ~RestoreHandler() { H5Eset_auto2(H5E_DEFAULT, handler, data); }
-  } restore{handler, data};
-  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id < 0) throw CheckpointError("not an HDF5 file, or a damaged one");
-  H5Id file{id, H5Fclose};
+  const SilentErrors silent;
+  H5Id file = open_checked(path, checkpoint_format);
   const hid_t root = file.get();
   Checkpoint c;
   try {
-    if (GEOSPAR_H5(H5Aexists(root, "format")) <= 0 || read_string_attribute(root, "format") != checkpoint_format)
-      throw CheckpointError("not a geospar checkpoint");
-    const int layout = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT);
-    if (layout != checkpoint_layout)
-      throw CheckpointError("of layout " + std::to_string(layout) + "; this geospar (" + build_info::version +
-                            ") reads layout " + std::to_string(checkpoint_layout));
     c.version = read_string_attribute(root, "version");
     c.git_sha = read_string_attribute(root, "git_sha");
     c.kind = read_string_attribute(root, "kind");
@@ -269,18 +309,13 @@ void write_checkpoint(OutputFile& out, const std::string& path, const std::strin
     c.shared = shared.take();
     c.driver = driver;
     c.output = std::move(output);
-    const std::string temporary = path + ".tmp";
     try {
-      write_file(temporary, c);
-      sync_file(temporary);
-      std::filesystem::rename(temporary, path);
+      write_atomically(path, checkpoint_format, [&c](hid_t root) { write_file(root, c); });
       const auto all = checkpoints_of(c.output.path);
       for (std::size_t k = 0; k + static_cast<std::size_t>(keep) < all.size(); ++k)
         if (all[k].second != path) std::filesystem::remove(all[k].second);
     } catch (const std::exception& e) {
       failure = e.what();
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
     }
   }
   std::vector<char> message(failure.begin(), failure.end());
@@ -311,6 +346,30 @@ Checkpoint read_checkpoint(MPI_Comm comm, const std::string& path) {
   bcast_bytes(comm, bytes);
   core::ByteReader in(bytes, "checkpoint");
   return get_checkpoint(in);
+}
+
+void write_record(const std::string& path, const std::string& format, const std::string& resolved_deck,
+                  const std::vector<char>& bytes) {
+  write_atomically(path, format.c_str(), [&](hid_t root) {
+    write_bytes(root, "deck_resolved", std::vector<char>(resolved_deck.begin(), resolved_deck.end()));
+    write_bytes(root, "record", bytes);
+  });
+}
+
+Record read_record(const std::string& path, const std::string& format) {
+  const SilentErrors silent;
+  H5Id file = open_checked(path, format);
+  Record r;
+  try {
+    const std::vector<char> deck = read_bytes(file.get(), "deck_resolved");
+    r.resolved_deck.assign(deck.begin(), deck.end());
+    r.bytes = read_bytes(file.get(), "record");
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(e.what());
+  }
+  return r;
 }
 
 }  // namespace geospar::io

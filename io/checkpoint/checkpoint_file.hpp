@@ -72,4 +72,17 @@ void write_checkpoint(OutputFile& out, const std::string& path, const std::strin
 // or one of another layout or geospar version.
 Checkpoint read_checkpoint(MPI_Comm comm, const std::string& path);
 
+// A record: a small file of a driver that runs others (a calibration's folder, each of
+// its finished tests): attribute `format`, the resolved deck and one byte stream, both
+// with checksums. Written by one rank, through a temporary name, flushed and renamed;
+// read_record throws CheckpointError for a missing, damaged or foreign file (another
+// format). read_record is local; the caller makes it collective.
+void write_record(const std::string& path, const std::string& format, const std::string& resolved_deck,
+                  const std::vector<char>& bytes);
+struct Record {
+  std::string resolved_deck;
+  std::vector<char> bytes;
+};
+Record read_record(const std::string& path, const std::string& format);
+
 }  // namespace geospar::io

@@ -10,11 +10,16 @@
 #           from the first's checkpoint.
 #   a rank dies: SIGKILL to one rank of two; the other must not hang (mpirun ends the
 #           job within 30 s, with a non-zero status).
+#   calibration: SIGUSR1 during its two biaxial tests (side by side, a rank each): both
+#           checkpoint, status 75; a restart on one rank completes them, each test's
+#           output bitwise and states.csv the same as the calibration never interrupted;
+#           a restart of the finished calibration runs no test again (their records).
 # Usage: interruptions.sh GEOSPAR WORKDIR TEST_DECKS SLURM_SCRIPT
 set -euo pipefail
 geospar=$1
 work=$2
 deck=$3/deposition-servo.toml
+calibration=$3/calibrate-small.toml
 sbatch_script=$4
 rm -rf "$work"
 mkdir -p "$work"
@@ -105,4 +110,31 @@ wait $runner || code=$?
 echo "a rank dies: mpirun ended $((SECONDS - killed)) s after, status $code"
 [ $code -ne 0 ] || fail "a rank dies: status 0"
 [ $((SECONDS - killed)) -le 30 ] || fail "a rank dies: the other rank hung for more than 30 s"
+
+# ---- calibration ----
+strain=(--set 'calibration.set=["biaxial.axial_strain_limit=0.2"]' --quiet)
+result=$("${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" -o calibration-reference | tail -n 1)
+"${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" -o calibration --checkpoint-every 3000 \
+  > calibration.log 2>&1 &
+runner=$!
+wait_for "calibration/sigma3-*.h5" 30 || fail "calibration: the tests did not start"
+sleep 0.5
+kill -USR1 $runner
+code=0
+wait $runner || code=$?
+[ $code -eq 75 ] || { cat calibration.log; fail "calibration: status $code, not 75"; }
+"${mpi[@]}" -np 1 "$geospar" calibrate "$calibration" "${strain[@]}" --restart calibration/calibration.ckpt.h5 \
+  > /dev/null
+for test in calibration-reference/sigma3-*.h5; do
+  compare_with() {  # label, reference, output
+    if "$geospar" diff "$2" "$3" > "$1.diff"; then echo "$1: bitwise identical"; else fail "$1: differs"; fi
+  }
+  compare_with "calibration: $(basename "$test") after the restart" "$test" "calibration/$(basename "$test")"
+done
+cmp calibration-reference/states.csv calibration/states.csv || fail "calibration: states.csv differs"
+before=$(stat -c %Y calibration/sigma3-25-seed-1.h5)
+again=$("${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" --restart \
+  calibration/calibration.ckpt.h5 --checkpoint-every 3000)
+[ "$(stat -c %Y calibration/sigma3-25-seed-1.h5)" = "$before" ] || fail "calibration: a finished test ran again"
+[ "$(echo "$again" | tail -n 1)" = "$result" ] || fail "calibration: the recorded results give another result line"
 exit $status

@@ -100,7 +100,7 @@ TEST_CASE("a damaged or foreign state stream is refused, not read past its end",
     damaged.front() = bad;
     CHECK_THROWS_AS(resumed_engine(shared.bytes(), damaged, MPI_COMM_WORLD), core::ArchiveError);
   }
-  std::vector<char> shared_cut = shared.bytes();
-  shared_cut.resize(shared_cut.size() - 3);
+  REQUIRE(shared.bytes().size() > 3);
+  const std::vector<char> shared_cut(shared.bytes().begin(), shared.bytes().end() - 3);
   CHECK_THROWS_AS(resumed_engine(shared_cut, pieces, MPI_COMM_WORLD), core::ArchiveError);
 }
