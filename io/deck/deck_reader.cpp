@@ -179,6 +179,26 @@ std::string describe(const toml::node& n) {
   }
 }
 
+double number_value(const toml::node& n) {
+  return n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
+}
+
+// What an [x, y] node should have been ("an array of two numbers [x, y]"), or "" when it
+// is two finite numbers.
+std::string vec2_problem(const toml::node& n) {
+  const auto* arr = n.as_array();
+  if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
+    return "an array of two numbers [x, y]";
+  if (!std::isfinite(number_value((*arr)[0])) || !std::isfinite(number_value((*arr)[1])))
+    return "an array of two finite numbers [x, y]";
+  return {};
+}
+
+Eigen::Vector2d vec2_value(const toml::node& n) {
+  const toml::array& arr = *n.as_array();
+  return {number_value(arr[0]), number_value(arr[1])};
+}
+
 // A number as the user wrote it (integer or float), for range messages.
 std::string number_text(const toml::node& n) {
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
@@ -188,21 +208,25 @@ std::string number_text(const toml::node& n) {
 bool has_min(const Range& r) { return r.min > -1e308; }
 bool has_max(const Range& r) { return r.max < 1e308; }
 
+// Every range holds finite numbers only: NaN and ±inf are outside any range.
 bool in_range(double v, const Range& r) {
-  const bool lo_ok = r.min_open ? v > r.min : v >= r.min;
-  const bool hi_ok = r.max_open ? v < r.max : v <= r.max;
-  return lo_ok && hi_ok;  // false for NaN
+  if (!std::isfinite(v)) return false;
+  const bool lo_ok = !has_min(r) || (r.min_open ? v > r.min : v >= r.min);
+  const bool hi_ok = !has_max(r) || (r.max_open ? v < r.max : v <= r.max);
+  return lo_ok && hi_ok;
 }
 
 // "a number in [0, 90)", "a number > 0", "a finite number"; bounds divided by `scale`
-// so that they read in the unit the user wrote.
-std::string range_text(const Range& r, double scale) {
+// so that they read in the unit the user wrote. `finite`: "a finite number > 0", for a
+// refused NaN or infinity.
+std::string range_text(const Range& r, double scale, bool finite) {
   const std::string lo = format_real(r.min / scale);
   const std::string hi = format_real(r.max / scale);
+  const std::string number = finite ? "a finite number" : "a number";
   if (has_min(r) && has_max(r))
-    return "a number in " + std::string(r.min_open ? "(" : "[") + lo + ", " + hi + (r.max_open ? ")" : "]");
-  if (has_min(r)) return "a number " + std::string(r.min_open ? "> " : ">= ") + lo;
-  if (has_max(r)) return "a number " + std::string(r.max_open ? "< " : "<= ") + hi;
+    return number + " in " + std::string(r.min_open ? "(" : "[") + lo + ", " + hi + (r.max_open ? ")" : "]");
+  if (has_min(r)) return number + (r.min_open ? " > " : " >= ") + lo;
+  if (has_max(r)) return number + (r.max_open ? " < " : " <= ") + hi;
   return "a finite number";
 }
 
@@ -343,8 +367,9 @@ struct Deck::Impl {
     const double si = user * to_si;
     if (!in_range(si, range)) {
       const std::string what_unit = unit.empty() ? what : what + ", in " + unit;
-      throw fail(table_path, tbl, key,
-                 "expected " + range_text(range, to_si) + " (" + what_unit + "), got " + number_text(n));
+      throw fail(
+          table_path, tbl, key,
+          "expected " + range_text(range, to_si, !std::isfinite(si)) + " (" + what_unit + "), got " + number_text(n));
     }
     return si;
   }
@@ -363,13 +388,9 @@ struct Deck::Impl {
   // [x, y] from tbl[key] = n.
   Eigen::Vector2d vec2(const std::string& table_path, const toml::table& tbl, const std::string& key,
                        const toml::node& n, const std::string& what) const {
-    const auto* arr = n.as_array();
-    if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
-      throw wrong_type(table_path, tbl, key, "an array of two numbers [x, y]", what, n);
-    const auto num = [](const toml::node& e) {
-      return e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get();
-    };
-    return {num((*arr)[0]), num((*arr)[1])};
+    if (const std::string expected = vec2_problem(n); !expected.empty())
+      throw wrong_type(table_path, tbl, key, expected, what, n);
+    return vec2_value(n);
   }
 
   // Keys present in the document that no getter asked for, below `tbl` at `path`.
@@ -705,11 +726,12 @@ std::vector<double> DeckTable::reals(const std::string& key, const std::string& 
     const toml::node& e = (*arr)[i];
     if (const auto* v = e.as_integer()) {
       out.push_back(static_cast<double>(v->get()));
-    } else if (const auto* f = e.as_floating_point()) {
+    } else if (const auto* f = e.as_floating_point(); f && std::isfinite(f->get())) {
       out.push_back(f->get());
     } else {
-      throw deck_->fail_at(indexed(join_key(dotted_, key), i), deck_->place_of(&e, t),
-                           "expected a number (" + what + "), got " + describe(e));
+      throw deck_->fail_at(
+          indexed(join_key(dotted_, key), i), deck_->place_of(&e, t),
+          std::string(f ? "expected a finite number (" : "expected a number (") + what + "), got " + describe(e));
     }
   }
   return out;
@@ -724,8 +746,13 @@ std::vector<Eigen::Vector2d> DeckTable::points(const std::string& key, const std
   if (!arr) throw deck_->wrong_type(dotted_, t, key, "an array of points [[x, y], …]", what, *n);
   std::vector<Eigen::Vector2d> out;
   out.reserve(arr->size());
-  for (std::size_t i = 0; i < arr->size(); ++i)
-    out.push_back(deck_->vec2(dotted_, t, indexed(key, i), (*arr)[i], what));
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& e = (*arr)[i];
+    if (const std::string expected = vec2_problem(e); !expected.empty())
+      throw deck_->fail_at(indexed(join_key(dotted_, key), i), deck_->place_of(&e, t),
+                           "expected " + expected + " (" + what + "), got " + describe(e));
+    out.push_back(vec2_value(e));
+  }
   return out;
 }
 

@@ -57,7 +57,8 @@ class Deck {
   friend class DeckTable;
 };
 
-// Range checks for numbers: [min, max] or open ends.
+// Range checks for numbers: [min, max] or open ends (±1e308: no bound). NaN and ±inf
+// are outside every range: no real getter returns a non-finite value.
 struct Range {
   double min = -1e308;
   double max = 1e308;
@@ -65,6 +66,7 @@ struct Range {
   bool max_open = false;  // true: value must be < max
   static Range positive() { return {0.0, 1e308, true, false}; }
   static Range non_negative() { return {0.0, 1e308, false, false}; }
+  static Range positive_at_most(double hi) { return {0.0, hi, true, false}; }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range half_open(double lo, double hi) { return {lo, hi, false, true}; }
 };
@@ -97,11 +99,11 @@ class DeckTable {
   // `allowed`; an empty fallback makes the key required.
   std::string choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback,
                      const std::string& what) const;
-  // [x, y] arrays of two numbers.
+  // [x, y] arrays of two finite numbers.
   Eigen::Vector2d vec2(const std::string& key, const std::string& what) const;
   Eigen::Vector2d vec2_or(const std::string& key, const Eigen::Vector2d& fallback, const std::string& what) const;
-  std::vector<double> reals(const std::string& key, const std::string& what) const;
-  // [[x0, y0], [x1, y1], …]: a list of points (polygon vertices).
+  std::vector<double> reals(const std::string& key, const std::string& what) const;  // finite numbers
+  // [[x0, y0], [x1, y1], …]: a list of points (polygon vertices), finite.
   std::vector<Eigen::Vector2d> points(const std::string& key, const std::string& what) const;
   std::vector<std::string> strings(const std::string& key, const std::string& what) const;
 

@@ -132,6 +132,31 @@ m = 11
         "demo.toml:7: key 'm': expected an integer in [1, 10] (the number of ranks), got 11");
 }
 
+TEST_CASE("NaN and infinity are refused by every real getter, whatever the range", "[deck]") {
+  const std::string value = GENERATE(as<std::string>{}, "nan", "inf", "-inf", "+inf", "-nan");
+  Deck deck = Deck::from_string("x = " + value + "\nk_kPa = " + value + "\np = [0.5, " + value + "]\nxs = [1, " +
+                                    value + "]\nps = [[0, 0], [1, " + value + "]]\nbig_kPa = 1e306\n",
+                                "demo.toml");
+  DeckTable root = deck.root();
+  INFO(value);
+  for (const Range range : {Range{}, Range::positive(), Range::non_negative(), Range::closed(-1.0, 1.0)})
+    CHECK_THAT(message_of([&] { root.real("x", range, "a length in m"); }),
+               Contains("demo.toml:1: key 'x': expected a finite number") && Contains("(a length in m), got "));
+  CHECK_THAT(message_of([&] { root.real_or("x", 1.0, Range{}, "a length"); }), Contains("key 'x': expected a finite"));
+  CHECK_THAT(message_of([&] { root.real_opt("x", Range{}, "a length"); }), Contains("key 'x': expected a finite"));
+  CHECK_THAT(message_of([&] { root.real_unit("k", "kPa", 1e3, Range::positive(), "a stiffness in Pa"); }),
+             Contains("demo.toml:2: key 'k_kPa': expected a finite number > 0 (a stiffness in Pa, in kPa)"));
+  CHECK_THAT(message_of([&] { root.vec2("p", "a point"); }),
+             Contains("demo.toml:3: key 'p': expected an array of two finite numbers [x, y] (a point)"));
+  CHECK_THAT(message_of([&] { root.reals("xs", "lengths"); }),
+             Contains("demo.toml:4: key 'xs[1]': expected a finite number (lengths)"));
+  CHECK_THAT(message_of([&] { root.points("ps", "a polygon"); }),
+             Contains("demo.toml:5: key 'ps[1]': expected an array of two finite numbers"));
+  // A finite value in the user's unit that overflows in SI.
+  CHECK(message_of([&] { root.real_unit("big", "kPa", 1e3, Range::positive(), "a stiffness in Pa"); }) ==
+        "demo.toml:6: key 'big_kPa': expected a finite number > 0 (a stiffness in Pa, in kPa), got 1e+306");
+}
+
 TEST_CASE("a missing required key is reported at its table's header", "[deck]") {
   Deck deck = Deck::from_string(R"(title = "x"
 
