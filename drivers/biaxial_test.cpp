@@ -15,6 +15,7 @@
 #include "drivers/commands.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
+#include "io/deck/deck_limits.hpp"
 #include "io/deck/servo_deck.hpp"
 #include "io/output/exact_number.hpp"
 #include "io/output/output_file.hpp"
@@ -36,10 +37,17 @@ struct BoxWalls {
 BiaxialSpec read_biaxial(const io::DeckTable& root, const io::RunSpec& spec) {
   BiaxialSpec b;
   const io::DeckTable t = root.table("biaxial", "the biaxial test: confining stress, strain rate, walls");
-  b.sigma3 = t.real_unit("confining_stress", "kPa", kPa, io::Range::positive(), "the confining stress σ3 in Pa");
-  b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive(), "the axial strain rate in 1/s");
+  b.sigma3 = t.real_unit("confining_stress", "kPa", kPa, io::Range::positive_at_most(io::limits::stress),
+                         "the confining stress σ3 in Pa");
+  b.strain_rate = t.real_or("strain_rate", b.strain_rate, io::Range::positive_at_most(io::limits::strain_rate),
+                            "the axial strain rate in 1/s");
   b.axial_strain_limit = t.real_or("axial_strain_limit", b.axial_strain_limit, {0.0, 0.5, true, false},
                                    "the axial strain at which the test stops, in (0, 0.5]");
+  if (b.axial_strain_limit / b.strain_rate > io::limits::duration)
+    throw t.error("strain_rate", "the shear would last axial_strain_limit / strain_rate = " +
+                                     io::limits::text(b.axial_strain_limit / b.strain_rate) +
+                                     " s of simulated time, more than " + io::limits::text(io::limits::duration) +
+                                     " s");
   b.peak_window = t.real_or("peak_window_strain", b.peak_window, io::Range::positive(),
                             "the axial-strain window of the peak's moving mean, in (0, axial_strain_limit)");
   if (!(b.peak_window < b.axial_strain_limit))

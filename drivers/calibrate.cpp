@@ -26,6 +26,7 @@
 #include "drivers/calibration_runs.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/run_support.hpp"
+#include "io/deck/deck_limits.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
 
@@ -107,9 +108,11 @@ CalibrationDeck read_calibration_deck(const RunOptions& options, io::Deck& deck)
   plan.sigma3_kPa = c.reals("confining_stresses_kPa", "the confining stresses in kPa");
   if (plan.sigma3_kPa.size() < 2) throw c.error("confining_stresses_kPa", "give two or more confining stresses");
   for (const double s : plan.sigma3_kPa)
-    if (!(s > 0.0)) throw c.error("confining_stresses_kPa", "every confining stress must be > 0");
+    if (!(s > 0.0 && s * kPa <= io::limits::stress))
+      throw c.error("confining_stresses_kPa",
+                    "every confining stress is in (0, " + io::limits::text(io::limits::stress / kPa) + "] kPa");
   for (const double s : c.reals("seeds", "the seeds of the samples (one sample per seed and stress)")) {
-    if (!(s >= 0.0) || s != std::floor(s)) throw c.error("seeds", "seeds are non-negative integers");
+    if (!(s >= 0.0 && s <= 0x1p53) || s != std::floor(s)) throw c.error("seeds", "seeds are integers in [0, 2^53]");
     plan.seeds.push_back(static_cast<std::int64_t>(s));
   }
   if (plan.seeds.empty()) throw c.error("seeds", "give at least one seed");

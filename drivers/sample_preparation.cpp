@@ -14,6 +14,7 @@
 #include "core/storage/units.hpp"
 #include "drivers/preparation_friction.hpp"
 #include "drivers/run_loop.hpp"
+#include "io/deck/deck_limits.hpp"
 
 namespace geospar::drivers {
 
@@ -158,7 +159,8 @@ std::int64_t grow(core::Engine& engine, io::SampleSpec& sample) {
 std::int64_t fall_steps(const core::SystemState& s, double height) {
   const double g = s.params.gravity.norm();
   if (!(g > 0.0) || !(height > 0.0)) return 0;
-  return static_cast<std::int64_t>(std::ceil(1.5 * std::sqrt(2.0 * height / g) / s.params.dt));
+  const double steps = std::ceil(1.5 * std::sqrt(2.0 * height / g) / s.params.dt);
+  return static_cast<std::int64_t>(std::min(steps, static_cast<double>(io::limits::steps)));  // ≥ any max_steps
 }
 
 std::int64_t deposit(core::Engine& engine, io::SampleSpec& sample) {

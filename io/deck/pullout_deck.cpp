@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/storage/units.hpp"
+#include "io/deck/deck_limits.hpp"
 #include "io/deck/servo_deck.hpp"
 #include "io/deck/sheet_deck.hpp"
 #include "io/deck/soil_deck.hpp"
@@ -87,15 +88,24 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   g = read_geometry(root);
 
   const DeckTable pull = root.table("pull", "the pull of the sheet's head");
-  spec.speed = pull.real("speed", Range::positive(), "the head's speed in m/s");
+  spec.speed = pull.real("speed", Range::positive_at_most(limits::speed), "the head's speed in m/s");
   spec.head_angle = pull.real_unit_opt("angle", "deg", degree, {-90.0 * degree, 90.0 * degree, true, true},
                                        "the pull's angle β above the horizontal")
                         .value_or(0.0);
   spec.max_displacement =
       pull.real("max_displacement", Range::positive(), "the head displacement in m the test ends at");
+  if (spec.max_displacement / spec.speed > limits::duration)
+    throw pull.error(
+        "max_displacement",
+        "the pull would last max_displacement / speed = " + limits::text(spec.max_displacement / spec.speed) +
+            " s of simulated time, more than " + limits::text(limits::duration) + " s");
   if (pull.has("profile_displacements"))
     spec.profile_displacements =
         pull.reals("profile_displacements", "head displacements in m at which the tension along the sheet is saved");
+  for (const double u : spec.profile_displacements)
+    if (!(u > 0.0 && u <= spec.max_displacement))
+      throw pull.error("profile_displacements",
+                       "each profile displacement lies in (0, max_displacement], not " + limits::text(u));
   spec.pull_damping = pull.real_opt("local_damping", Range::half_open(0.0, 1.0),
                                     "Cundall's local damping α during the pull, in [0, 1)");
   spec.head_guided = pull.boolean_or("free_across", spec.head_guided,
@@ -103,7 +113,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   if (const auto eq = pull.table_opt("equilibrium")) {
     spec.equilibrium.unbalanced_force = eq->real_or("unbalanced_force", spec.equilibrium.unbalanced_force,
                                                     Range::positive(), "the unbalanced-force ratio before the pull");
-    spec.equilibrium.max_steps = eq->integer_or("max_steps", spec.equilibrium.max_steps, 0, INT64_MAX,
+    spec.equilibrium.max_steps = eq->integer_or("max_steps", spec.equilibrium.max_steps, 0, limits::steps,
                                                 "the most steps of the equilibrium before the pull");
   }
 
@@ -159,7 +169,14 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     run.walls.push_back(face_formwork("formwork.trench" + std::to_string(k++), wall_material, a, b));
 
   // ---- the samples: the foundation, then the trench's backfill and the cover over the laid sheet ----
-  const auto layers = [layer](double height) { return std::max(1, static_cast<int>(std::ceil(height / layer))); };
+  const auto layers = [&](double height) {
+    const double count = std::ceil(height / layer);
+    if (!(count <= limits::layers))
+      throw soil.error("layer_thickness", "a deposit of " + limits::text(height) + " m would take " +
+                                              limits::text(count) + " layers, more than " +
+                                              limits::text(limits::layers));
+    return std::max(1, static_cast<int>(count));
+  };
   const double trench_bottom = g.has_trench() ? s - g.trench_depth : s;
   const auto generated = [&](const char* name, core::Polygon region, std::int64_t sample_seed, int sample_layers,
                              double fill_height, double trim_above) {
@@ -194,6 +211,11 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
   GeneratedSheet laid;
   laid.name = pullout_sheet;
   laid.points = written(core::sheet_path(g, spec.sheet_offset));
+  double sheet_length = 0.0;
+  for (std::size_t k = 1; k < laid.points.size(); ++k) sheet_length += (laid.points[k] - laid.points[k - 1]).norm();
+  if (spec.max_displacement > sheet_length)
+    throw pull.error("max_displacement", "the head is pulled at most the sheet's length, " +
+                                             limits::text(sheet_length) + " m (it would be out of the box)");
   laid.laid_after = pullout_foundation;
   laid.pull.node = 0;
   laid.pull.free_across = spec.head_guided;

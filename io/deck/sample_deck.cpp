@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/storage/units.hpp"
+#include "io/deck/deck_limits.hpp"
 
 namespace geospar::io {
 
@@ -106,15 +107,16 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
     if (const auto friction = p.real_unit_opt("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
                                               "the contact friction angle during preparation"))
       sample.tan_friction = std::tan(*friction);
-    sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive(),
+    sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive_at_most(limits::unit_weight),
                                          "the unit weight γ the solid density is set to give, in N/m³");
   }
   sample.trim_above = generated
                           ? std::optional<double>(generated->trim_above)
                           : p.real_opt("trim_above", Range{}, "the level in m above which the deposit is levelled off");
-  sample.growth_steps = p.integer_or("growth_steps", 20000, 1, INT64_MAX, "the steps of the radius growth");
-  sample.layers = generated ? generated->layers
-                            : static_cast<int>(p.integer_or("layers", 5, 1, 10000, "the number of deposition layers"));
+  sample.growth_steps = p.integer_or("growth_steps", 20000, 1, limits::steps, "the steps of the radius growth");
+  sample.layers =
+      generated ? generated->layers
+                : static_cast<int>(p.integer_or("layers", 5, 1, limits::layers, "the number of deposition layers"));
   core::Vec2 lo, hi;
   core::polygon_bounds(sample.fill.region, lo, hi);
   if (generated)
@@ -131,7 +133,7 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
         settle->real_or("stress_tolerance", sample.settle.stress_tolerance, Range::positive(),
                         "the relative distance of servo walls' stresses to their targets that ends settling");
     sample.settle.max_steps =
-        settle->integer_or("max_steps", sample.settle.max_steps, 0, INT64_MAX, "the most steps of settling");
+        settle->integer_or("max_steps", sample.settle.max_steps, 0, limits::steps, "the most steps of settling");
     sample.settle.check_every = settle->integer_or("check_every", sample.settle.check_every, 1, INT64_MAX,
                                                    "steps between two checks of the unbalanced force");
   }
@@ -143,10 +145,15 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
                            ? sample.insertion_solid_fraction
                            : 1.0 - sample.porosity;
   const double derived = std::round(solid * fill_area / mean_cluster_area(sample.fill.mix));
+  const auto max_count = static_cast<std::int64_t>(limits::sample_clusters);
   const char* count_what = "the number of clusters (default: what fills the region at the porosity)";
-  sample.count = generated
-                     ? c.integer_opt("count", 1, INT64_MAX, count_what).value_or(static_cast<std::int64_t>(derived))
-                     : c.integer_or("count", static_cast<std::int64_t>(derived), 1, INT64_MAX, count_what);
+  const std::optional<std::int64_t> given = c.integer_opt("count", 1, max_count, count_what);
+  if (!given && !(derived >= 1.0 && derived <= limits::sample_clusters))
+    throw DeckError(sample.where + ": the region holds " + limits::text(derived) + " clusters of radius " +
+                    limits::text(sample.fill.mix.radius) + " m at this porosity, not 1 to " +
+                    limits::text(limits::sample_clusters) + ": the region, clusters.radius or the count is a mistake");
+  sample.count = given.value_or(static_cast<std::int64_t>(derived));
+  if (!given && !generated) c.integer_or("count", sample.count, 1, max_count, count_what);  // the default, resolved
   if (generated) return sample;
 
   const bool walls_by_default = sample.method != PreparationMethod::compaction;

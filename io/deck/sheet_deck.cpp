@@ -1,7 +1,10 @@
 // Reading [[sheets]] tables into sheet layouts, and laying them as chains of spar elements.
 #include "io/deck/sheet_deck.hpp"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "io/deck/deck_limits.hpp"
 
 namespace geospar::io {
 
@@ -33,12 +36,22 @@ SheetLayout read_sheet(const DeckTable& t, std::size_t index, const core::Contac
     throw t.error("material", "a sheet needs a material without density (wall = true): its mass is areal_mass");
   layout.points = generated ? generated->points : t.points("points", "the sheet's polyline [[x, y], …] in m");
   spec.element_length = t.real("element_length", Range::positive(), "the largest element length in m");
-  spec.stiffness = t.real_unit("stiffness", "kN_m", kN, Range::positive(), "the tensile stiffness J in N/m");
-  spec.areal_mass = t.real("areal_mass", Range::positive(), "the sheet's mass per unit area in kg/m²");
-  spec.thickness = t.real_or("thickness", 0.0, Range::non_negative(), "the sheet's thickness in m");
+  spec.stiffness = t.real_unit("stiffness", "kN_m", kN, Range::positive_at_most(limits::sheet_stiffness),
+                               "the tensile stiffness J in N/m");
+  spec.areal_mass =
+      t.real("areal_mass", Range::positive_at_most(limits::areal_mass), "the sheet's mass per unit area in kg/m²");
+  spec.thickness = t.real_or("thickness", 0.0, Range::closed(0.0, spec.element_length),
+                             "the sheet's thickness in m, at most element_length");
   spec.mass_scale = t.real_or("mass_scale", 1.0, {1.0, 1e308, false, false}, "the node mass scale factor, ≥ 1");
   spec.local_damping = t.real_opt("local_damping", {0.0, 1.0, false, true},
                                   "Cundall's α on the sheet's nodes in [0, 1) (default: the run's)");
+  double elements = 0.0;  // as add_sheet cuts the polyline
+  for (std::size_t k = 1; k < layout.points.size(); ++k)
+    elements += std::ceil((layout.points[k] - layout.points[k - 1]).norm() / spec.element_length);
+  if (elements + 1.0 > limits::sheet_nodes)
+    throw t.error("element_length", "the sheet would have " + limits::text(elements + 1.0) + " nodes, more than " +
+                                        limits::text(limits::sheet_nodes) +
+                                        ": the points or element_length are a mistake");
   // The polyline and the spec are checked by laying the chain once, alone.
   std::size_t nodes = 0;
   try {
@@ -62,6 +75,8 @@ SheetLayout read_sheet(const DeckTable& t, std::size_t index, const core::Contac
     p.node = node_index(*pull, "node", k, nodes);
     p.velocity = pull->vec2("velocity", "the pull velocity [vx, vy] in m/s");
     if (!(p.velocity.norm() > 0.0)) throw pull->error("velocity", "the pull velocity must not be zero");
+    if (!(p.velocity.norm() <= limits::speed))
+      throw pull->error("velocity", "a sheet is pulled at most at " + limits::text(limits::speed) + " m/s");
     p.start_after = pull->real_or("start_after", 0.0, Range::non_negative(),
                                   "the time in s from the end of sample preparation to the pull's start");
     p.free_across =

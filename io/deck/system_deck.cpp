@@ -8,6 +8,7 @@
 #include "core/bodies/lattice_fill.hpp"
 #include "core/contact/bond_models.hpp"
 #include "core/storage/units.hpp"
+#include "io/deck/deck_limits.hpp"
 #include "io/deck/servo_deck.hpp"
 #include "io/deck/sheet_deck.hpp"
 
@@ -24,7 +25,8 @@ void read_materials(const DeckTable& root, RunSpec& s) {
   for (const DeckTable& m : materials) {
     const std::string name = m.string("name", "the material's name, used by [[contacts]], [[walls]] and [[lattice]]");
     const bool wall = m.boolean_or("wall", false, "true for a material without density (walls and sheets)");
-    const double density = wall ? 0.0 : m.real("density", Range::positive(), "the solid density in kg/m³");
+    const double density =
+        wall ? 0.0 : m.real("density", Range::positive_at_most(limits::density), "the solid density in kg/m³");
     if (s.table.find(name) >= 0) throw m.error("name", "material '" + name + "' is defined twice");
     s.table.add_material(name, density);
   }
@@ -53,8 +55,10 @@ void read_contacts(const DeckTable& root, RunSpec& s) {
       if (ids[k] < 0) throw c.error("pair", "unknown material '" + pair[static_cast<std::size_t>(k)] + "'");
     }
     core::ContactParams p;
-    p.kn = c.real_unit("kn", "kPa", kPa, Range::positive(), "the normal contact stiffness in Pa");
-    p.ks = c.real_unit("ks", "kPa", kPa, Range::non_negative(), "the tangential contact stiffness in Pa");
+    p.kn =
+        c.real_unit("kn", "kPa", kPa, Range::positive_at_most(limits::stiffness), "the normal contact stiffness in Pa");
+    p.ks =
+        c.real_unit("ks", "kPa", kPa, Range::closed(0.0, limits::stiffness), "the tangential contact stiffness in Pa");
     const double friction = c.real_unit("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
                                         "the contact friction angle in radians");
     p.tan_friction = std::tan(friction);
@@ -108,12 +112,14 @@ void read_walls(const DeckTable& root, RunSpec& s) {
     const bool spanned = t.has("length_between");  // resolved below, once every wall exists
     if (spanned && t.has("length")) throw t.error("length", "give either length or length_between");
     if (!spanned)
-      w.length = t.real_or("length", w.length, Range::positive(),
+      w.length = t.real_or("length", w.length, Range::positive_at_most(limits::wall_length),
                            "the length in m over which the wall's normal force gives its stress");
     const std::string motion = t.choice("motion", {"fixed", "kinematic", "servo"}, "fixed", "how the wall moves");
     if (motion == "kinematic") {
       w.motion = core::WallMotion::kinematic;
       w.velocity = t.vec2("velocity", "the prescribed velocity [vx, vy] in m/s");
+      if (!(w.velocity.norm() <= limits::speed))
+        throw t.error("velocity", "a wall moves at most " + limits::text(limits::speed) + " m/s");
     } else if (motion == "servo") {
       w.motion = core::WallMotion::servo;
       w.servo = read_servo(t.table("servo", "the servo control of the wall's normal stress"), "target_stress",
@@ -152,7 +158,12 @@ void read_lattices(const DeckTable& root, RunSpec& s) {
     f.radius_max = t.real_or("radius_max", f.radius_min, Range::positive(), "the largest disc radius in m");
     if (f.radius_max < f.radius_min) throw t.error("radius_max", "must not be smaller than radius_min");
     if (2.0 * f.radius_max > f.spacing) throw t.error("spacing", "must be at least the largest diameter");
-    f.jitter_x = t.real_or("jitter", 0.0, Range::non_negative(), "the random shift of centres in x, in m");
+    f.jitter_x = t.real_or("jitter", 0.0, Range::closed(0.0, f.spacing),
+                           "the random shift of centres in x in m, at most the spacing");
+    const Eigen::Array2d points = ((f.upper - f.lower).array() / f.spacing).floor() + 1.0;
+    if (points.x() > 0.0 && points.y() > 0.0 && points.prod() > limits::lattice_bodies)
+      throw t.error("spacing", "the lattice would have " + limits::text(points.prod()) + " discs, more than " +
+                                   limits::text(limits::lattice_bodies));
     f.seed = static_cast<std::uint64_t>(t.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
     s.lattices.push_back(f);
   }
@@ -165,7 +176,7 @@ RunControl read_run_control(const DeckTable& root, bool steps_required) {
   RunControl c;
   c.where = root.where("run");
   if (steps_required)
-    c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps run after the samples are prepared");
+    c.steps = run.integer("steps", 0, limits::steps, "the number of steps run after the samples are prepared");
   c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
   c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");
@@ -194,6 +205,8 @@ RunSpec read_run_spec(const DeckTable& root, const std::string& kind) {
   s.control = read_run_control(root, kind == "simulation");  // other kinds end by their own criterion
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
+  if (!(s.params.gravity.norm() <= limits::gravity))
+    throw physics.error("gravity", "|gravity| is at most " + limits::text(limits::gravity) + " m/s²");
   s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),
                                            "Cundall's local damping coefficient α in [0, 1)");
   s.params.skin = physics.real("skin", Range::positive(), "the Verlet skin in m");
