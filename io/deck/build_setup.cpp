@@ -5,6 +5,7 @@
 #include "io/deck/run_spec.hpp"
 #include "io/deck/sample_placement.hpp"
 #include "io/deck/sheet_deck.hpp"
+#include "io/deck/skin_check.hpp"
 
 namespace geospar::io {
 
@@ -49,6 +50,7 @@ Setup build_setup(const RunSpec& spec) {
   for (const core::LatticeFill& f : spec.lattices)
     next_gid += core::lattice_fill(f, next_gid, s.table, s.bodies, s.discs);
   place_samples(setup.samples, s, next_gid);
+  check_skin(spec, setup.samples);
   add_walls(spec.box_walls, s.walls, next_gid);
   // Walls placed after a sample wait until it is prepared (Engine::place_walls).
   const auto waiting =

@@ -60,6 +60,7 @@ struct RunSpec {
   std::string title;  // one line
   RunControl control;
   core::SystemParams params;  // gravity, local damping, skin (dt: chosen after the decomposition)
+  std::string skin_where;     // "file:line: key 'physics.skin'": where a skin too wide for the grains points
   core::ContactTable table;   // materials and pairs, complete once checked
   // The material pair of each [[contacts]] entry, in deck order (what calibration tunes).
   std::vector<std::pair<int, int>> contact_pairs;
@@ -82,7 +83,8 @@ struct Setup {
 // Builds the set-up of a checked spec: params, contact table, walls (the spec's, then
 // each sample's edge walls), sheets, lattices' bodies, the samples' first clusters,
 // then the box walls. Gids: walls, lattices, samples, box walls; sheet nodes from 0.
-// Throws DeckError (at the sample's region) when a sample's clusters do not fit.
+// Throws DeckError (at the sample's region) when a sample's clusters do not fit, and
+// (at the skin) when the skin does not suit the grains (skin_check.hpp).
 Setup build_setup(const RunSpec& spec);
 
 }  // namespace geospar::io

@@ -88,7 +88,8 @@ struct SampleSpec {
   bool first_layer_placed = true;         // false: a later deposition, whose first layer its preparation inserts
   std::int64_t gid_first = 0;             // the sample's bodies have gids in [gid_first, gid_last)
   std::int64_t gid_last = 0;
-  double largest_reach = 0.0;  // of any of its bodies at the end of preparation, m
+  double largest_reach = 0.0;   // of any of its bodies at the end of preparation, m
+  double largest_radius = 0.0;  // of any of its discs at the end of preparation, m
 };
 
 // What a generated sample (the pull-out's foundation and backfill) takes from its

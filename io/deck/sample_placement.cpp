@@ -75,6 +75,7 @@ void place_samples(std::vector<SampleSpec>& samples, core::SystemState& s, std::
     }
     const core::ClusterShape largest = core::cluster_shape(f.mix, true, final_scale * (1.0 + f.mix.spread));
     sample.largest_reach = largest.distance + largest.r1;  // the centroid lies between the centres
+    sample.largest_radius = largest.r1;
     const bool deposition = sample.method == PreparationMethod::deposition;
     if (deposition && i > 0) {  // its first layer goes in when the samples before it are prepared
       sample.first_layer_placed = false;

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "core/bodies/lattice_fill.hpp"
 #include "core/contact/bond_models.hpp"
@@ -169,6 +172,24 @@ void read_lattices(const DeckTable& root, RunSpec& s) {
   }
 }
 
+// The first vertex of `points` on the far side of a line wall of `walls` (beyond a
+// tolerance of 1e-9 m per metre from the origin), or nullopt when every vertex lies on
+// the discs' side.
+std::optional<std::string> outside_line_walls(const std::vector<core::Vec2>& points,
+                                              const std::vector<WallSpec>& walls) {
+  for (const WallSpec& spec : walls) {
+    const core::Wall& w = spec.wall;
+    if (w.shape != core::WallShape::line) continue;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double side = (points[k] - w.a).dot(w.normal);
+      if (side < -1e-9 * std::max(1.0, points[k].norm()))
+        return "vertex " + std::to_string(k) + " lies " + limits::text(-side) + " m behind the wall '" + w.name +
+               "' (the discs' side is along its normal)";
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RunControl read_run_control(const DeckTable& root, bool steps_required) {
@@ -210,6 +231,7 @@ RunSpec read_run_spec(const DeckTable& root, const std::string& kind) {
   s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),
                                            "Cundall's local damping coefficient α in [0, 1)");
   s.params.skin = physics.real("skin", Range::positive(), "the Verlet skin in m");
+  s.skin_where = physics.where("skin");
   read_materials(root, s);
   read_contacts(root, s);
   read_walls(root, s);
@@ -230,6 +252,43 @@ void check_run_spec(const DeckTable& root, const RunSpec& s) {
       const core::Wall& w = spec.wall;
       if (w.formwork && !w.removed_after.empty() && !known(w.removed_after))
         throw root.error("walls", "wall '" + w.name + "': remove_after names no sample ('" + w.removed_after + "')");
+    }
+  // Grains start inside the box the line walls make.
+  for (std::size_t i = 0; i < s.samples.size(); ++i)
+    if (const auto problem = outside_line_walls(s.samples[i].fill.region.vertices, s.walls))
+      throw DeckError(s.samples[i].where + ": the region is outside the box: " + *problem);
+  const auto lattices = root.array_of_tables("lattice");
+  for (std::size_t i = 0; i < s.lattices.size(); ++i) {
+    const core::LatticeFill& f = s.lattices[i];
+    const std::vector<core::Vec2> corners{f.lower, {f.upper.x(), f.lower.y()}, f.upper, {f.lower.x(), f.upper.y()}};
+    if (const auto problem = outside_line_walls(corners, s.walls))
+      throw lattices[i].error("lower", "the lattice is outside the box: " + *problem);
+  }
+  // Sheets lie in the soil: within the box of the grains' regions widened by its size on
+  // every side (a sheet may reach out of the soil, through a wall, to its pulled head).
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  core::Vec2 soil_lo = core::Vec2::Constant(inf), soil_hi = core::Vec2::Constant(-inf);
+  for (const SampleSpec& sample : s.samples) {
+    core::Vec2 lo, hi;
+    core::polygon_bounds(sample.fill.region, lo, hi);
+    soil_lo = soil_lo.cwiseMin(lo);
+    soil_hi = soil_hi.cwiseMax(hi);
+  }
+  for (const core::LatticeFill& f : s.lattices) {
+    soil_lo = soil_lo.cwiseMin(f.lower);
+    soil_hi = soil_hi.cwiseMax(f.upper);
+  }
+  const core::Vec2 margin = soil_hi - soil_lo;
+  const auto sheet_tables = root.array_of_tables("sheets");
+  for (std::size_t i = 0; i < s.sheets.size() && (margin.array() >= 0.0).all(); ++i)
+    for (std::size_t k = 0; k < s.sheets[i].points.size(); ++k) {
+      const core::Vec2& p = s.sheets[i].points[k];
+      if (((p - soil_lo).array() >= -margin.array()).all() && ((soil_hi - p).array() >= -margin.array()).all())
+        continue;
+      const std::string where = i < sheet_tables.size() ? sheet_tables[i].where("points") : root.where("sheet");
+      throw DeckError(where + ": point " + std::to_string(k) + " (" + limits::text(p.x()) + ", " + limits::text(p.y()) +
+                      ") of sheet '" + s.sheets[i].sheet.name +
+                      "' lies outside the soil: farther from the grains' regions than their size");
     }
   for (const SheetLayout& c : s.sheets)
     if (c.laid_after && !known(*c.laid_after))

@@ -33,7 +33,9 @@ parallel::DecompositionParams read_decomposition(const DeckTable& root);
 RunSpec read_run_spec(const DeckTable& root, const std::string& kind);
 
 // The checks across sections, once a driver added what it makes (its walls, samples,
-// sheets): walls removed and sheets laid after a sample name one, the deck makes
+// sheets): walls removed and sheets laid after a sample name one, the samples' regions
+// and the lattices lie on the discs' side of every line wall, the sheets lie in the soil
+// (no farther from the box of the grains' regions than its size), the deck makes
 // something, every pair of materials has a contact law. Throws DeckError.
 void check_run_spec(const DeckTable& root, const RunSpec& spec);
 
