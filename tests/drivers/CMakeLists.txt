@@ -56,6 +56,22 @@ add_test(NAME decomposition_invariance
 set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# The generated pass of bad input: every numeric key of the shipped decks set to nan,
+# inf, -inf, 0, -1 and 1e300, the decks cut short, random bytes; each `--check` must exit
+# 0 or 2 with a message, in time, without a crash (about 1200 runs, under a minute). The
+# sanitizer build runs every 25th.
+if(GEOSPAR_SANITIZE)
+  set(GEOSPAR_BAD_VALUES_EVERY 25)
+else()
+  set(GEOSPAR_BAD_VALUES_EVERY 1)
+endif()
+add_test(NAME deck_bad_values
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deck_bad_values.py $<TARGET_FILE:geospar>
+                 ${PROJECT_SOURCE_DIR}/drivers/decks ${CMAKE_CURRENT_BINARY_DIR}/deck-bad-values
+                 --every ${GEOSPAR_BAD_VALUES_EVERY})
+set_tests_properties(deck_bad_values PROPERTIES TIMEOUT 600 PROCESSORS 2
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The search of a deposit's preparation friction, on porosity curves of its own.
 geospar_add_test(test_preparation_friction SOURCES test_preparation_friction.cpp LIBS geospar::scenarios)
 
