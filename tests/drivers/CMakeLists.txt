@@ -24,6 +24,7 @@ geospar_add_driver_test(test_sheet_pullout)
 geospar_add_driver_test(test_pullout)
 geospar_add_driver_test(test_pullout_ranks)
 geospar_add_driver_test(test_bench)
+geospar_add_driver_test(test_bad_input)
 # Physics runs long enough to need the optimised build: the sanitizer pass of
 # cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
 set_tests_properties(test_sheet_pullout test_pullout test_soil_calibration PROPERTIES LABELS physics)
