@@ -107,7 +107,7 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
     if (const auto friction = p.real_unit_opt("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
                                               "the contact friction angle during preparation"))
       sample.tan_friction = std::tan(*friction);
-    sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive_at_most(limits::unit_weight),
+    sample.unit_weight = p.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::closed(1.0, limits::unit_weight),
                                          "the unit weight γ the solid density is set to give, in N/m³");
   }
   sample.trim_above = generated

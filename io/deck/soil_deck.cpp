@@ -32,7 +32,7 @@ std::optional<SoilState> read_soil_state(const DeckTable& root, const std::strin
   s.deposition_trials = static_cast<int>(t.integer_or(
       "deposition_trials", s.deposition_trials, 1, 50,
       "the most deposits tried, each at a friction the last ones suggest, until one reaches the porosity"));
-  s.unit_weight = t.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::positive_at_most(limits::unit_weight),
+  s.unit_weight = t.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::closed(1.0, limits::unit_weight),
                                   "the unit weight γ the solid density is set to give, in N/m³");
   s.friction_angle = t.real_unit_opt("friction_angle", "deg", units::degree, angle,
                                      "the φ the soil's calibration gave at its porosity");

@@ -29,7 +29,7 @@ void read_materials(const DeckTable& root, RunSpec& s) {
     const std::string name = m.string("name", "the material's name, used by [[contacts]], [[walls]] and [[lattice]]");
     const bool wall = m.boolean_or("wall", false, "true for a material without density (walls and sheets)");
     const double density =
-        wall ? 0.0 : m.real("density", Range::positive_at_most(limits::density), "the solid density in kg/m³");
+        wall ? 0.0 : m.real("density", Range::closed(1.0, limits::density), "the solid density in kg/m³");
     if (s.table.find(name) >= 0) throw m.error("name", "material '" + name + "' is defined twice");
     s.table.add_material(name, density);
   }
@@ -198,7 +198,8 @@ RunControl read_run_control(const DeckTable& root, bool steps_required) {
   c.where = root.where("run");
   if (steps_required)
     c.steps = run.integer("steps", 0, limits::steps, "the number of steps run after the samples are prepared");
-  c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
+  c.dt = run.real_opt("dt", {limits::time_step, 1e308, false, false},
+                      "the time step in seconds (default: safety × critical)");
   c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");
   c.series_every = run.integer_or("series_every", 100, 1, INT64_MAX, "steps between time-series rows");
