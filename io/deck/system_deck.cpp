@@ -3,11 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "core/bodies/lattice_fill.hpp"
 #include "core/contact/bond_models.hpp"
 #include "core/storage/units.hpp"
+#include "io/deck/deck_limits.hpp"
 #include "io/deck/servo_deck.hpp"
 #include "io/deck/sheet_deck.hpp"
 
@@ -24,7 +28,8 @@ void read_materials(const DeckTable& root, RunSpec& s) {
   for (const DeckTable& m : materials) {
     const std::string name = m.string("name", "the material's name, used by [[contacts]], [[walls]] and [[lattice]]");
     const bool wall = m.boolean_or("wall", false, "true for a material without density (walls and sheets)");
-    const double density = wall ? 0.0 : m.real("density", Range::positive(), "the solid density in kg/m³");
+    const double density =
+        wall ? 0.0 : m.real("density", Range::closed(1.0, limits::density), "the solid density in kg/m³");
     if (s.table.find(name) >= 0) throw m.error("name", "material '" + name + "' is defined twice");
     s.table.add_material(name, density);
   }
@@ -53,8 +58,10 @@ void read_contacts(const DeckTable& root, RunSpec& s) {
       if (ids[k] < 0) throw c.error("pair", "unknown material '" + pair[static_cast<std::size_t>(k)] + "'");
     }
     core::ContactParams p;
-    p.kn = c.real_unit("kn", "kPa", kPa, Range::positive(), "the normal contact stiffness in Pa");
-    p.ks = c.real_unit("ks", "kPa", kPa, Range::non_negative(), "the tangential contact stiffness in Pa");
+    p.kn =
+        c.real_unit("kn", "kPa", kPa, Range::positive_at_most(limits::stiffness), "the normal contact stiffness in Pa");
+    p.ks =
+        c.real_unit("ks", "kPa", kPa, Range::closed(0.0, limits::stiffness), "the tangential contact stiffness in Pa");
     const double friction = c.real_unit("friction", "deg", degree, Range::half_open(0.0, std::numbers::pi / 2.0),
                                         "the contact friction angle in radians");
     p.tan_friction = std::tan(friction);
@@ -108,12 +115,14 @@ void read_walls(const DeckTable& root, RunSpec& s) {
     const bool spanned = t.has("length_between");  // resolved below, once every wall exists
     if (spanned && t.has("length")) throw t.error("length", "give either length or length_between");
     if (!spanned)
-      w.length = t.real_or("length", w.length, Range::positive(),
+      w.length = t.real_or("length", w.length, Range::positive_at_most(limits::wall_length),
                            "the length in m over which the wall's normal force gives its stress");
     const std::string motion = t.choice("motion", {"fixed", "kinematic", "servo"}, "fixed", "how the wall moves");
     if (motion == "kinematic") {
       w.motion = core::WallMotion::kinematic;
       w.velocity = t.vec2("velocity", "the prescribed velocity [vx, vy] in m/s");
+      if (!(w.velocity.norm() <= limits::speed))
+        throw t.error("velocity", "a wall moves at most " + limits::text(limits::speed) + " m/s");
     } else if (motion == "servo") {
       w.motion = core::WallMotion::servo;
       w.servo = read_servo(t.table("servo", "the servo control of the wall's normal stress"), "target_stress",
@@ -152,10 +161,33 @@ void read_lattices(const DeckTable& root, RunSpec& s) {
     f.radius_max = t.real_or("radius_max", f.radius_min, Range::positive(), "the largest disc radius in m");
     if (f.radius_max < f.radius_min) throw t.error("radius_max", "must not be smaller than radius_min");
     if (2.0 * f.radius_max > f.spacing) throw t.error("spacing", "must be at least the largest diameter");
-    f.jitter_x = t.real_or("jitter", 0.0, Range::non_negative(), "the random shift of centres in x, in m");
+    f.jitter_x = t.real_or("jitter", 0.0, Range::closed(0.0, f.spacing),
+                           "the random shift of centres in x in m, at most the spacing");
+    const Eigen::Array2d points = ((f.upper - f.lower).array() / f.spacing).floor() + 1.0;
+    if (points.x() > 0.0 && points.y() > 0.0 && points.prod() > limits::lattice_bodies)
+      throw t.error("spacing", "the lattice would have " + limits::text(points.prod()) + " discs, more than " +
+                                   limits::text(limits::lattice_bodies));
     f.seed = static_cast<std::uint64_t>(t.integer_or("seed", 1, 0, INT64_MAX, "the random seed"));
     s.lattices.push_back(f);
   }
+}
+
+// The first vertex of `points` on the far side of a line wall of `walls` (beyond a
+// tolerance of 1e-9 m per metre from the origin), or nullopt when every vertex lies on
+// the discs' side.
+std::optional<std::string> outside_line_walls(const std::vector<core::Vec2>& points,
+                                              const std::vector<WallSpec>& walls) {
+  for (const WallSpec& spec : walls) {
+    const core::Wall& w = spec.wall;
+    if (w.shape != core::WallShape::line) continue;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double side = (points[k] - w.a).dot(w.normal);
+      if (side < -1e-9 * std::max(1.0, points[k].norm()))
+        return "vertex " + std::to_string(k) + " lies " + limits::text(-side) + " m behind the wall '" + w.name +
+               "' (the discs' side is along its normal)";
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -165,8 +197,9 @@ RunControl read_run_control(const DeckTable& root, bool steps_required) {
   RunControl c;
   c.where = root.where("run");
   if (steps_required)
-    c.steps = run.integer("steps", 0, INT64_MAX, "the number of steps run after the samples are prepared");
-  c.dt = run.real_opt("dt", Range::positive(), "the time step in seconds (default: safety × critical)");
+    c.steps = run.integer("steps", 0, limits::steps, "the number of steps run after the samples are prepared");
+  c.dt = run.real_opt("dt", {limits::time_step, 1e308, false, false},
+                      "the time step in seconds (default: safety × critical)");
   c.safety = run.real_or("safety", 0.3, {0.0, 1.0, true, false}, "the fraction of the critical time step in (0, 1]");
   c.snapshot_every = run.integer_or("snapshot_every", 0, 0, INT64_MAX, "steps between snapshots (0: first and last)");
   c.series_every = run.integer_or("series_every", 100, 1, INT64_MAX, "steps between time-series rows");
@@ -194,9 +227,12 @@ RunSpec read_run_spec(const DeckTable& root, const std::string& kind) {
   s.control = read_run_control(root, kind == "simulation");  // other kinds end by their own criterion
   const DeckTable physics = root.table("physics", "gravity, damping and the Verlet skin");
   s.params.gravity = physics.vec2_or("gravity", core::Vec2(0.0, -9.81), "the gravity vector [gx, gy] in m/s²");
+  if (!(s.params.gravity.norm() <= limits::gravity))
+    throw physics.error("gravity", "|gravity| is at most " + limits::text(limits::gravity) + " m/s²");
   s.params.local_damping = physics.real_or("local_damping", 0.0, Range::half_open(0.0, 1.0),
                                            "Cundall's local damping coefficient α in [0, 1)");
   s.params.skin = physics.real("skin", Range::positive(), "the Verlet skin in m");
+  s.skin_where = physics.where("skin");
   read_materials(root, s);
   read_contacts(root, s);
   read_walls(root, s);
@@ -217,6 +253,43 @@ void check_run_spec(const DeckTable& root, const RunSpec& s) {
       const core::Wall& w = spec.wall;
       if (w.formwork && !w.removed_after.empty() && !known(w.removed_after))
         throw root.error("walls", "wall '" + w.name + "': remove_after names no sample ('" + w.removed_after + "')");
+    }
+  // Grains start inside the box the line walls make.
+  for (std::size_t i = 0; i < s.samples.size(); ++i)
+    if (const auto problem = outside_line_walls(s.samples[i].fill.region.vertices, s.walls))
+      throw DeckError(s.samples[i].where + ": the region is outside the box: " + *problem);
+  const auto lattices = root.array_of_tables("lattice");
+  for (std::size_t i = 0; i < s.lattices.size(); ++i) {
+    const core::LatticeFill& f = s.lattices[i];
+    const std::vector<core::Vec2> corners{f.lower, {f.upper.x(), f.lower.y()}, f.upper, {f.lower.x(), f.upper.y()}};
+    if (const auto problem = outside_line_walls(corners, s.walls))
+      throw lattices[i].error("lower", "the lattice is outside the box: " + *problem);
+  }
+  // Sheets lie in the soil: within the box of the grains' regions widened by its size on
+  // every side (a sheet may reach out of the soil, through a wall, to its pulled head).
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  core::Vec2 soil_lo = core::Vec2::Constant(inf), soil_hi = core::Vec2::Constant(-inf);
+  for (const SampleSpec& sample : s.samples) {
+    core::Vec2 lo, hi;
+    core::polygon_bounds(sample.fill.region, lo, hi);
+    soil_lo = soil_lo.cwiseMin(lo);
+    soil_hi = soil_hi.cwiseMax(hi);
+  }
+  for (const core::LatticeFill& f : s.lattices) {
+    soil_lo = soil_lo.cwiseMin(f.lower);
+    soil_hi = soil_hi.cwiseMax(f.upper);
+  }
+  const core::Vec2 margin = soil_hi - soil_lo;
+  const auto sheet_tables = root.array_of_tables("sheets");
+  for (std::size_t i = 0; i < s.sheets.size() && (margin.array() >= 0.0).all(); ++i)
+    for (std::size_t k = 0; k < s.sheets[i].points.size(); ++k) {
+      const core::Vec2& p = s.sheets[i].points[k];
+      if (((p - soil_lo).array() >= -margin.array()).all() && ((soil_hi - p).array() >= -margin.array()).all())
+        continue;
+      const std::string where = i < sheet_tables.size() ? sheet_tables[i].where("points") : root.where("sheet");
+      throw DeckError(where + ": point " + std::to_string(k) + " (" + limits::text(p.x()) + ", " + limits::text(p.y()) +
+                      ") of sheet '" + s.sheets[i].sheet.name +
+                      "' lies outside the soil: farther from the grains' regions than their size");
     }
   for (const SheetLayout& c : s.sheets)
     if (c.laid_after && !known(*c.laid_after))
