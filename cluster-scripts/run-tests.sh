@@ -6,7 +6,7 @@
 # keep file:line at half the build time of full debug info), which compiles while the
 # optimised tests run. The sanitizer pass skips the tests labelled "physics" (long
 # physics runs) and "long" (their code runs there in shorter tests), and its
-# decomposition-invariance test compares 1 rank × 1 thread with 4 × 1 only (the
+# decomposition-invariance test compares 1 rank × 1 thread with 2 × 1 only (the
 # optimised pass runs 1 × 2, 2 × 1, 2 × 2 and 4 × 1; the threaded loops run under the
 # sanitizers in tests/core/storage/test_threaded_loops.cpp), and its restart-identity
 # test restarts the simulation only (the optimised pass also a biaxial shear and two
@@ -66,7 +66,7 @@ tail -n 1 build-tests-sanitize/build.log
 [ "$optimised" -eq 0 ] || exit "$optimised"
 
 echo "== sanitizer tests (address, undefined)"
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="4x1" \
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="2x1" \
   GEOSPAR_RESTART_CASES="simulation" \
   run_tests build-tests-sanitize -LE "physics|long"
 

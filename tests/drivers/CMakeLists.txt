@@ -59,8 +59,8 @@ set_tests_properties(decomposition_invariance PROPERTIES TIMEOUT 900 PROCESSORS 
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Restarts from checkpoints give the output of the run never interrupted, bitwise, at
-# 2 -> 2, 2 -> 1 and 1 -> 3 ranks: a simulation, a biaxial shear, a pull-out and a cohesive
-# pull-out (the sanitizer pass runs the simulation only: GEOSPAR_RESTART_CASES).
+# 2 -> 2, 2 -> 1 and 1 -> 3 ranks: a simulation, a biaxial shear, a pull-out in a cohesive
+# soil (the sanitizer pass runs the simulation only: GEOSPAR_RESTART_CASES).
 add_test(NAME restart_identity
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_identity.sh $<TARGET_FILE:geospar>
                  ${CMAKE_CURRENT_BINARY_DIR}/restart-identity ${CMAKE_CURRENT_SOURCE_DIR}/decks)

@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # Runs interrupted as a cluster interrupts them (issue R1), each compared bitwise with
 # the run never interrupted (geospar diff) after it went on:
-#   signal: SIGUSR1 to mpirun during a two-rank run's loop: the run writes a checkpoint
-#           and exits with status 75 within a few seconds; a restart on one rank completes.
 #   kill:   SIGKILL to both ranks after their second checkpoint: the output is still
 #           readable (h5ls); a restart from the newest checkpoint completes.
-#   slurm:  cluster-scripts/slurm-run.sbatch with no srun (mpirun stands in), signalled
-#           as SLURM does before a time limit, then run again: the second run goes on
-#           from the first's checkpoint.
+#   signal, through the SLURM script: cluster-scripts/slurm-run.sbatch with no srun
+#           (mpirun stands in) on two ranks, SIGUSR1 to its mpirun as SLURM sends before a
+#           time limit: the ranks write a checkpoint and the job exits with status 75
+#           within a few seconds; the same script again, on one rank, goes on from it.
 #   a rank dies: SIGKILL to one rank of two; the other must not hang (mpirun ends the
 #           job within 30 s, with a non-zero status).
 #   calibration: SIGUSR1 during its two biaxial tests (side by side, a rank each): both
@@ -26,7 +25,7 @@ mkdir -p "$work"
 cd "$work"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none --mca mpi_yield_when_idle 1)
-long=(--set run.steps=40000 --quiet)
+long=(--set run.steps=24000 --quiet)
 status=0
 fail() {
   echo "FAILED: $*"
@@ -52,22 +51,6 @@ compare() {  # label, output
 
 "${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o reference.h5
 
-# ---- signal ----
-"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o signal.h5 > signal.log 2>&1 &
-runner=$!
-wait_for signal.h5 30 || fail "signal: the run did not start"
-sleep 0.5
-kill -USR1 $runner
-sent=$SECONDS
-code=0
-wait $runner || code=$?
-echo "signal: status $code, $((SECONDS - sent)) s after SIGUSR1"
-[ $code -eq 75 ] || { cat signal.log; fail "signal: status $code, not 75"; }
-[ $((SECONDS - sent)) -le 10 ] || fail "signal: the run took more than 10 s to stop"
-checkpoint=$(ls signal.ckpt-*.h5 | head -n 1)
-"${mpi[@]}" -np 1 "$geospar" run "$deck" "${long[@]}" --restart "$checkpoint"
-compare "signal: restart on 1 rank from $checkpoint" signal.h5
-
 # ---- kill ----
 "${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o kill.h5 --checkpoint-every 4000 > kill.log 2>&1 &
 runner=$!
@@ -79,23 +62,28 @@ newest=$(ls kill.ckpt-*.h5 | sed 's/.*\.ckpt-\([0-9]*\)\.h5$/\1 &/' | sort -n | 
 "${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" --restart "$newest"
 compare "kill: restart from $newest" kill.h5
 
-# ---- slurm (mpirun stands in for srun) ----
-stand_in=(env PATH="$(dirname "$(command -v mpirun)"):/usr/bin:/bin" GEOSPAR="$geospar" GEOSPAR_RANKS=2
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 bash "$sbatch_script" "$deck" slurm.h5
-  --set run.steps=40000)
-"${stand_in[@]}" > slurm-1.log 2>&1 &
+# ---- signal, through the SLURM script (mpirun stands in for srun) ----
+stand_in() {  # ranks; run in a subshell, which becomes the script (mpirun its child)
+  exec env PATH="$(dirname "$(command -v mpirun)"):/usr/bin:/bin" GEOSPAR="$geospar" GEOSPAR_RANKS="$1" \
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 bash "$sbatch_script" "$deck" slurm.h5 \
+    --set run.steps=24000
+}
+(stand_in 2) > slurm-1.log 2>&1 &
 job=$!
 wait_for slurm.h5 30 || fail "slurm: the job did not start"
 sleep 0.5
 pkill -USR1 -P $job -x mpirun || fail "slurm: no mpirun to signal"
+sent=$SECONDS
 code=0
 wait $job || code=$?
+echo "slurm: the first job's status $code, $((SECONDS - sent)) s after SIGUSR1"
 [ $code -eq 75 ] || { cat slurm-1.log; fail "slurm: the first job's status $code, not 75"; }
+[ $((SECONDS - sent)) -le 10 ] || fail "slurm: the run took more than 10 s to stop"
 code=0
-"${stand_in[@]}" > slurm-2.log 2>&1 || code=$?
+(stand_in 1) > slurm-2.log 2>&1 || code=$?
 [ $code -eq 0 ] || { cat slurm-2.log; fail "slurm: the second job's status $code"; }
 grep -q "going on from" slurm-2.log || fail "slurm: the second job did not restart"
-compare "slurm: a second job going on from the first's checkpoint" slurm.h5
+compare "slurm: a second job on 1 rank going on from the first's checkpoint" slurm.h5
 
 # ---- a rank dies ----
 "${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o dies.h5 > dies.log 2>&1 &

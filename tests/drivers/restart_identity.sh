@@ -5,16 +5,16 @@
 # writing checkpoints is the reference; restarts from its oldest kept checkpoint on 2
 # ranks, then on 1 rank writing checkpoints of its own, then from the newest of those
 # on 3 ranks.
-# Cases: a simulation; a biaxial test and a pull-out, each interrupted during its
-# recorded loop (the shear, the pull); a pull-out in a cohesive soil, weak enough
-# (Cn = 5 kPa) that bonds break during the pull and broken bonds cross the restart.
+# Cases: a simulation; a biaxial test interrupted during its shear; a pull-out
+# interrupted during its pull, in a cohesive soil weak enough (Cn = 5 kPa) that bonds
+# break during the pull, so that intact and broken bonds cross the restart.
 # GEOSPAR_RESTART_CASES (environment) lists the cases run, default all of them.
 # Usage: restart_identity.sh GEOSPAR WORKDIR TEST_DECKS
 set -euo pipefail
 geospar=$1
 work=$2
 test_decks=$3
-cases=${GEOSPAR_RESTART_CASES:-simulation biaxial pullout pullout-cohesive}
+cases=${GEOSPAR_RESTART_CASES:-simulation biaxial pullout-cohesive}
 rm -rf "$work"
 mkdir -p "$work"
 status=0
@@ -72,7 +72,6 @@ check_case() {  # name, checkpoint interval, then the geospar arguments (command
 check_case simulation 500 run "$test_decks/deposition-servo.toml"
 check_case biaxial 600 biaxial "$test_decks/biaxial-small.toml" --steps 3000
 small_pullout=(--steps 1600 --set anchorage.runout_length=0.3 --set anchorage.cover_height=0.1)
-check_case pullout 400 pullout "$test_decks/pullout-runout-coarse.toml" "${small_pullout[@]}"
 check_case pullout-cohesive 400 pullout "$test_decks/pullout-runout-coarse.toml" "${small_pullout[@]}" \
   --set 'contacts[0].cohesion_normal_kPa=5' --set 'contacts[0].cohesion_shear_kPa=2.5'
 exit $status

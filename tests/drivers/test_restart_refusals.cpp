@@ -1,8 +1,10 @@
 // A restart that cannot go on is refused with a message and status 2, never a crash
 // (issue R1): a checkpoint of another deck or kind of run, a damaged file (cut short,
-// a byte changed, random bytes, not a checkpoint), its output gone. The identities of
+// a byte changed, random bytes, not a checkpoint, another layout), its output gone. The identities of
 // restarts that can go on are tests/drivers/restart_identity.sh.
 #include <catch2/catch.hpp>
+
+#include <hdf5.h>
 
 #include <filesystem>
 #include <fstream>
@@ -67,6 +69,16 @@ TEST_CASE("a restart that cannot go on is refused with a message and status 2", 
     });
     require_refused("run " + deck + restart + damaged.string(), "cannot be used");
     require_refused("run " + deck + restart + out, "not a geospar checkpoint");
+    // Another layout: the file is whole, its layout attribute another number.
+    std::filesystem::copy_file(checkpoint, damaged, std::filesystem::copy_options::overwrite_existing);
+    const hid_t file = H5Fopen(damaged.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const hid_t layout = H5Aopen(file, "layout", H5P_DEFAULT);
+    const int other = 999;
+    CHECK(H5Awrite(layout, H5T_NATIVE_INT, &other) >= 0);
+    H5Aclose(layout);
+    H5Fclose(file);
+    require_refused("run " + deck + restart + damaged.string(), "of layout 999");
   }
   SECTION("the run's output gone") {
     std::filesystem::remove(out);
