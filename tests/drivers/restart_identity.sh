@@ -71,7 +71,7 @@ check_case() {  # name, checkpoint interval, then the geospar arguments (command
 
 check_case simulation 500 run "$test_decks/deposition-servo.toml"
 check_case biaxial 600 biaxial "$test_decks/biaxial-small.toml" --steps 3000
-small_pullout=(--steps 1600 --set anchorage.runout_length=0.3 --set anchorage.cover_height=0.1)
+small_pullout=(--steps 1600 --set anchorage.runout_length=0.2 --set anchorage.cover_height=0.08)
 check_case pullout-cohesive 400 pullout "$test_decks/pullout-runout-coarse.toml" "${small_pullout[@]}" \
   --set 'contacts[0].cohesion_normal_kPa=5' --set 'contacts[0].cohesion_shear_kPa=2.5'
 exit $status

@@ -23,13 +23,22 @@ struct CommandResult {
   std::string output;
 };
 
+// The environment of a direct run: an Open MPI singleton without a daemon (it starts in
+// a tenth of the time), in a session folder of its own (daemon-free singletons side by
+// side would all name theirs alike). The folder is made here and left in /tmp.
+inline std::string singleton_environment() {
+  char folder[] = "/tmp/geospar-singleton-XXXXXX";
+  REQUIRE(mkdtemp(folder) != nullptr);
+  return std::string("OMPI_MCA_ess_singleton_isolated=1 OMPI_MCA_pml=ob1 OMPI_MCA_btl=self TMPDIR=") + folder + " ";
+}
+
 // `geospar ARGS` directly (ranks = 0) or under mpirun on `ranks` ranks (waiting ranks
 // yield the core: the tests run beside each other).
 inline CommandResult run_geospar(const std::string& args, int ranks = 0) {
   const std::string launcher = ranks > 0 ? std::string(GEOSPAR_MPIEXEC) +
                                                " --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np " +
                                                std::to_string(ranks) + " "
-                                         : std::string();
+                                         : singleton_environment();
   const std::string command = launcher + GEOSPAR_EXE + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
@@ -57,9 +66,13 @@ inline std::vector<CommandResult> run_geospar_side_by_side(const std::vector<std
   auto log = [&](std::size_t k) { return scratch / ("run" + std::to_string(k) + ".log"); };
   auto status = [&](std::size_t k) { return scratch / ("run" + std::to_string(k) + ".status"); };
   std::string command;
-  for (std::size_t k = 0; k < args.size(); ++k)
-    command += "(OMP_NUM_THREADS=1 " + std::string(GEOSPAR_EXE) + " " + args[k] + " > '" + log(k).string() +
-               "' 2>&1; echo $? > '" + status(k).string() + "') & ";
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    for (const std::string& part :
+         {std::string("("), singleton_environment(), std::string("OMP_NUM_THREADS=1 "), std::string(GEOSPAR_EXE),
+          std::string(" "), args[k], std::string(" > '"), log(k).string(), std::string("' 2>&1; echo $? > '"),
+          status(k).string(), std::string("') & ")})
+      command.append(part);
+  }
   command += "wait";
   REQUIRE(std::system(command.c_str()) == 0);
   std::vector<CommandResult> results;
