@@ -177,6 +177,9 @@ struct OutputFile::Impl {
     if (deferred_error.empty()) deferred_error = error.what();
   }
   void flush_timeseries();
+  // Collective: rank 0 writes rows [first, first + rows) of a time-series column from
+  // `values` (the others take part with nothing selected).
+  void write_rows(hid_t dataset, hsize_t first, hsize_t rows, const double* values);
   // Creates dataset `name` of shape (total[, components]) in `group` and writes this rank's
   // `rows` rows at row `offset`, collectively. Returns the open dataset.
   H5Id write_column(hid_t group, const std::string& name, const void* data, int components, hsize_t offset,
@@ -345,17 +348,7 @@ void OutputFile::Impl::reopen_timeseries(const OutputProgress& at) {
     const hid_t dataset = timeseries[c].get();
     GEOSPAR_H5(H5Dset_extent(dataset, &extent));
     if (rows == 0) continue;
-    H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
-    H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
-    const hsize_t first = 0;
-    if (rank == 0) {
-      GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &rows, nullptr));
-    } else {
-      GEOSPAR_H5(H5Sselect_none(file_space.get()));
-      GEOSPAR_H5(H5Sselect_none(memory_space.get()));
-    }
-    GEOSPAR_H5(
-        H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), transfer.get(), at.rows[c].data()));
+    write_rows(dataset, 0, rows, at.rows[c].data());
   }
   written_rows = rows;
   pending.assign(names.size(), {});
@@ -382,6 +375,18 @@ void OutputFile::Impl::reopen_snapshots(const OutputProgress& at) {
   }
 }
 
+void OutputFile::Impl::write_rows(hid_t dataset, hsize_t first, hsize_t rows, const double* values) {
+  H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
+  H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
+  if (rank == 0) {
+    GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &rows, nullptr));
+  } else {
+    GEOSPAR_H5(H5Sselect_none(file_space.get()));
+    GEOSPAR_H5(H5Sselect_none(memory_space.get()));
+  }
+  GEOSPAR_H5(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), transfer.get(), values));
+}
+
 void OutputFile::Impl::flush_timeseries() {
   if (pending_rows == 0) return;
   const hsize_t rows = pending_rows;
@@ -392,16 +397,7 @@ void OutputFile::Impl::flush_timeseries() {
   }
   for (std::size_t c = 0; c < timeseries.size(); ++c) {
     const hid_t dataset = timeseries[c].get();
-    H5Id file_space{GEOSPAR_H5(H5Dget_space(dataset)), H5Sclose};
-    H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &rows, nullptr)), H5Sclose};
-    if (rank == 0) {
-      GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &written_rows, nullptr, &rows, nullptr));
-    } else {
-      GEOSPAR_H5(H5Sselect_none(file_space.get()));
-      GEOSPAR_H5(H5Sselect_none(memory_space.get()));
-    }
-    GEOSPAR_H5(
-        H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), transfer.get(), pending[c].data()));
+    write_rows(dataset, written_rows, rows, pending[c].data());
   }
   written_rows = new_size;
   if (rank == 0 && csv.is_open()) {
