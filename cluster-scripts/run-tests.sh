@@ -20,7 +20,11 @@ cd "$here"
 bash cluster-scripts/setup-debian.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-echo "== source format (clang-format --dry-run)"
+section() {  # title: a header with the time since the start (where CI spends its time)
+  echo "== $1 (at $SECONDS s)"
+}
+
+section "source format (clang-format --dry-run)"
 if ! git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror; then
   echo "run-tests: the files above differ from .clang-format: run" \
        "git ls-files '*.cpp' '*.hpp' | xargs clang-format -i" >&2
@@ -38,7 +42,7 @@ run_tests() {  # build folder, ctest options
   (cd "$dir" && ctest --output-on-failure --timeout 900 -j"$(nproc)" "$@" ${CTEST_ARGS:-})
 }
 
-echo "== optimised build"
+section "optimised build"
 configure build-tests -DCMAKE_BUILD_TYPE=Release
 cmake --build build-tests -j"$(nproc)"
 
@@ -53,10 +57,10 @@ configure build-tests-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLA
 nice -n 19 cmake --build build-tests-sanitize -j"$(nproc)" >build-tests-sanitize/build.log 2>&1 &
 sanitizer_build=$!
 
-echo "== optimised tests (the sanitizer build compiles beside them)"
+section "optimised tests (the sanitizer build compiles beside them)"
 optimised=0
 run_tests build-tests || optimised=$?
-echo "== sanitizer build (address, undefined)"
+section "sanitizer build (address, undefined)"
 if ! wait "$sanitizer_build"; then
   cat build-tests-sanitize/build.log
   echo "run-tests: the sanitizer build failed" >&2
@@ -65,10 +69,11 @@ fi
 tail -n 1 build-tests-sanitize/build.log
 [ "$optimised" -eq 0 ] || exit "$optimised"
 
-echo "== sanitizer tests (address, undefined)"
+section "sanitizer tests (address, undefined)"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOSPAR_INVARIANCE_CONFIGS="2x1" \
   GEOSPAR_RESTART_CASES="simulation" \
   run_tests build-tests-sanitize -LE "physics|long"
 
-echo "== strong scaling (disc bed, 1 → 2 ranks and 1 → 2 threads; figures only, nothing asserted)"
+section "strong scaling (disc bed, 1 → 2 ranks and 1 → 2 threads; figures only, nothing asserted)"
 bash cluster-scripts/strong-scaling.sh build-tests/drivers/geospar build-tests/strong-scaling
+section "done"

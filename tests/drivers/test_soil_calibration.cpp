@@ -1,15 +1,15 @@
 // The shipped soils (drivers/decks/soils/sand.toml and silt.toml) calibrated at a reduced
 // size (tests/drivers/decks/calibrate-*-reduced.toml: three samples, σ3 = 25, 50 and
-// 100 kPa, one seed; 1000 clusters of the sand, 2000 of the silt) against the paper's
-// Table 1: the sand's peak envelope within 3° of φ = 41° and 5 kPa of c = 0, the silt's
-// within 3° of φ = 34° and 5 kPa of c = 13 kPa (the shipped calibrations, 4000 clusters
-// × 3 seeds, are in tests/validation/README.md, "Calibration"). Each sample is compacted
-// again at the friction the search proposes until its bulk porosity is the soil's (0.180
-// for both) within ±0.0025, at most 6 times: states.csv reports it, and it is
-// checked within the soil's tolerance ±0.005 (the nearest compaction is kept when none
-// lies within the search's band). The porosity of the box the walls closed to is also
-// reported, looser by the bands along the walls: within 0.17–0.21. A physics run: the
-// optimised build only (label "physics").
+// 100 kPa, one seed; 1000 clusters of the sand sheared to 6 % of axial strain, 2000 of
+// the silt to 10 %) against the paper's Table 1: the sand's peak envelope within 3° of
+// φ = 41° and 5 kPa of c = 0, the silt's within 3° of φ = 34° and 5 kPa of c = 13 kPa
+// (the shipped calibrations, 4000 clusters × 3 seeds, are in tests/validation/README.md,
+// "Calibration"). Each sample is compacted again at the friction the search proposes
+// until its bulk porosity is the soil's (0.180 for both) within ±0.0025, at most 6
+// times: states.csv reports it, and it is checked within the soil's tolerance ±0.005
+// (the nearest compaction is kept when none lies within the search's band). The porosity
+// of the box the walls closed to is also reported, looser by the bands along the walls:
+// within 0.17–0.21. A physics run: the optimised build only (label "physics").
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
