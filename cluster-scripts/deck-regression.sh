@@ -58,7 +58,8 @@ for s in "$work/new-r$np_new"/*.status; do
   fi
 done
 cd "$work/new-r$np_new"
-for f in $(find . -name '*.h5' | sort); do
+# The outputs: not the records and checkpoints a run writes beside them.
+for f in $(find . -name '*.h5' ! -name '*.result.h5' ! -name '*.ckpt.h5' ! -name '*.ckpt-*.h5' | sort); do
   if result=$("$new" diff "$work/old-r$np_old/$f" "$f" 2>&1); then
     echo "same    $f: $(echo "$result" | tail -n 1)"
   else

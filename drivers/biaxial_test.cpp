@@ -199,9 +199,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
     consolidated = c.settled;
   };
   PreparedRun run;
-  if (const int status = options.restart.empty() ? prepare_run(options, mpi, run_spec, spec.resolved, hooks, run)
-                                                 : resume_run(options, mpi, run_spec, spec.resolved, "biaxial", run);
-      status != 0 || options.check)
+  if (const int status = prepare_run(options, mpi, run_spec, spec.resolved, hooks, run); status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();

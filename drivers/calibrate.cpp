@@ -138,12 +138,19 @@ std::string calibration_checkpoint(const std::filesystem::path& folder) {
   return (folder / "calibration.ckpt.h5").string();
 }
 
+// Rank 0's `bytes` on every rank.
+void broadcast_bytes(const parallel::Communicator& mpi, std::vector<char>& bytes) {
+  unsigned long long size = bytes.size();
+  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, mpi.comm()));
+  bytes.resize(size);
+  if (size > 0) GEOSPAR_MPI(MPI_Bcast(bytes.data(), static_cast<int>(size), MPI_CHAR, 0, mpi.comm()));
+}
+
 // Rank 0's `problem` on every rank: true when it is empty.
 bool agree_on_problem(const parallel::Communicator& mpi, std::string& problem) {
-  unsigned long long size = problem.size();
-  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, mpi.comm()));
-  problem.resize(size);
-  if (size > 0) GEOSPAR_MPI(MPI_Bcast(problem.data(), static_cast<int>(size), MPI_CHAR, 0, mpi.comm()));
+  std::vector<char> bytes(problem.begin(), problem.end());
+  broadcast_bytes(mpi, bytes);
+  problem.assign(bytes.begin(), bytes.end());
   return problem.empty();
 }
 
@@ -179,23 +186,81 @@ double secant_slope(double dx, double dy, double previous) {
   return slope > 0.0 ? slope : previous;
 }
 
+// The inverse search where an iteration begins: what a restart needs to run it, and
+// those after it, as the search never interrupted would. Kept in the calibration's
+// checkpoint (calibration_checkpoint) at every iteration's start.
+struct SearchState {
+  int iteration = 0;  // the iteration about to run, from 1
+  ContactParameters p, previous;
+  double slope_phi = 1.0, slope_c = 0.07;
+  double previous_phi = 0.0, previous_c = 0.0;
+};
+
+template <class State, class Visit>
+void visit_search(State& s, Visit&& visit) {
+  visit(s.iteration);
+  visit(s.p);
+  visit(s.previous);
+  visit(s.slope_phi);
+  visit(s.slope_c);
+  visit(s.previous_phi);
+  visit(s.previous_c);
+}
+
+std::vector<char> save_search(const SearchState& state) {
+  core::ByteWriter out;
+  visit_search(state, [&out](const auto& field) { out.put(field); });
+  return out.take();
+}
+
+// Throws io::CheckpointError for a stream that is not a search's state.
+SearchState load_search(const std::vector<char>& bytes, const std::string& path) {
+  SearchState state;
+  try {
+    core::ByteReader in(bytes, path);
+    visit_search(state, [&in](auto& field) { in.get(field); });
+    in.expect_end();
+  } catch (const core::ArchiveError& e) {
+    throw io::CheckpointError(std::string("not an inverse calibration's: ") + e.what());
+  }
+  if (state.iteration < 1)
+    throw io::CheckpointError("an inverse search at iteration " + std::to_string(state.iteration));
+  return state;
+}
+
+// The inverse search, from its first iteration or from `resumed` (a restart). Rank 0
+// writes the search's state into the calibration's checkpoint as each iteration begins;
+// each pass records its tests in its folder and checkpoints them (run_calibration_pass).
 int run_inverse(const CalibrationDeck& deck, const RunOptions& options, const std::filesystem::path& folder,
-                const parallel::Communicator& mpi) {
+                const parallel::Communicator& mpi, std::optional<SearchState> resumed) {
   const InverseSearch& s = *deck.inverse;
   const bool talk = mpi.rank() == 0;
   if (talk)
     std::printf("inverse: target c = %g kPa (± %g), φ = %g° (± %g), tuning [[contacts]] %d with Cs/Cn = %g\n",
                 s.target_c_kPa, s.c_tolerance_kPa, s.target_phi_deg, s.phi_tolerance_deg, s.contact, s.shear_ratio);
-  ContactParameters p = s.start;
-  p.cohesion_shear_kPa = s.shear_ratio * p.cohesion_normal_kPa;
-  double slope_phi = 1.0, slope_c = 0.07;
-  ContactParameters previous;
-  double previous_phi = 0.0, previous_c = 0.0;
+  SearchState state;
+  state.iteration = 1;
+  state.p = s.start;
+  state.p.cohesion_shear_kPa = s.shear_ratio * state.p.cohesion_normal_kPa;
+  if (resumed) {
+    state = *resumed;
+    if (talk) std::printf("inverse: going on from iteration %d\n", state.iteration);
+  }
+  ContactParameters& p = state.p;
+  ContactParameters& previous = state.previous;
+  double& slope_phi = state.slope_phi;
+  double& slope_c = state.slope_c;
+  double& previous_phi = state.previous_phi;
+  double& previous_c = state.previous_c;
   CalibrationPass pass;
   bool reached = false;
-  int iteration = 0;
+  int iteration = state.iteration - 1;
   while (iteration < s.max_iterations && !reached) {
     ++iteration;
+    state.iteration = iteration;
+    if (talk)
+      io::write_record(calibration_checkpoint(folder), calibration_record_format, deck.plan.resolved,
+                       save_search(state));
     CalibrationPlan plan;
     try {
       plan = with_contact(deck.plan, s, p);
@@ -265,27 +330,21 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::
     return status;
   if (options.check) return check_calibration_plan(deck.plan, options, mpi);
   const bool talk = mpi.rank() == 0;
-  RunOptions run = options;
-  const bool checkpointing = options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0;
-  if (deck.inverse && (checkpointing || !options.restart.empty())) {  // its passes are not checkpointed
-    if (!options.restart.empty()) {
-      parallel::report_collective_error(mpi.comm(), options.deck + ": an inverse calibration writes no checkpoints");
-      return 2;
-    }
-    if (talk) std::printf("calibrate: warning: an inverse calibration writes no checkpoints; --checkpoint-* ignored\n");
-    run.checkpoint_every = 0;
-    run.checkpoint_minutes = 0.0;
-  }
-  if (deck.inverse) restore_default_stop_signals();
   // A restart goes on in the folder of its calibration checkpoint.
   const std::filesystem::path folder =
       options.restart.empty() ? output_folder(options) : std::filesystem::path(options.restart).parent_path();
+  std::optional<SearchState> resumed;  // an inverse search's, on a restart
   if (!options.restart.empty()) {
     std::string problem;
+    std::vector<char> search;
     if (talk) {
       try {
-        if (io::read_record(options.restart, calibration_record_format).resolved_deck != deck.plan.resolved)
+        io::Record record = io::read_record(options.restart, calibration_record_format);
+        if (record.resolved_deck != deck.plan.resolved)
           problem = "it is of another calibration deck than " + options.deck + " (with its --set values)";
+        else if (deck.inverse)
+          load_search(record.bytes, options.restart);  // checked here, read on every rank below
+        search = std::move(record.bytes);
       } catch (const io::CheckpointError& e) {
         problem = e.what();
       }
@@ -295,28 +354,33 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::
           mpi.comm(), "the calibration checkpoint " + options.restart + " cannot be used: " + problem);
       return 2;
     }
+    if (deck.inverse) {
+      broadcast_bytes(mpi, search);
+      resumed = load_search(search, options.restart);
+    }
   }
   if (talk) {
     std::filesystem::create_directories(folder);
     if (!deck.title.empty()) std::printf("%s\n", deck.title.c_str());
     std::printf("calibration: %zu confining stresses × %zu seeds of %s on %d rank(s)\n", deck.plan.sigma3_kPa.size(),
                 deck.plan.seeds.size(), deck.plan.biaxial_deck.c_str(), mpi.size());
-    if (checkpointing && options.restart.empty())
+    if (options.restart.empty() && !deck.inverse)  // the inverse search writes its own
       io::write_record(calibration_checkpoint(folder), calibration_record_format, deck.plan.resolved, {});
   }
   MPI_Barrier(mpi.comm());
-  if (deck.inverse) return run_inverse(deck, run, folder, mpi);
-
   // ---- run and report ----
-  CalibrationPass pass;
-  if (const int status = run_calibration_pass(deck.plan, run, folder, mpi, pass); status != 0) {
+  const auto stopped = [&](int status) {
     if (status == status_checkpointed && talk)
       std::printf(
           "calibrate: stopped by signal %d: the tests left checkpoints; not finished (status %d); go on with "
           "--restart %s\n",
           stop_signal(), status, calibration_checkpoint(folder).c_str());
     return status;
-  }
+  };
+  if (deck.inverse) return stopped(run_inverse(deck, options, folder, mpi, resumed));
+  CalibrationPass pass;
+  if (const int status = run_calibration_pass(deck.plan, options, folder, mpi, pass); status != 0)
+    return stopped(status);
   if (talk) {
     report_calibration_pass(deck.plan, pass, folder);
     print_result_line(pass.peak);

@@ -84,9 +84,9 @@ int run_test(const CalibrationPlan& plan, const RunOptions& options, const std::
   const RunOptions run = test_options(plan, options, folder, test);
   if (!options.restart.empty() && recorded_result(plan, run, part, test)) return 0;
   const int status = run_biaxial(run, part, test_spec(plan, test.sigma3_kPa, test.seed), &test.result);
-  // A calibration with checkpoints, or gone on from one, records its finished tests.
-  const bool recording = options.checkpoint_every > 0 || options.checkpoint_minutes > 0.0 || !options.restart.empty();
-  if (status == 0 && recording && !options.check && part.rank() == 0) {
+  // Every finished test is recorded: a calibration stopped by a signal goes on from its
+  // records and its tests' checkpoints.
+  if (status == 0 && !options.check && part.rank() == 0) {
     core::ByteWriter out;
     out.put(test.sigma3_kPa);
     out.put(test.seed);

@@ -201,9 +201,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
       status != 0)
     return status;
   PreparedRun run;
-  if (const int status = options.restart.empty() ? prepare_run(options, mpi, run_spec, resolved, hooks, run)
-                                                 : resume_run(options, mpi, run_spec, resolved, "pullout", run);
-      status != 0 || options.check)
+  if (const int status = prepare_run(options, mpi, run_spec, resolved, hooks, run); status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();

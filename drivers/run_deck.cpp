@@ -48,9 +48,7 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
       status != 0)
     return status;
   PreparedRun run;
-  if (const int status = options.restart.empty() ? prepare_run(options, mpi, spec, resolved, {}, run)
-                                                 : resume_run(options, mpi, spec, resolved, "simulation", run);
-      status != 0 || options.check)
+  if (const int status = prepare_run(options, mpi, spec, resolved, {}, run); status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();

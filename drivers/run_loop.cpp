@@ -33,6 +33,11 @@ StageResult run_stage(core::Engine& engine, const Stage& stage) {
   return r;
 }
 
+void print_checkpoint_written(const std::string& path, double seconds) {
+  std::printf("checkpoint %s: %.3g MB in %.3g s\n", path.c_str(),
+              static_cast<double>(std::filesystem::file_size(path)) * 1e-6, seconds);
+}
+
 namespace {
 
 // Steps between the polls of the stop signals and the wall clock (a global max).
@@ -92,9 +97,7 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
     io::write_checkpoint(out, path, checkpoints.kind, checkpoints.resolved_deck, engine.state(), driver.bytes());
     double seconds = 0.0;
     clock.lap(seconds);
-    if (settings.talk)
-      std::printf("checkpoint %s: %.3g MB in %.3g s\n", path.c_str(),
-                  static_cast<double>(std::filesystem::file_size(path)) * 1e-6, seconds);
+    if (settings.talk) print_checkpoint_written(path, seconds);
     summary.output_s += seconds;
     summary.checkpoint_s = seconds;
     ++summary.checkpoints;

@@ -117,4 +117,7 @@ struct LoopSummary {
 LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettings& settings,
                      const LoopHooks& hooks = {});
 
+// The line a written checkpoint prints (rank 0): its path, size and write time.
+void print_checkpoint_written(const std::string& path, double seconds);
+
 }  // namespace geospar::drivers

@@ -3,6 +3,7 @@
 #include "drivers/run_support.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "core/contact/bond_models.hpp"
 #include "core/sheets/element_forces.hpp"
 #include "core/storage/units.hpp"
+#include "drivers/run_loop.hpp"
 #include "drivers/stop_signals.hpp"
 #include "geospar/build_info.hpp"
 #include "io/deck/deck_reader.hpp"
@@ -98,85 +100,173 @@ int collective_status(const RunOptions& options, const parallel::Communicator& m
   return 2;
 }
 
+namespace {
+
+// The decomposition of a run: the deck's, covering its samples.
+parallel::DecompositionParams decomposition_of(const io::RunSpec& spec, const std::vector<io::SampleSpec>& samples,
+                                               double skin) {
+  parallel::DecompositionParams decomposition = spec.decomposition;
+  size_for_samples(samples, skin, decomposition);
+  return decomposition;
+}
+
+// options.restart read into run.checkpoint and checked against this run (its kind and
+// resolved deck); the restart's line printed. Throws io::CheckpointError.
+const io::Checkpoint& read_restart(const RunOptions& options, const parallel::Communicator& mpi,
+                                   const std::string& kind, const std::string& resolved, PreparedRun& run) {
+  const io::Checkpoint& c = run.checkpoint.emplace(io::read_checkpoint(mpi.comm(), options.restart));
+  if (c.kind != kind)
+    throw io::CheckpointError("the checkpoint " + options.restart + " is of a " + c.kind + " run, not a " + kind);
+  if (c.resolved_deck != resolved)
+    throw io::CheckpointError("the checkpoint " + options.restart + " is of another deck than " + options.deck +
+                              " (with its --set values)");
+  if (mpi.rank() == 0 && !options.quiet) {
+    std::printf("geospar: restart from %s (%s): step %lld, t = %.6g s, written on %d rank(s) by geospar %s (%s)\n",
+                options.restart.c_str(), c.stage == io::CheckpointStage::run ? "in the run" : "in the preparation",
+                static_cast<long long>(c.step), c.time, c.ranks, c.version.c_str(), c.git_sha.c_str());
+    if (c.git_sha != build_info::git_sha)
+      std::printf("geospar: warning: this is geospar %s (%s): the run goes on, but not bit for bit as the first\n",
+                  build_info::version, build_info::git_sha);
+  }
+  return c;
+}
+
+// The checkpoint's engine state resumed on this run's ranks.
+void resume_engine(const parallel::Communicator& mpi, const io::Checkpoint& c,
+                   const parallel::DecompositionParams& decomposition, PreparedRun& run) {
+  core::ResumedState state = c.state();
+  run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(state.setup), decomposition));
+  run.engine->resume(std::move(state.contacts));
+}
+
+// The checkpoints of a preparation, each where a sample is prepared (SampleBoundary):
+// written when a stop signal came, or when one is due (--checkpoint-every: a multiple
+// of N steps passed since the last one; --checkpoint-minutes); every rank agrees
+// through one max. After a stop signal's checkpoint the preparation stops there.
+class PreparationCheckpoints {
+ public:
+  PreparationCheckpoints(const RunOptions& options, const parallel::Communicator& mpi, core::Engine& engine,
+                         const std::string& kind, const std::string& resolved, std::string output, bool talk)
+      : options_(options),
+        mpi_(mpi),
+        engine_(engine),
+        kind_(kind),
+        resolved_(resolved),
+        output_(std::move(output)),
+        talk_(talk),
+        last_step_(engine.step_index()),
+        last_time_(std::chrono::steady_clock::now()) {}
+
+  bool operator()(const std::vector<PreparationReport>& prepared) {
+    const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_time_).count() / 60.0;
+    double flags[2] = {stop_signal() != 0 ? 1.0 : 0.0,
+                       options_.checkpoint_minutes > 0.0 && minutes >= options_.checkpoint_minutes ? 1.0 : 0.0};
+    engine_.global_max(flags);
+    const std::int64_t step = engine_.step_index();
+    const std::int64_t every = options_.checkpoint_every;
+    const bool due = flags[1] > 0.0 || (every > 0 && step / every > last_step_ / every);
+    stopped_ = flags[0] > 0.0;
+    if (!due && !stopped_) return false;
+    core::ByteWriter driver;
+    write_reports(driver, prepared);
+    const std::string path = io::checkpoint_path(output_, step);
+    core::PhaseClock clock(true);
+    io::write_preparation_checkpoint(mpi_.comm(), output_, path, kind_, resolved_, engine_.state(), driver.bytes());
+    double seconds = 0.0;
+    clock.lap(seconds);
+    if (talk_) print_checkpoint_written(path, seconds);
+    last_step_ = step;
+    last_time_ = std::chrono::steady_clock::now();
+    return stopped_;
+  }
+  bool stopped() const { return stopped_; }
+
+ private:
+  const RunOptions& options_;
+  const parallel::Communicator& mpi_;
+  core::Engine& engine_;
+  const std::string& kind_;
+  const std::string& resolved_;
+  std::string output_;
+  bool talk_;
+  std::int64_t last_step_;
+  std::chrono::steady_clock::time_point last_time_;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
                 const std::string& resolved, const RunHooks& hooks, PreparedRun& run) {
+  const bool talk = mpi.rank() == 0 && !options.quiet;
   const int status = collective_status(options, mpi, [&] {
     run.title = spec.title;
     run.control = spec.control;
     run.resolved = resolved;
-    // ---- materials and contact table, geometry ----
+    // ---- materials and contact table, geometry (a restart: the samples as they were placed) ----
     io::Setup setup = io::build_setup(spec);
     run.samples = std::move(setup.samples);
-    parallel::DecompositionParams decomposition = spec.decomposition;
-    size_for_samples(run.samples, setup.state.params.skin, decomposition);
-    // ---- solver: decomposition, contacts of the initial state, then the time step ----
-    run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(setup.state), decomposition));
-    core::Engine& engine = *run.engine;
-    engine.prepare();
-    engine.set_time_step(time_step(run.control, engine.critical_time_step(), "(initial state)"));
-    if (options.check) {
-      if (mpi.rank() == 0)
-        std::printf("geospar check: %s: kind %s, %zu sample(s), %zu wall(s), %zu sheet(s), dt %.4g s: ok\n",
-                    options.deck.c_str(), spec.kind.c_str(), run.samples.size(), engine.state().walls.size(),
-                    engine.state().sheets.chains.size(), engine.state().params.dt);
-      return 0;
+    const parallel::DecompositionParams decomposition = decomposition_of(spec, run.samples, setup.state.params.skin);
+    std::vector<PreparationReport> prepared;
+    if (!options.restart.empty()) {
+      const io::Checkpoint& c = read_restart(options, mpi, spec.kind, resolved, run);
+      resume_engine(mpi, c, decomposition, run);
+      core::ByteReader& in = run.resume.emplace(c.driver, "checkpoint /driver");
+      try {
+        if (c.stage == io::CheckpointStage::preparation) {
+          prepared = read_reports(in);
+          in.expect_end();
+          if (prepared.size() > run.samples.size()) in.fail("more samples prepared than the deck has");
+        } else {
+          in.get(run.prepare_steps);
+          in.get(run.dt_critical);
+        }
+      } catch (const core::ArchiveError& e) {
+        throw io::CheckpointError(e.what());
+      }
+      if (options.check && mpi.rank() == 0)
+        std::printf("geospar check: %s: kind %s, checkpoint %s at step %lld: ok\n", options.deck.c_str(),
+                    spec.kind.c_str(), options.restart.c_str(), static_cast<long long>(c.step));
+      if (options.check || c.stage == io::CheckpointStage::run) return 0;
+      // In the preparation: it goes on from the next sample, and the output begins as a
+      // new run's would, where the checkpoint says.
+      run.output = c.output.path;
+      run.resume.reset();
+      run.checkpoint.reset();
+    } else {
+      // ---- solver: decomposition, contacts of the initial state, then the time step ----
+      run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(setup.state), decomposition));
+      run.engine->prepare();
+      run.engine->set_time_step(time_step(run.control, run.engine->critical_time_step(), "(initial state)"));
+      if (options.check) {
+        if (mpi.rank() == 0)
+          std::printf("geospar check: %s: kind %s, %zu sample(s), %zu wall(s), %zu sheet(s), dt %.4g s: ok\n",
+                      options.deck.c_str(), spec.kind.c_str(), run.samples.size(), run.engine->state().walls.size(),
+                      run.engine->state().sheets.chains.size(), run.engine->state().params.dt);
+        return 0;
+      }
+      run.output = std::filesystem::absolute(output_path(options, mpi)).string();
     }
+    core::Engine& engine = *run.engine;
     // ---- sample preparation, then local cohesion and the time step of the run ----
-    run.prepared = prepare_samples(engine, run.samples, mpi.rank() == 0 && !options.quiet);
+    PreparationCheckpoints checkpoints(options, mpi, engine, spec.kind, resolved, run.output, talk);
+    run.prepared = prepare_samples(engine, run.samples, talk, std::move(prepared), std::ref(checkpoints));
+    if (checkpoints.stopped()) return report_checkpointed("geospar prepare", engine, mpi, run.output);
     engine.remove_formwork();  // what is left of it
     if (hooks.after_preparation) hooks.after_preparation(run);
     if (cohesive_pair(engine.state().table)) engine.activate_cohesion();
     engine.start_pulls();  // each owner its chains
     run.dt_critical = engine.critical_time_step();
     engine.set_time_step(time_step(run.control, run.dt_critical, "(after preparation)"));
+    run.prepare_steps = engine.step_index();
     return 0;
   });
-  if (status != 0 || options.check) return status;
-  run.prepare_steps = run.engine->step_index();
-  return 0;
+  return status;
 }
 
 void write_run_values(core::ByteWriter& out, const PreparedRun& run) {
   out.put(run.prepare_steps);
   out.put(run.dt_critical);
-}
-
-int resume_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
-               const std::string& resolved, const std::string& kind, PreparedRun& run) {
-  const int status = collective_status(options, mpi, [&] {
-    run.title = spec.title;
-    run.control = spec.control;
-    run.resolved = resolved;
-    const io::Checkpoint& c = run.checkpoint.emplace(io::read_checkpoint(mpi.comm(), options.restart));
-    if (c.kind != kind)
-      throw io::CheckpointError("the checkpoint " + options.restart + " is of a " + c.kind + " run, not a " + kind);
-    if (c.resolved_deck != resolved)
-      throw io::CheckpointError("the checkpoint " + options.restart + " is of another deck than " + options.deck +
-                                " (with its --set values)");
-    core::ResumedState state = c.state();
-    run.engine.emplace(parallel::mpi_engine(mpi.comm(), std::move(state.setup), spec.decomposition));
-    run.engine->resume(std::move(state.contacts));
-    core::ByteReader& in = run.resume.emplace(c.driver, "checkpoint /driver");
-    try {
-      in.get(run.prepare_steps);
-      in.get(run.dt_critical);
-    } catch (const core::ArchiveError& e) {
-      throw io::CheckpointError(e.what());
-    }
-    if (mpi.rank() == 0 && !options.quiet) {
-      std::printf("geospar: restart from %s: step %lld, t = %.6g s, written on %d rank(s) by geospar %s (%s)\n",
-                  options.restart.c_str(), static_cast<long long>(c.step), c.time, c.ranks, c.version.c_str(),
-                  c.git_sha.c_str());
-      if (c.git_sha != build_info::git_sha)
-        std::printf("geospar: warning: this is geospar %s (%s): the run goes on, but not bit for bit as the first\n",
-                    build_info::version, build_info::git_sha);
-    }
-    if (options.check && mpi.rank() == 0)
-      std::printf("geospar check: %s: kind %s, checkpoint %s at step %lld: ok\n", options.deck.c_str(), kind.c_str(),
-                  options.restart.c_str(), static_cast<long long>(c.step));
-    return 0;
-  });
-  return status;
 }
 
 LoopCheckpoints loop_checkpoints(const RunOptions& options, PreparedRun& run, const std::string& kind,
@@ -193,7 +283,9 @@ LoopCheckpoints loop_checkpoints(const RunOptions& options, PreparedRun& run, co
 
 std::unique_ptr<io::OutputFile> open_output(const RunOptions& options, const parallel::Communicator& mpi,
                                             const PreparedRun& run, const io::RunMetadata& meta) {
-  if (!run.checkpoint) return std::make_unique<io::OutputFile>(mpi.comm(), output_path(options, mpi), meta);
+  if (!run.checkpoint)
+    return std::make_unique<io::OutputFile>(mpi.comm(), run.output.empty() ? output_path(options, mpi) : run.output,
+                                            meta);
   try {
     return std::make_unique<io::OutputFile>(mpi.comm(), run.checkpoint->output, run.resolved);
   } catch (const std::exception& e) {

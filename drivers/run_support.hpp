@@ -30,7 +30,8 @@ struct PreparedRun {
   std::string title;
   double dt_critical = 0.0;  // s, after preparation
   std::int64_t prepare_steps = 0;
-  // A restart: the checkpoint, and its driver stream after the run's values (resume_run):
+  std::string output;  // the output's path, absolute, once known before the run (preparation checkpoints)
+  // A restart: the checkpoint, and its driver stream after the run's values (prepare_run):
   // the driver reads its own values from it, then the loop (LoopCheckpoints::resume).
   std::optional<io::Checkpoint> checkpoint;
   std::optional<core::ByteReader> resume;
@@ -64,15 +65,19 @@ int collective_status(const RunOptions& options, const parallel::Communicator& m
 // collective error (set-up) once. `resolved`: the resolved deck text, the record of
 // the run. With options.check it stops (0, "geospar check: … ok" on rank 0) before
 // the samples are prepared, and the driver then returns too.
+// The preparation writes checkpoints where a sample is prepared (options.checkpoint_*,
+// or a stop signal: it then returns status_checkpointed after saying so).
+// A restart (options.restart): the checkpoint is read and checked against this run (its
+// kind spec.kind and resolved deck), the engine resumed from it. One of the preparation
+// goes on with the next sample, and the run's output is begun afresh at the path the
+// checkpoint names (run.output). One of the run loop stops there: run.prepare_steps and
+// dt_critical are read back (write_run_values), run.resume holds the driver's stream
+// after them and run.checkpoint the output to reopen (open_output). Returns 2 after
+// reporting once a checkpoint that cannot be used. With options.check it stops after
+// reading it.
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
                 const std::string& resolved, const RunHooks& hooks, PreparedRun& run);
 
-// A restart (options.restart) instead of prepare_run: the checkpoint read and checked
-// against this run (its kind and resolved deck `resolved`), the engine resumed from it,
-// run.prepare_steps and dt_critical read back (write_run_values). Returns 0, or 2 after
-// reporting once a checkpoint that cannot be used. With options.check it stops there.
-int resume_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
-               const std::string& resolved, const std::string& kind, PreparedRun& run);
 // What a checkpoint keeps of the PreparedRun, first in the driver's stream.
 void write_run_values(core::ByteWriter& out, const PreparedRun& run);
 

@@ -468,88 +468,139 @@ core::CutCount excavate(core::Engine& engine, io::SampleSpec& sample) {
   return count;
 }
 
+// The line of a prepared sample (rank 0), and a warning for a bulk porosity off the soil's.
+void print_report(const PreparationReport& r, io::PreparationMethod method) {
+  char state[192] = "";
+  if (r.target_porosity)
+    std::snprintf(state, sizeof state, " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g %s=%d",
+                  *r.bulk_porosity, *r.target_porosity, *r.preparation_friction / units::degree, trials_key(method),
+                  r.friction_trials);
+  if (r.excavated > 0 || r.cut > 0)
+    std::snprintf(state + std::strlen(state), sizeof state - std::strlen(state), " excavated=%lld cut=%lld",
+                  static_cast<long long>(r.excavated), static_cast<long long>(r.cut));
+  std::printf(
+      "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f%s unit_weight_kN_per_m3=%.3f "
+      "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
+      r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, state, r.unit_weight * 1e-3,
+      r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
+  if (r.target_porosity) warn_porosity(r.name, *r.bulk_porosity, *r.target_porosity);
+}
+
+// A sample's preparation, its report; then what waited for it.
+PreparationReport prepare_sample(core::Engine& engine, std::vector<io::SampleSpec>& samples, std::size_t index,
+                                 bool talk) {
+  io::SampleSpec& sample = samples[index];
+  const core::SystemState& s = engine.state();
+  const double g = s.params.gravity.norm() > 0.0 ? s.params.gravity.norm() : standard_gravity;
+  // Servo walls load the last sample's preparation only (and the run after it).
+  std::optional<HeldServoWalls> held;
+  if (index + 1 < samples.size()) held.emplace(engine);
+  PreparationReport r;
+  r.name = sample.name;
+  r.method = io::method_keyword(sample.method);
+  const int material = sample.fill.material;
+  const bool own_material = sample.tan_friction && sample.target_porosity;
+  const Prepared prepared = own_material && sample.friction_trials > 1
+                                ? search_friction(engine, sample, r, talk)
+                                : densify_and_level(engine, sample, sample.tan_friction, own_material);
+  if (sample.target_porosity && !r.preparation_friction)
+    r.preparation_friction = std::atan(sample.tan_friction.value_or(s.table(material, material).tan_friction));
+  r.clusters = prepared.clusters;
+  r.steps = prepared.steps;
+  const Settled& settled = prepared.settled;
+  r.unbalanced_force = settled.unbalanced_force;
+  r.settled = settled.settled;
+  r.porosity = measure_porosity(engine, sample, &r.window_area);
+  if (!(r.porosity < 1.0))  // the same on every rank: the sums are global
+    throw std::invalid_argument(sample.path + ": no clusters in the window that measures the porosity (area " +
+                                std::to_string(r.window_area) + " m²): the sample is too thin for its clusters");
+  // ρs = γ / (g·(1 − n)) (DESIGN §2.1): masses follow, the geometry does not.
+  r.density = s.table.density(material);
+  if (sample.unit_weight) {
+    const double density = *sample.unit_weight / (g * (1.0 - r.porosity));
+    engine.set_density(material, density, sample.gid_first, sample.gid_last);
+    r.density = density;
+  }
+  r.unit_weight = r.density * g * (1.0 - r.porosity);
+  if (sample.target_porosity) {
+    r.target_porosity = sample.target_porosity;
+    r.bulk_porosity = bulk_porosity(engine, sample).porosity;
+  }
+  // Measured on the levelled deposit; then its trench is dug.
+  if (sample.excavation) {
+    const core::CutCount dug = excavate(engine, sample);
+    r.excavated = dug.removed;
+    r.cut = dug.cut;
+    r.clusters -= r.excavated;
+  }
+  if (talk) print_report(r, sample.method);
+  r.gid_first = sample.gid_first;
+  r.gid_last = sample.gid_last;
+  // What waited for this sample: the walls that hold its excavation's faces are placed,
+  // its formwork goes, the sheets laid on it are laid.
+  engine.place_walls(sample.name);
+  engine.remove_formwork(sample.name);
+  // A sheet laid on a soil's levelled deposit rests on it while the next is made: held
+  // above the grains at the level, it would carry the next deposit and sag into the
+  // rough levelled surface when freed, loosening what lies on it.
+  if (engine.lay_sheets(sample.name) > 0 && own_material && sample.trim_above)
+    engine.release_laid_nodes_above(*sample.trim_above);
+  return r;
+}
+
+// Every field of a report, in one order, for `visit(field)` (write_reports, read_reports).
+template <class Report, class Visit>
+void visit_report(Report& r, Visit&& visit) {
+  visit(r.name);
+  visit(r.method);
+  visit(r.clusters);
+  visit(r.porosity);
+  visit(r.bulk_porosity);
+  visit(r.target_porosity);
+  visit(r.preparation_friction);
+  visit(r.friction_trials);
+  visit(r.excavated);
+  visit(r.cut);
+  visit(r.gid_first);
+  visit(r.gid_last);
+  visit(r.window_area);
+  visit(r.density);
+  visit(r.unit_weight);
+  visit(r.steps);
+  visit(r.unbalanced_force);
+  visit(r.settled);
+}
+
 }  // namespace
 
 const char* trials_key(io::PreparationMethod method) {
   return method == io::PreparationMethod::compaction ? "compactions" : "deposits";
 }
 
-std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk) {
-  std::vector<PreparationReport> reports;
-  const core::SystemState& s = engine.state();
-  const double g = s.params.gravity.norm() > 0.0 ? s.params.gravity.norm() : standard_gravity;
-  for (io::SampleSpec& sample : samples) {
-    // Servo walls load the last sample's preparation only (and the run after it).
-    std::optional<HeldServoWalls> held;
-    if (&sample != &samples.back()) held.emplace(engine);
-    PreparationReport r;
-    r.name = sample.name;
-    r.method = io::method_keyword(sample.method);
-    const int material = sample.fill.material;
-    const bool own_material = sample.tan_friction && sample.target_porosity;
-    const Prepared prepared = own_material && sample.friction_trials > 1
-                                  ? search_friction(engine, sample, r, talk)
-                                  : densify_and_level(engine, sample, sample.tan_friction, own_material);
-    if (sample.target_porosity && !r.preparation_friction)
-      r.preparation_friction = std::atan(sample.tan_friction.value_or(s.table(material, material).tan_friction));
-    r.clusters = prepared.clusters;
-    r.steps = prepared.steps;
-    const Settled& settled = prepared.settled;
-    r.unbalanced_force = settled.unbalanced_force;
-    r.settled = settled.settled;
-    r.porosity = measure_porosity(engine, sample, &r.window_area);
-    if (!(r.porosity < 1.0))  // the same on every rank: the sums are global
-      throw std::invalid_argument(sample.path + ": no clusters in the window that measures the porosity (area " +
-                                  std::to_string(r.window_area) + " m²): the sample is too thin for its clusters");
-    // ρs = γ / (g·(1 − n)) (DESIGN §2.1): masses follow, the geometry does not.
-    r.density = s.table.density(material);
-    if (sample.unit_weight) {
-      const double density = *sample.unit_weight / (g * (1.0 - r.porosity));
-      engine.set_density(material, density, sample.gid_first, sample.gid_last);
-      r.density = density;
-    }
-    r.unit_weight = r.density * g * (1.0 - r.porosity);
-    if (sample.target_porosity) {
-      r.target_porosity = sample.target_porosity;
-      r.bulk_porosity = bulk_porosity(engine, sample).porosity;
-    }
-    // Measured on the levelled deposit; then its trench is dug.
-    if (sample.excavation) {
-      const core::CutCount dug = excavate(engine, sample);
-      r.excavated = dug.removed;
-      r.cut = dug.cut;
-      r.clusters -= r.excavated;
-    }
-    if (talk) {
-      char state[192] = "";
-      if (r.target_porosity)
-        std::snprintf(state, sizeof state,
-                      " bulk_porosity=%.4f target_porosity=%.4f preparation_friction_deg=%.4g %s=%d", *r.bulk_porosity,
-                      *r.target_porosity, *r.preparation_friction / units::degree, trials_key(sample.method),
-                      r.friction_trials);
-      if (r.excavated > 0 || r.cut > 0)
-        std::snprintf(state + std::strlen(state), sizeof state - std::strlen(state), " excavated=%lld cut=%lld",
-                      static_cast<long long>(r.excavated), static_cast<long long>(r.cut));
-      std::printf(
-          "geospar prepare: sample=%s method=%s clusters=%lld porosity=%.4f%s unit_weight_kN_per_m3=%.3f "
-          "density_kg_per_m3=%.1f steps=%lld unbalanced_force=%.3g settled=%s\n",
-          r.name.c_str(), r.method.c_str(), static_cast<long long>(r.clusters), r.porosity, state, r.unit_weight * 1e-3,
-          r.density, static_cast<long long>(r.steps), r.unbalanced_force, r.settled ? "yes" : "no");
-      if (r.target_porosity) warn_porosity(r.name, *r.bulk_porosity, *r.target_porosity);
-    }
-    r.gid_first = sample.gid_first;
-    r.gid_last = sample.gid_last;
-    reports.push_back(r);
-    // What waited for this sample: the walls that hold its excavation's faces are placed,
-    // its formwork goes, the sheets laid on it are laid.
-    engine.place_walls(sample.name);
-    engine.remove_formwork(sample.name);
-    // A sheet laid on a soil's levelled deposit rests on it while the next is made: held
-    // above the grains at the level, it would carry the next deposit and sag into the
-    // rough levelled surface when freed, loosening what lies on it.
-    if (engine.lay_sheets(sample.name) > 0 && own_material && sample.trim_above)
-      engine.release_laid_nodes_above(*sample.trim_above);
+std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk,
+                                               std::vector<PreparationReport> prepared,
+                                               const SampleBoundary& after_sample) {
+  if (prepared.size() > samples.size())
+    throw std::invalid_argument("prepare_samples: more samples prepared than the deck has");
+  for (std::size_t k = 0; k < prepared.size(); ++k)
+    if (samples[k].excavation) samples[k].fill.region = samples[k].excavation->region;
+  for (std::size_t k = prepared.size(); k < samples.size(); ++k) {
+    prepared.push_back(prepare_sample(engine, samples, k, talk));
+    if (after_sample && after_sample(prepared)) break;
   }
+  return prepared;
+}
+
+void write_reports(core::ByteWriter& out, const std::vector<PreparationReport>& reports) {
+  out.put(static_cast<std::uint64_t>(reports.size()));
+  for (const PreparationReport& r : reports) visit_report(r, [&out](const auto& field) { out.put(field); });
+}
+
+std::vector<PreparationReport> read_reports(core::ByteReader& in) {
+  const auto count = in.get<std::uint64_t>();
+  if (count > in.left()) in.fail("more sample reports than bytes");
+  std::vector<PreparationReport> reports(static_cast<std::size_t>(count));
+  for (PreparationReport& r : reports) visit_report(r, [&in](auto& field) { in.get(field); });
   return reports;
 }
 

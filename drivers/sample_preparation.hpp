@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/storage/byte_archive.hpp"
 #include "core/system/engine.hpp"
 #include "io/deck/sample_deck.hpp"
 #include "io/deck/sample_placement.hpp"
@@ -77,8 +78,23 @@ double solid_area(core::Engine& engine, const io::SampleSpec& sample,
 // The report's name for the number of preparations a search made ("deposits", "compactions").
 const char* trials_key(io::PreparationMethod method);
 
-// Prepares the samples in deck order. `talk`: print one line per sample.
-std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk);
+// Called when a sample is prepared (its walls placed, its formwork gone, its sheets laid,
+// the servo walls given back: a point a checkpoint can be written at and gone on from),
+// with the reports of the samples prepared so far. Returns true to stop the preparation
+// there (a stop signal). Collective.
+using SampleBoundary = std::function<bool(const std::vector<PreparationReport>& prepared)>;
+
+// Prepares the samples in deck order, from samples[prepared.size()] on: `prepared` holds
+// the reports of those a checkpoint's state has prepared already (a restart; their
+// excavated regions are taken again). Returns the reports of every sample, or fewer when
+// `after_sample` stopped it. `talk`: print one line per sample.
+std::vector<PreparationReport> prepare_samples(core::Engine& engine, std::vector<io::SampleSpec>& samples, bool talk,
+                                               std::vector<PreparationReport> prepared = {},
+                                               const SampleBoundary& after_sample = {});
+
+// The reports in a checkpoint's driver stream, and read back (throws core::ArchiveError).
+void write_reports(core::ByteWriter& out, const std::vector<PreparationReport>& reports);
+std::vector<PreparationReport> read_reports(core::ByteReader& in);
 
 // Porosity of a sample now: its bodies in the measuring window (the region for
 // radius-growth and none; for deposition, the region below the lowest point of the

@@ -27,10 +27,6 @@ void install_stop_signals() {
   for (const int s : {SIGTERM, SIGUSR1, SIGINT}) sigaction(s, &action, nullptr);
 }
 
-void restore_default_stop_signals() {
-  for (const int s : {SIGTERM, SIGUSR1, SIGINT}) std::signal(s, SIG_DFL);
-}
-
 int stop_signal() { return received; }
 
 }  // namespace geospar::drivers

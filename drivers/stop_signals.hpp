@@ -12,8 +12,6 @@ namespace geospar::drivers {
 inline constexpr int status_checkpointed = 75;
 
 void install_stop_signals();
-// Back to the default actions (a run that does not checkpoint: geospar calibrate).
-void restore_default_stop_signals();
 // The signal received on this rank since install_stop_signals (0: none).
 int stop_signal();
 

@@ -131,9 +131,9 @@ H5Id open_checked(const std::string& path, const std::string& format) {
     if (GEOSPAR_H5(H5Aexists(root, "format")) <= 0 || read_string_attribute(root, "format") != format)
       throw CheckpointError("not a " + format);
     const int layout = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT);
-    if (layout != checkpoint_layout)
+    if (layout < 1 || layout > checkpoint_layout)
       throw CheckpointError("of layout " + std::to_string(layout) + "; this geospar (" + build_info::version +
-                            ") reads layout " + std::to_string(checkpoint_layout));
+                            ") reads layouts 1 to " + std::to_string(checkpoint_layout));
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {
@@ -161,10 +161,19 @@ void write_atomically(const std::string& path, const char* format, Write write) 
   }
 }
 
+const char* stage_name(CheckpointStage stage) { return stage == CheckpointStage::preparation ? "preparation" : "run"; }
+
+CheckpointStage stage_of(const std::string& name) {
+  if (name == "preparation") return CheckpointStage::preparation;
+  if (name == "run") return CheckpointStage::run;
+  throw CheckpointError("of an unknown stage '" + name + "'");
+}
+
 void write_file(hid_t root, const Checkpoint& c) {
   write_string_attribute(root, "version", c.version);
   write_string_attribute(root, "git_sha", c.git_sha);
   write_string_attribute(root, "kind", c.kind);
+  write_string_attribute(root, "stage", stage_name(c.stage));
   write_scalar_attribute(root, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, c.step);
   write_scalar_attribute(root, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c.time);
   write_scalar_attribute(root, "ranks", H5T_STD_I32LE, H5T_NATIVE_INT, c.ranks);
@@ -188,6 +197,9 @@ Checkpoint read_file(const std::string& path) {
     c.version = read_string_attribute(root, "version");
     c.git_sha = read_string_attribute(root, "git_sha");
     c.kind = read_string_attribute(root, "kind");
+    c.stage = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT) == 1
+                  ? CheckpointStage::run
+                  : stage_of(read_string_attribute(root, "stage"));
     c.step = read_scalar_attribute<std::int64_t>(root, "step", H5T_NATIVE_INT64);
     c.time = read_scalar_attribute<double>(root, "time", H5T_NATIVE_DOUBLE);
     c.ranks = read_scalar_attribute<int>(root, "ranks", H5T_NATIVE_INT);
@@ -213,6 +225,7 @@ Checkpoint read_file(const std::string& path) {
 
 void put_checkpoint(core::ByteWriter& out, const Checkpoint& c) {
   out.put(c.kind);
+  out.put(c.stage);
   out.put(c.resolved_deck);
   out.put(c.version);
   out.put(c.git_sha);
@@ -229,6 +242,7 @@ void put_checkpoint(core::ByteWriter& out, const Checkpoint& c) {
 Checkpoint get_checkpoint(core::ByteReader& in) {
   Checkpoint c;
   in.get(c.kind);
+  in.get(c.stage);
   in.get(c.resolved_deck);
   in.get(c.version);
   in.get(c.git_sha);
@@ -283,11 +297,12 @@ std::vector<std::pair<std::int64_t, std::string>> checkpoints_of(const std::stri
   return found;
 }
 
-void write_checkpoint(OutputFile& out, const std::string& path, const std::string& kind,
-                      const std::string& resolved_deck, const core::SystemState& state, const std::vector<char>& driver,
-                      int keep) {
-  const MPI_Comm comm = out.comm();
-  OutputProgress output = out.progress();
+namespace {
+
+// write_checkpoint's work: `output` is the output's progress at the step (rank 0's).
+void write_checkpoint_at(MPI_Comm comm, OutputProgress output, CheckpointStage stage, const std::string& path,
+                         const std::string& kind, const std::string& resolved_deck, const core::SystemState& state,
+                         const std::vector<char>& driver, int keep) {
   int rank = 0, size = 1;
   GEOSPAR_MPI(MPI_Comm_rank(comm, &rank));
   GEOSPAR_MPI(MPI_Comm_size(comm, &size));
@@ -298,6 +313,7 @@ void write_checkpoint(OutputFile& out, const std::string& path, const std::strin
   std::string failure;
   if (rank == 0) {
     c.kind = kind;
+    c.stage = stage;
     c.resolved_deck = resolved_deck;
     c.version = build_info::version;
     c.git_sha = build_info::git_sha;
@@ -323,6 +339,23 @@ void write_checkpoint(OutputFile& out, const std::string& path, const std::strin
   if (!message.empty())
     throw std::runtime_error("cannot write the checkpoint " + path + ": " +
                              std::string(message.begin(), message.end()));
+}
+
+}  // namespace
+
+void write_checkpoint(OutputFile& out, const std::string& path, const std::string& kind,
+                      const std::string& resolved_deck, const core::SystemState& state, const std::vector<char>& driver,
+                      int keep) {
+  write_checkpoint_at(out.comm(), out.progress(), CheckpointStage::run, path, kind, resolved_deck, state, driver, keep);
+}
+
+void write_preparation_checkpoint(MPI_Comm comm, const std::string& output, const std::string& path,
+                                  const std::string& kind, const std::string& resolved_deck,
+                                  const core::SystemState& state, const std::vector<char>& driver, int keep) {
+  OutputProgress begun;
+  begun.path = output;
+  write_checkpoint_at(comm, std::move(begun), CheckpointStage::preparation, path, kind, resolved_deck, state, driver,
+                      keep);
 }
 
 Checkpoint read_checkpoint(MPI_Comm comm, const std::string& path) {

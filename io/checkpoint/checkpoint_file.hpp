@@ -5,14 +5,16 @@
 // series so far). Written by rank 0 to `<path>.tmp`, flushed and renamed, so a
 // checkpoint under its name is always whole; read on any number of ranks.
 //
-// Layout (layout 1):
+// Layout (layout 2; a file of layout 1 reads as one of stage "run"):
 //   /                  attributes format ("geospar checkpoint"), layout, version,
-//                      git_sha, kind, step, time (s), ranks (of the run that wrote it)
+//                      git_sha, kind, stage ("preparation": written between two
+//                      samples' preparations, the output not yet begun; "run": in the
+//                      run loop), step, time (s), ranks (of the run that wrote it)
 //   /deck_resolved     bytes: the resolved deck (TOML)
 //   /state/shared      bytes: write_shared_state
 //   /state/piece_<r>   bytes: write_owned_state of rank r
 //   /driver            bytes: the driver's stream
-//   /output            bytes: io::write_progress
+//   /output            bytes: io::write_progress (a preparation's: its path only)
 // Every byte dataset has an attribute fnv1a64, its checksum.
 #pragma once
 
@@ -35,10 +37,13 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr int checkpoint_layout = 1;
+inline constexpr int checkpoint_layout = 2;
+
+enum class CheckpointStage { preparation, run };
 
 struct Checkpoint {
-  std::string kind;           // deck kind of the run
+  std::string kind;  // deck kind of the run
+  CheckpointStage stage = CheckpointStage::run;
   std::string resolved_deck;  // TOML
   std::string version, git_sha;
   std::int64_t step = 0;
@@ -66,6 +71,12 @@ std::vector<std::pair<std::int64_t, std::string>> checkpoints_of(const std::stri
 void write_checkpoint(OutputFile& out, const std::string& path, const std::string& kind,
                       const std::string& resolved_deck, const core::SystemState& state, const std::vector<char>& driver,
                       int keep = 2);
+// The same before the output is begun (stage "preparation"): `output` is the path the
+// run's output will have (absolute); the checkpoints of that output but the newest
+// `keep` are removed. Collective over `comm`.
+void write_preparation_checkpoint(MPI_Comm comm, const std::string& output, const std::string& path,
+                                  const std::string& kind, const std::string& resolved_deck,
+                                  const core::SystemState& state, const std::vector<char>& driver, int keep = 2);
 
 // Collective. Rank 0 reads and checks the file, every rank receives it. Throws
 // CheckpointError (every rank, the same message) for a missing, foreign or damaged file

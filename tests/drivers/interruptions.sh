@@ -13,12 +13,16 @@
 #           checkpoint, status 75; a restart on one rank completes them, each test's
 #           output bitwise and states.csv the same as the calibration never interrupted;
 #           a restart of the finished calibration runs no test again (their records).
+#   inverse calibration: SIGUSR1 during its second pass: status 75; a restart on one
+#           rank goes on with that pass (the search's state in calibration.ckpt.h5),
+#           its tests' outputs bitwise and its result line the same.
 # Usage: interruptions.sh GEOSPAR WORKDIR TEST_DECKS SLURM_SCRIPT
 set -euo pipefail
 geospar=$1
 work=$2
 deck=$3/deposition-servo.toml
 calibration=$3/calibrate-small.toml
+inverse=$3/calibrate-inverse-small.toml
 sbatch_script=$4
 rm -rf "$work"
 mkdir -p "$work"
@@ -113,7 +117,7 @@ wait $runner || code=$?
 [ $code -eq 75 ] || { cat calibration.log; fail "calibration: status $code, not 75"; }
 "${mpi[@]}" -np 1 "$geospar" calibrate "$calibration" "${strain[@]}" --restart calibration/calibration.ckpt.h5 \
   > /dev/null
-for test in calibration-reference/sigma3-*.h5; do
+for test in calibration-reference/sigma3-*[0-9].h5; do
   compare_with() {  # label, reference, output
     if "$geospar" diff "$2" "$3" > "$1.diff"; then echo "$1: bitwise identical"; else fail "$1: differs"; fi
   }
@@ -125,4 +129,29 @@ again=$("${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" --r
   calibration/calibration.ckpt.h5 --checkpoint-every 3000)
 [ "$(stat -c %Y calibration/sigma3-25-seed-1.h5)" = "$before" ] || fail "calibration: a finished test ran again"
 [ "$(echo "$again" | tail -n 1)" = "$result" ] || fail "calibration: the recorded results give another result line"
+
+# ---- inverse calibration ----
+passes=(--set calibration.inverse.max_iterations=2 --quiet)
+# Its target lies out of reach in two passes: each run ends with status 1 ("NOT reached").
+result=$("${mpi[@]}" -np 2 "$geospar" calibrate "$inverse" "${passes[@]}" -o inverse-reference 2> /dev/null |
+  tail -n 1) || true
+"${mpi[@]}" -np 2 "$geospar" calibrate "$inverse" "${passes[@]}" -o inverse > inverse.log 2>&1 &
+runner=$!
+wait_for "inverse/iteration-2/sigma3-*.h5" 60 || fail "inverse calibration: the second pass did not start"
+sleep 0.5
+kill -USR1 $runner
+code=0
+wait $runner || code=$?
+[ $code -eq 75 ] || { cat inverse.log; fail "inverse calibration: status $code, not 75"; }
+again=$("${mpi[@]}" -np 1 "$geospar" calibrate "$inverse" "${passes[@]}" --restart inverse/calibration.ckpt.h5 \
+  2> /dev/null | tail -n 1) || true
+for test in inverse-reference/iteration-2/sigma3-*[0-9].h5; do
+  if "$geospar" diff "$test" "inverse/iteration-2/$(basename "$test")" > inverse.diff; then
+    echo "inverse calibration: $(basename "$test") of the second pass after the restart: bitwise identical"
+  else
+    fail "inverse calibration: $(basename "$test") of the second pass differs after the restart"
+  fi
+done
+[[ "$result" == c_kPa=* ]] || fail "inverse calibration: no result line from the run never interrupted"
+[ "$again" = "$result" ] || fail "inverse calibration: the restart's result line '$again' is not '$result'"
 exit $status
