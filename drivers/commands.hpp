@@ -67,8 +67,29 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::
 
 // geospar pullout DECK (deck kind "pullout"): an anchorage pulled out of its trench;
 // options.steps, when given, replaces the pull's steps (max_displacement / (speed·dt)).
-int pullout(const RunOptions& options, const parallel::Communicator& mpi);
-int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
+// `result`, when given, receives the outcome (the same on every rank).
+struct PulloutResult {
+  double t_max = 0.0;              // N/m: the largest pull tension of a row
+  double u_at_t_max = 0.0;         // m: the head displacement at that row
+  double head_displacement = 0.0;  // m, at the end
+  double analytic = 0.0, analytic_runout = 0.0, analytic_legs = 0.0, analytic_with_bend_gain = 0.0;  // N/m
+  std::int64_t steps = 0;  // the run's last step, the preparation's included
+};
+int pullout(const RunOptions& options, const parallel::Communicator& mpi, PulloutResult* result = nullptr);
+int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck,
+            PulloutResult* result = nullptr);
+
+// geospar study DECK (deck kind "study", io/deck/study_deck.hpp): the cases of a base
+// deck, side by side on groups of the ranks; each case's outcome recorded in its folder
+// (a case recorded done is not run again; one with a checkpoint goes on from it); then
+// study.csv and study.h5. `only_case`: run that case alone on every rank (a SLURM
+// array task); `collect`: no case run, the table from the records.
+struct StudyOptions {
+  std::optional<int> only_case;
+  bool collect = false;
+  bool slurm = false;  // write and submit the job array (cluster-scripts/slurm-study.sbatch)
+};
+int study(const RunOptions& options, const StudyOptions& study, const parallel::Communicator& mpi);
 
 struct DiscBedOptions {
   int nx = 100;                 // lattice columns (the peer's NX)

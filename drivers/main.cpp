@@ -76,6 +76,21 @@ int main(int argc, char** argv) {
   add_checkpoint_options(biaxial_cmd, biaxial);
   add_checkpoint_options(pullout_cmd, pull);
   add_checkpoint_options(calibrate_cmd, calibration);
+  geospar::drivers::RunOptions study;
+  geospar::drivers::StudyOptions study_mode;
+  auto* study_cmd = add_run_command(
+      "study", "Many cases of one base deck: the table and plots of their results (deck kind \"study\")", study,
+      "TOML deck (kind \"study\")", "Folder of the cases (default out/<deck stem>/)",
+      "Override a key of the study deck", "");
+  study_cmd->add_option("--checkpoint-every", study.checkpoint_every, "Each case: a checkpoint every N steps")
+      ->check(CLI::NonNegativeNumber);
+  study_cmd->add_option("--checkpoint-minutes", study.checkpoint_minutes, "Each case: a checkpoint every M minutes")
+      ->check(CLI::NonNegativeNumber);
+  study_cmd->add_option("--case", study_mode.only_case, "Run case K alone, on every rank (a SLURM array task)")
+      ->check(CLI::NonNegativeNumber);
+  study_cmd->add_flag("--collect", study_mode.collect, "Run no case: the table from the cases' records");
+  study_cmd->add_flag("--slurm", study_mode.slurm,
+                      "Submit a SLURM job array, one task per case, and a job that collects the table after it");
 
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
@@ -120,12 +135,14 @@ int main(int argc, char** argv) {
   // An exception that escapes a driver was raised on some ranks only (collective
   // errors are handled inside the drivers): abort them all rather than hang.
   // A stop signal checkpoints a run with a recorded loop (drivers/stop_signals.hpp).
-  if (*run_cmd || *biaxial_cmd || *pullout_cmd || *calibrate_cmd) geospar::drivers::install_stop_signals();
+  if (*run_cmd || *biaxial_cmd || *pullout_cmd || *calibrate_cmd || *study_cmd)
+    geospar::drivers::install_stop_signals();
   try {
     if (*run_cmd) return geospar::drivers::run_any(run, mpi);
     if (*biaxial_cmd) return geospar::drivers::biaxial_test(biaxial, mpi);
     if (*pullout_cmd) return geospar::drivers::pullout(pull, mpi);
     if (*calibrate_cmd) return geospar::drivers::calibrate(calibration, mpi);
+    if (*study_cmd) return geospar::drivers::study(study, study_mode, mpi);
     if (*bed_cmd) return geospar::drivers::bench_disc_bed(bed, mpi);
     if (*bench_cmd->get_subcommand("biaxial")) return geospar::drivers::bench_biaxial(bench_biaxial, mpi);
     if (*bench_cmd->get_subcommand("pullout")) return geospar::drivers::bench_pullout(bench_pullout, mpi);

@@ -155,15 +155,15 @@ void read_preparation(core::ByteReader& in, std::int64_t& equilibrium_steps, boo
 
 }  // namespace
 
-int pullout(const RunOptions& options, const parallel::Communicator& mpi) {
+int pullout(const RunOptions& options, const parallel::Communicator& mpi, PulloutResult* result) {
   std::optional<io::Deck> deck;
   if (const int status = collective_status(options, mpi, [&] { return deck.emplace(open_deck(options)), 0; });
       status != 0)
     return status;
-  return pullout(options, mpi, *deck);
+  return pullout(options, mpi, *deck, result);
 }
 
-int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck) {
+int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck, PulloutResult* result) {
   io::PulloutSpec spec;
   std::int64_t equilibrium_steps = 0;
   bool equilibrium_reached = false;
@@ -338,6 +338,15 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   if (summary.interrupted) return report_checkpointed("geospar pullout", engine, mpi, out.path());
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar pullout pull", *summary.performance);
 
+  if (result)
+    *result = {t_max,
+               u_at_t_max,
+               u,
+               analytic.total,
+               analytic.runout,
+               analytic.legs,
+               analytic.with_bend_gain,
+               system.step_index()};
   // ---- report: the last line is the result ----
   if (mpi.rank() == 0) {
     std::printf(

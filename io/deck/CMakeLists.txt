@@ -1,1 +1,1 @@
-target_sources(geospar_io PRIVATE deck_reader.cpp deck_include.cpp sample_deck.cpp sample_placement.cpp system_deck.cpp build_setup.cpp skin_check.cpp sheet_deck.cpp pullout_deck.cpp servo_deck.cpp soil_deck.cpp)
+target_sources(geospar_io PRIVATE deck_reader.cpp deck_include.cpp sample_deck.cpp sample_placement.cpp system_deck.cpp build_setup.cpp skin_check.cpp sheet_deck.cpp pullout_deck.cpp servo_deck.cpp soil_deck.cpp study_deck.cpp)

@@ -776,6 +776,28 @@ std::vector<std::string> DeckTable::strings(const std::string& key, const std::s
   return out;
 }
 
+std::vector<std::string> DeckTable::value_texts(const std::string& key, const std::string& what) const {
+  const toml::table& t = as_table(node_);
+  deck_->mark(dotted_, key);
+  const toml::node* n = t.get(key);
+  if (!n) throw deck_->missing(dotted_, t, key, what);
+  const auto* arr = n->as_array();
+  if (!arr || arr->empty()) throw deck_->wrong_type(dotted_, t, key, "a non-empty array", what, *n);
+  std::vector<std::string> out;
+  for (const toml::node& e : *arr) {
+    std::ostringstream text;
+    emit_inline(text, e);
+    out.push_back(text.str());
+  }
+  return out;
+}
+
+std::vector<std::string> DeckTable::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : as_table(node_)) out.emplace_back(k.str());
+  return out;
+}
+
 bool DeckTable::has(const std::string& key) const { return as_table(node_).contains(key); }
 
 DeckTable DeckTable::table(const std::string& key, const std::string& what) const {

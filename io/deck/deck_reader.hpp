@@ -106,6 +106,11 @@ class DeckTable {
   // [[x0, y0], [x1, y1], …]: a list of points (polygon vertices), finite.
   std::vector<Eigen::Vector2d> points(const std::string& key, const std::string& what) const;
   std::vector<std::string> strings(const std::string& key, const std::string& what) const;
+  // An array of values of any type, each as its inline TOML text (`0.3`, `'L'`, `[1.0, 2.0]`):
+  // what `Deck::set("k=" + text)` takes back. Non-empty.
+  std::vector<std::string> value_texts(const std::string& key, const std::string& what) const;
+  // The table's keys, in the order TOML tables keep (sorted); marks none as used.
+  std::vector<std::string> keys() const;
 
   bool has(const std::string& key) const;                                  // does not mark the key as used
   DeckTable table(const std::string& key, const std::string& what) const;  // required sub-table

@@ -6,7 +6,14 @@
 
 namespace geospar::parallel {
 
+namespace {
+std::string last_error;
+}
+
+const std::string& last_collective_error() { return last_error; }
+
 void report_collective_error(MPI_Comm comm, const std::string& message) {
+  last_error = message;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   if (rank == 0) {

@@ -15,6 +15,9 @@ namespace geospar::parallel {
 // Prints `message` on rank 0 of `comm` (every rank must call this with the same
 // message); the caller then returns `status` from main on every rank.
 void report_collective_error(MPI_Comm comm, const std::string& message);
+// The message of this process's last report_collective_error ("" if none): what a
+// driver that runs others (geospar study) keeps of a run that failed.
+const std::string& last_collective_error();
 
 // Prints "geospar: rank R, step S, gid G: message" on this rank's stderr.
 void report_local_error(const std::string& message, std::int64_t step = -1, std::int64_t gid = -1);

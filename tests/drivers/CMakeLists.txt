@@ -78,6 +78,16 @@ add_test(NAME interruptions
 set_tests_properties(interruptions PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# Studies (geospar study) on the tiny study: locally on 2 ranks, again (nothing runs),
+# through cluster-scripts/slurm-study.sbatch by a local stand-in (the same study.csv),
+# each case alone (bitwise its study output and T_max), a failing case. The sanitizer
+# pass skips it (the study deck's expansion runs there in test_deck_reader).
+add_test(NAME study_runs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_runs.sh $<TARGET_FILE:geospar> ${CMAKE_CURRENT_BINARY_DIR}/study-runs
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/cluster-scripts/slurm-study.sbatch)
+set_tests_properties(study_runs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The generated pass of bad input: every numeric key of the shipped decks set to nan,
 # inf, -inf, 0, -1 and 1e300, the decks cut short, random bytes; each `--check` must exit
 # 0 or 2 with a message, in time, without a crash (about 1200 runs, under a minute). The
