@@ -15,6 +15,7 @@ packages=(
   libtomlplusplus-dev                 # TOML decks
   libcli11-dev                        # command line
   python3-matplotlib python3-h5py python3-numpy   # plots (/usr/bin/python3)
+  python3-paraview                    # ParaView 5.11's XDMF readers, for test_xdmf_readers
   "$@"
 )
 

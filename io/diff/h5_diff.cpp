@@ -24,6 +24,10 @@ namespace {
 constexpr std::array<std::string_view, 7> run_specific_attributes = {
     "command_line", "ranks", "threads", "deck_path", "git_sha", "version", "resolved_deck"};
 
+// Root groups left out: derived from the rest, not results (/xdmf: the XDMF's vertex index,
+// absent from the output of a geospar before it).
+constexpr std::array<std::string_view, 1> derived_groups = {"xdmf"};
+
 // ---- reading -------------------------------------------------------------------------
 
 // Switches off HDF5's automatic error-stack printing while alive (for calls whose failure is
@@ -243,7 +247,14 @@ class Comparison {
     H5Id root_a = open_group(file_[0].get(), "/");
     H5Id root_b = open_group(file_[1].get(), "/");
     compare_root_attributes(root_a.get(), root_b.get());
-    const std::vector<std::string> groups = same_names(link_names(root_a.get()), link_names(root_b.get()), "group /");
+    const auto compared = [](std::vector<std::string> names) {
+      std::erase_if(names, [](const std::string& name) {
+        return std::find(derived_groups.begin(), derived_groups.end(), name) != derived_groups.end();
+      });
+      return names;
+    };
+    const std::vector<std::string> groups =
+        same_names(compared(link_names(root_a.get())), compared(link_names(root_b.get())), "group /");
     if (std::find(groups.begin(), groups.end(), "timeseries") != groups.end()) compare_timeseries();
     if (std::find(groups.begin(), groups.end(), "snapshots") != groups.end()) compare_snapshots();
     return std::move(report_);

@@ -46,7 +46,7 @@ struct DiffReport {
 // count and integer columns), and the `time` attribute of each snapshot group. Compared as text
 // and required equal: every root attribute except those that legitimately differ between runs
 // of one case (command_line, ranks, threads, deck_path, git_sha, version, resolved_deck).
-// Not compared: /deck.
+// Not compared: /deck, and /xdmf (the XDMF's vertex index, derived; older outputs lack it).
 //
 // A pair of values is within tol when bitwise equal or, for tol > 0, when |a − b| <= tol; so tol 0
 // demands bitwise equality, and a NaN only matches a bitwise-identical NaN. Integers compare by value.

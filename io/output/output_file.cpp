@@ -30,10 +30,14 @@ namespace {
 //   /snapshots/<entity>/<index>/  attributes step (int64) and time (double, s)
 //       <real column>             (rows) or (rows, components) double, attribute "unit"
 //       <integer column>          (rows) int64
+//   /xdmf/vertex_index            (n) int64 0..n-1, extendible: the connectivity of the XDMF's
+//                                 Polyvertex grids, n the most rows of such a snapshot so far
 // Rows of a snapshot are in rank order (rank 0's rows first), each rank's in its own order.
 
 constexpr std::size_t timeseries_block_rows = 256;  // rows buffered before a collective write
 constexpr hsize_t timeseries_chunk_rows = 1024;     // chunk length of a time-series dataset
+constexpr hsize_t vertex_index_chunk_min = 1024;    // chunk length of /xdmf/vertex_index: the first
+constexpr hsize_t vertex_index_chunk_max = 65536;   // snapshot's rows, within these bounds
 
 // Names that become HDF5 links and XDMF paths: letters, digits, '_', '-', '.'; not only dots.
 bool valid_name(std::string_view name) {
@@ -184,6 +188,8 @@ struct OutputFile::Impl {
   // `rows` rows at row `offset`, collectively. Returns the open dataset.
   H5Id write_column(hid_t group, const std::string& name, const void* data, int components, hsize_t offset,
                     hsize_t rows, hsize_t total, hid_t file_type, hid_t memory_type);
+  // Collective: makes /xdmf/vertex_index at least `rows` long (created on first use).
+  void extend_vertex_index(hsize_t rows);
   void write_xdmf();
   void close();
   H5Id file_access() const;  // parallel (MPI-IO) access on comm
@@ -200,6 +206,8 @@ struct OutputFile::Impl {
   H5Id ordered;     // group creation: links listed in creation order
   H5Id timeseries_group;
   H5Id snapshots_group;
+  H5Id vertex_index;        // /xdmf/vertex_index, once made
+  hsize_t vertex_rows = 0;  // its length
 
   bool timeseries_defined = false;
   std::vector<H5Id> timeseries;              // one dataset per column
@@ -316,10 +324,19 @@ OutputFile::Impl::Impl(MPI_Comm comm_in, const OutputProgress& at, const std::st
   snapshots_group = H5Id{GEOSPAR_H5(H5Gopen2(file.get(), "snapshots", H5P_DEFAULT)), H5Gclose};
   reopen_timeseries(at);
   reopen_snapshots(at);
+  // The vertex index as the file has it: at least as long as the checkpoint's snapshots
+  // need (it never shrinks); absent from the output of a geospar before it.
+  if (GEOSPAR_H5(H5Lexists(file.get(), "xdmf", H5P_DEFAULT)) > 0 &&
+      GEOSPAR_H5(H5Lexists(file.get(), XdmfWriter::vertex_index_dataset, H5P_DEFAULT)) > 0) {
+    vertex_index = H5Id{GEOSPAR_H5(H5Dopen2(file.get(), XdmfWriter::vertex_index_dataset, H5P_DEFAULT)), H5Dclose};
+    H5Id space{GEOSPAR_H5(H5Dget_space(vertex_index.get())), H5Sclose};
+    GEOSPAR_H5(H5Sget_simple_extent_dims(space.get(), &vertex_rows, nullptr));
+  }
   if (rank == 0) {
     core::ByteReader grids(at.xdmf, "XDMF index");
     xdmf.restore(grids);
     grids.expect_end();
+    xdmf.set_vertex_index_rows(static_cast<std::int64_t>(vertex_rows));
     write_xdmf();
     try {
       csv.open(csv_path, names, units);
@@ -437,6 +454,44 @@ H5Id OutputFile::Impl::write_column(hid_t group, const std::string& name, const 
   return dataset;
 }
 
+void OutputFile::Impl::extend_vertex_index(hsize_t rows) {
+  if (rows <= vertex_rows) return;
+  if (!vertex_index.valid()) {
+    const bool exists = GEOSPAR_H5(H5Lexists(file.get(), "xdmf", H5P_DEFAULT)) > 0;  // a reopened file's
+    H5Id group{exists ? GEOSPAR_H5(H5Gopen2(file.get(), "xdmf", H5P_DEFAULT))
+                      : GEOSPAR_H5(H5Gcreate2(file.get(), "xdmf", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
+               H5Gclose};
+    const hsize_t empty = 0;
+    const hsize_t unlimited = H5S_UNLIMITED;
+    const hsize_t chunk = std::clamp(rows, vertex_index_chunk_min, vertex_index_chunk_max);
+    H5Id space{GEOSPAR_H5(H5Screate_simple(1, &empty, &unlimited)), H5Sclose};
+    H5Id creation{GEOSPAR_H5(H5Pcreate(H5P_DATASET_CREATE)), H5Pclose};
+    GEOSPAR_H5(H5Pset_chunk(creation.get(), 1, &chunk));
+    GEOSPAR_H5(H5Pset_fill_time(creation.get(), H5D_FILL_TIME_NEVER));
+    vertex_index = H5Id{GEOSPAR_H5(H5Dcreate2(group.get(), "vertex_index", H5T_STD_I64LE, space.get(), H5P_DEFAULT,
+                                              creation.get(), H5P_DEFAULT)),
+                        H5Dclose};
+  }
+  GEOSPAR_H5(H5Dset_extent(vertex_index.get(), &rows));
+  // Rank 0 writes the new rows vertex_rows..rows-1, the others take part with none.
+  const hsize_t added = rows - vertex_rows;
+  std::vector<std::int64_t> values(rank == 0 ? static_cast<std::size_t>(added) : 0);
+  for (std::size_t k = 0; k < values.size(); ++k) values[k] = static_cast<std::int64_t>(vertex_rows + k);
+  H5Id file_space{GEOSPAR_H5(H5Dget_space(vertex_index.get())), H5Sclose};
+  H5Id memory_space{GEOSPAR_H5(H5Screate_simple(1, &added, nullptr)), H5Sclose};
+  if (rank == 0) {
+    GEOSPAR_H5(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &vertex_rows, nullptr, &added, nullptr));
+  } else {
+    GEOSPAR_H5(H5Sselect_none(file_space.get()));
+    GEOSPAR_H5(H5Sselect_none(memory_space.get()));
+  }
+  const std::int64_t placeholder = 0;  // the other ranks' empty vector may have no data pointer
+  GEOSPAR_H5(H5Dwrite(vertex_index.get(), H5T_NATIVE_INT64, memory_space.get(), file_space.get(), transfer.get(),
+                      values.empty() ? &placeholder : values.data()));
+  vertex_rows = rows;
+  if (rank == 0) xdmf.set_vertex_index_rows(static_cast<std::int64_t>(rows));
+}
+
 void OutputFile::Impl::write_xdmf() {
   if (rank != 0 || xdmf_failed) return;
   try {
@@ -455,6 +510,7 @@ void OutputFile::Impl::close() {
     for (const H5Id& dataset : timeseries) GEOSPAR_H5(H5Dset_extent(dataset.get(), &written_rows));
   for (H5Id& dataset : timeseries) dataset.close("H5Dclose(time-series dataset)");
   timeseries.clear();
+  vertex_index.close("H5Dclose(/xdmf/vertex_index)");
   timeseries_group.close("H5Gclose(/timeseries)");
   snapshots_group.close("H5Gclose(/snapshots)");
   ordered.close("H5Pclose(group creation)");
@@ -607,8 +663,11 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   std::size_t local_rows = 0;
   const std::string problem = table_problem(table, local_rows);
   const unsigned long long hash = schema_hash(table);
-  std::array<unsigned long long, 3> agreement{problem.empty() ? 0ULL : 1ULL, hash, ~hash};
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, agreement.data(), 3, MPI_UNSIGNED_LONG_LONG, MPI_MAX, m.comm));
+  // The 4th: whether any rank has segments (a Polyline grid, else a Polyvertex one).
+  std::array<unsigned long long, 4> agreement{problem.empty() ? 0ULL : 1ULL, hash, ~hash,
+                                              table.segments.empty() ? 0ULL : 1ULL};
+  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, agreement.data(), 4, MPI_UNSIGNED_LONG_LONG, MPI_MAX, m.comm));
+  const bool polyvertex = agreement[3] == 0;
   if (agreement[0] != 0) {
     throw std::invalid_argument(
         "write_snapshot: " +
@@ -659,6 +718,7 @@ void OutputFile::write_snapshot(std::int64_t step, double time, const SnapshotTa
   group.close("H5Gclose(snapshot group)");
   entity_group.close("H5Gclose(entity group)");
   m.snapshot_counts[table.entity] = index + 1;
+  if (polyvertex) m.extend_vertex_index(h_total);       // before the XDMF refers to it
   GEOSPAR_H5(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL));  // an interrupted run keeps this snapshot
 
   // Segments: this rank's row indices made global, gathered on rank 0 in rank order

@@ -97,7 +97,9 @@ class OutputFile {
   // each rank its rows at the offset given by an exclusive scan of row counts, with
   // attributes step and time on the group. Index = snapshots of this entity so far. If any
   // rank's table is malformed, or ranks disagree on its columns, every rank throws
-  // std::invalid_argument. The XDMF is rewritten (rank 0) after every snapshot.
+  // std::invalid_argument. A snapshot without segments extends /xdmf/vertex_index (0..n-1,
+  // the XDMF's Polyvertex connectivity) to its rows. The XDMF is rewritten (rank 0) after
+  // every snapshot.
   void write_snapshot(std::int64_t step, double time, const SnapshotTable& table);
 
   // Collective. Flushes the time series and the file (a killed run's file is readable up

@@ -1,4 +1,4 @@
-// XDMF 3 text for snapshot groups: Polyvertex grids in per-entity temporal collections.
+// XDMF 3 text for snapshot groups: Polyvertex and Polyline grids in per-entity temporal collections.
 #include "io/output/xdmf_writer.hpp"
 
 #include <algorithm>
@@ -7,9 +7,14 @@
 #include <cstring>
 #include <memory>
 #include <stdexcept>
+#include <string_view>
 
 namespace geospar::io {
 namespace {
+
+// Stands in a kept grid for the vertex index's length, which write() fills in (the index
+// grows after a grid is rendered). U+001F cannot occur in XML text, so never elsewhere.
+constexpr std::string_view vertex_rows_mark = "\x1fvertex_rows\x1f";
 
 std::string xml_escape(const std::string& text) {
   std::string escaped;
@@ -78,8 +83,19 @@ void XdmfWriter::add(const XdmfSnapshot& s) {
   grid += ind + "  <Time Value=\"" + format_double(s.time) + "\"/>\n";
   grid += ind + "  <Information Name=\"step\" Value=\"" + std::to_string(s.step) + "\"/>\n";
   if (s.segments.empty()) {
-    grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(s.rows) +
-            "\" NodesPerElement=\"1\"/>\n";
+    if (s.rows > vertex_index_rows_) {
+      throw std::logic_error("XdmfWriter: a snapshot of " + std::to_string(s.rows) + " rows and a vertex index of " +
+                             std::to_string(vertex_index_rows_));
+    }
+    const std::string rows = std::to_string(s.rows);
+    grid += ind + "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + rows + "\" NodesPerElement=\"1\">\n";
+    grid += ind + "    <DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"" + rows + "\" " +
+            number_type(true) + ">\n";
+    grid += ind + "      <DataItem Dimensions=\"3 1\" NumberType=\"Int\" Format=\"XML\">0 1 " + rows + "</DataItem>\n";
+    grid += ind + "      <DataItem Dimensions=\"" + std::string(vertex_rows_mark) + "\" " + number_type(true) +
+            " Format=\"HDF\">" + xml_escape(h5_name_) + ":" + vertex_index_dataset + "</DataItem>\n";
+    grid += ind + "    </DataItem>\n";
+    grid += ind + "  </Topology>\n";
   } else {
     const std::string count = std::to_string(s.segments.size() / 2);
     grid += ind + "  <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + count + "\" NodesPerElement=\"2\">\n";
@@ -127,7 +143,15 @@ void XdmfWriter::write(const std::string& xdmf_path) const {
   for (std::size_t e = 0; e < entities_.size(); ++e) {
     text +=
         "    <Grid Name=\"" + xml_escape(entities_[e]) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const std::string& grid : grids_[e]) text += grid;
+    for (const std::string& grid : grids_[e]) {
+      std::size_t from = 0;
+      for (auto at = grid.find(vertex_rows_mark); at != std::string::npos; at = grid.find(vertex_rows_mark, from)) {
+        text.append(grid, from, at - from);
+        text += std::to_string(vertex_index_rows_);
+        from = at + vertex_rows_mark.size();
+      }
+      text.append(grid, from);
+    }
     text += "    </Grid>\n";
   }
   text += "  </Domain>\n";

@@ -36,10 +36,14 @@ struct XdmfSnapshot {
 // Keeps the rendered <Grid> of every snapshot added so far (one temporal collection per
 // entity, in first-seen order) and writes them all as one XDMF file.
 //
-// Representation (checked with ParaView 5.11: XDMF Reader, Xdmf3 Reader S and T):
-//   - Topology Polyvertex, one element per row, implicit connectivity 0..rows-1 (no extra
-//     dataset). The XDMF Reader builds one vertex cell per row; the Xdmf3 readers load the
-//     points and arrays without cells (show them with the Point Gaussian representation).
+// Representation (checked with ParaView 5.11: XDMF Reader, Xdmf3 Reader S and T, by
+// tests/io/output/test_xdmf_readers.py):
+//   - Topology Polyvertex, one element per row. Its connectivity 0..rows-1 is a HyperSlab
+//     (start 0, stride 1, count rows) of one dataset shared by every grid of the file,
+//     `vertex_index_dataset` (int64 0..n-1, n the most rows of any snapshot so far): without
+//     a connectivity item the Xdmf3 readers build no cells (the points are invisible in the
+//     default Surface view), and the indices inline would grow the XDMF by the run's size.
+//     The XDMF names the shared dataset with its length n at write time (set_vertex_index_rows).
 //   - With segments: Topology Polyline, 2 nodes per element, the connectivity inline
 //     (XML DataItem) as it is small; cell attributes from another group's datasets.
 //   - Geometry "XY" from the position column; the readers add z = 0.
@@ -55,8 +59,15 @@ class XdmfWriter {
   // `h5_name`: the HDF5 file as the XDMF refers to it (its basename: the XDMF lives beside it).
   explicit XdmfWriter(std::string h5_name) : h5_name_(std::move(h5_name)) {}
 
+  // The shared connectivity of the Polyvertex grids: int64 0..n-1 in the HDF5 file.
+  static constexpr const char* vertex_index_dataset = "/xdmf/vertex_index";
+  // Its length n now; a Polyvertex snapshot added must have at most n rows. Not part of
+  // save/restore: the file itself holds it (OutputFile sets it on reopening).
+  void set_vertex_index_rows(std::int64_t rows) { vertex_index_rows_ = rows; }
+
   // Renders the snapshot's grid now and keeps the text. A snapshot with no rows is left out
   // (its HDF5 group still exists): the XDMF Reader reports an error on empty heavy data.
+  // Throws std::logic_error for a Polyvertex snapshot of more rows than the vertex index.
   void add(const XdmfSnapshot& snapshot);
   // Writes every grid kept so far to `xdmf_path` (through a temporary file and a rename, so a
   // reader never sees a half-written index). Throws std::runtime_error on I/O failure.
@@ -68,6 +79,7 @@ class XdmfWriter {
 
  private:
   std::string h5_name_;
+  std::int64_t vertex_index_rows_ = 0;           // length of vertex_index_dataset
   std::vector<std::string> entities_;            // first-seen order
   std::vector<std::vector<std::string>> grids_;  // grids_[e]: rendered grids of entities_[e]
 };

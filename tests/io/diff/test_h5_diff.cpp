@@ -7,6 +7,7 @@
 #include "io/diff/h5_diff.hpp"
 #include "io/output/output_file.hpp"
 
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -260,6 +261,23 @@ TEST_CASE("NaN matches only a bitwise-identical NaN, and tol 0 is bitwise", "[io
   CHECK(bitwise.max_abs_diff() == 0.0);
   CHECK(*entry(bitwise, "/timeseries/time").at == 0);
   CHECK(diff_outputs(positive, negative, 1e-12).within_tol());
+}
+
+TEST_CASE("an output without the XDMF's vertex index (an older geospar's) compares equal", "[io][diff]") {
+  TempFiles files;
+  const std::string a = write(files, "with_index", make_run(sorted_gids));
+  const std::string b = write(files, "without_index", make_run(sorted_gids));
+  {
+    const hid_t file = H5Fopen(b.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    CHECK(H5Lexists(file, "xdmf", H5P_DEFAULT) > 0);
+    CHECK(H5Ldelete(file, "xdmf", H5P_DEFAULT) >= 0);
+    H5Fclose(file);
+  }
+  const DiffReport report = diff_outputs(a, b, 0.0);
+  CHECK(report.datasets() == 12);  // /xdmf is not compared
+  CHECK(report.within_tol());
+  only_differs_at(report, "");
 }
 
 TEST_CASE("structural differences throw with a sentence saying what differs", "[io][diff]") {

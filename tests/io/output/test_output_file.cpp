@@ -11,10 +11,12 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +24,7 @@
 using geospar::io::H5Id;
 using geospar::io::IntColumn;
 using geospar::io::OutputFile;
+using geospar::io::OutputProgress;
 using geospar::io::RealColumn;
 using geospar::io::RunMetadata;
 using geospar::io::SnapshotTable;
@@ -227,6 +230,24 @@ std::string grid_text(const std::string& xdmf, const std::string& name) {
   return xdmf.substr(begin, xdmf.find("</Grid>", begin) - begin);
 }
 
+// The XDMF item naming the shared vertex index of `rows` rows (inside a Polyvertex topology).
+std::string vertex_index_item(const std::string& h5_name, std::size_t rows) {
+  return "<DataItem Dimensions=\"" + std::to_string(rows) + "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" +
+         h5_name + ":/xdmf/vertex_index</DataItem>";
+}
+
+// Checks that `grid` is a Polyvertex of `rows` elements whose connectivity is the first
+// `rows` of a vertex index of `index_rows` (a HyperSlab: start 0, stride 1, count rows).
+void check_polyvertex(const std::string& grid, const std::string& h5_name, std::size_t rows, std::size_t index_rows) {
+  const std::string n = std::to_string(rows);
+  CHECK(grid.find("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\">") !=
+        std::string::npos);
+  CHECK(grid.find("<DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"" + n + "\"") != std::string::npos);
+  CHECK(grid.find("<DataItem Dimensions=\"3 1\" NumberType=\"Int\" Format=\"XML\">0 1 " + n + "</DataItem>") !=
+        std::string::npos);
+  CHECK(grid.find(vertex_index_item(h5_name, index_rows)) != std::string::npos);
+}
+
 std::size_t occurrences(const std::string& text, const std::string& pattern) {
   std::size_t count = 0;
   for (auto at = text.find(pattern); at != std::string::npos; at = text.find(pattern, at + 1)) {
@@ -254,6 +275,8 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
     const std::string xdmf = read_text(out.xdmf_path());
     CHECK(xdmf.find(h5_name + ":/snapshots/discs/000000/position") != std::string::npos);
     CHECK(xdmf.find("000001") == std::string::npos);
+    // the vertex index so far: as long as this snapshot (it grows with the next on 1 rank)
+    CHECK(xdmf.find(vertex_index_item(h5_name, expected_rows(0).gid.size())) != std::string::npos);
   }
   const DiscRows second(rank, 1);
   out.write_snapshot(20, 1.25, second.table());
@@ -346,12 +369,20 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
     CHECK(snapshot_datasets == 2 * 6 + 2);
     CHECK(occurrences(xdmf, "<Grid Name=\"discs_") == 2);
     CHECK(occurrences(xdmf, "<Grid Name=\"nodes_") == 1);
+    // The vertex index: 0..n-1, n the most rows of a snapshot (1 rank: the second's 4; 2: the first's 5).
+    const std::size_t index_rows =
+        std::max({expected_rows(0).gid.size(), expected_rows(1).gid.size(), static_cast<std::size_t>(comm_size())});
+    std::vector<std::int64_t> indices(index_rows);
+    std::iota(indices.begin(), indices.end(), std::int64_t{0});
+    std::vector<hsize_t> shape;
+    CHECK(read_dataset<std::int64_t>(f, "/xdmf/vertex_index", H5T_NATIVE_INT64, shape) == indices);
+    CHECK(occurrences(xdmf, ":/xdmf/vertex_index<") == 3);  // every Polyvertex grid names it
     for (int s = 0; s < 2; ++s) {
       const std::string grid = grid_text(xdmf, s == 0 ? "discs_000000" : "discs_000001");
       const std::string rows = std::to_string(expected_rows(s).gid.size());
       REQUIRE(!grid.empty());
       CHECK(grid.find("<Time Value=\"" + std::string(s == 0 ? "0.5" : "1.25") + "\"/>") != std::string::npos);
-      CHECK(grid.find("TopologyType=\"Polyvertex\" NumberOfElements=\"" + rows + "\"") != std::string::npos);
+      check_polyvertex(grid, h5_name, expected_rows(s).gid.size(), index_rows);
       CHECK(grid.find("GeometryType=\"XY\"") != std::string::npos);
       CHECK(grid.find("Dimensions=\"" + rows + " 2\"") != std::string::npos);
       CHECK(grid.find("Dimensions=\"" + rows + "\"") != std::string::npos);
@@ -365,7 +396,7 @@ TEST_CASE("OutputFile writes metadata, time series, snapshots, XDMF and CSV", "[
       CHECK(grid.find("<Attribute Name=\"position") == std::string::npos);
     }
     const std::string node_grid = grid_text(xdmf, "nodes_000000");
-    CHECK(node_grid.find("NumberOfElements=\"" + std::to_string(comm_size()) + "\"") != std::string::npos);
+    check_polyvertex(node_grid, h5_name, static_cast<std::size_t>(comm_size()), index_rows);
   }
 
   {  // CSV holds the header with units and every row
@@ -492,7 +523,54 @@ TEST_CASE("a snapshot with segments is an XDMF polyline with cell data of anothe
     CHECK(grid.find(R"(<Attribute Name="tension" AttributeType="Scalar" Center="Cell">)") != std::string::npos);
     const std::string h5_name = std::filesystem::path(out.path()).filename().string();
     CHECK(grid.find(h5_name + ":/snapshots/sheet_elements/000000/tension") != std::string::npos);
-    CHECK(grid_text(xdmf, "sheet_elements_000000").find("Polyvertex") != std::string::npos);
+    CHECK(grid.find("vertex_index") == std::string::npos);  // its own connectivity
+    check_polyvertex(grid_text(xdmf, "sheet_elements_000000"), h5_name, 2, 2);
+    H5Id file = open_read_only(out.path());  // the index as long as the elements: polylines need none
+    std::vector<hsize_t> shape;
+    CHECK(read_dataset<std::int64_t>(file.get(), "/xdmf/vertex_index", H5T_NATIVE_INT64, shape) ==
+          std::vector<std::int64_t>{0, 1});
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (comm_rank() == 0) remove_outputs(out);
+}
+
+TEST_CASE("a reopened output keeps its vertex index, which never shrinks", "[io][mpi]") {
+  // Every rank owns `per_rank` rows of a snapshot.
+  const auto discs = [](int per_rank, int snapshot) {
+    DiscRows rows;
+    for (int k = 0; k < per_rank; ++k) rows.add(gid_of(comm_rank(), snapshot, k));
+    return rows;
+  };
+  const auto size = static_cast<std::size_t>(comm_size());
+  OutputProgress at;
+  {  // a checkpoint after a snapshot of 1 row per rank, then one of 3 (taken again after the restart)
+    OutputFile out(MPI_COMM_WORLD, test_path("reopen"), test_metadata());
+    out.define_timeseries({"time"}, {"s"});  // no rows: the checkpoint's rows are rank 0's, not broadcast here
+    out.write_snapshot(1, 0.1, discs(1, 0).table());
+    at = out.progress();
+    out.write_snapshot(2, 0.2, discs(3, 1).table());
+    out.close();
+  }
+  OutputFile out(MPI_COMM_WORLD, at, test_metadata().resolved_deck);
+  const std::string h5_name = std::filesystem::path(out.path()).filename().string();
+  if (comm_rank() == 0) {  // rewritten at the reopening: the first grid, the index as the file holds it
+    const std::string xdmf = read_text(out.xdmf_path());
+    CHECK(occurrences(xdmf, "<Grid Name=\"discs_") == 1);
+    check_polyvertex(grid_text(xdmf, "discs_000000"), h5_name, size, 3 * size);
+  }
+  out.write_snapshot(2, 0.2, discs(2, 1).table());
+  out.close();
+  if (comm_rank() == 0) {
+    const std::string xdmf = read_text(out.xdmf_path());
+    check_polyvertex(grid_text(xdmf, "discs_000000"), h5_name, size, 3 * size);
+    check_polyvertex(grid_text(xdmf, "discs_000001"), h5_name, 2 * size, 3 * size);
+    H5Id file = open_read_only(out.path());
+    std::vector<std::int64_t> indices(3 * size);
+    std::iota(indices.begin(), indices.end(), std::int64_t{0});
+    std::vector<hsize_t> shape;
+    CHECK(read_dataset<std::int64_t>(file.get(), "/xdmf/vertex_index", H5T_NATIVE_INT64, shape) == indices);
+    CHECK(read_dataset<std::int64_t>(file.get(), "/snapshots/discs/000001/gid", H5T_NATIVE_INT64, shape).size() ==
+          2 * size);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   if (comm_rank() == 0) remove_outputs(out);
