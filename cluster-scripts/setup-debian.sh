@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages geospar needs to build, test and plot, and the extra
-# packages named as arguments (e.g. `setup-debian.sh lammps` for the speed comparison).
+# packages named as arguments (e.g. `setup-debian.sh lammps` for the speed comparison;
+# `setup-debian.sh python3-paraview`, about 550 MB with ParaView, for test_xdmf_readers,
+# which opens the XDMF in ParaView 5.11's three XDMF readers and is skipped without it).
 # Idempotent: a no-op (no apt call at all) when every package is already there.
 set -euo pipefail
 
@@ -15,7 +17,6 @@ packages=(
   libtomlplusplus-dev                 # TOML decks
   libcli11-dev                        # command line
   python3-matplotlib python3-h5py python3-numpy   # plots (/usr/bin/python3)
-  python3-paraview                    # ParaView 5.11's XDMF readers, for test_xdmf_readers
   "$@"
 )
 

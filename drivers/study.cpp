@@ -219,8 +219,10 @@ int study(const RunOptions& options, const StudyOptions& study, const parallel::
       if (part.rank() == 0) {
         write_case_record(spec, c, folder, outcome);
         if (!options.quiet) {
-          std::printf("  %s (%s) on %d rank(s): %s", c.name().c_str(), c.sets({}, spec.seed_key).back().c_str(),
-                      part.size(), status_word(outcome.status));
+          std::string values;
+          for (const std::string& set : c.sets({}, spec.seed_key)) values.append(values.empty() ? "" : " ").append(set);
+          std::printf("  %s (%s) on %d rank(s): %s", c.name().c_str(), values.c_str(), part.size(),
+                      status_word(outcome.status));
           if (outcome.status == 0 && spec.base_kind == "pullout")
             std::printf(", T_max = %.4f kN/m", outcome.result.t_max * 1e-3);
           if (outcome.status != 0) std::printf(": %s", outcome.message.c_str());

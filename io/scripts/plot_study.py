@@ -2,7 +2,8 @@
 """Plot a pull-out study (geospar study; its folder holds study.csv and each case's output):
 FOLDER/study-<key>.png for each varied key with numbers: T_max against the key, the mean
 over the seeds with their spread (min to max) as error bars, each seed's case as a dot,
-and the estimates (frictional limit equilibrium, and with the bend gain) as lines;
+the estimates (frictional limit equilibrium, and with the bend gain) as lines, and a
+cross on the axis at a value where a case failed;
 FOLDER/study-curves.png: every done case's tension against head displacement, overlaid.
 Prints one line per plot written.
 Usage: plot_study.py FOLDER"""
@@ -51,6 +52,10 @@ def plot_key(rows, key, out):
     ax.plot(values, frictional, "--", color="black", linewidth=1, label="frictional limit equilibrium")
     if not np.allclose(bent, frictional):
         ax.plot(values, bent, ":", color="black", linewidth=1, label="with the bend gain at the trench lip")
+    failed = sorted({number(r[key]) for r in rows if r["status"] == "failed" and np.isfinite(number(r[key]))})
+    if failed:
+        ax.plot(failed, [0.0] * len(failed), "x", color="tab:red", markersize=9, clip_on=False,
+                label="a case failed (its message: study.csv)")
     ax.set_xlabel(key)
     ax.set_ylabel("T_max (kN/m)")
     ax.set_ylim(bottom=0)
