@@ -36,7 +36,7 @@ struct RunOptions {
 };
 
 // geospar run DECK: the deck, read once, and its `kind` choose the driver
-// ("simulation": run_deck; "pullout", "biaxial", "calibration": as their own commands).
+// ("simulation": run_deck; "pullout", "biaxial", "calibration", "study": as their own commands).
 // The overloads with a `deck` take the deck read (options.sets applied) from there.
 int run_any(const RunOptions& options, const parallel::Communicator& mpi);
 int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);

@@ -19,19 +19,20 @@ namespace geospar::drivers {
 int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
   std::optional<io::Deck> deck;
   std::string kind;
-  if (const int status = collective_status(options, mpi,
-                                           [&] {
-                                             deck.emplace(open_deck(options));
-                                             kind = deck->root().choice(
-                                                 "kind", {"simulation", "pullout", "biaxial", "calibration"}, "",
-                                                 "the kind of run: simulation, pullout, biaxial or calibration");
-                                             return 0;
-                                           });
+  if (const int status = collective_status(
+          options, mpi,
+          [&] {
+            deck.emplace(open_deck(options));
+            kind = deck->root().choice("kind", {"simulation", "pullout", "biaxial", "calibration", "study"}, "",
+                                       "the kind of run: simulation, pullout, biaxial, calibration or study");
+            return 0;
+          });
       status != 0)
     return status;
   if (kind == "pullout") return pullout(options, mpi, *deck);
   if (kind == "biaxial") return biaxial_test(options, mpi, *deck);
   if (kind == "calibration") return calibrate(options, mpi, *deck);
+  if (kind == "study") return study(options, {}, mpi);
   return run_deck(options, mpi, *deck);
 }
 

@@ -33,7 +33,8 @@ BAD_VALUES = ["nan", "inf", "-inf", "0", "-1", "1e300"]
 CUT_FRACTIONS = [0.2, 0.5, 0.8]
 RANDOM_FILES = 4
 RANDOM_SEED = 20261223
-COMMAND_OF_KIND = {"simulation": "run", "biaxial": "biaxial", "pullout": "pullout", "calibration": "calibrate"}
+COMMAND_OF_KIND = {"simulation": "run", "biaxial": "biaxial", "pullout": "pullout", "calibration": "calibrate",
+                   "study": "study"}
 # Printed only by a crash, an escaped exception or a sanitizer.
 FORBIDDEN = ["terminate called", "uncaught", "Sanitizer", "runtime error:", "Segmentation fault", "Aborted",
              "MPI_ABORT", "core dumped", "std::bad_alloc"]

@@ -73,10 +73,10 @@ TEST_CASE("bench biaxial and bench pullout time the shear and the pull of their 
                                       "/biaxial-small.toml --steps 300 -o " + (dir / "biaxial.h5").string(),
                                   2);
   check_consistent(performance(biaxial, "geospar biaxial shear"), 300);
-  // The L-shaped one: formwork, levelling and the sheet down the trench face (under the
-  // sanitizers too, where test_pullout_ranks does not run).
+  // The L-shaped one on 2 ranks: formwork, levelling, the sheet down the trench face and
+  // its ghost nodes (under the sanitizers too, where test_pullout_ranks does not run).
   const std::string pull = run("bench pullout " + geospar::test::small_pullout_deck + geospar::test::small_l_shape +
                                    " --steps 300 -o " + (dir / "pull.h5").string(),
-                               1);
+                               2);
   check_consistent(performance(pull, "geospar pullout pull"), 300);
 }

@@ -31,7 +31,9 @@ struct Envelope {
 Envelope calibrate(const std::string& soil, double soil_porosity) {
   const fs::path dir = geospar::test::fresh_dir("soil-calibration-" + soil);
   const std::string deck = std::string(GEOSPAR_TEST_DECKS) + "/calibrate-" + soil + "-reduced.toml";
-  const std::string out = geospar::test::run_geospar_ok("calibrate " + deck + " -o " + (dir / "cal").string(), 2);
+  // Three ranks for the three tests: all side by side, none left to run alone at the end
+  // (a calibration's results do not depend on its rank count).
+  const std::string out = geospar::test::run_geospar_ok("calibrate " + deck + " -o " + (dir / "cal").string(), 3);
   const std::string last = geospar::test::last_line(out);
   INFO(last);
   Envelope e;
