@@ -5,7 +5,8 @@
 # Open MPI's own allocations are reported as leaks; line tables only, -g1: the reports
 # keep file:line at half the build time of full debug info), which compiles while the
 # optimised tests run. The sanitizer pass skips the tests labelled "physics" (long
-# physics runs) and "long" (their code runs there in shorter tests), and its
+# physics runs) and "long" (their code runs there in shorter tests; the sanitizer build
+# does not compile those of them that are executables), and its
 # decomposition-invariance test compares 1 rank × 1 thread with 2 × 1 only (the
 # optimised pass runs 1 × 2, 2 × 1, 2 × 2 and 4 × 1; the threaded loops run under the
 # sanitizers in tests/core/storage/test_threaded_loops.cpp), and its restart-identity

@@ -16,33 +16,38 @@ endfunction()
 
 geospar_add_driver_test(test_run_deck)
 geospar_add_driver_test(test_diff_command)
-geospar_add_driver_test(test_sample_preparation)
-geospar_add_driver_test(test_biaxial)
-geospar_add_driver_test(test_calibrate)
-geospar_add_driver_test(test_soil_calibration)
-geospar_add_driver_test(test_sheet_pullout)
-geospar_add_driver_test(test_pullout)
-geospar_add_driver_test(test_pullout_ranks)
 geospar_add_driver_test(test_bench)
 geospar_add_driver_test(test_restart_refusals)
 geospar_add_driver_test(test_bad_input)
-# Physics runs long enough to need the optimised build: the sanitizer pass of
-# cluster-scripts/run-tests.sh skips them (their code runs there in the short tests).
-set_tests_properties(test_sheet_pullout test_pullout test_soil_calibration PROPERTIES LABELS physics)
-# One run of one thread: one processor, beside the other tests.
-set_tests_properties(test_sheet_pullout PROPERTIES PROCESSORS 1
-                     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-# Long, and its code paths run in shorter tests under the sanitizers too
-# (test_preparation_procedures, the invariance decks): the sanitizer pass skips it.
-set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
-# Its L-shaped pull-out runs under the sanitizers on one rank in test_bench, the ghost
-# sheet nodes across ranks in the invariance deck sheet-trampoline: the sanitizer pass
-# skips the comparison of 1 and 2 ranks.
-set_tests_properties(test_pullout_ranks PROPERTIES LABELS long)
-# The inverse search's path through its passes depends on the build's last bits (the
-# generic, instrumented build takes another path to the same kind of result), and under
-# the sanitizers the test takes minutes: it runs in the optimised build only.
-set_tests_properties(test_calibrate PROPERTIES LABELS long)
+# The physics runs and the long tests run in the optimised build only (their code runs
+# under the sanitizers in the short tests): the sanitizer build does not compile them,
+# and cluster-scripts/run-tests.sh's sanitizer pass skips the labels "physics" and "long".
+if(NOT GEOSPAR_SANITIZE)
+  geospar_add_driver_test(test_sample_preparation)
+  geospar_add_driver_test(test_biaxial)
+  geospar_add_driver_test(test_calibrate)
+  geospar_add_driver_test(test_soil_calibration)
+  geospar_add_driver_test(test_sheet_pullout)
+  geospar_add_driver_test(test_pullout)
+  geospar_add_driver_test(test_pullout_ranks)
+  # Physics runs long enough to need the optimised build (the biaxial driver runs under
+  # the sanitizers in test_bench and restart_identity's decks, its deck errors in
+  # test_bad_input).
+  set_tests_properties(test_sheet_pullout test_pullout test_soil_calibration test_biaxial PROPERTIES LABELS physics)
+  # One run of one thread: one processor, beside the other tests.
+  set_tests_properties(test_sheet_pullout PROPERTIES PROCESSORS 1
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # Long, and its code paths run in shorter tests under the sanitizers too
+  # (test_preparation_procedures, the invariance decks).
+  set_tests_properties(test_sample_preparation PROPERTIES LABELS long)
+  # Its L-shaped pull-out runs under the sanitizers on two ranks in test_bench, the
+  # ghost sheet nodes across ranks in the invariance deck sheet-trampoline too.
+  set_tests_properties(test_pullout_ranks PROPERTIES LABELS long)
+  # The inverse search's path through its passes depends on the build's last bits (the
+  # generic, instrumented build takes another path to the same kind of result), and under
+  # the sanitizers the test takes minutes.
+  set_tests_properties(test_calibrate PROPERTIES LABELS long)
+endif()
 
 # Bitwise identical output at 1 × 1, 1 × 2, 2 × 1, 2 × 2 and 4 × 1 ranks × threads (runs
 # them itself per deck): single discs under a servo wall; clusters grown in a trench with bonds;
