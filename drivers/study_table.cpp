@@ -43,14 +43,12 @@ void visit_outcome(Outcome& o, Visit&& visit) {
 // One dataset of a snapshot group, as doubles (row-major), or empty when absent.
 std::vector<double> read_doubles(hid_t file, const std::string& path) {
   if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return {};
-  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  if (set < 0) return {};
-  const hid_t space = H5Dget_space(set);
-  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+  const io::H5Id set{H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose};
+  if (!set.valid()) return {};
+  const io::H5Id space{H5Dget_space(set.get()), H5Sclose};
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
   std::vector<double> values(n);
-  const bool read = n == 0 || H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0;
-  H5Sclose(space);
-  H5Dclose(set);
+  const bool read = n == 0 || H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0;
   return read ? values : std::vector<double>{};
 }
 
@@ -59,16 +57,15 @@ std::vector<std::string> snapshot_names(hid_t file, const std::string& entity) {
   std::vector<std::string> names;
   const std::string path = "/snapshots/" + entity;
   if (H5Lexists(file, "/snapshots", H5P_DEFAULT) <= 0 || H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return names;
-  const hid_t group = H5Gopen2(file, path.c_str(), H5P_DEFAULT);
-  if (group < 0) return names;
+  const io::H5Id group{H5Gopen2(file, path.c_str(), H5P_DEFAULT), H5Gclose};
+  if (!group.valid()) return names;
   H5G_info_t info{};
-  H5Gget_info(group, &info);
+  H5Gget_info(group.get(), &info);
   for (hsize_t k = 0; k < info.nlinks; ++k) {
     char name[64];
-    if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) > 0)
+    if (H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) > 0)
       names.emplace_back(name);
   }
-  H5Gclose(group);
   return names;
 }
 
@@ -98,8 +95,9 @@ std::map<std::int64_t, std::pair<double, double>> centroids(hid_t file, const st
 // the head's displacement `u`. NaN when it cannot be measured.
 double soil_displacement_ratio(const fs::path& output, double u) {
   if (!(u > 0.0) || !fs::exists(output)) return nan;
-  const hid_t file = H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file < 0) return nan;
+  const io::H5Id owned{H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (!owned.valid()) return nan;
+  const hid_t file = owned.get();
   double ratio = nan;
   try {
     const std::vector<std::string> snaps = snapshot_names(file, "discs");
@@ -124,7 +122,6 @@ double soil_displacement_ratio(const fs::path& output, double u) {
   } catch (const std::exception&) {  // not a pull-out's output (no zone attributes)
     ratio = nan;
   }
-  H5Fclose(file);
   return ratio;
 }
 
@@ -145,12 +142,14 @@ std::string seconds_text(double s) {
 
 void write_doubles(hid_t file, const std::string& name, const std::vector<double>& values) {
   const hsize_t n = values.size();
-  const hid_t space = io::h5_check(H5Screate_simple(1, &n, nullptr), "H5Screate_simple");
-  const hid_t set = io::h5_check(
-      H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Dcreate2");
-  if (n > 0) io::h5_check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dwrite");
-  H5Dclose(set);
-  H5Sclose(space);
+  const io::H5Id space{io::h5_check(H5Screate_simple(1, &n, nullptr), "H5Screate_simple"), H5Sclose};
+  io::H5Id set{
+      io::h5_check(H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                   "H5Dcreate2"),
+      H5Dclose};
+  if (n > 0)
+    io::h5_check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dwrite");
+  set.close("H5Dclose");
 }
 
 }  // namespace
@@ -233,7 +232,8 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
   csv.close();
   // ---- study.h5: the numeric columns, the case outputs linked ----
   const fs::path h5 = folder / "study.h5";
-  const hid_t file = io::h5_check(H5Fcreate(h5.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate");
+  io::H5Id owned{io::h5_check(H5Fcreate(h5.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate"), H5Fclose};
+  const hid_t file = owned.get();
   io::write_string_attribute(file, "format", "geospar study");
   io::write_string_attribute(file, "deck_resolved", spec.resolved);
   io::write_string_attribute(file, "base_kind", spec.base_kind);
@@ -257,14 +257,14 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
          [&](const Row& r) { return ok(r) ? r.outcome->result.analytic_with_bend_gain : nan; });
   column("soil_displacement_ratio", [](const Row& r) { return r.ratio; });
   column("wall_s", [](const Row& r) { return r.outcome ? r.outcome->wall_s : nan; });
-  const hid_t cases =
-      io::h5_check(H5Gcreate2(file, "cases", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate2(/cases)");
+  io::H5Id cases{io::h5_check(H5Gcreate2(file, "cases", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate2(/cases)"),
+                 H5Gclose};
   for (const Row& r : rows)
-    io::h5_check(
-        H5Lcreate_external((r.c->name() + ".h5").c_str(), "/", cases, r.c->name().c_str(), H5P_DEFAULT, H5P_DEFAULT),
-        "H5Lcreate_external");
-  H5Gclose(cases);
-  H5Fclose(file);
+    io::h5_check(H5Lcreate_external((r.c->name() + ".h5").c_str(), "/", cases.get(), r.c->name().c_str(), H5P_DEFAULT,
+                                    H5P_DEFAULT),
+                 "H5Lcreate_external");
+  cases.close("H5Gclose(/cases)");
+  owned.close("H5Fclose(study.h5)");
   return done;
 }
 
