@@ -110,11 +110,12 @@ int release_held_nodes(SheetStore& s) {
   return released;
 }
 
-int release_laid_nodes_above(SheetStore& s, double level) {
+int release_laid_nodes_over(SheetStore& s, const Polygon& deposit, double level) {
   int released = 0;
   for (std::size_t q = 0; q < s.nodes(); ++q) {
     const SheetChain& chain = s.chains[static_cast<std::size_t>(s.node_chain[q])];
-    if (chain.owned && chain.laid && s.motion[q] == NodeMotion::held && s.x[q].y() >= level) {
+    if (chain.owned && chain.laid && s.motion[q] == NodeMotion::held && s.x[q].y() >= level &&
+        polygon_contains(deposit, Vec2(s.x[q].x(), level))) {
       s.motion[q] = NodeMotion::free;
       ++released;
     }

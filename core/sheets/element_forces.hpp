@@ -6,6 +6,7 @@
 // the nodes are frictionless hinges.
 #pragma once
 
+#include "core/bodies/polygon.hpp"
 #include "core/sheets/sheet_store.hpp"
 
 namespace geospar::core {
@@ -43,9 +44,12 @@ int start_pulls(SheetStore& sheets, double time);
 int release_held_nodes(SheetStore& sheets);
 
 // A sheet laid on a levelled deposit rests on it: on the owned, laid chains every held
-// node at or above `level` becomes free (those down a trench face, below it, stay held
-// until release_held_nodes). Returns how many were freed.
-int release_laid_nodes_above(SheetStore& sheets, double level);
+// node at or above `level` whose point (x, level) lies inside `deposit` becomes free.
+// The others stay held until release_held_nodes: those down a trench face (below the
+// level) and those over the trench's cut (at its lip: resting on no soil, the next
+// deposit would press them into the cut's edge, behind the face's formwork). Returns
+// how many were freed.
+int release_laid_nodes_over(SheetStore& sheets, const Polygon& deposit, double level);
 
 // The unit drive direction of node q: its drive velocity over its speed; zero for a
 // node without a drive velocity.

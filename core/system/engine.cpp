@@ -323,7 +323,9 @@ void Engine::set_local_damping(double alpha) {
 
 void Engine::release_held_nodes() { core::release_held_nodes(state_.sheets); }
 
-void Engine::release_laid_nodes_above(double level) { core::release_laid_nodes_above(state_.sheets, level); }
+void Engine::release_laid_nodes_over(const core::Polygon& deposit, double level) {
+  core::release_laid_nodes_over(state_.sheets, deposit, level);
+}
 
 void Engine::start_pulls() { core::start_pulls(state_.sheets, state_.time()); }
 

@@ -110,11 +110,12 @@ class Engine {
   void edit_walls(const std::function<void(WallStore&)>& edit);
   // A new contact table (e.g. a preparation friction); checked complete.
   void set_contact_table(const ContactTable& table);
-  void set_time_step(double dt);                // s, > 0
-  void set_local_damping(double alpha);         // Cundall α ∈ [0, 1)
-  void release_held_nodes();                    // sheet nodes held until the preparation ends go free
-  void release_laid_nodes_above(double level);  // a laid sheet's held nodes at or above level go free
-  void start_pulls();                           // the driven sheet nodes' pull clocks start now
+  void set_time_step(double dt);         // s, > 0
+  void set_local_damping(double alpha);  // Cundall α ∈ [0, 1)
+  void release_held_nodes();             // sheet nodes held until the preparation ends go free
+  // A laid sheet's held nodes at or above level over the deposit go free (release_laid_nodes_over).
+  void release_laid_nodes_over(const core::Polygon& deposit, double level);
+  void start_pulls();  // the driven sheet nodes' pull clocks start now
   // Back to a state this engine held between two steps: `earlier` is a copy of state()
   // taken then on this rank (the clock, bodies, contact histories, walls and sheets of
   // then). Rebuilds (its bodies migrate if the cells have moved since); its forces are

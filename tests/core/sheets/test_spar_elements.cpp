@@ -176,19 +176,26 @@ TEST_CASE("released before its pull, a free-across head is guided; a clamped one
   }
 }
 
-TEST_CASE("a sheet laid on a levelled deposit rests on it; its part down a trench face stays held", "[sheets]") {
-  // An L laid at y = 0: 0.2 m along the surface, then 0.1 m down a face. Held while the
-  // samples are prepared; release_laid_nodes_above(0) frees the nodes at or above the
-  // level (the surface), not those below it (the face), nor a chain not yet laid.
+TEST_CASE("a sheet laid on a levelled deposit rests on it; its part down a trench face and at its lip stays held",
+          "[sheets]") {
+  // An L laid at y = 0: 0.2 m along the surface, then 0.1 m down a face, in elements of
+  // 0.05 m. The deposit it was laid on ends 0.01 m before the corner (the trench is dug
+  // there). Held while the samples are prepared; release_laid_nodes_over(deposit, 0)
+  // frees the 4 nodes at or above the level over the deposit (x = 0 … 0.15), not the
+  // corner node over the trench, nor those below the level (the face), nor any of a
+  // chain not yet laid.
+  const core::Polygon deposit{{Vec2(-1.0, -1.0), Vec2(0.19, -1.0), Vec2(0.19, 1.0), Vec2(-1.0, 1.0)}};
   for (const bool laid : {true, false}) {
     core::SheetStore s;
     core::add_sheet(s, {Vec2(0.0, 0.0), Vec2(0.2, 0.0), Vec2(0.2, -0.1)}, spec(1e5, 1.0, 0.05), 0, 0);
+    REQUIRE(s.nodes() == 7);
     s.chains[0].laid = laid;
     for (std::size_t q = 0; q < s.nodes(); ++q) s.motion[q] = core::NodeMotion::held;
     INFO("laid: " << laid);
-    CHECK(core::release_laid_nodes_above(s, 0.0) == (laid ? 5 : 0));
+    CHECK(core::release_laid_nodes_over(s, deposit, 0.0) == (laid ? 4 : 0));
     for (std::size_t q = 0; q < s.nodes(); ++q)
-      CHECK(s.motion[q] == (laid && s.x[q].y() >= 0.0 ? core::NodeMotion::free : core::NodeMotion::held));
+      CHECK(s.motion[q] ==
+            (laid && s.x[q].y() >= 0.0 && s.x[q].x() < 0.19 ? core::NodeMotion::free : core::NodeMotion::held));
   }
 }
 
