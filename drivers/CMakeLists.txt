@@ -9,6 +9,7 @@ target_sources(geospar_scenarios PRIVATE
   performance_report.cpp bench_disc_bed.cpp bench_scenarios.cpp diff_command.cpp)
 target_link_libraries(geospar_scenarios PUBLIC geospar::io geospar_flags)
 target_include_directories(geospar_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+target_precompile_headers(geospar_scenarios REUSE_FROM geospar_core)  # core/CMakeLists.txt
 # `geospar study --slurm` submits this script (GEOSPAR_SLURM_STUDY in the environment overrides it).
 set_source_files_properties(study.cpp PROPERTIES COMPILE_DEFINITIONS
                             GEOSPAR_SLURM_STUDY_SCRIPT="${PROJECT_SOURCE_DIR}/cluster-scripts/slurm-study.sbatch")
@@ -16,3 +17,4 @@ add_dependencies(geospar_scenarios geospar_git_sha)  # geospar/git_sha.hpp, befo
 
 add_executable(geospar main.cpp)
 target_link_libraries(geospar PRIVATE geospar::scenarios CLI11::CLI11 geospar_flags)
+target_precompile_headers(geospar REUSE_FROM geospar_core)

@@ -10,6 +10,19 @@ target_link_libraries(geospar_catch_main PUBLIC Catch2::Catch2)
 add_library(geospar_catch_mpi_main OBJECT mpi_main.cpp)
 target_link_libraries(geospar_catch_mpi_main PUBLIC Catch2::Catch2 MPI::MPI_CXX)
 
+# The tests' precompiled header: <Eigen/Core> and <catch2/catch.hpp> parsed once (4 s of
+# a test's translation unit; core/CMakeLists.txt says why and how it is checked). The
+# first test registered builds it, every later one reuses it.
+function(geospar_test_precompiled_headers name)
+  get_property(owner GLOBAL PROPERTY GEOSPAR_TEST_PCH_OWNER)
+  if(owner)
+    target_precompile_headers(${name} REUSE_FROM ${owner})
+  else()
+    target_precompile_headers(${name} PRIVATE <Eigen/Core> <catch2/catch.hpp>)
+    set_property(GLOBAL PROPERTY GEOSPAR_TEST_PCH_OWNER ${name})
+  endif()
+endfunction()
+
 set(GEOSPAR_TEST_TIMEOUT 600 CACHE STRING "Per-test timeout in seconds")
 cmake_host_system_information(RESULT GEOSPAR_CORES QUERY NUMBER_OF_PHYSICAL_CORES)
 
@@ -17,6 +30,7 @@ function(geospar_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE geospar_catch_main ${T_LIBS} geospar_flags)
+  geospar_test_precompiled_headers(${name})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${GEOSPAR_TEST_TIMEOUT})
 endfunction()
@@ -31,6 +45,7 @@ function(geospar_add_mpi_test name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE geospar_catch_mpi_main ${T_LIBS} geospar_flags)
+  geospar_test_precompiled_headers(${name})
   foreach(ranks IN LISTS T_RANKS)
     foreach(threads IN LISTS T_THREADS)
       add_test(NAME ${name}.r${ranks}.t${threads}
