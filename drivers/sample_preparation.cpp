@@ -542,10 +542,14 @@ PreparationReport prepare_sample(core::Engine& engine, std::vector<io::SampleSpe
   engine.remove_formwork(sample.name);
   // A sheet laid on a soil's levelled deposit rests on it while the next is made: held
   // above the grains at the level, it would carry the next deposit and sag into the
-  // rough levelled surface when freed, loosening what lies on it. Over its excavation
-  // (a trench's lip) it rests on no grains and stays held.
-  if (engine.lay_sheets(sample.name) > 0 && own_material && sample.trim_above)
-    engine.release_laid_nodes_over(sample.excavation ? sample.excavation->region : sample.fill.region,
+  // rough levelled surface when freed, loosening what lies on it. Its nodes over the
+  // deposit's excavation (a trench's lip) rest on no grains: they stay held until the
+  // deposit that fills it is levelled (its sheet_ground the trench).
+  engine.lay_sheets(sample.name);
+  if (own_material && sample.trim_above)
+    engine.release_laid_nodes_over(sample.sheet_ground ? *sample.sheet_ground
+                                   : sample.excavation ? sample.excavation->region
+                                                       : sample.fill.region,
                                    *sample.trim_above);
   return r;
 }

@@ -45,10 +45,10 @@ int release_held_nodes(SheetStore& sheets);
 
 // A sheet laid on a levelled deposit rests on it: on the owned, laid chains every held
 // node at or above `level` whose point (x, level) lies inside `deposit` becomes free.
-// The others stay held until release_held_nodes: those down a trench face (below the
-// level) and those over the trench's cut (at its lip: resting on no soil, the next
-// deposit would press them into the cut's edge, behind the face's formwork). Returns
-// how many were freed.
+// The others stay held (until release_held_nodes, or a later deposit they rest on):
+// those down a trench face (below the level) and those over a trench's cut, at its lip,
+// until its backfill is levelled (resting on no grains, the backfill would press them
+// into the cut's edge behind the face's formwork). Returns how many were freed.
 int release_laid_nodes_over(SheetStore& sheets, const Polygon& deposit, double level);
 
 // The unit drive direction of node q: its drive velocity over its speed; zero for a

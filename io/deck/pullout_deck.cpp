@@ -201,9 +201,11 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
                                                                written(core::foundation_region(g, foundation_top))};
   // A trench is backfilled up to s and levelled there, then covered: two deposits, each
   // prepared to the soil's state on its own between the walls that hold it.
-  if (g.has_trench())
+  if (g.has_trench()) {
     generated(pullout_trench_backfill, core::trench_backfill_region(g, foundation_top, 2.0 * thickness), seed + 2,
               layers(foundation_fill - trench_bottom), foundation_fill, s);
+    run.samples.back().sheet_ground = written(core::trench_cut(g, foundation_top));
+  }
   generated(pullout_backfill, core::cover_region(g, backfill_top, 2.0 * thickness), seed + 1, layers(backfill_fill - s),
             backfill_fill, top);
 

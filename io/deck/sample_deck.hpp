@@ -83,6 +83,10 @@ struct SampleSpec {
     core::Polygon region;
   };
   std::optional<Excavation> excavation;
+  // Where a laid sheet rests on this sample once it is levelled (its held nodes at or
+  // above trim_above over it go free; core::release_laid_nodes_over). Default: its
+  // region (after its excavation). A trench's backfill: the trench, whose lip it fills.
+  std::optional<core::Polygon> sheet_ground;
   SettleCriterion settle;
   std::optional<int> edge_wall_material;  // segment walls of this material along the region's edges
   bool first_layer_placed = true;         // false: a later deposition, whose first layer its preparation inserts

@@ -161,6 +161,12 @@ TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulle
   CHECK(trench.fill_height == s + layer);
   CHECK(trench.trim_above == s);
   CHECK(trench.layers == static_cast<int>(std::ceil((g.trench_depth + layer) / layer)));
+  // The sheet's lip, over the trench, rests on the trench's backfill once it is levelled;
+  // the foundation's and the cover's laid sheet nodes rest on their own regions.
+  REQUIRE(trench.sheet_ground);
+  CHECK(trench.sheet_ground->vertices == core::trench_cut(g, s + 5.0 * layer).vertices);
+  CHECK_FALSE(foundation.sheet_ground);
+  CHECK_FALSE(backfill.sheet_ground);
   CHECK(backfill.fill.region.vertices == core::cover_region(g, top + 5.0 * layer, 0.004).vertices);
   CHECK(backfill.fill_height == top + layer);
   CHECK(backfill.trim_above == top);
