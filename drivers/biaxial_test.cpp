@@ -326,7 +326,7 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
   if (result)
     *result = {b.sigma3,  peak_q,   peak_strain,        peak.raw_peak(), end_q_sum / static_cast<double>(end_steps),
                porosity0, inertial, shear.bulk_porosity};
-  if (mpi.rank() == 0) {
+  if (mpi.rank() == 0 && options.report) {
     std::printf(
         "geospar biaxial: steps=%lld time_s=%.6g broken_bonds=%lld inertial_number=%.3g wall_s=%.1f output=%s "
         "csv=%s\n",

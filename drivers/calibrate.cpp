@@ -25,13 +25,14 @@
 #include "core/storage/units.hpp"
 #include "drivers/calibration_runs.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/grouped_runs.hpp"
 #include "drivers/run_support.hpp"
 #include "drivers/stop_signals.hpp"
 #include "io/checkpoint/checkpoint_file.hpp"
 #include "io/deck/deck_limits.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
-#include "parallel/mpi/mpi_check.hpp"
+#include "parallel/mpi/root_broadcast.hpp"
 
 namespace geospar::drivers {
 
@@ -136,27 +137,6 @@ CalibrationDeck read_calibration_deck(const RunOptions& options, io::Deck& deck)
 constexpr const char* calibration_record_format = "geospar calibration checkpoint";
 std::string calibration_checkpoint(const std::filesystem::path& folder) {
   return (folder / "calibration.ckpt.h5").string();
-}
-
-// Rank 0's `bytes` on every rank.
-void broadcast_bytes(const parallel::Communicator& mpi, std::vector<char>& bytes) {
-  unsigned long long size = bytes.size();
-  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, mpi.comm()));
-  bytes.resize(size);
-  if (size > 0) GEOSPAR_MPI(MPI_Bcast(bytes.data(), static_cast<int>(size), MPI_CHAR, 0, mpi.comm()));
-}
-
-// Rank 0's `problem` on every rank: true when it is empty.
-bool agree_on_problem(const parallel::Communicator& mpi, std::string& problem) {
-  std::vector<char> bytes(problem.begin(), problem.end());
-  broadcast_bytes(mpi, bytes);
-  problem.assign(bytes.begin(), bytes.end());
-  return problem.empty();
-}
-
-std::filesystem::path output_folder(const RunOptions& options) {
-  return options.output.empty() ? std::filesystem::path("out") / std::filesystem::path(options.deck).stem()
-                                : std::filesystem::path(options.output);
 }
 
 void print_result_line(const core::MohrCoulombFit& fit) {
@@ -332,7 +312,7 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::
   const bool talk = mpi.rank() == 0;
   // A restart goes on in the folder of its calibration checkpoint.
   const std::filesystem::path folder =
-      options.restart.empty() ? output_folder(options) : std::filesystem::path(options.restart).parent_path();
+      options.restart.empty() ? runs_folder(options) : std::filesystem::path(options.restart).parent_path();
   std::optional<SearchState> resumed;  // an inverse search's, on a restart
   if (!options.restart.empty()) {
     std::string problem;
@@ -349,13 +329,14 @@ int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::
         problem = e.what();
       }
     }
-    if (!agree_on_problem(mpi, problem)) {
+    parallel::broadcast_text(mpi.comm(), problem);
+    if (!problem.empty()) {
       parallel::report_collective_error(
           mpi.comm(), "the calibration checkpoint " + options.restart + " cannot be used: " + problem);
       return 2;
     }
     if (deck.inverse) {
-      broadcast_bytes(mpi, search);
+      parallel::broadcast_bytes(mpi.comm(), search);
       resumed = load_search(search, options.restart);
     }
   }

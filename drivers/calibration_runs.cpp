@@ -8,7 +8,7 @@
 
 #include "core/storage/byte_archive.hpp"
 #include "core/storage/units.hpp"
-#include "drivers/stop_signals.hpp"
+#include "drivers/grouped_runs.hpp"
 #include "io/checkpoint/checkpoint_file.hpp"
 #include "parallel/mpi/errors.hpp"
 #include "parallel/mpi/mpi_check.hpp"
@@ -23,19 +23,9 @@ using units::kPa;
 // The options of one row's biaxial test (quiet); its HDF5 file goes to `folder`.
 RunOptions test_options(const CalibrationPlan& plan, const RunOptions& options, const std::filesystem::path& folder,
                         const CalibrationTest& test) {
-  RunOptions run;
-  run.deck = plan.biaxial_deck;
-  run.quiet = true;
-  run.command_line = options.command_line;
   char text[96];
   std::snprintf(text, sizeof text, "sigma3-%g-seed-%lld.h5", test.sigma3_kPa, static_cast<long long>(test.seed));
-  run.output = (folder / text).string();
-  run.check = options.check;
-  run.checkpoint_every = options.checkpoint_every;
-  run.checkpoint_minutes = options.checkpoint_minutes;
-  if (!options.restart.empty())
-    if (const auto kept = io::checkpoints_of(run.output); !kept.empty()) run.restart = kept.back().second;
-  return run;
+  return member_options(options, plan.biaxial_deck, (folder / text).string(), !options.restart.empty());
 }
 
 constexpr const char* test_record_format = "geospar calibration test";
@@ -131,30 +121,20 @@ int run_calibration_pass(const CalibrationPlan& plan, const RunOptions& options,
 
   // ---- the tests, side by side ----
   const int tests = static_cast<int>(pass.tests.size());
-  const int groups = std::min(mpi.size(), tests);
-  const int group = mpi.rank() * groups / mpi.size();
-  const parallel::Communicator part = mpi.split(group);
   // Each result is written by its group's first rank, zeros elsewhere: the sum is exact.
   std::vector<double> results(static_cast<std::size_t>(tests * result_fields), 0.0);
-  int status = 0;
-  for (int i = group; i < tests && status == 0; i += groups) {
-    // A stop signal: no test begins (the group agrees).
-    double signalled = stop_signal() != 0 ? 1.0 : 0.0;
-    GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &signalled, 1, MPI_DOUBLE, MPI_MAX, part.comm()));
-    if (signalled > 0.0) {
-      status = status_checkpointed;
-      break;
-    }
+  const int status = run_side_by_side(mpi, tests, [&](int i, const parallel::Communicator& part) {
     CalibrationTest& test = pass.tests[static_cast<std::size_t>(i)];
-    status = run_test(plan, options, folder, part, test);
-    if (status != 0 || part.rank() != 0) continue;
+    const int test_status = run_test(plan, options, folder, part, test);
+    if (test_status != 0 || part.rank() != 0) return test_status;
     pack(test.result, results.data() + i * result_fields);
-    if (options.quiet) continue;
-    std::printf("  test %d/%d (σ3 = %g kPa, seed %lld) on %d rank(s): peak q = %.1f kPa\n", i + 1, tests,
-                test.sigma3_kPa, static_cast<long long>(test.seed), part.size(), test.result.peak_q / kPa);
-    std::fflush(stdout);
-  }
-  GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &status, 1, MPI_INT, MPI_MAX, mpi.comm()));
+    if (!options.quiet) {
+      std::printf("  test %d/%d (σ3 = %g kPa, seed %lld) on %d rank(s): peak q = %.1f kPa\n", i + 1, tests,
+                  test.sigma3_kPa, static_cast<long long>(test.seed), part.size(), test.result.peak_q / kPa);
+      std::fflush(stdout);
+    }
+    return 0;
+  });
   if (status != 0) return status;
   GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, results.data(), tests * result_fields, MPI_DOUBLE, MPI_SUM, mpi.comm()));
   for (int i = 0; i < tests; ++i)

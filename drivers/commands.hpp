@@ -21,7 +21,11 @@ struct RunOptions {
   std::string output;                 // HDF5 path; empty: out/<deck stem>.h5
   std::optional<std::int64_t> steps;  // stop when the step counter reaches this
   std::vector<std::string> sets;      // "key.path=value" deck overrides
-  bool quiet = false;
+  bool quiet = false;                 // no progress lines
+  // The closing report lines (rank 0; a pull-out's and a biaxial test's end with their
+  // result line). False for the runs of calibrate and study, which print a line per run
+  // and keep the results in their tables.
+  bool report = true;
   // --check: read and check the deck (every key, the geometry, the time step), then
   // stop before the samples are prepared; nothing is written. Status 0 or 2 as a run's.
   bool check = false;

@@ -5,7 +5,7 @@
 
 #include "drivers/commands.hpp"
 #include "io/diff/h5_diff.hpp"
-#include "parallel/mpi/mpi_check.hpp"
+#include "parallel/mpi/root_broadcast.hpp"
 
 namespace geospar::drivers {
 
@@ -31,9 +31,7 @@ int compare_and_print(const DiffOptions& options) {
 }  // namespace
 
 int diff_files(const DiffOptions& options, const parallel::Communicator& mpi) {
-  int status = mpi.rank() == 0 ? compare_and_print(options) : 0;
-  GEOSPAR_MPI(MPI_Bcast(&status, 1, MPI_INT, 0, mpi.comm()));
-  return status;
+  return parallel::broadcast_int(mpi.comm(), mpi.rank() == 0 ? compare_and_print(options) : 0);
 }
 
 }  // namespace geospar::drivers

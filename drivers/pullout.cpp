@@ -348,7 +348,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                analytic.with_bend_gain,
                system.step_index()};
   // ---- report: the last line is the result ----
-  if (mpi.rank() == 0) {
+  if (mpi.rank() == 0 && options.report) {
     std::printf(
         "geospar pullout: steps=%lld head_displacement_m=%.5g analytic_runout_kN_per_m=%.4f "
         "analytic_legs_kN_per_m=%.4f analytic_with_bend_gain_kN_per_m=%.4f tan_delta=%.4f surcharge_kPa=%.4g "

@@ -84,7 +84,7 @@ int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::D
 
   // ---- report ----
   const core::Diagnostics d = engine.diagnostics();
-  if (mpi.rank() == 0)
+  if (mpi.rank() == 0 && options.report)
     std::printf(
         "geospar run: steps=%lld time_s=%.6g kinetic_energy_J_per_m=%.6g contacts_per_disc=%.3f "
         "list_builds=%lld repartitions=%d snapshots=%lld wall_s=%.1f output=%s xdmf=%s csv=%s\n",

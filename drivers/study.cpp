@@ -18,13 +18,14 @@
 
 #include "core/system/engine.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/grouped_runs.hpp"
 #include "drivers/run_support.hpp"
 #include "drivers/stop_signals.hpp"
 #include "drivers/study_table.hpp"
 #include "io/checkpoint/checkpoint_file.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "parallel/mpi/errors.hpp"
-#include "parallel/mpi/mpi_check.hpp"
+#include "parallel/mpi/root_broadcast.hpp"
 
 namespace geospar::drivers {
 
@@ -34,26 +35,13 @@ namespace {
 
 constexpr const char* study_record_format = "geospar study";
 
-fs::path study_folder(const RunOptions& options) {
-  return options.output.empty() ? fs::path("out") / fs::path(options.deck).stem() : fs::path(options.output);
-}
-
 // The options of one case's run: the base deck with the case's values, its output in
 // the study's folder, the study's checkpoint options; a restart from the case's newest
 // checkpoint when it has one.
 RunOptions case_options(const io::StudySpec& spec, const io::StudyCase& c, const RunOptions& options,
                         const fs::path& folder) {
-  RunOptions run;
-  run.deck = spec.base_deck;
+  RunOptions run = member_options(options, spec.base_deck, (folder / (c.name() + ".h5")).string(), !options.check);
   run.sets = c.sets(spec.sets, spec.seed_key);
-  run.output = (folder / (c.name() + ".h5")).string();
-  run.quiet = true;
-  run.check = options.check;
-  run.command_line = options.command_line;
-  run.checkpoint_every = options.checkpoint_every;
-  run.checkpoint_minutes = options.checkpoint_minutes;
-  if (!options.check)
-    if (const auto kept = io::checkpoints_of(run.output); !kept.empty()) run.restart = kept.back().second;
   return run;
 }
 
@@ -74,13 +62,6 @@ CaseOutcome run_case(const io::StudySpec& spec, const RunOptions& run, const par
     outcome.message = outcome.status == status_checkpointed ? "stopped by a signal after a checkpoint"
                                                             : "status " + std::to_string(outcome.status);
   return outcome;
-}
-
-// Rank 0's flag on every rank of `comm`.
-bool rank0_says(const parallel::Communicator& comm, bool flag) {
-  int value = flag ? 1 : 0;
-  GEOSPAR_MPI(MPI_Bcast(&value, 1, MPI_INT, 0, comm.comm()));
-  return value != 0;
 }
 
 // --check: every case's resolved deck checked by its driver. Returns 0, or 2 when one fails.
@@ -116,7 +97,7 @@ int claim_folder(const io::StudySpec& spec, const fs::path& folder, const parall
       problem = record.string() + ": " + e.what();
     }
   }
-  if (!rank0_says(mpi, !problem.empty())) return 0;
+  if (!parallel::broadcast_flag(mpi.comm(), !problem.empty())) return 0;
   parallel::report_collective_error(mpi.comm(), problem.empty() ? "the study's folder cannot be used" : problem);
   return 2;
 }
@@ -179,7 +160,7 @@ int study(const RunOptions& options, const StudyOptions& study, const parallel::
     return 2;
   }
   if (options.check) return check_cases(spec, options, mpi);
-  const fs::path folder = study_folder(options);
+  const fs::path folder = runs_folder(options);
   if (const int status = claim_folder(spec, folder, mpi); status != 0) return status;
   if (study.slurm) return submit(spec, options, folder, mpi);
   const bool talk = mpi.rank() == 0 && !options.quiet;
@@ -195,27 +176,14 @@ int study(const RunOptions& options, const StudyOptions& study, const parallel::
     std::vector<int> mine;
     for (int i = 0; i < static_cast<int>(spec.cases.size()); ++i)
       if (!study.only_case || i == *study.only_case) mine.push_back(i);
-    const int groups = std::min<int>(mpi.size(), static_cast<int>(mine.size()));
-    const int group = mpi.rank() * groups / mpi.size();
-    const parallel::Communicator part = mpi.split(group);
-    for (std::size_t k = static_cast<std::size_t>(group); k < mine.size() && status == 0;
-         k += static_cast<std::size_t>(groups)) {
-      const io::StudyCase& c = spec.cases[static_cast<std::size_t>(mine[k])];
-      // A stop signal: no case begins (the group agrees).
-      double signalled = stop_signal() != 0 ? 1.0 : 0.0;
-      GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &signalled, 1, MPI_DOUBLE, MPI_MAX, part.comm()));
-      if (signalled > 0.0) {
-        status = status_checkpointed;
-        break;
-      }
+    // A failed case is recorded and the others go on: only a stop ends a group's loop.
+    status = run_side_by_side(mpi, static_cast<int>(mine.size()), [&](int k, const parallel::Communicator& part) {
+      const io::StudyCase& c = spec.cases[static_cast<std::size_t>(mine[static_cast<std::size_t>(k)])];
       const std::optional<CaseOutcome> recorded =
           part.rank() == 0 ? read_case_record(spec, c, folder) : std::optional<CaseOutcome>{};
-      if (rank0_says(part, recorded && recorded->status == 0)) continue;  // done before
+      if (parallel::broadcast_flag(part.comm(), recorded && recorded->status == 0)) return 0;  // done before
       const CaseOutcome outcome = run_case(spec, case_options(spec, c, options, folder), part);
-      if (outcome.status == status_checkpointed) {
-        status = status_checkpointed;
-        break;
-      }
+      if (outcome.status == status_checkpointed) return status_checkpointed;
       if (part.rank() == 0) {
         write_case_record(spec, c, folder, outcome);
         if (!options.quiet) {
@@ -230,8 +198,8 @@ int study(const RunOptions& options, const StudyOptions& study, const parallel::
           std::fflush(stdout);
         }
       }
-    }
-    GEOSPAR_MPI(MPI_Allreduce(MPI_IN_PLACE, &status, 1, MPI_INT, MPI_MAX, mpi.comm()));
+      return 0;
+    });
     if (status == status_checkpointed) {
       if (mpi.rank() == 0)
         std::printf(
@@ -251,7 +219,7 @@ int study(const RunOptions& options, const StudyOptions& study, const parallel::
                 done, spec.cases.size(), (folder / "study.csv").string().c_str(),
                 (folder / "study.h5").string().c_str(), folder.string().c_str());
   }
-  GEOSPAR_MPI(MPI_Bcast(&done, 1, MPI_INT, 0, mpi.comm()));
+  done = parallel::broadcast_int(mpi.comm(), done);
   return done == static_cast<int>(spec.cases.size()) ? 0 : 1;
 }
 

@@ -15,6 +15,7 @@
 #include "io/output/h5_attributes.hpp"
 #include "io/output/h5_check.hpp"
 #include "parallel/mpi/mpi_check.hpp"
+#include "parallel/mpi/root_broadcast.hpp"
 
 namespace geospar::io {
 
@@ -53,16 +54,6 @@ std::vector<char> read_bytes(hid_t parent, const std::string& name) {
   if (read_scalar_attribute<std::uint64_t>(dataset.get(), "fnv1a64", H5T_NATIVE_UINT64) != fnv1a64(bytes))
     throw CheckpointError(name + " does not match its checksum");
   return bytes;
-}
-
-void bcast_bytes(MPI_Comm comm, std::vector<char>& bytes) {
-  unsigned long long size = bytes.size();
-  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm));
-  bytes.resize(size);
-  for (unsigned long long at = 0; at < size; at += INT_MAX) {  // in pieces a count of int can hold
-    const auto count = static_cast<int>(std::min<unsigned long long>(INT_MAX, size - at));
-    GEOSPAR_MPI(MPI_Bcast(bytes.data() + at, count, MPI_CHAR, 0, comm));
-  }
 }
 
 // Each rank's piece on rank 0, in rank order.
@@ -335,7 +326,7 @@ void write_checkpoint_at(MPI_Comm comm, OutputProgress output, CheckpointStage s
     }
   }
   std::vector<char> message(failure.begin(), failure.end());
-  bcast_bytes(comm, message);
+  parallel::broadcast_bytes(comm, message);
   if (!message.empty())
     throw std::runtime_error("cannot write the checkpoint " + path + ": " +
                              std::string(message.begin(), message.end()));
@@ -373,10 +364,10 @@ Checkpoint read_checkpoint(MPI_Comm comm, const std::string& path) {
     }
   }
   std::vector<char> message(failure.begin(), failure.end());
-  bcast_bytes(comm, message);
+  parallel::broadcast_bytes(comm, message);
   if (!message.empty())
     throw CheckpointError("the checkpoint " + path + " cannot be used: " + std::string(message.begin(), message.end()));
-  bcast_bytes(comm, bytes);
+  parallel::broadcast_bytes(comm, bytes);
   core::ByteReader in(bytes, "checkpoint");
   return get_checkpoint(in);
 }

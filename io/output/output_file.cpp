@@ -6,12 +6,12 @@
 #include "io/output/timeseries_csv.hpp"
 #include "io/output/xdmf_writer.hpp"
 #include "parallel/mpi/mpi_check.hpp"
+#include "parallel/mpi/root_broadcast.hpp"
 
 #include <hdf5.h>
 
 #include <algorithm>
 #include <array>
-#include <climits>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -48,21 +48,11 @@ bool valid_name(std::string_view name) {
   });
 }
 
-void bcast_string(MPI_Comm comm, std::string& text) {
-  unsigned long long size = text.size();
-  GEOSPAR_MPI(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm));
-  if (size > static_cast<unsigned long long>(INT_MAX)) {
-    throw std::invalid_argument("OutputFile: a metadata string exceeds 2 GiB");
-  }
-  text.resize(size);
-  if (size > 0) GEOSPAR_MPI(MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, comm));
-}
-
 // Rank 0's metadata on every rank, so that every rank writes identical attributes.
 RunMetadata bcast_metadata(MPI_Comm comm, const RunMetadata& meta) {
   RunMetadata m = meta;
   for (std::string* field : {&m.deck_path, &m.resolved_deck, &m.command_line, &m.kind, &m.version, &m.git_sha}) {
-    bcast_string(comm, *field);
+    parallel::broadcast_text(comm, *field);
   }
   std::array<int, 2> counts{m.ranks, m.threads};
   GEOSPAR_MPI(MPI_Bcast(counts.data(), 2, MPI_INT, 0, comm));
@@ -72,8 +62,8 @@ RunMetadata bcast_metadata(MPI_Comm comm, const RunMetadata& meta) {
   GEOSPAR_MPI(MPI_Bcast(&extras, 1, MPI_UNSIGNED_LONG_LONG, 0, comm));
   m.extra.resize(extras);
   for (auto& [key, value] : m.extra) {
-    bcast_string(comm, key);
-    bcast_string(comm, value);
+    parallel::broadcast_text(comm, key);
+    parallel::broadcast_text(comm, value);
   }
   return m;
 }
@@ -525,10 +515,8 @@ void OutputFile::Impl::close() {
     }
     write_xdmf();
   }
-  int failed = rank == 0 && !deferred_error.empty() ? 1 : 0;
-  GEOSPAR_MPI(MPI_Bcast(&failed, 1, MPI_INT, 0, comm));
-  if (failed != 0) {
-    bcast_string(comm, deferred_error);
+  if (parallel::broadcast_flag(comm, rank == 0 && !deferred_error.empty())) {
+    parallel::broadcast_text(comm, deferred_error);
     throw std::runtime_error("OutputFile: " + deferred_error);
   }
 }

@@ -1,1 +1,2 @@
-target_sources(geospar_parallel PRIVATE mpi_check.cpp mpi_session.cpp communicator.cpp errors.cpp thread_count.cpp)
+target_sources(geospar_parallel PRIVATE mpi_check.cpp mpi_session.cpp communicator.cpp errors.cpp root_broadcast.cpp
+                                        thread_count.cpp)

@@ -9,7 +9,9 @@
 #              run times).
 #   alone:     each case run alone by `geospar pullout --set …` gives the study's case
 #              output bitwise (geospar diff), and its largest pull tension is the
-#              study's T_max exactly.
+#              study's T_max exactly; the study's soil displacement ratio is the one
+#              io/scripts/plot_pullout.py computes from the case's file (within 1e-12;
+#              skipped when /usr/bin/python3 has no matplotlib, which the script imports).
 #   failing:   a case with a value the deck refuses is a row "failed" with the message,
 #              and the other case is done.
 #   --slurm:   with no sbatch, status 2 and how to run the cases by hand; with a stand-in
@@ -21,6 +23,7 @@ geospar=$1
 work=$2
 decks=$3
 script=$4
+scripts=$(cd "$(dirname "$script")/../io/scripts" && pwd)
 study=$decks/study-tiny.toml
 rm -rf "$work"
 mkdir -p "$work"
@@ -99,6 +102,24 @@ with h5py.File(sys.argv[2], "r") as f:
 study = row["T_max_kN_per_m"]
 sys.exit(0 if float(study) == alone else f"T_max {study} in the study, {alone!r} alone")' \
     "case-$task" "alone-$task.h5" || fail "alone: case-$task T_max"
+  /usr/bin/python3 - "case-$task" "local/case-$task.h5" "$scripts" << 'PY' || fail "case-$task: soil displacement ratio"
+import csv, importlib.util, sys
+if importlib.util.find_spec("matplotlib") is None:
+    sys.exit(print("no matplotlib for /usr/bin/python3: the ratio is not compared with plot_pullout.py"))
+sys.path.insert(0, sys.argv[3])
+import h5py
+import numpy as np
+import plot_pullout as plot
+row = [r for r in csv.DictReader(open("local/study.csv")) if r["case"] == sys.argv[1]][0]
+with h5py.File(sys.argv[2], "r") as f:
+    discs, nodes = plot.snapshot_groups(f, "discs"), plot.snapshot_groups(f, "sheet_nodes")
+    head = np.linalg.norm(plot.sheet_nodes(nodes[-1])[0] - plot.sheet_nodes(nodes[0])[0])
+    script = plot.zone_ratio(f, discs[0], discs[-1], head)
+study = float(row["soil_displacement_ratio"])
+if not abs(study - script) <= 1e-12 * abs(script):
+    sys.exit(f"soil displacement ratio {study!r} in the study, {script!r} by plot_pullout.py")
+print(f"{sys.argv[1]}: soil displacement ratio {study:.9g}, plot_pullout.py's")
+PY
 done
 
 # ---- a failing case ----

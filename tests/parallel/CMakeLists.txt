@@ -1,3 +1,5 @@
+geospar_add_mpi_test(test_root_broadcast SOURCES mpi/test_root_broadcast.cpp LIBS geospar::parallel
+                     RANKS 1 3 THREADS 1)
 geospar_add_mpi_test(test_exact_allreduce SOURCES reduce/test_exact_allreduce.cpp LIBS geospar::parallel
                      RANKS 1 2 3 THREADS 1)
 geospar_add_mpi_test(test_cell_partition SOURCES decomposition/test_cell_partition.cpp LIBS geospar::parallel
