@@ -45,6 +45,10 @@ endif()
 # ---- common compile flags ----
 add_library(geospar_flags INTERFACE)
 target_compile_options(geospar_flags INTERFACE -Wall -Wextra -Wpedantic)
+# Floating point as written: no fused multiply-add unless the code asks for one (the
+# contact law is exactly antisymmetric only so, DESIGN §2.2), and sqrt without errno
+# (one instruction, no library call for a negative argument: none is ever taken).
+target_compile_options(geospar_flags INTERFACE -ffp-contract=off -fno-math-errno)
 if(GEOSPAR_WARNINGS_AS_ERRORS)
   target_compile_options(geospar_flags INTERFACE -Werror)
 endif()

@@ -4,8 +4,6 @@
 
 #include <cstdint>
 
-#include "core/storage/vec2.hpp"
-
 namespace geospar::core {
 
 // Local cohesion (DESIGN §2.3): a bond is made on a touching contact when cohesion
@@ -13,10 +11,14 @@ namespace geospar::core {
 // touching (snapshots show it), and forgets everything once it separates.
 enum class BondState : std::uint8_t { none = 0, intact = 1, broken = 2 };
 
+// The shear force is a scalar along the contact's tangent t = ẑ×n (n from a to b, or
+// from the wall or sheet to the disc): in 2D the tangent line turns with n, and the
+// scalar is the same whichever side of a disc pair evaluates it (n and t both change
+// sign), so both copies of a contact hold the same bits.
 struct ContactHistory {
-  PackedVec2 shear = PackedVec2::Zero();  // stored elastic shear force on b (on the disc for walls), N/m
+  double shear = 0.0;  // stored elastic shear force on b along t (on the disc for walls and sheets), N/m
   BondState bond = BondState::none;
 };
-static_assert(sizeof(ContactHistory) == 24, "a contact's history is three words");
+static_assert(sizeof(ContactHistory) == 16, "a contact's history is two words");
 
 }  // namespace geospar::core

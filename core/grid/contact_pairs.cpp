@@ -33,7 +33,7 @@ void resize_results(Pairs& pairs, std::size_t n) {
 constexpr std::ptrdiff_t lookahead = 16;
 
 // A history that is not the zero one: the pair was touching when it was remembered.
-bool carried_over(const ContactHistory& h) { return h.bond != BondState::none || !h.shear.isZero(0.0); }
+bool carried_over(const ContactHistory& h) { return h.bond != BondState::none || h.shear != 0.0; }
 
 }  // namespace
 

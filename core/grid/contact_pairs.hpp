@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/contact/contact_history.hpp"
+#include "core/contact/linear_law.hpp"
 #include "core/grid/cell_grid.hpp"
 #include "core/storage/body_store.hpp"
 #include "core/storage/disc_store.hpp"
@@ -33,11 +34,12 @@ struct DiscPairs {
   std::vector<std::int32_t> a, b;       // disc indices, gid(a) < gid(b); pairs of two owned discs first
   std::size_t interior = 0;             // pairs [0, interior) involve no ghost disc
   std::vector<ContactHistory> history;  // last step's history in, this step's out
+  std::vector<PairDashpots> dashpots;   // of the pair's masses (set_pair_dashpots)
   // 1 when in contact (overlapping or bonded) this step. 0: force, torques and history
   // are zero. Right after a build, 1 also marks a pair that carried a history over.
   std::vector<std::uint8_t> touching;
   std::vector<Vec2> force;                 // on b this step (a receives −force), N/m
-  std::vector<double> torque_a, torque_b;  // about each body's centroid, N·m/m
+  std::vector<double> torque_a, torque_b;  // about each disc's centre, N·m/m
 
   // Incidence CSR: entries of disc d are incidence[begin[d] .. begin[d+1]),
   // each 2·pair + (1 if d is the pair's b), sorted by partner gid.
@@ -50,9 +52,10 @@ struct DiscPairs {
 struct WallPairs {
   std::vector<std::int32_t> disc, wall;  // disc index, wall index; grouped by disc, walls in gid order
   std::vector<ContactHistory> history;
+  std::vector<PairDashpots> dashpots;  // of the disc's body mass (set_pair_dashpots)
   std::vector<std::uint8_t> touching;
   std::vector<Vec2> force;          // on the disc, N/m
-  std::vector<double> torque;       // on the disc's body about its centroid, N·m/m
+  std::vector<double> torque;       // on the disc about its centre, N·m/m
   std::vector<double> kn;           // normal stiffness when touching, else 0
   std::vector<std::int32_t> begin;  // CSR over discs into the arrays above
 

@@ -29,7 +29,7 @@ double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pair
     const auto k = static_cast<std::size_t>(kk);
     Vec2 f;
     double t;
-    body_contact_resultant(bodies, pairs, wall_pairs, sheet_pairs, k, f, t);
+    body_contact_resultant(bodies, discs, pairs, wall_pairs, sheet_pairs, k, f, t);
     const double m = bodies.mass[k];
     f += m * gravity;
     if (local_damping > 0.0) {

@@ -9,35 +9,42 @@
 
 namespace geospar::core {
 
-// Σ of the contact forces and torques on body k: each disc's disc partners in gid
-// order, then its walls in gid order, then its sheet elements in gid order, discs in
-// body order (the canonical order).
-inline void body_contact_resultant(const BodyStore& bodies, const DiscPairs& pairs, const WallPairs& wall_pairs,
-                                   const SheetPairs& sheet_pairs, std::size_t k, Vec2& f, double& t) {
+// Σ of the contact forces and torques on body k: each disc sums its disc partners in
+// gid order, then its walls in gid order, then its sheet elements in gid order (forces,
+// and torques about the disc's centre); the body adds its discs in body order, each
+// disc's force with its arm x_disc − x_body (the canonical order).
+inline void body_contact_resultant(const BodyStore& bodies, const DiscStore& discs, const DiscPairs& pairs,
+                                   const WallPairs& wall_pairs, const SheetPairs& sheet_pairs, std::size_t k, Vec2& f,
+                                   double& t) {
   f = Vec2::Zero();
   t = 0.0;
   const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
   const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
   for (std::size_t d = first; d < last; ++d) {
+    Vec2 fd = Vec2::Zero();
+    double td = 0.0;
     for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
       const std::int32_t entry = pairs.incidence[static_cast<std::size_t>(e)];
       const auto p = static_cast<std::size_t>(entry >> 1);
       if (entry & 1) {
-        f += pairs.force[p];
-        t += pairs.torque_b[p];
+        fd += pairs.force[p];
+        td += pairs.torque_b[p];
       } else {
-        f -= pairs.force[p];
-        t += pairs.torque_a[p];
+        fd -= pairs.force[p];
+        td += pairs.torque_a[p];
       }
     }
     for (auto w = wall_pairs.begin[d]; w < wall_pairs.begin[d + 1]; ++w) {
-      f += wall_pairs.force[static_cast<std::size_t>(w)];
-      t += wall_pairs.torque[static_cast<std::size_t>(w)];
+      fd += wall_pairs.force[static_cast<std::size_t>(w)];
+      td += wall_pairs.torque[static_cast<std::size_t>(w)];
     }
     for (auto e = sheet_pairs.begin[d]; e < sheet_pairs.begin[d + 1]; ++e) {
-      f += sheet_pairs.force[static_cast<std::size_t>(e)];
-      t += sheet_pairs.torque[static_cast<std::size_t>(e)];
+      fd += sheet_pairs.force[static_cast<std::size_t>(e)];
+      td += sheet_pairs.torque[static_cast<std::size_t>(e)];
     }
+    f += fd;
+    const Vec2& o = discs.offset[d];
+    t += (o.x() == 0.0 && o.y() == 0.0) ? td : td + cross(discs.x[d] - bodies.x[k], fd);
   }
 }
 

@@ -141,7 +141,7 @@ void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, 
         }
     }
     // 3. Forces.
-    const auto b = static_cast<std::size_t>(discs.body[d]);
+    const double m_body = bodies.mass[static_cast<std::size_t>(discs.body[d])];
     for (std::size_t p = first; p < last; ++p) {
       const auto e = static_cast<std::size_t>(pairs.element[p]);
       const SheetContactGeometry& g = pairs.geometry[p];
@@ -155,23 +155,28 @@ void compute_sheet_pair_forces(const BodyStore& bodies, const DiscStore& discs, 
       const double xi0 = 1.0 - g.s, xi1 = g.s;
       const Vec2 v_sheet = xi0 * sheets.v[q] + xi1 * sheets.v[q + 1];
       const double m_sheet = xi0 * sheets.mass[q] + xi1 * sheets.mass[q + 1];
-      const Vec2 xc = x - (r - 0.5 * g.overlap) * g.normal;
-      const Vec2 arm = xc - bodies.x[b];
-      const Vec2 v_rel = bodies.v[b] + cross(bodies.omega[b], arm) - v_sheet;
-      const double m_eff = bodies.mass[b] * m_sheet / (bodies.mass[b] + m_sheet);
+      // n from the sheet to the disc, t = ẑ×n; the contact point at −arm·n from the disc's centre.
+      const Vec2& n = g.normal;
+      const Vec2 t(-n.y(), n.x());
+      const double arm = r - 0.5 * g.overlap;
+      const Vec2 dv = discs.v[d] - v_sheet;
+      const double vn = dv.dot(n);
+      const double vt = dv.dot(t) - discs.omega[d] * arm;
       const ContactParams& params = table(chain.material, discs.material[d]);
-      const ContactForce f = linear_contact(params, g.normal, g.overlap, v_rel, m_eff, dt, 0.0, pairs.history[p]);
+      const PairDashpots dashpots = pair_dashpots(params, m_body * m_sheet / (m_body + m_sheet));
+      const ContactForce f = linear_contact(params, dashpots, g.overlap, vn, vt, dt, 0.0, pairs.history[p]);
+      const Vec2 force = f.normal * n + f.tangential * t;
       pairs.touching[p] = 1;
-      pairs.force[p] = f.force;
-      pairs.torque[p] = cross(arm, f.force);
+      pairs.force[p] = force;
+      pairs.torque[p] = -arm * f.tangential;
       pairs.kn[p] = params.kn;
       ExactSum* n0 = &node_sums[3 * q];
       ExactSum* n1 = &node_sums[3 * (q + 1)];
-      n0[0].add(-xi0 * f.force.x());
-      n0[1].add(-xi0 * f.force.y());
+      n0[0].add(-xi0 * force.x());
+      n0[1].add(-xi0 * force.y());
       n0[2].add(xi0 * params.kn);
-      n1[0].add(-xi1 * f.force.x());
-      n1[1].add(-xi1 * f.force.y());
+      n1[0].add(-xi1 * force.x());
+      n1[1].add(-xi1 * force.y());
       n1[2].add(xi1 * params.kn);
     }
   }

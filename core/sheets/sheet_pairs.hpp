@@ -10,8 +10,8 @@
 // Force of a touching pair: the linear law (linear_law.hpp) of the pair's contact
 // table row (sheet material, disc material), with n from the sheet to the disc,
 // v_rel = velocity of the disc's contact point − ((1 − s)·v_q + s·v_{q+1}) and
-// m_eff the harmonic mean of the body's mass and (1 − s)·m_q + s·m_{q+1}. f goes to
-// the disc (with its torque about the body's centroid); −(1 − s)·f to node q and
+// m_eff = m_body·m_sheet/(m_body + m_sheet), m_sheet = (1 − s)·m_q + s·m_{q+1}. f goes to
+// the disc (with its torque about the disc's centre); −(1 − s)·f to node q and
 // −s·f to node q + 1, summed exactly (order-independent) per node.
 //
 // Hand-over at a joint: when a disc's contact passes from one element to the next of
@@ -39,7 +39,7 @@ struct SheetPairs {
   std::vector<std::int8_t> side;               // σ = ±1
   std::vector<std::uint8_t> touching;          // 1 when in contact this step
   std::vector<Vec2> force;                     // on the disc, N/m
-  std::vector<double> torque;                  // on the disc's body about its centroid, N·m/m
+  std::vector<double> torque;                  // on the disc about its centre, N·m/m
   std::vector<double> kn;                      // normal stiffness when touching, else 0
   std::vector<SheetContactGeometry> geometry;  // scratch of the step
   std::vector<std::int32_t> begin;             // CSR over discs into the arrays above

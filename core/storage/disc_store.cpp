@@ -12,6 +12,8 @@ void DiscStore::resize(std::size_t n) {
   radius.resize(n, 0.0);
   material.resize(n, 0);
   x.resize(n, Vec2::Zero());
+  v.resize(n, Vec2::Zero());
+  omega.resize(n, 0.0);
 }
 
 void DiscStore::reserve(std::size_t n) {
@@ -21,6 +23,8 @@ void DiscStore::reserve(std::size_t n) {
   radius.reserve(n);
   material.reserve(n);
   x.reserve(n);
+  v.reserve(n);
+  omega.reserve(n);
 }
 
 void DiscStore::permute(std::span<const std::int32_t> order, std::vector<char>& scratch) {
@@ -30,6 +34,8 @@ void DiscStore::permute(std::span<const std::int32_t> order, std::vector<char>& 
   permute_field(radius, order, scratch);
   permute_field(material, order, scratch);
   permute_field(x, order, scratch);
+  permute_field(v, order, scratch);
+  permute_field(omega, order, scratch);
 }
 
 }  // namespace geospar::core

@@ -12,19 +12,24 @@
 
 namespace geospar::core {
 
-// x_disc = x_body + R(θ)·offset for every disc of body k; R(θ) is evaluated once per
-// body, and not at all when every disc sits at the centroid.
+// x_disc = x_body + R(θ)·offset, v_disc = v_body + ω×(R(θ)·offset), ω_disc = ω for
+// every disc of body k; R(θ) is evaluated once per body, and not at all when every disc
+// sits at the centroid.
 inline void place_body_discs(const BodyStore& bodies, DiscStore& discs, std::size_t k) {
   const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
   const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
   const Vec2& x = bodies.x[k];
+  const Vec2& v = bodies.v[k];
+  const double omega = bodies.omega[k];
   bool rotation_known = false;
   double c = 1.0;
   double s = 0.0;
   for (std::size_t d = first; d < last; ++d) {
+    discs.omega[d] = omega;
     const Vec2& o = discs.offset[d];
     if (o.x() == 0.0 && o.y() == 0.0) {
       discs.x[d] = x;
+      discs.v[d] = v;
       continue;
     }
     if (!rotation_known) {
@@ -32,7 +37,9 @@ inline void place_body_discs(const BodyStore& bodies, DiscStore& discs, std::siz
       s = std::sin(bodies.theta[k]);
       rotation_known = true;
     }
-    discs.x[d] = x + Vec2(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+    const Vec2 arm(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+    discs.x[d] = x + arm;
+    discs.v[d] = v + cross(omega, arm);
   }
 }
 

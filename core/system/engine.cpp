@@ -309,6 +309,7 @@ void Engine::edit_walls(const std::function<void(WallStore&)>& edit) {
 void Engine::set_contact_table(const ContactTable& table) {
   table.check_complete();
   state_.table = table;
+  state_.refresh_pair_dashpots();
 }
 
 void Engine::set_time_step(double dt) {

@@ -150,7 +150,12 @@ void SystemState::sort_owned_bodies() {
   reorder_bodies(bodies, discs, sorted, disc_order_, scratch_);
 }
 
+void SystemState::refresh_pair_dashpots() { set_pair_dashpots(bodies, discs, walls, table, pairs_, wall_pairs_); }
+
 void SystemState::build_lists() {
+  // Every disc placed from its body (a set-up's, a cut body's, a resumed state's): the
+  // kernels read disc positions and velocities only.
+  place_discs(bodies, discs, 0, bodies.size());
   Vec2 lo, hi;
   disc_bounds(discs, lo, hi);
   grid_.cover(lo, hi, 2.0 * max_disc_radius() + params.skin);
@@ -158,6 +163,7 @@ void SystemState::build_lists() {
   for (std::size_t i = 0; i < discs.size(); ++i) keys_[i] = grid_.cell_of(discs.x[i]);
   grid_.bin(keys_);
   builder_.build(discs, owned_discs(), walls, grid_, params.skin, pairs_, wall_pairs_);
+  refresh_pair_dashpots();
   disc_at_build_ = discs.x;
   wall_at_build_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_at_build_[w] = walls[w].a;
@@ -169,14 +175,14 @@ void SystemState::build_lists() {
 }
 
 void SystemState::compute_interior_forces() {
-  compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, 0, pairs_.interior);
-  compute_wall_pair_forces(bodies, discs, walls, table, params.dt, wall_pairs_);
+  compute_disc_pair_forces(discs, table, params.dt, pairs_, 0, pairs_.interior);
+  compute_wall_pair_forces(discs, walls, table, params.dt, wall_pairs_);
   node_sums_.assign(node_sum_count * sheets.nodes(), ExactSum{});
   compute_sheet_pair_forces(bodies, discs, sheets, table, params.dt, sheet_pairs_, node_sums_);
 }
 
 void SystemState::compute_ghost_forces() {
-  compute_disc_pair_forces(bodies, discs, table, params.dt, pairs_, pairs_.interior, pairs_.size());
+  compute_disc_pair_forces(discs, table, params.dt, pairs_, pairs_.interior, pairs_.size());
 }
 
 void SystemState::wall_partial_sums(std::vector<ExactSum>& sums) const {
@@ -253,7 +259,7 @@ DiagnosticSums SystemState::diagnostic_sums() const {
     d.exact[S::kinetic_energy].add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
     Vec2 f;
     double t;
-    body_contact_resultant(bodies, pairs_, wall_pairs_, sheet_pairs_, k, f, t);
+    body_contact_resultant(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, k, f, t);
     d.exact[S::body_unbalance].add((f + bodies.mass[k] * params.gravity).norm());
   }
   const std::size_t owned = owned_discs();
@@ -262,7 +268,7 @@ DiagnosticSums SystemState::diagnostic_sums() const {
   // A bonded pair apart stores ½kn·δ² too (δ < 0: tension).
   auto add_elastic = [&](const ContactParams& c, double overlap, const ContactHistory& h) {
     if (overlap > 0.0 || h.bond == BondState::intact) d.exact[S::elastic_energy].add(0.5 * c.kn * overlap * overlap);
-    if (c.ks > 0.0) d.exact[S::elastic_energy].add(0.5 * h.shear.squaredNorm() / c.ks);
+    if (c.ks > 0.0) d.exact[S::elastic_energy].add(0.5 * h.shear * h.shear / c.ks);
   };
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = static_cast<std::size_t>(pairs_.a[p]);  // the lower gid: counted where it is owned
@@ -354,6 +360,7 @@ void SystemState::scale_bodies(double factor, std::int64_t gid_first, std::int64
     place_body_discs(bodies, discs, k);
   }
   growth_move_ += growth;
+  refresh_pair_dashpots();
 }
 
 void SystemState::scale_density(double factor, std::int64_t gid_first, std::int64_t gid_last) {
@@ -363,6 +370,7 @@ void SystemState::scale_density(double factor, std::int64_t gid_first, std::int6
     bodies.mass[k] *= factor;
     bodies.inertia[k] *= factor;
   }
+  refresh_pair_dashpots();
 }
 
 void SystemState::set_disc_material(int material, std::int64_t gid_first, std::int64_t gid_last) {
@@ -372,6 +380,7 @@ void SystemState::set_disc_material(int material, std::int64_t gid_first, std::i
     for (std::size_t d = first; d < first + static_cast<std::size_t>(bodies.disc_count[k]); ++d)
       discs.material[d] = static_cast<std::int32_t>(material);
   }
+  refresh_pair_dashpots();
 }
 
 }  // namespace geospar::core

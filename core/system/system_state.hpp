@@ -142,8 +142,11 @@ class SystemState {
   // Rebuild, part 2: sort owned bodies by cell when many have drifted from that order
   // (ghosts must have been dropped).
   void sort_owned_bodies();
-  // Rebuild, part 3: bin owned and ghost discs and build the lists.
+  // Rebuild, part 3: place every disc from its body, bin owned and ghost discs, build
+  // the lists and their pair dashpots.
   void build_lists();
+  // The pairs' dashpots from the current masses and table (after a change of either).
+  void refresh_pair_dashpots();
   void drop_ghosts();  // forget every ghost (before migration)
 
   // Contact forces of the interior pairs, of the wall pairs and of the sheet pairs (no

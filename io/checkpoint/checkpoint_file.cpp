@@ -122,9 +122,14 @@ H5Id open_checked(const std::string& path, const std::string& format) {
     if (GEOSPAR_H5(H5Aexists(root, "format")) <= 0 || read_string_attribute(root, "format") != format)
       throw CheckpointError("not a " + format);
     const int layout = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT);
-    if (layout < 1 || layout > checkpoint_layout)
+    if (layout == 1 || layout == 2)
+      throw CheckpointError("of layout " + std::to_string(layout) +
+                            ", whose contact histories are shear vectors; this geospar (" + build_info::version +
+                            ") keeps a scalar along the tangent and reads layout " + std::to_string(checkpoint_layout) +
+                            " only: run the deck again from its start");
+    if (layout != checkpoint_layout)
       throw CheckpointError("of layout " + std::to_string(layout) + "; this geospar (" + build_info::version +
-                            ") reads layouts 1 to " + std::to_string(checkpoint_layout));
+                            ") reads layout " + std::to_string(checkpoint_layout) + " only");
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {
@@ -188,9 +193,7 @@ Checkpoint read_file(const std::string& path) {
     c.version = read_string_attribute(root, "version");
     c.git_sha = read_string_attribute(root, "git_sha");
     c.kind = read_string_attribute(root, "kind");
-    c.stage = read_scalar_attribute<int>(root, "layout", H5T_NATIVE_INT) == 1
-                  ? CheckpointStage::run
-                  : stage_of(read_string_attribute(root, "stage"));
+    c.stage = stage_of(read_string_attribute(root, "stage"));
     c.step = read_scalar_attribute<std::int64_t>(root, "step", H5T_NATIVE_INT64);
     c.time = read_scalar_attribute<double>(root, "time", H5T_NATIVE_DOUBLE);
     c.ranks = read_scalar_attribute<int>(root, "ranks", H5T_NATIVE_INT);

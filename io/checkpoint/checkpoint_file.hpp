@@ -5,7 +5,8 @@
 // series so far). Written by rank 0 to `<path>.tmp`, flushed and renamed, so a
 // checkpoint under its name is always whole; read on any number of ranks.
 //
-// Layout (layout 2; a file of layout 1 reads as one of stage "run"):
+// Layout (layout 3: contact histories with a scalar shear force; files of layouts 1
+// and 2, whose histories hold shear vectors, are refused with a message naming them):
 //   /                  attributes format ("geospar checkpoint"), layout, version,
 //                      git_sha, kind, stage ("preparation": written between two
 //                      samples' preparations, the output not yet begun; "run": in the
@@ -37,7 +38,7 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr int checkpoint_layout = 2;
+inline constexpr int checkpoint_layout = 3;
 
 enum class CheckpointStage { preparation, run };
 

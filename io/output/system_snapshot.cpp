@@ -24,7 +24,7 @@ const SnapshotTable& SystemSnapshot::discs(const core::SystemState& s) {
   const auto& wall_pairs = s.wall_pairs();
   for (std::size_t i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(s.discs.body[i]);
-    const core::Vec2 v = s.bodies.v[k] + core::cross(s.bodies.omega[k], s.discs.x[i] - s.bodies.x[k]);
+    const core::Vec2& v = s.discs.v[i];
     gid_[i] = s.discs.gid[i];
     body_gid_[i] = s.bodies.gid[k];
     material_[i] = s.discs.material[i];

@@ -8,8 +8,8 @@
 //   mass, inertia   x       x
 //   disc_count      x       x               (disc_begin, disc.body are rebuilt on unpack)
 //   disc gid, offset, radius, material   x  x
-//   force, torque, disc x: never (forces are computed where the body is owned; disc x
-//                  is derived from its body on unpack)
+//   force, torque, disc x, v, omega: never (forces are computed where the body is
+//                  owned; a disc's position and velocity are derived from its body on unpack)
 //
 // Records that travel whole (record_fields below):
 //   disc contact history  migrate, with the lower- or higher-gid disc: key, shear, bond

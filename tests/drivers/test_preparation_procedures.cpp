@@ -110,7 +110,7 @@ settle = { unbalanced_force = 0.05, max_steps = 4000 }
   CHECK(disc_porosity(*p.run.engine, 0.05 * 0.05) == Approx(0.2).margin(0.01));
 }
 
-TEST_CASE("a deposit levelled off has no grain above its level", "[preparation]") {
+TEST_CASE("a deposit levelled off has no grain above its level (but for a settled grain's lift)", "[preparation]") {
   Prepared p = prepare(box_deck("[0.0, -9.81]", "", true, R"(method = "deposition"
 porosity = 0.25
 layers = 2
@@ -122,7 +122,9 @@ settle = { unbalanced_force = 0.05, max_steps = 6000 }
   REQUIRE(p.status == 0);
   const core::Engine& engine = *p.run.engine;
   const io::SampleSpec& sample = p.run.samples.front();
-  CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03);
+  // Settled again after the levelling: a surface grain may be lifted by its neighbours
+  // by less than half a large cluster's radius (1 mm); unlevelled the top is near 0.04 m.
+  CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03 + 0.001);
   CHECK(engine.top_of_bodies(sample.gid_first, sample.gid_last) > 0.02);  // the deposit reached the level
   CHECK(p.run.prepared.front().clusters < sample.count);                  // some were cut
 }
@@ -183,7 +185,10 @@ deposition_trials = 2
   REQUIRE(r.preparation_friction);
   CHECK(*r.preparation_friction < 10.0 * std::numbers::pi / 180.0 + 1e-15);
   const io::SampleSpec& sample = searched.run.samples.front();
-  CHECK(searched.run.engine->top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03);
+  // Levelled at 0.03 m (unlevelled it reaches the fill height, 0.04 m), then settled
+  // again: a surface grain may be lifted a little by its neighbours, by less than half a
+  // large cluster's radius (1 mm).
+  CHECK(searched.run.engine->top_of_bodies(sample.gid_first, sample.gid_last) <= 0.03 + 0.001);
   const core::SystemState& s = searched.run.engine->state();
   for (std::size_t d = 0; d < s.discs.size(); ++d) CHECK(s.discs.material[d] == s.table.find("sand"));
 

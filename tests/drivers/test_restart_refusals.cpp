@@ -1,8 +1,7 @@
 // A restart that cannot go on is refused with a message and status 2, never a crash
 // (issue R1): a checkpoint of another deck or kind of run, a damaged file (cut short,
-// a byte changed, random bytes, not a checkpoint, another layout), its output gone; and
-// a checkpoint of layout 1 (before the preparation's checkpoints) still read, as one of
-// the run loop. The identities of restarts that can go on are
+// a byte changed, random bytes, not a checkpoint, another layout, the layout of shear
+// vectors), its output gone. The identities of restarts that can go on are
 // tests/drivers/restart_identity.sh.
 #include <catch2/catch.hpp>
 
@@ -82,21 +81,17 @@ TEST_CASE("a restart that cannot go on is refused with a message and status 2", 
     H5Fclose(file);
     require_refused("run " + deck + restart + damaged.string(), "of layout 999");
   }
-  SECTION("a checkpoint of layout 1, which has no stage, goes on as one of the run loop") {
-    const std::filesystem::path older = dir / "layout-1.h5";
+  SECTION("a checkpoint of layout 2, whose histories are shear vectors, is refused by name") {
+    const std::filesystem::path older = dir / "layout-2.h5";
     std::filesystem::copy_file(checkpoint, older);
     const hid_t file = H5Fopen(older.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     REQUIRE(file >= 0);
     const hid_t layout = H5Aopen(file, "layout", H5P_DEFAULT);
-    const int first = 1;
-    CHECK(H5Awrite(layout, H5T_NATIVE_INT, &first) >= 0);
+    const int second = 2;
+    CHECK(H5Awrite(layout, H5T_NATIVE_INT, &second) >= 0);
     H5Aclose(layout);
-    CHECK(H5Adelete(file, "stage") >= 0);
     H5Fclose(file);
-    const test::CommandResult r = test::run_geospar("run " + deck + " --restart " + older.string());
-    INFO(r.output);
-    CHECK(r.status == 0);
-    CHECK(r.output.find("(in the run): step 1000") != std::string::npos);
+    require_refused("run " + deck + restart + older.string(), "of layout 2, whose contact histories are shear vectors");
   }
   SECTION("the run's output gone") {
     std::filesystem::remove(out);
