@@ -9,17 +9,18 @@
 namespace geospar::core {
 
 void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const WallStore& walls,
-                       const ContactTable& table, DiscPairs& pairs, WallPairs& wall_pairs) {
-  const auto np = static_cast<std::ptrdiff_t>(pairs.size());
-  pairs.dashpots.resize(pairs.size());
-#pragma omp parallel for schedule(static) if (np >= min_parallel_items())
-  for (std::ptrdiff_t sp = 0; sp < np; ++sp) {
-    const auto p = static_cast<std::size_t>(sp);
-    const auto i = static_cast<std::size_t>(pairs.a[p]);
-    const auto j = static_cast<std::size_t>(pairs.b[p]);
+                       const ContactTable& table, DiscRows& rows, WallPairs& wall_pairs) {
+  const auto owned = static_cast<std::ptrdiff_t>(rows.discs());
+  rows.dashpots.resize(rows.size());
+#pragma omp parallel for schedule(static) if (owned >= min_parallel_items())
+  for (std::ptrdiff_t si = 0; si < owned; ++si) {
+    const auto i = static_cast<std::size_t>(si);
     const double mi = bodies.mass[static_cast<std::size_t>(discs.body[i])];
-    const double mj = bodies.mass[static_cast<std::size_t>(discs.body[j])];
-    pairs.dashpots[p] = pair_dashpots(table(discs.material[i], discs.material[j]), mi * mj / (mi + mj));
+    for (auto e = static_cast<std::size_t>(rows.begin[i]); e < static_cast<std::size_t>(rows.begin[i + 1]); ++e) {
+      const auto j = static_cast<std::size_t>(rows.partner[e]);
+      const double mj = bodies.mass[static_cast<std::size_t>(discs.body[j])];
+      rows.dashpots[e] = pair_dashpots(table(discs.material[i], discs.material[j]), mi * mj / (mi + mj));
+    }
   }
   wall_pairs.dashpots.resize(wall_pairs.size());
   for (std::size_t p = 0; p < wall_pairs.size(); ++p) {
@@ -30,36 +31,42 @@ void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const Wa
   }
 }
 
-void compute_disc_pair_forces(const DiscStore& discs, const ContactTable& table, double dt, DiscPairs& pairs,
-                              std::size_t first, std::size_t last) {
+void compute_disc_row_forces(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows,
+                             std::span<const std::int32_t> which) {
   // Raw pointers: the compiler cannot prove that the output arrays do not alias the
   // inputs, and would otherwise reload every vector's data pointer each iteration.
-  const std::int32_t* __restrict pa = pairs.a.data();
-  const std::int32_t* __restrict pb = pairs.b.data();
+  const std::int32_t* __restrict begin = rows.begin.data();
+  const std::int32_t* __restrict partner = rows.partner.data();
   const Vec2* __restrict dx = discs.x.data();
   const Vec2* __restrict dv = discs.v.data();
   const double* __restrict dw = discs.omega.data();
   const double* __restrict dr = discs.radius.data();
   const std::int32_t* __restrict dmat = discs.material.data();
-  const PairDashpots* __restrict dashpots = pairs.dashpots.data();
-  ContactHistory* __restrict history = pairs.history.data();
-  std::uint8_t* __restrict touching = pairs.touching.data();
-  Vec2* __restrict force = pairs.force.data();
-  double* __restrict torque_a = pairs.torque_a.data();
-  double* __restrict torque_b = pairs.torque_b.data();
-  const auto begin = static_cast<std::ptrdiff_t>(first);
-  const auto end = static_cast<std::ptrdiff_t>(last);
-#pragma omp parallel for schedule(static) if (end - begin >= min_parallel_items())
-  for (std::ptrdiff_t p = begin; p < end; ++p) {
-    const std::int32_t i = pa[p];
-    const std::int32_t j = pb[p];
-    const DiscPairContact c = disc_pair_contact(table(dmat[i], dmat[j]), dashpots[p], dt, {dx[i], dv[i], dw[i], dr[i]},
-                                                {dx[j], dv[j], dw[j], dr[j]}, history[p]);
-    if (!c.touching && !touching[p]) continue;  // apart before and now: its entries are zero already
-    touching[p] = c.touching;
-    force[p] = c.force;
-    torque_a[p] = c.torque_a;
-    torque_b[p] = c.torque_b;
+  const PairDashpots* __restrict dashpots = rows.dashpots.data();
+  ContactHistory* __restrict history = rows.history.data();
+  std::uint8_t* __restrict touching = rows.touching.data();
+  Vec2* __restrict force = rows.force.data();
+  double* __restrict torque = rows.torque.data();
+  const auto count = static_cast<std::ptrdiff_t>(which.size());
+#pragma omp parallel for schedule(static) if (count >= min_parallel_items())
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const std::int32_t i = which[static_cast<std::size_t>(k)];
+    const DiscKinematics self{dx[i], dv[i], dw[i], dr[i]};
+    const std::int32_t material = dmat[i];
+    double fx = 0.0, fy = 0.0, t = 0.0;
+    for (std::int32_t e = begin[i]; e < begin[i + 1]; ++e) {
+      const std::int32_t j = partner[e];
+      // Evaluated with the partner as a: the force on b is the force on this disc.
+      const DiscPairContact c =
+          disc_pair_contact(table(dmat[j], material), dashpots[e], dt, {dx[j], dv[j], dw[j], dr[j]}, self, history[e]);
+      if (!c.touching && !touching[e]) continue;  // apart before and now: nothing to add
+      touching[e] = c.touching;
+      fx += c.force.x();
+      fy += c.force.y();
+      t += c.torque_b;
+    }
+    force[i] = Vec2(fx, fy);
+    torque[i] = t;
   }
 }
 

@@ -1,11 +1,12 @@
-// Evaluates the contact law on every candidate pair of the Verlet lists, writing
-// each pair's force and torques into the pair arrays (owner-writes: no two threads
-// write the same entry, so any thread count gives the same bits). Separated pairs
+// Evaluates the contact law on the Verlet lists: each owned disc sums its row of disc
+// partners in gid order (one thread per disc: no two threads write one entry, so any
+// thread count gives the same bits), each wall pair its own entry. Separated pairs
 // without an intact bond get zero force and lose their history. The kernels read disc
 // arrays only (position, radius, velocity, ω, material) and the pair's dashpots.
 #pragma once
 
 #include <cmath>
+#include <span>
 
 #include "core/contact/contact_table.hpp"
 #include "core/contact/linear_law.hpp"
@@ -69,15 +70,16 @@ inline DiscPairContact disc_pair_contact(const ContactParams& params, const Pair
           -arm_b * f.tangential, overlap > 0.0 || bonded};
 }
 
-// Each pair's dashpot coefficients from its masses (m_eff = mi·mj/(mi + mj) for a disc
+// Each entry's dashpot coefficients from its masses (m_eff = mi·mj/(mi + mj) for a disc
 // pair, the body's mass for a wall pair) and the table: after a list build, and
 // whenever a mass or the table changes.
 void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const WallStore& walls,
-                       const ContactTable& table, DiscPairs& pairs, WallPairs& wall_pairs);
+                       const ContactTable& table, DiscRows& rows, WallPairs& wall_pairs);
 
-// Pairs [first, last) of the list (the interior pairs, or those with a ghost).
-void compute_disc_pair_forces(const DiscStore& discs, const ContactTable& table, double dt, DiscPairs& pairs,
-                              std::size_t first, std::size_t last);
+// The rows of the owned discs `which` (the interior discs, or those with a ghost
+// partner): rows.force and rows.torque of each, its entries' histories and touching flags.
+void compute_disc_row_forces(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows,
+                             std::span<const std::int32_t> which);
 
 // Walls have infinite mass; their velocity enters v_rel.
 void compute_wall_pair_forces(const DiscStore& discs, const WallStore& walls, const ContactTable& table, double dt,

@@ -1,8 +1,8 @@
-// Building the Verlet lists of candidate contacts and carrying history by gid pair.
+// Building the full Verlet list of disc rows and the wall pairs, each owned disc's
+// histories merged from its remembered block.
 #include "core/grid/contact_pairs.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <numeric>
 
 #include "core/storage/threading.hpp"
@@ -11,87 +11,75 @@ namespace geospar::core {
 
 namespace {
 
-template <class Pairs, class KeyOf>
-void append_touching(const Pairs& pairs, KeyOf key_of, auto& out) {
-  for (std::size_t p = 0; p < pairs.size(); ++p)
-    if (pairs.touching[p]) {
-      const auto [first, second] = key_of(p);
-      out.push_back({first, second, pairs.history[p]});
-    }
-}
-
-// Sizes the per-pair results; the build then writes every entry.
-template <class Pairs>
-void resize_results(Pairs& pairs, std::size_t n) {
-  pairs.history.resize(n);
-  pairs.touching.resize(n);
-  pairs.force.resize(n);
-}
-
-// How many pairs ahead the history look-up prefetches its hash slot: enough to cover
-// a miss to memory at a few nanoseconds per pair.
-constexpr std::ptrdiff_t lookahead = 16;
-
 // A history that is not the zero one: the pair was touching when it was remembered.
 bool carried_over(const ContactHistory& h) { return h.bond != BondState::none || h.shear != 0.0; }
 
+// Sorts partners [first, last) by gid: rows are short (a few to a dozen), so by insertion.
+void sort_by_gid(std::int32_t* first, std::int32_t* last, const std::vector<std::int64_t>& gid) {
+  for (std::int32_t* k = first + 1; k < last; ++k) {
+    const std::int32_t moving = *k;
+    const std::int64_t key = gid[static_cast<std::size_t>(moving)];
+    std::int32_t* at = k;
+    for (; at > first && gid[static_cast<std::size_t>(at[-1])] > key; --at) *at = at[-1];
+    *at = moving;
+  }
+}
+
 }  // namespace
 
-void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
+void ContactPairBuilder::remember_touching(const DiscStore& discs, const WallStore& walls, const DiscRows& rows,
                                            const WallPairs& wall_pairs) {
-  // Wall keys carry the wall gid as −1 − gid so they never meet disc keys. The records
-  // grow by a quarter when they outgrow their block: a settling bed gains contacts at
-  // every build, and a block of the bare count would be new memory (page faults on
-  // every record written) each time; doubling would hold up to twice the records.
+  // The records grow by a quarter when they outgrow their block: a settling bed gains
+  // contacts at every build, and a block of the bare count would be new memory (page
+  // faults on every record written) each time; doubling would hold up to twice the records.
   old_.clear();
-  const auto touching = static_cast<std::size_t>(std::count(pairs.touching.begin(), pairs.touching.end(), 1) +
+  const auto touching = static_cast<std::size_t>(std::count(rows.touching.begin(), rows.touching.end(), 1) +
                                                  std::count(wall_pairs.touching.begin(), wall_pairs.touching.end(), 1));
   if (touching > old_.capacity()) old_.reserve(touching + touching / 4);
-  append_touching(
-      pairs,
-      [&](std::size_t p) {
-        return std::pair{discs.gid[static_cast<std::size_t>(pairs.a[p])],
-                         discs.gid[static_cast<std::size_t>(pairs.b[p])]};
-      },
-      old_);
-  append_touching(
-      wall_pairs,
-      [&](std::size_t p) {
-        return std::pair{discs.gid[static_cast<std::size_t>(wall_pairs.disc[p])],
-                         -1 - walls[static_cast<std::size_t>(wall_pairs.wall[p])].gid};
-      },
-      old_);
+  const bool with_walls = !wall_pairs.begin.empty();
+  for (std::size_t d = 0; d < rows.discs(); ++d) {
+    const std::int64_t gid = discs.gid[d];
+    for (auto e = static_cast<std::size_t>(rows.begin[d]); e < static_cast<std::size_t>(rows.begin[d + 1]); ++e)
+      if (rows.touching[e])
+        old_.push_back({gid, discs.gid[static_cast<std::size_t>(rows.partner[e])], rows.history[e]});
+    if (!with_walls) continue;
+    for (auto w = static_cast<std::size_t>(wall_pairs.begin[d]); w < static_cast<std::size_t>(wall_pairs.begin[d + 1]);
+         ++w)
+      if (wall_pairs.touching[w])
+        old_.push_back({gid, -1 - walls[static_cast<std::size_t>(wall_pairs.wall[w])].gid, wall_pairs.history[w]});
+  }
 }
 
 void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls,
-                               const CellGrid& grid, double skin, DiscPairs& pairs, WallPairs& wall_pairs) {
-  // 1. History of a new pair: what remember_touching() saw for its gid pair (with the
-  //    migration's changes), or zero.
-  old_index_.build(old_.size(), remembered_key());
-  auto lookup = [&](std::int64_t first, std::int64_t second) {
-    const std::int32_t k = old_index_.find(first, second, remembered_key());
-    return k == PairKeyIndex::absent ? ContactHistory{} : old_[static_cast<std::size_t>(k)].history;
+                               const CellGrid& grid, double skin, DiscRows& rows, WallPairs& wall_pairs) {
+  // 1. The remembered blocks (a block: the records of one disc), indexed by disc gid.
+  old_blocks_.clear();
+  for (std::size_t k = 0; k < old_.size(); ++k)
+    if (k == 0 || old_[k].first != old_[k - 1].first) old_blocks_.push_back(static_cast<std::int32_t>(k));
+  old_blocks_.push_back(static_cast<std::int32_t>(old_.size()));
+  auto block_key = [this](std::size_t b) {
+    return std::pair{old_[static_cast<std::size_t>(old_blocks_[b])].first, std::int64_t{0}};
   };
+  old_index_.build(old_blocks_.size() - 1, block_key);
 
-  // 2. Disc pairs from the 3×3 cell stencil, each pair once (the lower index finds it);
-  //    pairs of two owned discs first, then those with a ghost (computed once the
-  //    forward halo has arrived). Each thread searches a chunk of discs; the chunks'
-  //    pairs are joined in disc order, so the lists do not depend on the thread count.
-  const std::size_t n = discs.size();
+  // 2. Rows from the 3×3 cell stencil: every partner of each owned disc, in gid order.
+  //    Each thread searches a chunk of owned discs; the chunks' rows are joined in disc
+  //    order, so the lists do not depend on the thread count.
   const int nx = grid.nx();
   const int ny = grid.ny();
-  const int chunks = static_cast<std::ptrdiff_t>(n) >= min_parallel_items() ? max_threads() : 1;
+  const auto owned = static_cast<std::ptrdiff_t>(owned_discs);
+  const int chunks = owned >= min_parallel_items() ? max_threads() : 1;
   found_.resize(static_cast<std::size_t>(chunks));
+  auto chunk_first = [&](int c) {
+    return owned_discs * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks);
+  };
 #pragma omp parallel for schedule(static, 1) if (chunks > 1)
   for (int c = 0; c < chunks; ++c) {
-    FoundPairs& found = found_[static_cast<std::size_t>(c)];
-    found.a.clear();
-    found.b.clear();
-    found.ghost_a.clear();
-    found.ghost_b.clear();
-    const std::size_t first = n * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks);
-    const std::size_t last = n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunks);
-    for (std::size_t i = first; i < last; ++i) {
+    FoundRows& found = found_[static_cast<std::size_t>(c)];
+    found.count.clear();
+    found.partner.clear();
+    for (std::size_t i = chunk_first(c); i < chunk_first(c + 1); ++i) {
+      const std::size_t start = found.partner.size();
       const Vec2& xi = discs.x[i];
       const double ri = discs.radius[i];
       const int cell = grid.cell_of(xi);
@@ -105,99 +93,82 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
           if (x < 0 || x >= nx) continue;
           for (const std::int32_t j : grid.items_in(y * nx + x)) {
             const auto uj = static_cast<std::size_t>(j);
-            if (uj <= i || discs.body[uj] == discs.body[i] || (i >= owned_discs && uj >= owned_discs)) continue;
+            if (uj == i || discs.body[uj] == discs.body[i]) continue;
             const double reach = ri + discs.radius[uj] + skin;
             if ((discs.x[uj] - xi).squaredNorm() >= reach * reach) continue;
-            const bool i_first = discs.gid[i] < discs.gid[uj];
-            const bool with_ghost = i >= owned_discs || uj >= owned_discs;
-            (with_ghost ? found.ghost_a : found.a).push_back(i_first ? static_cast<std::int32_t>(i) : j);
-            (with_ghost ? found.ghost_b : found.b).push_back(i_first ? j : static_cast<std::int32_t>(i));
+            found.partner.push_back(j);
           }
         }
       }
+      sort_by_gid(found.partner.data() + start, found.partner.data() + found.partner.size(), discs.gid);
+      found.count.push_back(static_cast<std::int32_t>(found.partner.size() - start));
     }
   }
-  pairs.a.clear();
-  pairs.b.clear();
-  for (const FoundPairs& found : found_) {
-    pairs.a.insert(pairs.a.end(), found.a.begin(), found.a.end());
-    pairs.b.insert(pairs.b.end(), found.b.begin(), found.b.end());
-  }
-  pairs.interior = pairs.a.size();
-  for (const FoundPairs& found : found_) {
-    pairs.a.insert(pairs.a.end(), found.ghost_a.begin(), found.ghost_a.end());
-    pairs.b.insert(pairs.b.end(), found.ghost_b.begin(), found.ghost_b.end());
-  }
-  const std::size_t np = pairs.a.size();
-  resize_results(pairs, np);
-  pairs.torque_a.resize(np);
-  pairs.torque_b.resize(np);
-  const auto signed_np = static_cast<std::ptrdiff_t>(np);
-  const bool threaded_pairs = signed_np >= min_parallel_items();
-  auto pair_key = [&](std::size_t p) {
-    return std::pair{discs.gid[static_cast<std::size_t>(pairs.a[p])], discs.gid[static_cast<std::size_t>(pairs.b[p])]};
-  };
-#pragma omp parallel for schedule(static) if (threaded_pairs)
-  for (std::ptrdiff_t sp = 0; sp < signed_np; ++sp) {
-    const auto p = static_cast<std::size_t>(sp);
-    if (sp + lookahead < signed_np) {
-      const auto [first, second] = pair_key(p + lookahead);
-      old_index_.prefetch(first, second);
+  rows.begin.resize(owned_discs + 1);
+  rows.begin[0] = 0;
+  std::size_t d = 0;
+  for (const FoundRows& found : found_)
+    for (const std::int32_t count : found.count) {
+      rows.begin[d + 1] = rows.begin[d] + count;
+      ++d;
     }
-    const auto [first, second] = pair_key(p);
-    pairs.history[p] = lookup(first, second);
-    pairs.touching[p] = carried_over(pairs.history[p]);
-    pairs.force[p] = Vec2::Zero();
-    pairs.torque_a[p] = 0.0;
-    pairs.torque_b[p] = 0.0;
+  const auto entries = static_cast<std::size_t>(rows.begin[owned_discs]);
+  rows.partner.resize(entries);
+  rows.history.resize(entries);
+  rows.touching.resize(entries);
+  rows.force.assign(owned_discs, Vec2::Zero());
+  rows.torque.assign(owned_discs, 0.0);
+#pragma omp parallel for schedule(static, 1) if (chunks > 1)
+  for (int c = 0; c < chunks; ++c) {
+    const FoundRows& found = found_[static_cast<std::size_t>(c)];
+    std::copy(found.partner.begin(), found.partner.end(), rows.partner.begin() + rows.begin[chunk_first(c)]);
   }
 
-  // 3. Incidence CSR sorted by partner gid. The entries of a disc are placed in any
-  //    order (threads race for its slots) and then sorted, so the CSR is the same on
-  //    any thread count.
-  count_.assign(n + 1, 0);
-  auto next_slot = [&](std::int32_t disc) {
-    std::int32_t& counter = count_[static_cast<std::size_t>(disc)];
-    return threaded_pairs ? std::atomic_ref<std::int32_t>(counter).fetch_add(1, std::memory_order_relaxed) : counter++;
-  };
-#pragma omp parallel for schedule(static) if (threaded_pairs)
-  for (std::ptrdiff_t sp = 0; sp < signed_np; ++sp) {
-    const auto p = static_cast<std::size_t>(sp);
-    next_slot(pairs.a[p] + 1);
-    next_slot(pairs.b[p] + 1);
+  // 3. Histories: each row merged with its disc's block (both in partner-gid order; the
+  //    block's wall records, with negative keys, come after its disc records).
+  block_of_.resize(owned_discs);
+#pragma omp parallel for schedule(static) if (owned >= min_parallel_items())
+  for (std::ptrdiff_t sd = 0; sd < owned; ++sd) {
+    const auto i = static_cast<std::size_t>(sd);
+    const std::int32_t block = old_index_.find(discs.gid[i], 0, block_key);
+    block_of_[i] = block;
+    std::size_t o = block == PairKeyIndex::absent ? 0 : static_cast<std::size_t>(old_blocks_[block]);
+    const std::size_t o_end = block == PairKeyIndex::absent ? 0 : static_cast<std::size_t>(old_blocks_[block + 1]);
+    for (auto e = static_cast<std::size_t>(rows.begin[i]); e < static_cast<std::size_t>(rows.begin[i + 1]); ++e) {
+      const std::int64_t partner_gid = discs.gid[static_cast<std::size_t>(rows.partner[e])];
+      while (o < o_end && old_[o].second >= 0 && old_[o].second < partner_gid) ++o;
+      if (o < o_end && old_[o].second == partner_gid) {
+        rows.history[e] = old_[o].history;
+        ++o;
+      } else {
+        rows.history[e] = ContactHistory{};
+      }
+      rows.touching[e] = carried_over(rows.history[e]);
+    }
   }
-  std::partial_sum(count_.begin(), count_.end(), count_.begin());
-  pairs.begin = count_;
-  pairs.incidence.resize(2 * np);
-#pragma omp parallel for schedule(static) if (threaded_pairs)
-  for (std::ptrdiff_t sp = 0; sp < signed_np; ++sp) {
-    const auto p = static_cast<std::size_t>(sp);
-    pairs.incidence[static_cast<std::size_t>(next_slot(pairs.a[p]))] = static_cast<std::int32_t>(2 * p);
-    pairs.incidence[static_cast<std::size_t>(next_slot(pairs.b[p]))] = static_cast<std::int32_t>(2 * p + 1);
+  rows.interior_discs.clear();
+  rows.boundary_discs.clear();
+  for (std::size_t i = 0; i < owned_discs; ++i) {
+    const auto first = rows.partner.begin() + rows.begin[i];
+    const auto last = rows.partner.begin() + rows.begin[i + 1];
+    const bool with_ghost =
+        std::any_of(first, last, [&](std::int32_t j) { return static_cast<std::size_t>(j) >= owned_discs; });
+    (with_ghost ? rows.boundary_discs : rows.interior_discs).push_back(static_cast<std::int32_t>(i));
   }
-  auto partner_gid = [&](std::int32_t e) {
-    const auto p = static_cast<std::size_t>(e >> 1);
-    return discs.gid[static_cast<std::size_t>((e & 1) ? pairs.a[p] : pairs.b[p])];
-  };
-  const auto signed_n = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (signed_n >= min_parallel_items())
-  for (std::ptrdiff_t d = 0; d < signed_n; ++d)
-    std::sort(pairs.incidence.begin() + pairs.begin[static_cast<std::size_t>(d)],
-              pairs.incidence.begin() + pairs.begin[static_cast<std::size_t>(d) + 1],
-              [&](std::int32_t l, std::int32_t r) { return partner_gid(l) < partner_gid(r); });
 
-  // 4. Wall pairs: discs within r + skin of a wall, walls visited in gid order.
+  // 4. Wall pairs: discs within r + skin of a wall, walls visited in gid order; their
+  //    histories from the block's wall records (keys −1 − gid: descending in that order).
+  const std::size_t n = discs.size();
   wall_order_.resize(walls.size());
   std::iota(wall_order_.begin(), wall_order_.end(), 0);
   std::sort(wall_order_.begin(), wall_order_.end(), [&](std::int32_t l, std::int32_t r) {
     return walls[static_cast<std::size_t>(l)].gid < walls[static_cast<std::size_t>(r)].gid;
   });
-  const auto owned = static_cast<std::ptrdiff_t>(owned_discs);
   const bool threaded_discs = owned >= min_parallel_items();
-  auto near_wall = [&](std::size_t d, std::int32_t w) {
+  auto near_wall = [&](std::size_t disc, std::int32_t w) {
     const Wall& wall = walls[static_cast<std::size_t>(w)];
-    const Vec2& xd = discs.x[d];
-    const double reach = discs.radius[d] + skin;
+    const Vec2& xd = discs.x[disc];
+    const double reach = discs.radius[disc] + skin;
     if (wall.shape == WallShape::line) {
       const double distance = (xd - wall.a).dot(wall.normal);
       return distance < reach && distance > -reach;  // not far, nor far behind the line
@@ -207,25 +178,34 @@ void ContactPairBuilder::build(const DiscStore& discs, std::size_t owned_discs, 
   wall_pairs.begin.assign(n + 1, 0);
 #pragma omp parallel for schedule(static) if (threaded_discs)
   for (std::ptrdiff_t sd = 0; sd < owned; ++sd) {
-    const auto d = static_cast<std::size_t>(sd);
-    for (const std::int32_t w : wall_order_) wall_pairs.begin[d + 1] += near_wall(d, w) ? 1 : 0;
+    const auto i = static_cast<std::size_t>(sd);
+    for (const std::int32_t w : wall_order_) wall_pairs.begin[i + 1] += near_wall(i, w) ? 1 : 0;
   }
   std::partial_sum(wall_pairs.begin.begin(), wall_pairs.begin.end(), wall_pairs.begin.begin());
   const auto nw = static_cast<std::size_t>(wall_pairs.begin.back());
   wall_pairs.disc.resize(nw);
   wall_pairs.wall.resize(nw);
-  resize_results(wall_pairs, nw);
+  wall_pairs.history.resize(nw);
+  wall_pairs.touching.resize(nw);
+  wall_pairs.force.resize(nw);
   wall_pairs.kn.resize(nw);
   wall_pairs.torque.resize(nw);
 #pragma omp parallel for schedule(static) if (threaded_discs)
   for (std::ptrdiff_t sd = 0; sd < owned; ++sd) {
-    const auto d = static_cast<std::size_t>(sd);
-    auto p = static_cast<std::size_t>(wall_pairs.begin[d]);
+    const auto i = static_cast<std::size_t>(sd);
+    auto p = static_cast<std::size_t>(wall_pairs.begin[i]);
+    if (p == static_cast<std::size_t>(wall_pairs.begin[i + 1])) continue;
+    const std::int32_t block = block_of_[i];
+    std::size_t o = block == PairKeyIndex::absent ? 0 : static_cast<std::size_t>(old_blocks_[block]);
+    const std::size_t o_end = block == PairKeyIndex::absent ? 0 : static_cast<std::size_t>(old_blocks_[block + 1]);
+    while (o < o_end && old_[o].second >= 0) ++o;  // past the disc records
     for (const std::int32_t w : wall_order_) {
-      if (!near_wall(d, w)) continue;
-      wall_pairs.disc[p] = static_cast<std::int32_t>(d);
+      if (!near_wall(i, w)) continue;
+      const std::int64_t key = -1 - walls[static_cast<std::size_t>(w)].gid;
+      while (o < o_end && old_[o].second > key) ++o;
+      wall_pairs.disc[p] = static_cast<std::int32_t>(i);
       wall_pairs.wall[p] = w;
-      wall_pairs.history[p] = lookup(discs.gid[d], -1 - walls[static_cast<std::size_t>(w)].gid);
+      wall_pairs.history[p] = o < o_end && old_[o].second == key ? old_[o].history : ContactHistory{};
       wall_pairs.touching[p] = 0;
       wall_pairs.force[p] = Vec2::Zero();
       wall_pairs.kn[p] = 0.0;

@@ -1,11 +1,18 @@
-// Verlet lists of candidate contacts (pairs closer than the skin), with their
-// history keyed by gid pair and per-step results, in structure-of-arrays form.
+// Verlet lists of candidate contacts (pairs closer than the skin), with their history,
+// in structure-of-arrays form.
 //
-// Disc pairs are a half list in canonical orientation: a is the disc with the lower
-// gid, b the higher, so a pair's force is computed identically whatever the storage
-// order. Each disc's incidences (CSR) are sorted by partner gid: a body sums its
-// forces in that canonical order (DESIGN §4, determinism). Wall pairs come grouped
+// Disc contacts are a full list: one row per owned disc, its partners (owned or ghost
+// discs) sorted by gid, each entry holding this side's copy of the contact's history.
+// A contact between two owned discs is in both rows and evaluated from both sides; the
+// law is exactly antisymmetric (pair_forces.hpp), so the two copies never disagree. Each
+// disc sums its own row (DESIGN §4, determinism): no two threads write one entry, and a
+// disc's force has the same bits on any rank and thread count. Wall pairs come grouped
 // by disc, in wall-gid order.
+//
+// Histories travel with their disc: at a rebuild each owned disc's touching contacts are
+// remembered as a block of records keyed by (its gid, partner gid; a wall as −1 − wall
+// gid), the block migrates with the disc, and the new row is merged with its block (both
+// in gid order).
 #pragma once
 
 #include <cstdint>
@@ -22,31 +29,33 @@
 
 namespace geospar::core {
 
-// A history with its key: the two disc gids (lower first), or for a wall contact the
-// disc gid and −1 − wall gid, so wall keys never meet disc keys.
+// A history with its key: the disc's gid and its partner's (a disc gid, or −1 − wall
+// gid for a wall, so wall keys never meet disc keys).
 struct KeyedHistory {
-  std::int64_t first = 0;
-  std::int64_t second = 0;
+  std::int64_t first = 0;   // gid of the disc whose row holds the contact
+  std::int64_t second = 0;  // partner
   ContactHistory history;
 };
 
-struct DiscPairs {
-  std::vector<std::int32_t> a, b;       // disc indices, gid(a) < gid(b); pairs of two owned discs first
-  std::size_t interior = 0;             // pairs [0, interior) involve no ghost disc
-  std::vector<ContactHistory> history;  // last step's history in, this step's out
-  std::vector<PairDashpots> dashpots;   // of the pair's masses (set_pair_dashpots)
-  // 1 when in contact (overlapping or bonded) this step. 0: force, torques and history
-  // are zero. Right after a build, 1 also marks a pair that carried a history over.
-  std::vector<std::uint8_t> touching;
-  std::vector<Vec2> force;                 // on b this step (a receives −force), N/m
-  std::vector<double> torque_a, torque_b;  // about each disc's centre, N·m/m
-
-  // Incidence CSR: entries of disc d are incidence[begin[d] .. begin[d+1]),
-  // each 2·pair + (1 if d is the pair's b), sorted by partner gid.
+struct DiscRows {
+  // Row of owned disc d: entries [begin[d], begin[d + 1]), partners in gid order.
   std::vector<std::int32_t> begin;
-  std::vector<std::int32_t> incidence;
+  std::vector<std::int32_t> partner;    // disc index, owned or ghost
+  std::vector<ContactHistory> history;  // this side's copy: last step's in, this step's out
+  std::vector<PairDashpots> dashpots;   // of the pair's masses (set_pair_dashpots)
+  // 1 when in contact (overlapping or bonded) this step. Right after a build, 1 also
+  // marks an entry that carried a history over.
+  std::vector<std::uint8_t> touching;
+  // Owned discs whose row has no ghost partner (computed while the forward halo is in
+  // flight), and the others; each ascending.
+  std::vector<std::int32_t> interior_discs, boundary_discs;
+  // Per owned disc, this step: Σ over its row (partner-gid order) of the forces on it, N/m,
+  // and of their torques about its centre, N·m/m.
+  std::vector<Vec2> force;
+  std::vector<double> torque;
 
-  std::size_t size() const { return a.size(); }
+  std::size_t size() const { return partner.size(); }
+  std::size_t discs() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
 
 struct WallPairs {
@@ -63,39 +72,37 @@ struct WallPairs {
 };
 
 // Rebuilds both lists from a binned grid (cell side ≥ 2·r_max + skin), carrying over
-// by gid pair the history of every contact that was touching; new pairs start from
-// zero history. Discs of the same body never pair; two ghost discs never pair (no
-// rank needs that force); wall pairs are made for owned discs only. O(N).
+// each owned disc's remembered histories; new entries start from zero history. Discs of
+// the same body never pair; ghost discs have no row; wall pairs are made for owned discs
+// only. O(N).
 class ContactPairBuilder {
  public:
-  // Records the touching contacts of the current lists by gid pair. Call before the
-  // storage is reordered (pair entries hold indices).
-  void remember_touching(const DiscStore& discs, const WallStore& walls, const DiscPairs& pairs,
+  // Records the touching contacts of the current lists, a block per owned disc (its
+  // disc partners in gid order, then its walls in gid order). Call before the storage is
+  // reordered (entries hold indices).
+  void remember_touching(const DiscStore& discs, const WallStore& walls, const DiscRows& rows,
                          const WallPairs& wall_pairs);
-  // The remembered histories: migration adds those of arriving bodies (those of
-  // leaving ones may stay: they are never looked up here).
+  // The remembered histories: migration moves a leaving disc's block with it (appended
+  // on arrival; those of leaving discs may stay: they are never looked up here).
   std::vector<KeyedHistory>& remembered() { return old_; }
 
-  // Builds new lists; discs [0, owned_discs) are owned, the rest ghosts. Histories
-  // come from the remembered list, indexed by key first; of a key seen twice (the same
-  // contact seen by two ranks, with the same bits) the first is kept.
+  // Builds new lists; discs [0, owned_discs) are owned, the rest ghosts. A disc's
+  // histories come from the first remembered block of its gid.
   void build(const DiscStore& discs, std::size_t owned_discs, const WallStore& walls, const CellGrid& grid, double skin,
-             DiscPairs& pairs, WallPairs& wall_pairs);
+             DiscRows& rows, WallPairs& wall_pairs);
 
  private:
-  std::vector<KeyedHistory> old_;  // previous touching contacts, in no particular order
-  PairKeyIndex old_index_;         // key → position in old_
-  auto remembered_key() const {
-    return [this](std::size_t k) { return std::pair{old_[k].first, old_[k].second}; };
-  }
-  std::vector<std::int32_t> count_;
+  std::vector<KeyedHistory> old_;         // previous touching contacts, in blocks by first
+  std::vector<std::int32_t> old_blocks_;  // start of each block in old_, and old_.size()
+  PairKeyIndex old_index_;                // disc gid → block
+  std::vector<std::int32_t> block_of_;    // per owned disc: its block, or −1
   std::vector<std::int32_t> wall_order_;
-  // Scratch: the pairs found from one chunk of discs (chunks in disc order, one per thread).
-  struct FoundPairs {
-    std::vector<std::int32_t> a, b;              // of two owned discs
-    std::vector<std::int32_t> ghost_a, ghost_b;  // with a ghost
+  // Scratch: the rows found by one chunk of owned discs (chunks in disc order, one per thread).
+  struct FoundRows {
+    std::vector<std::int32_t> count;    // entries per disc of the chunk
+    std::vector<std::int32_t> partner;  // the chunk's rows, concatenated
   };
-  std::vector<FoundPairs> found_;
+  std::vector<FoundRows> found_;
 };
 
 }  // namespace geospar::core

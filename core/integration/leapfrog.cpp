@@ -19,7 +19,7 @@ inline double damp(double f, double v_estimate, double alpha) {
 
 }  // namespace
 
-double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pairs, const WallPairs& wall_pairs,
+double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscRows& rows, const WallPairs& wall_pairs,
                       const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
                       std::size_t owned_bodies, std::span<const Vec2> reference) {
   const auto nb = static_cast<std::ptrdiff_t>(owned_bodies);
@@ -29,7 +29,7 @@ double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pair
     const auto k = static_cast<std::size_t>(kk);
     Vec2 f;
     double t;
-    body_contact_resultant(bodies, discs, pairs, wall_pairs, sheet_pairs, k, f, t);
+    body_contact_resultant(bodies, discs, rows, wall_pairs, sheet_pairs, k, f, t);
     const double m = bodies.mass[k];
     f += m * gravity;
     if (local_damping > 0.0) {

@@ -9,11 +9,11 @@
 
 namespace geospar::core {
 
-// Σ of the contact forces and torques on body k: each disc sums its disc partners in
-// gid order, then its walls in gid order, then its sheet elements in gid order (forces,
-// and torques about the disc's centre); the body adds its discs in body order, each
-// disc's force with its arm x_disc − x_body (the canonical order).
-inline void body_contact_resultant(const BodyStore& bodies, const DiscStore& discs, const DiscPairs& pairs,
+// Σ of the contact forces and torques on body k: each disc's row sum (its disc partners
+// in gid order), then its walls in gid order, then its sheet elements in gid order
+// (forces, and torques about the disc's centre); the body adds its discs in body order,
+// each disc's force with its arm x_disc − x_body (the canonical order).
+inline void body_contact_resultant(const BodyStore& bodies, const DiscStore& discs, const DiscRows& rows,
                                    const WallPairs& wall_pairs, const SheetPairs& sheet_pairs, std::size_t k, Vec2& f,
                                    double& t) {
   f = Vec2::Zero();
@@ -21,19 +21,8 @@ inline void body_contact_resultant(const BodyStore& bodies, const DiscStore& dis
   const auto first = static_cast<std::size_t>(bodies.disc_begin[k]);
   const auto last = first + static_cast<std::size_t>(bodies.disc_count[k]);
   for (std::size_t d = first; d < last; ++d) {
-    Vec2 fd = Vec2::Zero();
-    double td = 0.0;
-    for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
-      const std::int32_t entry = pairs.incidence[static_cast<std::size_t>(e)];
-      const auto p = static_cast<std::size_t>(entry >> 1);
-      if (entry & 1) {
-        fd += pairs.force[p];
-        td += pairs.torque_b[p];
-      } else {
-        fd -= pairs.force[p];
-        td += pairs.torque_a[p];
-      }
-    }
+    Vec2 fd = rows.force[d];
+    double td = rows.torque[d];
     for (auto w = wall_pairs.begin[d]; w < wall_pairs.begin[d + 1]; ++w) {
       fd += wall_pairs.force[static_cast<std::size_t>(w)];
       td += wall_pairs.torque[static_cast<std::size_t>(w)];
@@ -57,7 +46,7 @@ inline void body_contact_resultant(const BodyStore& bodies, const DiscStore& dis
 //   the world positions of the body's discs.
 // Returns the largest squared distance of an owned disc from `reference` (its position
 // at the last build).
-double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscPairs& pairs, const WallPairs& wall_pairs,
+double advance_bodies(BodyStore& bodies, DiscStore& discs, const DiscRows& rows, const WallPairs& wall_pairs,
                       const SheetPairs& sheet_pairs, const Vec2& gravity, double local_damping, double dt,
                       std::size_t owned_bodies, std::span<const Vec2> reference);
 

@@ -7,7 +7,7 @@
 
 namespace geospar::core {
 
-double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const DiscPairs& pairs,
+double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const DiscRows& rows,
                           const WallPairs& wall_pairs, const SheetPairs& sheet_pairs, const ContactTable& table,
                           std::size_t owned_bodies) {
   double dt = std::numeric_limits<double>::infinity();
@@ -27,11 +27,9 @@ double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const
           stiffest_kn = std::max(stiffest_kn, table(discs.material[d], m).kn);
           stiffest_ks = std::max(stiffest_ks, table(discs.material[d], m).ks);
         }
-      for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
-        const auto p = static_cast<std::size_t>(pairs.incidence[static_cast<std::size_t>(e)] >> 1);
-        if (!pairs.touching[p]) continue;
-        const ContactParams& c = table(discs.material[static_cast<std::size_t>(pairs.a[p])],
-                                       discs.material[static_cast<std::size_t>(pairs.b[p])]);
+      for (auto e = static_cast<std::size_t>(rows.begin[d]); e < static_cast<std::size_t>(rows.begin[d + 1]); ++e) {
+        if (!rows.touching[e]) continue;
+        const ContactParams& c = table(discs.material[d], discs.material[static_cast<std::size_t>(rows.partner[e])]);
         kn_sum += c.kn;
         kr_sum += c.ks * arm * arm;
       }

@@ -13,7 +13,7 @@
 
 namespace geospar::core {
 
-double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const DiscPairs& pairs,
+double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const DiscRows& rows,
                           const WallPairs& wall_pairs, const SheetPairs& sheet_pairs, const ContactTable& table,
                           std::size_t owned_bodies);
 

@@ -310,7 +310,7 @@ void write_owned_state(ByteWriter& out, const SystemState& s) {
   out.put(slice(d.x, 0, nd));
   // The histories as the next list build would remember them.
   ContactPairBuilder discs;
-  discs.remember_touching(s.discs, s.walls, s.disc_pairs(), s.wall_pairs());
+  discs.remember_touching(s.discs, s.walls, s.disc_rows(), s.wall_pairs());
   out.put(discs.remembered());
   SheetPairBuilder sheets;
   sheets.remember(s.discs, s.sheets, s.sheet_pairs());

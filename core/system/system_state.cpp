@@ -121,7 +121,7 @@ double SystemState::max_wall_move() const {
 }
 
 void SystemState::remember_contacts() {
-  builder_.remember_touching(discs, walls, pairs_, wall_pairs_);
+  builder_.remember_touching(discs, walls, rows_, wall_pairs_);
   sheet_builder_.remember(discs, sheets, sheet_pairs_);
 }
 
@@ -150,7 +150,7 @@ void SystemState::sort_owned_bodies() {
   reorder_bodies(bodies, discs, sorted, disc_order_, scratch_);
 }
 
-void SystemState::refresh_pair_dashpots() { set_pair_dashpots(bodies, discs, walls, table, pairs_, wall_pairs_); }
+void SystemState::refresh_pair_dashpots() { set_pair_dashpots(bodies, discs, walls, table, rows_, wall_pairs_); }
 
 void SystemState::build_lists() {
   // Every disc placed from its body (a set-up's, a cut body's, a resumed state's): the
@@ -162,7 +162,7 @@ void SystemState::build_lists() {
   keys_.resize(discs.size());
   for (std::size_t i = 0; i < discs.size(); ++i) keys_[i] = grid_.cell_of(discs.x[i]);
   grid_.bin(keys_);
-  builder_.build(discs, owned_discs(), walls, grid_, params.skin, pairs_, wall_pairs_);
+  builder_.build(discs, owned_discs(), walls, grid_, params.skin, rows_, wall_pairs_);
   refresh_pair_dashpots();
   disc_at_build_ = discs.x;
   wall_at_build_.resize(walls.size());
@@ -175,14 +175,14 @@ void SystemState::build_lists() {
 }
 
 void SystemState::compute_interior_forces() {
-  compute_disc_pair_forces(discs, table, params.dt, pairs_, 0, pairs_.interior);
+  compute_disc_row_forces(discs, table, params.dt, rows_, rows_.interior_discs);
   compute_wall_pair_forces(discs, walls, table, params.dt, wall_pairs_);
   node_sums_.assign(node_sum_count * sheets.nodes(), ExactSum{});
   compute_sheet_pair_forces(bodies, discs, sheets, table, params.dt, sheet_pairs_, node_sums_);
 }
 
 void SystemState::compute_ghost_forces() {
-  compute_disc_pair_forces(discs, table, params.dt, pairs_, pairs_.interior, pairs_.size());
+  compute_disc_row_forces(discs, table, params.dt, rows_, rows_.boundary_discs);
 }
 
 void SystemState::wall_partial_sums(std::vector<ExactSum>& sums) const {
@@ -215,7 +215,7 @@ void SystemState::set_sheet_sums(std::span<const ExactSum> sums) {
 }
 
 void SystemState::integrate_owned() {
-  max_disc_move2_ = advance_bodies(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, params.gravity,
+  max_disc_move2_ = advance_bodies(bodies, discs, rows_, wall_pairs_, sheet_pairs_, params.gravity,
                                    params.local_damping, params.dt, owned_bodies, disc_at_build_);
   if (sheets.nodes() == 0) return;
   update_element_tensions(sheets);
@@ -240,7 +240,7 @@ void SystemState::advance_clock() {
 }
 
 double SystemState::critical_time_step() const {
-  double dt = core::critical_time_step(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, table, owned_bodies);
+  double dt = core::critical_time_step(bodies, discs, rows_, wall_pairs_, sheet_pairs_, table, owned_bodies);
   for (std::size_t c = 0; c < sheets.chains.size(); ++c) {
     const int material = sheets.chains[c].material;
     double stiffest = 0.0;  // the stiffest grain contact this sheet can form
@@ -259,7 +259,7 @@ DiagnosticSums SystemState::diagnostic_sums() const {
     d.exact[S::kinetic_energy].add(0.5 * bodies.inertia[k] * bodies.omega[k] * bodies.omega[k]);
     Vec2 f;
     double t;
-    body_contact_resultant(bodies, discs, pairs_, wall_pairs_, sheet_pairs_, k, f, t);
+    body_contact_resultant(bodies, discs, rows_, wall_pairs_, sheet_pairs_, k, f, t);
     d.exact[S::body_unbalance].add((f + bodies.mass[k] * params.gravity).norm());
   }
   const std::size_t owned = owned_discs();
@@ -270,15 +270,26 @@ DiagnosticSums SystemState::diagnostic_sums() const {
     if (overlap > 0.0 || h.bond == BondState::intact) d.exact[S::elastic_energy].add(0.5 * c.kn * overlap * overlap);
     if (c.ks > 0.0) d.exact[S::elastic_energy].add(0.5 * h.shear * h.shear / c.ks);
   };
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const auto i = static_cast<std::size_t>(pairs_.a[p]);  // the lower gid: counted where it is owned
-    if (i >= owned) continue;
-    const auto j = static_cast<std::size_t>(pairs_.b[p]);
-    d.count[S::disc_contacts] += pairs_.touching[p];
-    d.count[S::bonds_intact] += pairs_.history[p].bond == BondState::intact;
-    if (pairs_.touching[p]) d.exact[S::contact_force].add(pairs_.force[p].norm());
-    const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
-    add_elastic(table(discs.material[i], discs.material[j]), overlap, pairs_.history[p]);
+  // Each contact once, in the row of its lower-gid disc (owned here). Its force
+  // magnitude is that of the law at the current positions and velocities from its
+  // history (the forces the next step starts from; rows keep no per-entry force).
+  for (std::size_t i = 0; i < rows_.discs(); ++i) {
+    const DiscKinematics self{discs.x[i], discs.v[i], discs.omega[i], discs.radius[i]};
+    for (auto e = static_cast<std::size_t>(rows_.begin[i]); e < static_cast<std::size_t>(rows_.begin[i + 1]); ++e) {
+      const auto j = static_cast<std::size_t>(rows_.partner[e]);
+      if (discs.gid[j] < discs.gid[i]) continue;
+      d.count[S::disc_contacts] += rows_.touching[e];
+      d.count[S::bonds_intact] += rows_.history[e].bond == BondState::intact;
+      const ContactParams& c = table(discs.material[i], discs.material[j]);
+      if (rows_.touching[e]) {
+        ContactHistory trial = rows_.history[e];
+        const DiscKinematics partner{discs.x[j], discs.v[j], discs.omega[j], discs.radius[j]};
+        d.exact[S::contact_force].add(
+            disc_pair_contact(c, rows_.dashpots[e], params.dt, self, partner, trial).force.norm());
+      }
+      const double overlap = discs.radius[i] + discs.radius[j] - (discs.x[j] - discs.x[i]).norm();
+      add_elastic(c, overlap, rows_.history[e]);
+    }
   }
   const std::size_t chains = sheets.chains.size();
   d.interface_normal.assign(chains, ExactSum{});
@@ -324,22 +335,22 @@ DiagnosticSums SystemState::diagnostic_sums() const {
 }
 
 BondActivation SystemState::mark_bonds() {
-  // Every rank holding a pair marks it (owned–ghost pairs on both sides, identically);
-  // the count is this rank's share: pairs whose lower-gid disc is owned.
+  // Both rows of a contact of two owned discs, and the owned side of one with a ghost,
+  // are marked alike (every rank holding the pair marks it); the count is this rank's
+  // share: contacts whose lower-gid disc is owned here.
   BondActivation made;
-  const std::size_t owned = owned_discs();
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    if (!pairs_.touching[p] || pairs_.history[p].bond != BondState::none) continue;
-    const auto i = static_cast<std::size_t>(pairs_.a[p]);
-    const auto j = static_cast<std::size_t>(pairs_.b[p]);
-    const ContactParams& c = table(discs.material[i], discs.material[j]);
-    if (!c.cohesive()) continue;
-    pairs_.history[p].bond = BondState::intact;
-    if (i >= owned) continue;
-    ++made.bonds;
-    const double bond_size = 2.0 * std::min(discs.radius[i], discs.radius[j]);
-    made.max_break_gap = std::max(made.max_break_gap, c.cohesion_n * bond_size / c.kn);
-  }
+  for (std::size_t i = 0; i < rows_.discs(); ++i)
+    for (auto e = static_cast<std::size_t>(rows_.begin[i]); e < static_cast<std::size_t>(rows_.begin[i + 1]); ++e) {
+      if (!rows_.touching[e] || rows_.history[e].bond != BondState::none) continue;
+      const auto j = static_cast<std::size_t>(rows_.partner[e]);
+      const ContactParams& c = table(discs.material[i], discs.material[j]);
+      if (!c.cohesive()) continue;
+      rows_.history[e].bond = BondState::intact;
+      if (discs.gid[j] < discs.gid[i]) continue;
+      ++made.bonds;
+      const double bond_size = 2.0 * std::min(discs.radius[i], discs.radius[j]);
+      made.max_break_gap = std::max(made.max_break_gap, c.cohesion_n * bond_size / c.kn);
+    }
   return made;
 }
 

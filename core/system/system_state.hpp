@@ -149,8 +149,8 @@ class SystemState {
   void refresh_pair_dashpots();
   void drop_ghosts();  // forget every ghost (before migration)
 
-  // Contact forces of the interior pairs, of the wall pairs and of the sheet pairs (no
-  // ghost needed), then of the pairs with a ghost (after the forward halo).
+  // Contact forces of the rows of the interior discs, of the wall pairs and of the sheet
+  // pairs (no ghost needed), then of the rows with a ghost partner (after the forward halo).
   void compute_interior_forces();
   void compute_ghost_forces();
   // Wall resultants: this rank's exact partial sums (per wall: fx, fy, Σkn, contacts),
@@ -183,7 +183,7 @@ class SystemState {
   std::int64_t step_index() const { return step_; }
   double time() const { return time_; }
   std::int64_t list_builds() const { return builds_; }
-  const DiscPairs& disc_pairs() const { return pairs_; }
+  const DiscRows& disc_rows() const { return rows_; }
   const WallPairs& wall_pairs() const { return wall_pairs_; }
   const SheetPairs& sheet_pairs() const { return sheet_pairs_; }
   std::size_t owned_discs() const {
@@ -194,7 +194,7 @@ class SystemState {
  private:
   CellGrid grid_;
   ContactPairBuilder builder_;
-  DiscPairs pairs_;
+  DiscRows rows_;
   WallPairs wall_pairs_;
   SheetPairBuilder sheet_builder_;
   SheetPairs sheet_pairs_;

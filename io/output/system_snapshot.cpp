@@ -20,7 +20,7 @@ const SnapshotTable& SystemSnapshot::discs(const core::SystemState& s) {
   radius_.resize(n);
   force_.resize(2 * n);
   torque_.resize(n);
-  const auto& pairs = s.disc_pairs();
+  const auto& rows = s.disc_rows();
   const auto& wall_pairs = s.wall_pairs();
   for (std::size_t i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(s.discs.body[i]);
@@ -36,11 +36,10 @@ const SnapshotTable& SystemSnapshot::discs(const core::SystemState& s) {
     force_[2 * i] = s.bodies.force[k].x();
     force_[2 * i + 1] = s.bodies.force[k].y();
     torque_[i] = s.bodies.torque[k];
-    for (auto e = pairs.begin[i]; e < pairs.begin[i + 1]; ++e) {
-      const auto p = static_cast<std::size_t>(pairs.incidence[static_cast<std::size_t>(e)] >> 1);
-      contacts_[i] += pairs.touching[p];
-      bonds_intact_[i] += pairs.history[p].bond == core::BondState::intact;
-      bonds_broken_[i] += pairs.history[p].bond == core::BondState::broken;
+    for (auto e = static_cast<std::size_t>(rows.begin[i]); e < static_cast<std::size_t>(rows.begin[i + 1]); ++e) {
+      contacts_[i] += rows.touching[e];
+      bonds_intact_[i] += rows.history[e].bond == core::BondState::intact;
+      bonds_broken_[i] += rows.history[e].bond == core::BondState::broken;
     }
     for (auto w = wall_pairs.begin[i]; w < wall_pairs.begin[i + 1]; ++w)
       contacts_[i] += wall_pairs.touching[static_cast<std::size_t>(w)];

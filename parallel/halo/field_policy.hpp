@@ -12,7 +12,7 @@
 //                  owned; a disc's position and velocity are derived from its body on unpack)
 //
 // Records that travel whole (record_fields below):
-//   disc contact history  migrate, with the lower- or higher-gid disc: key, shear, bond
+//   disc contact history  migrate, with the disc whose row holds it: key, shear, bond
 //   disc–sheet history    migrate, with its disc: key, shear, bond, side, touching
 //   ghost sheet node      sheet ghost build (sheet_halo.hpp): gid, chain, x, v, mass,
 //                         rest length of the element after it

@@ -133,14 +133,12 @@ void HaloExchange::migrate(core::SystemState& s) {
     pack_body(s, k, on_migrate, bodies_out[static_cast<std::size_t>(dest[k])]);
     ++body_count[static_cast<std::size_t>(dest[k])];
   }
+  // A disc's block of histories (its row's and its walls') goes with it, in its order.
   for (const core::KeyedHistory& h : s.pair_builder().remembered()) {
-    const int d1 = destination_of_disc(h.first);
-    const int d2 = h.second >= 0 ? destination_of_disc(h.second) : -1;
-    for (const int d : {d1, d2 != d1 ? d2 : -1}) {  // a contact of two leaving discs goes once per destination
-      if (d < 0) continue;
-      pack_record(history_fields, h, histories_out[static_cast<std::size_t>(d)]);
-      ++history_count[static_cast<std::size_t>(d)];
-    }
+    const int d = destination_of_disc(h.first);
+    if (d < 0) continue;
+    pack_record(history_fields, h, histories_out[static_cast<std::size_t>(d)]);
+    ++history_count[static_cast<std::size_t>(d)];
   }
   for (const core::KeyedSheetHistory& h : s.sheet_pair_builder().remembered()) {
     const int d = destination_of_disc(h.disc_gid);

@@ -51,7 +51,8 @@ core::Engine bonded_pair(double overlap, const char* model, const Vec2& velocity
   core::Engine e = core::serial_engine(std::move(s));
   e.activate_cohesion();
   REQUIRE(e.state().bonds_created == 1);
-  REQUIRE(e.state().disc_pairs().history[0].bond == core::BondState::intact);
+  REQUIRE(e.state().disc_rows().history[0].bond == core::BondState::intact);
+  REQUIRE(e.state().disc_rows().history[1].bond == core::BondState::intact);
   return e;
 }
 
@@ -69,14 +70,16 @@ PairRecord drive(core::Engine& e, int steps) {
     // The step evaluates the contact at the positions it starts from.
     const Vec2 n = (s.discs.x[1] - s.discs.x[0]).normalized() * (s.discs.gid[1] > s.discs.gid[0] ? 1.0 : -1.0);
     e.step();
-    const auto& pairs = s.disc_pairs();
+    // The row of the higher-gid disc: the force on it is the force on b.
+    const auto& rows = s.disc_rows();
+    const std::size_t b = s.discs.gid[1] > s.discs.gid[0] ? 1 : 0;
     double fn = 0.0;
     double ft = 0.0;
     int intact = 0;
-    if (pairs.size() > 0) {
-      fn = pairs.force[0].dot(n);
-      ft = (pairs.force[0] - fn * n).norm();
-      intact = pairs.history[0].bond == core::BondState::intact;
+    if (rows.size() > 0) {
+      fn = rows.force[b].dot(n);
+      ft = (rows.force[b] - fn * n).norm();
+      intact = rows.history[static_cast<std::size_t>(rows.begin[b])].bond == core::BondState::intact;
     }
     rec.normal.push_back(fn);
     rec.tangent.push_back(ft);

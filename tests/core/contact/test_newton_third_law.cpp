@@ -57,7 +57,7 @@ TEST_CASE("contact forces and torques sum to zero over all bodies", "[contact]")
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     Vec2 force;
     double torque;
-    core::body_contact_resultant(s.bodies, s.discs, s.disc_pairs(), s.wall_pairs(), s.sheet_pairs(), k, force, torque);
+    core::body_contact_resultant(s.bodies, s.discs, s.disc_rows(), s.wall_pairs(), s.sheet_pairs(), k, force, torque);
     total += force;
     moment += torque + core::cross(s.bodies.x[k], force);
     scale += force.norm();

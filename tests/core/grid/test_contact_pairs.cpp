@@ -1,6 +1,5 @@
 // The cell-grid Verlet list finds exactly the pairs a brute-force O(N²) search
-// finds, in canonical orientation, with sorted incidences; and history survives
-// a rebuild that reorders storage.
+// finds, each in the rows of both its discs, rows sorted by partner gid.
 #include <random>
 #include <set>
 
@@ -29,24 +28,21 @@ TEST_CASE("the Verlet list equals the brute-force list of pairs within the skin"
       if ((st.discs.x[i] - st.discs.x[j]).squaredNorm() < reach * reach)
         expected.insert(std::minmax(st.discs.gid[i], st.discs.gid[j]));
     }
-  const auto& pairs = st.disc_pairs();
+  // Each pair in both rows (every disc is owned here), rows in partner-gid order.
+  const auto& rows = st.disc_rows();
+  REQUIRE(rows.discs() == st.discs.size());
   std::set<std::pair<std::int64_t, std::int64_t>> found;
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const auto ga = st.discs.gid[static_cast<std::size_t>(pairs.a[p])];
-    const auto gb = st.discs.gid[static_cast<std::size_t>(pairs.b[p])];
-    CHECK(ga < gb);
-    found.insert({ga, gb});
-  }
-  CHECK(found.size() == pairs.size());
-  CHECK(found == expected);
-  for (std::size_t d = 0; d < st.discs.size(); ++d) {
+  std::size_t entries = 0;
+  for (std::size_t d = 0; d < rows.discs(); ++d) {
     std::int64_t previous = -1;
-    for (auto e = pairs.begin[d]; e < pairs.begin[d + 1]; ++e) {
-      const auto entry = pairs.incidence[static_cast<std::size_t>(e)];
-      const auto p = static_cast<std::size_t>(entry >> 1);
-      const auto partner = static_cast<std::size_t>((entry & 1) ? pairs.a[p] : pairs.b[p]);
-      CHECK(st.discs.gid[partner] > previous);
-      previous = st.discs.gid[partner];
+    for (auto e = static_cast<std::size_t>(rows.begin[d]); e < static_cast<std::size_t>(rows.begin[d + 1]); ++e) {
+      const std::int64_t partner = st.discs.gid[static_cast<std::size_t>(rows.partner[e])];
+      CHECK(partner > previous);
+      previous = partner;
+      found.insert(std::minmax(st.discs.gid[d], partner));
+      ++entries;
     }
   }
+  CHECK(entries == 2 * expected.size());
+  CHECK(found == expected);
 }

@@ -92,11 +92,12 @@ State run(std::ptrdiff_t threshold, int steps) {
   }
   for (std::size_t i = 0; i < now.discs.size(); ++i) append(state.discs[now.discs.gid[i]], now.discs.x[i]);
   for (const core::Wall& w : now.walls) append(state.walls, w.force);
-  const core::DiscPairs& pairs = now.disc_pairs();
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    state.pairs.push_back(now.discs.gid[static_cast<std::size_t>(pairs.a[p])]);
-    state.pairs.push_back(now.discs.gid[static_cast<std::size_t>(pairs.b[p])]);
-  }
+  const core::DiscRows& rows = now.disc_rows();
+  for (std::size_t d = 0; d < rows.discs(); ++d)
+    for (auto e = static_cast<std::size_t>(rows.begin[d]); e < static_cast<std::size_t>(rows.begin[d + 1]); ++e) {
+      state.pairs.push_back(now.discs.gid[d]);
+      state.pairs.push_back(now.discs.gid[static_cast<std::size_t>(rows.partner[e])]);
+    }
   state.list_builds = now.list_builds();
   state.disc_contacts = d.disc_contacts;
   state.wall_contacts = d.wall_contacts;
