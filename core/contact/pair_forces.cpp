@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/contact/disc_row_kernels.hpp"
 #include "core/contact/linear_law.hpp"
 #include "core/storage/threading.hpp"
 
@@ -12,15 +13,21 @@ void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const Wa
                        const ContactTable& table, DiscRows& rows, WallPairs& wall_pairs) {
   const auto owned = static_cast<std::ptrdiff_t>(rows.discs());
   rows.dashpots.resize(rows.size());
+  rows.partner_material.resize(rows.discs());
 #pragma omp parallel for schedule(static) if (owned >= min_parallel_items())
   for (std::ptrdiff_t si = 0; si < owned; ++si) {
     const auto i = static_cast<std::size_t>(si);
     const double mi = bodies.mass[static_cast<std::size_t>(discs.body[i])];
+    std::int32_t shared = -1;
+    bool mixed = false;
     for (auto e = static_cast<std::size_t>(rows.begin[i]); e < static_cast<std::size_t>(rows.begin[i + 1]); ++e) {
       const auto j = static_cast<std::size_t>(rows.partner[e]);
       const double mj = bodies.mass[static_cast<std::size_t>(discs.body[j])];
-      rows.dashpots[e] = pair_dashpots(table(discs.material[i], discs.material[j]), mi * mj / (mi + mj));
+      rows.dashpots[e] = pair_dashpots(table(discs.material[j], discs.material[i]), mi * mj / (mi + mj));
+      mixed = mixed || (shared >= 0 && discs.material[j] != shared);
+      shared = discs.material[j];
     }
+    rows.partner_material[i] = mixed ? -1 : shared;
   }
   wall_pairs.dashpots.resize(wall_pairs.size());
   for (std::size_t p = 0; p < wall_pairs.size(); ++p) {
@@ -31,42 +38,25 @@ void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const Wa
   }
 }
 
+RowKernel best_row_kernel() {
+#ifdef __AVX512F__
+  return RowKernel::avx512;
+#else
+  return RowKernel::scalar;
+#endif
+}
+
 void compute_disc_row_forces(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows,
-                             std::span<const std::int32_t> which) {
-  // Raw pointers: the compiler cannot prove that the output arrays do not alias the
-  // inputs, and would otherwise reload every vector's data pointer each iteration.
-  const std::int32_t* __restrict begin = rows.begin.data();
-  const std::int32_t* __restrict partner = rows.partner.data();
-  const Vec2* __restrict dx = discs.x.data();
-  const Vec2* __restrict dv = discs.v.data();
-  const double* __restrict dw = discs.omega.data();
-  const double* __restrict dr = discs.radius.data();
-  const std::int32_t* __restrict dmat = discs.material.data();
-  const PairDashpots* __restrict dashpots = rows.dashpots.data();
-  ContactHistory* __restrict history = rows.history.data();
-  std::uint8_t* __restrict touching = rows.touching.data();
-  Vec2* __restrict force = rows.force.data();
-  double* __restrict torque = rows.torque.data();
+                             std::span<const std::int32_t> which, RowKernel kernel) {
+  const bool vectorised = kernel == RowKernel::avx512 && avx512_rows_available();
   const auto count = static_cast<std::ptrdiff_t>(which.size());
 #pragma omp parallel for schedule(static) if (count >= min_parallel_items())
   for (std::ptrdiff_t k = 0; k < count; ++k) {
-    const std::int32_t i = which[static_cast<std::size_t>(k)];
-    const DiscKinematics self{dx[i], dv[i], dw[i], dr[i]};
-    const std::int32_t material = dmat[i];
-    double fx = 0.0, fy = 0.0, t = 0.0;
-    for (std::int32_t e = begin[i]; e < begin[i + 1]; ++e) {
-      const std::int32_t j = partner[e];
-      // Evaluated with the partner as a: the force on b is the force on this disc.
-      const DiscPairContact c =
-          disc_pair_contact(table(dmat[j], material), dashpots[e], dt, {dx[j], dv[j], dw[j], dr[j]}, self, history[e]);
-      if (!c.touching && !touching[e]) continue;  // apart before and now: nothing to add
-      touching[e] = c.touching;
-      fx += c.force.x();
-      fy += c.force.y();
-      t += c.torque_b;
-    }
-    force[i] = Vec2(fx, fy);
-    torque[i] = t;
+    const auto i = static_cast<std::size_t>(which[static_cast<std::size_t>(k)]);
+    if (vectorised && rows.partner_material[i] >= 0)
+      disc_row_avx512(discs, table, dt, rows, i);
+    else
+      disc_row_scalar(discs, table, dt, rows, i);
   }
 }
 

@@ -43,6 +43,9 @@ struct DiscRows {
   std::vector<std::int32_t> partner;    // disc index, owned or ghost
   std::vector<ContactHistory> history;  // this side's copy: last step's in, this step's out
   std::vector<PairDashpots> dashpots;   // of the pair's masses (set_pair_dashpots)
+  // Per owned disc: the material all its partners share, or −1 (set_pair_dashpots): a
+  // row of one pair of materials reads its law's constants once.
+  std::vector<std::int32_t> partner_material;
   // 1 when in contact (overlapping or bonded) this step. Right after a build, 1 also
   // marks an entry that carried a history over.
   std::vector<std::uint8_t> touching;
