@@ -5,7 +5,8 @@
 // not come from this code: σ1 = σ3 at the end of the isotropic consolidation and the
 // side walls at σ3 while shearing (the servo's target); the porosity the grid measure of
 // the consolidated sample gives; the peak's friction angle that of the paper's Table 1
-// sand (φ = 41°, c = 0). Beside them one labelled regression value (the porosity the
+// sand (φ = 41°, c = 0) within this 300-cluster sample's scatter between trajectories.
+// Beside them one labelled regression value (the porosity the
 // preparation reaches). The run on 2 ranks is bitwise the run on 1 (geospar diff); and
 // deck mistakes are refused.
 #include <algorithm>
@@ -64,12 +65,22 @@ TEST_CASE(
   CHECK(sigma1.front() == Approx(sigma3_target).epsilon(0.01));
   CHECK(sigma3.front() == Approx(sigma3_target).epsilon(0.01));
 
-  // Shearing: the side walls hold σ3 within 1 % at every row (the servo's integral term
-  // follows the dilation).
+  // Shearing: the side walls hold σ3 (the servo's integral term follows the dilation). Its
+  // error is noise about the target: over 5 trajectories of this deck (ks changed in its
+  // last bits, as below) the mean |σ3 − target| over the rows was 0.13–0.17 %, the worst
+  // row 0.50–0.76 %, and 1.015 % at one row in a build without fused multiply-adds
+  // (tests/validation/README.md): a bound of 1 % at every row is one trajectory's. So: the
+  // mean within 0.5 % (3.5 × the measured), every row within 2 % (twice the worst seen; at
+  // servo gain 0.5 instead of 1 the walls strayed 1.8 %, biaxial-small.toml).
+  double sigma3_error = 0.0;
   for (std::size_t k = 1; k < sigma3.size(); ++k) {
     INFO("row " << k << ", axial strain " << strain[k]);
-    CHECK(sigma3[k] == Approx(sigma3_target).epsilon(0.01));
+    CHECK(sigma3[k] == Approx(sigma3_target).epsilon(0.02));
+    sigma3_error += std::abs(sigma3[k] / sigma3_target - 1.0);
   }
+  sigma3_error /= static_cast<double>(sigma3.size() - 1);
+  INFO("mean |σ3 − target| over the shear rows: " << 100.0 * sigma3_error << " %");
+  CHECK(sigma3_error < 0.005);
 
   // Porosity after consolidation, measured independently of the code: the fraction of a
   // grid of points (spacing 1/20 of the small disc radius, 3 mm) of the box the walls form
@@ -85,7 +96,9 @@ TEST_CASE(
   CHECK(m[3] == Approx(sampled).margin(0.003));
   // Regression value, not a reference: the porosity this deck's preparation (compaction
   // at 50 kPa with 10° preparation friction, 300 clusters of seed 1) reached when it was
-  // written (0.1989, and 0.1967 in the sanitizer build). It guards the state of the
+  // written (0.1989, and 0.1967 in the sanitizer build; 0.1973–0.1989 over the 5
+  // trajectories of the peak's comment below, so ±0.005 is 3 × their spread from it: loose
+  // enough for reordered arithmetic). It guards the state of the
   // sample, which sets the peak as much as the contacts do (DESIGN §2.7): a change of the
   // generation, the compaction servo or the settle criterion moves it by more than 0.005.
   CHECK(m[3] == Approx(0.1989).margin(0.005));
@@ -93,16 +106,23 @@ TEST_CASE(
   // Peak strength against the paper's Table 1 sand (c = 0, φ = 41°, the target of these
   // Table 2 contacts): sin φ_peak = q / (q + 2·σ3), i.e. q = σ3·(Kp − 1) = 190.7 kPa at
   // σ3 = 50 kPa. The paper's samples had 4000 clusters at a porosity it does not give;
-  // this one has 300, whose peak scatters by ~1° between trajectories of the same sample
-  // (other rounding: 41.2°–41.9°), so φ within ±3° (q in 160–228 kPa): a change of
-  // physics (friction, rolling, damping, servo) moves it farther.
+  // this one has 300, whose peak is its trajectory's: 5 runs of this deck whose ks
+  // differed in its last bits (25000·(1 + k·4·10⁻¹²) kPa, k = 0…4: what a kernel's
+  // reordered arithmetic does too) peaked at q = 177.5–268.6 kPa, φ = 39.8°–46.8° (mean
+  // 42.4°, standard deviation 2.7°), at 1.40–5.00 % of axial strain. So φ within ±7° of
+  // Table 1's (q in 128–290 kPa; the worst seen, 5.8° off, plus half a deviation): a
+  // change of physics that moves this sample's peak farther (friction, rolling, damping,
+  // servo) fails; Table 1 itself is checked on the calibrations' several samples
+  // (test_soil_calibration.cpp).
   const double q = m[1] * 1e3;
   const double phi_peak_deg = std::asin(q / (q + 2.0 * sigma3_target)) * 180.0 / M_PI;
   INFO("peak q " << m[1] << " kPa: φ = " << phi_peak_deg << "°");
-  CHECK(phi_peak_deg == Approx(41.0).margin(3.0));
-  // Dense sand peaks at 1–5 % axial strain.
-  CHECK(m[2] > 0.01);
-  CHECK(m[2] < 0.05);
+  CHECK(phi_peak_deg == Approx(41.0).margin(7.0));
+  // Dense sand peaks at a few per cent of axial strain (1.40–5.00 % over the 5 runs
+  // above): after 0.5 %, and before 7.5 %, well before the test's end at 10 %, so that the
+  // peak is a peak and not the strain limit.
+  CHECK(m[2] > 0.005);
+  CHECK(m[2] < 0.075);
   // The peak is the largest mean of the deviator over 0.5 % of axial strain (every step);
   // the line before the last gives the largest single step's deviator. Independently:
   // no row (a step every 0.1 % of strain) lies above that maximum; the mean of the rows

@@ -2,10 +2,13 @@
 // biaxial-small.toml at σ3 = 25 and 50 kPa, one seed): the fit goes exactly through
 // two states; the tests run side by side on 2 ranks give the same states as one after
 // the other on 1; and the inverse mode (calibrate-inverse-small.toml) steps its
-// parameters by the documented rule, reaches a target within this sample's reach
-// (status 0, the result within the tolerances), ends with status 1 and "target NOT
-// reached" when it cannot meet the deck's, and refuses a contact index the biaxial deck
-// does not have.
+// parameters by the documented rule, stops at the first pass within its tolerance
+// (status 0, "target reached", that pass the result), ends with status 1 and "target NOT
+// reached" when no pass meets the deck's, and refuses a contact index the biaxial deck
+// does not have. Which pass of a search lands where is its trajectory's (one 300-cluster
+// sample per σ3 fits c with a standard deviation of 10 kPa between trajectories): the
+// tests check the rule and the stop against the passes the search printed, not a pass's
+// value.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -115,85 +118,116 @@ TEST_CASE("calibrate fits the envelope through its biaxial peaks", "[calibrate]"
   }
 }
 
-TEST_CASE("inverse calibration reaches a target it can reach and says so", "[calibrate][inverse]") {
-  // A target this sample can meet: c = 20 ± 4 kPa, with φ left free (its tolerance, ±30°,
-  // spans every angle these fits give, so μ is never moved). The deck's grains (μ = 38.7°,
-  // no cohesion) give c ≈ 5 kPa (the apparent cohesion of a fit through two 300-cluster
-  // samples); bonds raise c by 0.05–0.08 per kPa of Cn here, so the first step, Cn by
-  // the c error over dc/dCn = 0.07, lands within a few kPa of the target, and the secant
-  // corrects what is left. A search on μ is no such test: on one 300-cluster sample per
-  // σ3 the fitted φ moves by several degrees, either way, for a change of μ of 3°.
-  const double target_c = 20.0, target_phi = 39.0, c_tolerance = 4.0, phi_tolerance = 30.0;
-  const fs::path dir = fresh_dir("calibrate-inverse-reach");
-  char sets[256];
-  std::snprintf(sets, sizeof sets,
-                " --set calibration.inverse.target_c_kPa=%g --set calibration.inverse.target_phi_deg=%g --set "
-                "calibration.inverse.c_tolerance_kPa=%g --set calibration.inverse.phi_tolerance_deg=%g",
-                target_c, target_phi, c_tolerance, phi_tolerance);
-  const geospar::test::CommandResult r =
-      geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string() + sets, 2);
-  INFO(r.output);
-  const std::vector<Iteration> it = parse_iterations(r.output);
-  REQUIRE(it.size() >= 2);  // the deck itself is not within the tolerance: the search has to move
-  CHECK(it.size() <= 3);    // max_iterations
+TEST_CASE("inverse calibration stops at the first pass within its tolerance and says so", "[calibrate][inverse]") {
+  // Whether a search on this sample reaches a target is its trajectory's, not the search's:
+  // one 300-cluster sample per σ3 fits c with a scatter far beyond a useful tolerance. Pass
+  // 0 (the deck's grains, μ = 38.7°, no cohesion) gave c from −22.2 to +21.2 kPa (standard
+  // deviation 10 kPa) and φ from 31.5° to 53.4° over 20 runs of the same deck whose ks
+  // differed in its last bits (25000·(1 + k·4·10⁻¹²) kPa, k = 0…19: what a kernel's
+  // reordered arithmetic does too), and the search for c = 20 ± 4 kPa, which this test
+  // asked, missed it in 3 passes in 7 of those 20 (one of them within it at pass 0). So the
+  // stop is tested on the search's own passes: without a tolerance (0.001 kPa) the search
+  // for c = 20 kPa runs its two passes and ends "NOT reached" (status 1); the same search
+  // with the tolerance midway between the two passes' errors, which runs the same passes
+  // bitwise (the same binary and deck), must stop at the closer one: after 2 passes when
+  // the step brought c nearer the target (17 of the 20), else after 1, with status 0,
+  // "target reached" and that pass as the summary. φ is left free (39 ± 90°: μ never moves).
+  const double target_c = 20.0, target_phi = 39.0, phi_tolerance = 90.0;
+  const auto search = [&](const std::string& name, double c_tolerance) {
+    char sets[320];
+    std::snprintf(sets, sizeof sets,
+                  " --set calibration.inverse.target_c_kPa=%g --set calibration.inverse.target_phi_deg=%g --set "
+                  "calibration.inverse.c_tolerance_kPa=%.17g --set calibration.inverse.phi_tolerance_deg=%g --set "
+                  "calibration.inverse.max_iterations=2",
+                  target_c, target_phi, c_tolerance, phi_tolerance);
+    return geospar::test::run_geospar("calibrate " + inverse + " -o " + fresh_dir(name).string() + sets, 2);
+  };
+  const auto iteration_lines = [](const std::string& output) {
+    std::vector<std::string> lines;
+    std::istringstream in(output);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("iteration ", 0) == 0) lines.push_back(line);
+    return lines;
+  };
+
+  const geospar::test::CommandResult free = search("calibrate-inverse-free", 0.001);
+  INFO(free.output);
+  const std::vector<Iteration> it = parse_iterations(free.output);
+  REQUIRE(it.size() == 2);
+  CHECK(free.status == 1);
+  CHECK_THAT(free.output, Catch::Matchers::Contains("target NOT reached after 2 iteration(s)"));
   CHECK(it[0].friction_deg == Approx(38.7));
   CHECK(it[0].cohesion_normal_kPa == 0.0);
-  // First step by the documented rule: μ by the φ error over dφ/dμ = 1 (within ±10°), Cn by
-  // the c error over dc/dCn = 0.07 (≥ 0), each only while its measure is out of tolerance.
-  const double mu1 =
-      std::abs(it[0].phi - target_phi) > phi_tolerance ? 38.7 + std::clamp(target_phi - it[0].phi, -10.0, 10.0) : 38.7;
-  const double cn1 = std::abs(it[0].c - target_c) > c_tolerance ? std::max((target_c - it[0].c) / 0.07, 0.0) : 0.0;
-  CHECK(it[1].friction_deg == Approx(mu1).margin(0.01));  // printed values rounded to 0.01
-  CHECK(it[1].cohesion_normal_kPa == Approx(cn1).margin(0.2));
+  // The first step by the documented rule: μ stays (φ within its tolerance), Cn by the c
+  // error over dc/dCn = 0.07, at least 0 (printed values rounded to 0.01).
+  CHECK(it[1].friction_deg == Approx(38.7).margin(0.01));
+  CHECK(it[1].cohesion_normal_kPa == Approx(std::max((target_c - it[0].c) / 0.07, 0.0)).margin(0.2));
   CHECK(it[1].cohesion_shear_kPa == Approx(0.5 * it[1].cohesion_normal_kPa).epsilon(1e-5));
-  // The outcome: reached, status 0, and the summary (the last pass) within the stated
-  // tolerances of the target; earlier passes were not (else the search would have stopped).
-  CHECK(r.status == 0);
-  CHECK_THAT(r.output,
-             Catch::Matchers::Contains("target reached after " + std::to_string(it.size()) + " iteration(s)"));
-  const Summary m = parse_summary(r.output);
-  CHECK(m.c == Approx(it.back().c).margin(0.01));
-  CHECK(m.phi == Approx(it.back().phi).margin(0.01));
-  CHECK(std::abs(m.phi - target_phi) <= phi_tolerance);
-  CHECK(std::abs(m.c - target_c) <= c_tolerance);
-  for (std::size_t k = 0; k + 1 < it.size(); ++k)
-    CHECK((std::abs(it[k].phi - target_phi) > phi_tolerance || std::abs(it[k].c - target_c) > c_tolerance));
+
+  const double e0 = std::abs(it[0].c - target_c), e1 = std::abs(it[1].c - target_c);
+  INFO("pass errors |c − c*|: " << e0 << ", " << e1 << " kPa");
+  REQUIRE(std::abs(e0 - e1) > 0.02);  // printed to 0.01 (equal within 0.02: ~10⁻³ of trajectories)
+  const double tolerance = 0.5 * (e0 + e1);
+  const std::size_t passes = e1 < e0 ? 2 : 1;
+  const geospar::test::CommandResult reach = search("calibrate-inverse-reach", tolerance);
+  INFO(reach.output);
+  CHECK(reach.status == 0);
+  CHECK_THAT(reach.output,
+             Catch::Matchers::Contains("target reached after " + std::to_string(passes) + " iteration(s)"));
+  const std::vector<std::string> free_lines = iteration_lines(free.output), reach_lines = iteration_lines(reach.output);
+  REQUIRE(reach_lines.size() == passes);
+  for (std::size_t k = 0; k < passes; ++k) CHECK(reach_lines[k] == free_lines[k]);
+  const Summary m = parse_summary(reach.output);
+  CHECK(m.c == Approx(it[passes - 1].c).margin(0.01));
+  CHECK(m.phi == Approx(it[passes - 1].phi).margin(0.01));
+  CHECK(std::abs(m.c - target_c) <= tolerance);
 }
 
 TEST_CASE("inverse calibration steps μ and Cn by the secant rule and fails when it cannot meet the target",
           "[calibrate][inverse]") {
-  // The deck's target (c = 10 ± 1 kPa, φ = 45 ± 0.5°) is out of this sample's reach in
-  // three passes: one 300-cluster sample per σ3 moves c by more than the tolerance from
-  // pass to pass (−1 to 18 kPa over these passes), so the search must end at
-  // max_iterations = 3 with the documented failure: status 1, "target NOT reached".
+  // The deck's target (c = 10 ± 0.1 kPa, φ = 45 ± 0.1°) lies within this sample's range,
+  // but its tolerances are far below the scatter of one pass's fit (c: standard deviation
+  // 10 kPa, φ: 6°, over 20 trajectories of this deck; see the test above), so no pass lands
+  // within both but by a chance of ~10⁻⁴ per pass: the search must end at max_iterations
+  // = 3 with the documented failure, status 1, "target NOT reached". (With the tolerances
+  // it had, ±1 kPa and ±0.5°, 3 of 20 trajectories came within one of them in a pass.)
   const fs::path dir = fresh_dir("calibrate-inverse");
   const geospar::test::CommandResult r = geospar::test::run_geospar("calibrate " + inverse + " -o " + dir.string(), 2);
   INFO(r.output);
   const std::vector<Iteration> it = parse_iterations(r.output);
   REQUIRE(it.size() == 3);
-  const double target_c = 10.0, target_phi = 45.0;
+  const double target_c = 10.0, target_phi = 45.0, c_tolerance = 0.1, phi_tolerance = 0.1;
   // The deck's grain contacts: μ = 38.7°, no cohesion.
   CHECK(it[0].friction_deg == Approx(38.7));
   CHECK(it[0].cohesion_normal_kPa == 0.0);
-  // First step: slopes dφ/dμ = 1, dc/dCn = 0.07, the μ step within ±10°, Cn ≥ 0
-  // (printed values are rounded to 0.01).
-  CHECK(it[1].friction_deg == Approx(38.7 + std::clamp(target_phi - it[0].phi, -10.0, 10.0)).margin(0.01));
-  CHECK(it[1].cohesion_normal_kPa == Approx(std::max((target_c - it[0].c) / 0.07, 0.0)).margin(0.2));
+  // First step: slopes dφ/dμ = 1, dc/dCn = 0.07, the μ step within ±10°, Cn ≥ 0, each only
+  // while its measure is out of tolerance (printed values are rounded to 0.01).
+  if (std::abs(it[0].phi - target_phi) > phi_tolerance)
+    CHECK(it[1].friction_deg == Approx(38.7 + std::clamp(target_phi - it[0].phi, -10.0, 10.0)).margin(0.01));
+  if (std::abs(it[0].c - target_c) > c_tolerance)
+    CHECK(it[1].cohesion_normal_kPa == Approx(std::max((target_c - it[0].c) / 0.07, 0.0)).margin(0.2));
   CHECK(it[1].cohesion_shear_kPa == Approx(0.5 * it[1].cohesion_normal_kPa).epsilon(1e-5));
-  // Second step: each pair's secant when positive, else the previous slope.
-  const double s_phi = (it[1].phi - it[0].phi) / (it[1].friction_deg - it[0].friction_deg);
-  const double s_c = (it[1].c - it[0].c) / (it[1].cohesion_normal_kPa - it[0].cohesion_normal_kPa);
+  // Second step: each pair's secant when positive, else the previous slope. The printed
+  // φ and c (to 0.01) carry a rounding of 0.01 into each difference, which a small secant
+  // magnifies: the margins add that share of the step.
+  const double d_phi = it[1].phi - it[0].phi, d_c = it[1].c - it[0].c;
+  const double s_phi = d_phi / (it[1].friction_deg - it[0].friction_deg);
+  const double s_c = d_c / (it[1].cohesion_normal_kPa - it[0].cohesion_normal_kPa);
   const double phi_step = std::clamp((target_phi - it[1].phi) / (s_phi > 0.0 ? s_phi : 1.0), -10.0, 10.0);
   const double c_step = (target_c - it[1].c) / (s_c > 0.0 ? s_c : 0.07);
-  if (std::abs(it[1].phi - target_phi) > 0.5)
-    CHECK(it[2].friction_deg == Approx(it[1].friction_deg + phi_step).margin(0.1));
-  if (std::abs(it[1].c - target_c) > 1.0)
-    CHECK(it[2].cohesion_normal_kPa == Approx(std::max(it[1].cohesion_normal_kPa + c_step, 0.0)).margin(2.0));
+  const double phi_rounding = s_phi > 0.0 ? std::abs(phi_step) * 0.01 / std::abs(d_phi) : 0.0;
+  const double c_rounding = s_c > 0.0 ? std::abs(c_step) * 0.01 / std::abs(d_c) : 0.0;
+  if (std::abs(it[1].phi - target_phi) > phi_tolerance)
+    CHECK(it[2].friction_deg == Approx(it[1].friction_deg + phi_step).margin(0.1 + phi_rounding));
+  if (std::abs(it[1].c - target_c) > c_tolerance)
+    CHECK(it[2].cohesion_normal_kPa ==
+          Approx(std::max(it[1].cohesion_normal_kPa + c_step, 0.0)).margin(2.0 + c_rounding));
   // The outcome: the documented failure, with the last pass as the summary.
   const Summary m = parse_summary(r.output);
   CHECK(m.c == Approx(it.back().c).margin(0.01));
   CHECK(m.phi == Approx(it.back().phi).margin(0.01));
-  CHECK_FALSE((std::abs(m.phi - target_phi) <= 0.5 && std::abs(m.c - target_c) <= 1.0));
+  for (const Iteration& pass : it)
+    CHECK_FALSE((std::abs(pass.phi - target_phi) <= phi_tolerance && std::abs(pass.c - target_c) <= c_tolerance));
   CHECK(r.status == 1);
   CHECK_THAT(r.output, Catch::Matchers::Contains("target NOT reached after 3 iteration(s)"));
 }
