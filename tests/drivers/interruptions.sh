@@ -16,6 +16,12 @@
 #   inverse calibration: SIGUSR1 during its second pass: status 75; a restart on one
 #           rank goes on with that pass (the search's state in calibration.ckpt.h5),
 #           its tests' outputs bitwise and its result line the same.
+# Each signal is sent on a step, not at a time after the output appears (a faster build
+# could finish before a signal sent 0.5 s later lands): the simulations at their
+# checkpoint of step 4000 of 24 000 (--checkpoint-every), the calibrations once both
+# tests have written their output, which each does as its preparation ends and its shear
+# to 20 % of axial strain (tens of thousands of steps) begins. The SIGKILL to both ranks
+# waits for a checkpoint too.
 # Usage: interruptions.sh GEOSPAR WORKDIR TEST_DECKS SLURM_SCRIPT
 set -euo pipefail
 geospar=$1
@@ -67,15 +73,15 @@ newest=$(ls kill.ckpt-*.h5 | sed 's/.*\.ckpt-\([0-9]*\)\.h5$/\1 &/' | sort -n | 
 compare "kill: restart from $newest" kill.h5
 
 # ---- signal, through the SLURM script (mpirun stands in for srun) ----
-stand_in() {  # ranks; run in a subshell, which becomes the script (mpirun its child)
+stand_in() {  # ranks, extra geospar arguments; run in a subshell, which becomes the script (mpirun its child)
   exec env PATH="$(dirname "$(command -v mpirun)"):/usr/bin:/bin" GEOSPAR="$geospar" GEOSPAR_RANKS="$1" \
     OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 bash "$sbatch_script" "$deck" slurm.h5 \
-    --set run.steps=24000
+    --set run.steps=24000 "${@:2}"
 }
-(stand_in 2) > slurm-1.log 2>&1 &
+# Signalled at its checkpoint of step 4000: 20 000 of its 24 000 steps still to run.
+(stand_in 2 --checkpoint-every 4000) > slurm-1.log 2>&1 &
 job=$!
-wait_for slurm.h5 30 || fail "slurm: the job did not start"
-sleep 0.5
+wait_for slurm.ckpt-4000.h5 60 || fail "slurm: no checkpoint at step 4000"
 pkill -USR1 -P $job -x mpirun || fail "slurm: no mpirun to signal"
 sent=$SECONDS
 code=0
@@ -83,6 +89,7 @@ wait $job || code=$?
 echo "slurm: the first job's status $code, $((SECONDS - sent)) s after SIGUSR1"
 [ $code -eq 75 ] || { cat slurm-1.log; fail "slurm: the first job's status $code, not 75"; }
 [ $((SECONDS - sent)) -le 10 ] || fail "slurm: the run took more than 10 s to stop"
+grep -q "stopped by signal" slurm-1.log || fail "slurm: no checkpoint written on the signal"
 code=0
 (stand_in 1) > slurm-2.log 2>&1 || code=$?
 [ $code -eq 0 ] || { cat slurm-2.log; fail "slurm: the second job's status $code"; }
@@ -90,12 +97,12 @@ grep -q "going on from" slurm-2.log || fail "slurm: the second job did not resta
 compare "slurm: a second job on 1 rank going on from the first's checkpoint" slurm.h5
 
 # ---- a rank dies ----
-"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o dies.h5 > dies.log 2>&1 &
+"${mpi[@]}" -np 2 "$geospar" run "$deck" "${long[@]}" -o dies.h5 --checkpoint-every 4000 > dies.log 2>&1 &
 runner=$!
-wait_for dies.h5 30 || fail "a rank dies: the run did not start"
-sleep 0.5
+wait_for dies.ckpt-4000.h5 60 || fail "a rank dies: no checkpoint at step 4000"
 victim=$(pgrep -P $runner -f "$geospar" | head -n 1)
-kill -KILL "$victim"
+[ -n "$victim" ] || fail "a rank dies: no rank left to kill"
+kill -KILL "$victim" || true
 killed=$SECONDS
 code=0
 wait $runner || code=$?
@@ -109,8 +116,8 @@ result=$("${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" -o
 "${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" -o calibration --checkpoint-every 3000 \
   > calibration.log 2>&1 &
 runner=$!
-wait_for "calibration/sigma3-*.h5" 30 || fail "calibration: the tests did not start"
-sleep 0.5
+wait_for calibration/sigma3-25-seed-1.h5 60 && wait_for calibration/sigma3-50-seed-1.h5 60 ||
+  fail "calibration: the tests did not start"
 kill -USR1 $runner
 code=0
 wait $runner || code=$?
@@ -131,14 +138,14 @@ again=$("${mpi[@]}" -np 2 "$geospar" calibrate "$calibration" "${strain[@]}" --r
 [ "$(echo "$again" | tail -n 1)" = "$result" ] || fail "calibration: the recorded results give another result line"
 
 # ---- inverse calibration ----
-passes=(--set calibration.inverse.max_iterations=2 --quiet)
+passes=(--set calibration.inverse.max_iterations=2 --set 'calibration.set=["biaxial.axial_strain_limit=0.2"]' --quiet)
 # Its target lies out of reach in two passes: each run ends with status 1 ("NOT reached").
 result=$("${mpi[@]}" -np 2 "$geospar" calibrate "$inverse" "${passes[@]}" -o inverse-reference 2> /dev/null |
   tail -n 1) || true
 "${mpi[@]}" -np 2 "$geospar" calibrate "$inverse" "${passes[@]}" -o inverse > inverse.log 2>&1 &
 runner=$!
-wait_for "inverse/iteration-2/sigma3-*.h5" 60 || fail "inverse calibration: the second pass did not start"
-sleep 0.5
+wait_for inverse/iteration-2/sigma3-25-seed-1.h5 90 && wait_for inverse/iteration-2/sigma3-50-seed-1.h5 60 ||
+  fail "inverse calibration: the second pass did not start"
 kill -USR1 $runner
 code=0
 wait $runner || code=$?
