@@ -130,8 +130,9 @@ TEST_CASE("inverse calibration stops at the first pass within its tolerance and 
   // for c = 20 kPa runs its two passes and ends "NOT reached" (status 1); the same search
   // with the tolerance midway between the two passes' errors, which runs the same passes
   // bitwise (the same binary and deck), must stop at the closer one: after 2 passes when
-  // the step brought c nearer the target (17 of the 20), else after 1, with status 0,
-  // "target reached" and that pass as the summary. φ is left free (39 ± 90°: μ never moves).
+  // the step brought c nearer the target (14 of the 20), else after 1 (with the tolerance
+  // just above pass 0's error), with status 0, "target reached" and that pass as the
+  // summary. φ is left free (39 ± 90°: μ never moves).
   const double target_c = 20.0, target_phi = 39.0, phi_tolerance = 90.0;
   const auto search = [&](const std::string& name, double c_tolerance) {
     char sets[320];
@@ -163,12 +164,18 @@ TEST_CASE("inverse calibration stops at the first pass within its tolerance and 
   CHECK(it[1].friction_deg == Approx(38.7).margin(0.01));
   CHECK(it[1].cohesion_normal_kPa == Approx(std::max((target_c - it[0].c) / 0.07, 0.0)).margin(0.2));
   CHECK(it[1].cohesion_shear_kPa == Approx(0.5 * it[1].cohesion_normal_kPa).epsilon(1e-5));
+  // Pass 0 above the target (1 of the 20): the step is clamped at Cn = 0, and pass 1 runs
+  // pass 0's parameters again, to its result.
+  if (it[1].cohesion_normal_kPa == 0.0) {
+    CHECK(it[1].c == it[0].c);
+    CHECK(it[1].phi == it[0].phi);
+  }
 
+  // The errors are known to the printed 0.01: a tolerance between them stays 0.01 clear.
   const double e0 = std::abs(it[0].c - target_c), e1 = std::abs(it[1].c - target_c);
   INFO("pass errors |c − c*|: " << e0 << ", " << e1 << " kPa");
-  REQUIRE(std::abs(e0 - e1) > 0.02);  // printed to 0.01 (equal within 0.02: ~10⁻³ of trajectories)
-  const double tolerance = 0.5 * (e0 + e1);
-  const std::size_t passes = e1 < e0 ? 2 : 1;
+  const std::size_t passes = e1 < e0 - 0.02 ? 2 : 1;
+  const double tolerance = passes == 2 ? 0.5 * (e0 + e1) : e0 + 0.01;
   const geospar::test::CommandResult reach = search("calibrate-inverse-reach", tolerance);
   INFO(reach.output);
   CHECK(reach.status == 0);
