@@ -68,18 +68,20 @@ void check_growth(const std::string& deck, const std::string& set, const Polygon
 struct Motion {
   double median = 0.0;
   double moved_fraction = 0.0;
-  double width = 0.0;  // final horizontal extent of the discs, m
+  double width = 0.0;       // final horizontal extent of the discs, m
+  double bulk_width = 0.0;  // final extent of the 2nd to the 98th percentile of the discs' centres x, m
 };
 
 Motion column_motion(const fs::path& h5, int last, double far) {
   const Discs a = read_discs(h5, 0);
   const Discs b = read_discs(h5, last);
-  std::vector<double> moves;
+  std::vector<double> moves, xs;
   double lo = 1e300;
   double hi = -1e300;
   for (const auto& [gid, x] : a.position) {
     const Vec2 y = b.position.at(gid);
     moves.push_back((y - x).norm());
+    xs.push_back(y.x());
     lo = std::min(lo, y.x() - b.radius.at(gid));
     hi = std::max(hi, y.x() + b.radius.at(gid));
   }
@@ -89,6 +91,9 @@ Motion column_motion(const fs::path& h5, int last, double far) {
   m.moved_fraction = static_cast<double>(moves.end() - std::upper_bound(moves.begin(), moves.end(), far)) /
                      static_cast<double>(moves.size());
   m.width = hi - lo;
+  std::sort(xs.begin(), xs.end());
+  const std::size_t n = xs.size() - 1;
+  m.bulk_width = xs[n * 98 / 100] - xs[n * 2 / 100];
   return m;
 }
 
@@ -186,26 +191,46 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   run("run " + deck + " -o " + (dir / "sand.h5").string() +
           " --quiet --set contacts[0].cohesion_normal_kPa=0 --set contacts[0].cohesion_shear_kPa=0",
       2);
-  const Motion silt = column_motion(dir / "silt.h5", 1, small_radius);
+  const Motion silt = column_motion(dir / "silt.h5", 1, 2.0 * small_radius);
   const Motion loose = column_motion(dir / "sand.h5", 1, small_radius);
-  INFO("cohesive: median " << silt.median << " m, moved " << silt.moved_fraction << ", width " << silt.width);
-  INFO("cohesionless: median " << loose.median << " m, moved " << loose.moved_fraction << ", width " << loose.width);
-  // Standing: most grains move less than a tenth of a millimetre-scale settlement, few
-  // loose grains (unbonded at activation) fall off, and no bond breaks.
-  CHECK(silt.median < 1.0e-3);
-  CHECK(silt.moved_fraction < 0.1);
-  CHECK(silt.width < 0.08 * 1.5);
-  CHECK(last_value(dir / "silt.h5", "bonds_intact") > 300);
-  CHECK(last_value(dir / "silt.h5", "bonds_broken") == 0.0);
+  const double intact = last_value(dir / "silt.h5", "bonds_intact");
+  const double broken = last_value(dir / "silt.h5", "bonds_broken");
+  INFO("cohesive: median " << silt.median << " m, moved " << silt.moved_fraction << ", width " << silt.width
+                           << ", bulk width " << silt.bulk_width << "; bonds intact " << intact << ", broken "
+                           << broken);
+  INFO("cohesionless: median " << loose.median << " m, moved " << loose.moved_fraction << ", width " << loose.width
+                               << ", bulk width " << loose.bulk_width);
+  // Standing: the grains stay within a grain of where they were, a few loose ones (unbonded
+  // at activation) fall off, the bulk keeps its width and (almost) no bond breaks. How far
+  // a standing column settles, slides or tilts is its trajectory's: over 4 runs whose ks
+  // differed in its last bits (7500·(1 + k·4·10⁻¹²) kPa, k = 0…3) the median displacement
+  // was 0.21–0.54 mm, 2.9–7.2 % of the grains moved more than a small radius (3 mm), one
+  // loose grain rolled to 0.127 m (the discs' extent); in a build without fused
+  // multiply-adds the column slid or tilted by 2.5 mm (median; tests/validation/README.md).
+  // The cohesionless column's median was 49–65 mm, 93–95 % of its grains moved more than
+  // 3 mm, its extent 0.34–0.40 m. So the bounds lie between the two with a factor of
+  // margin either side: median below a small-disc diameter (6 mm: 2.4 × the largest seen
+  // standing, 8 × below the collapses), fewer than 20 % of the grains moved more than
+  // 6 mm, and 96 % of the discs' centres within 1.5 × the column's width (standing:
+  // 0.080 m, collapsed: 0.27 m at k = 3). Its foot carries γH = 4.4 kPa, 40 × below the
+  // bonds' Cn = 192 kPa: bonds do not break but an edge grain's (none broke in the 4 runs:
+  // at most 1 % of them).
+  CHECK(silt.median < 2.0 * small_radius);
+  CHECK(silt.moved_fraction < 0.2);
+  CHECK(silt.bulk_width < 0.08 * 1.5);
+  CHECK(intact > 300);
+  CHECK(broken <= 0.01 * intact);
   // At rest, the floor carries the column's weight (the side walls are gone): it must be
   // γ = 18.5 kN/m³ (the deck's) times the column's bulk area, Σ(disc areas)/(1 − n) with
   // the porosity n measured here, not by the code: the grid measure of the column below
   // its loose top (two large-cluster diameters, 24 mm, under the lowest of its 1 cm wide
   // strips' tops, in snapshot 0). Tolerance 3 %: the code measures n in a window reaching
   // higher into the looser top (under the lowest of 24 mm wide strips), which makes the
-  // column heavier than γ times its bulk (+1.9 % when written); the floor reaction of a
-  // column at rest (unbalanced force < 10⁻³) is its weight within ~0.5 %. With the
-  // porosity window 5 % too large the column weighs +6 %.
+  // column heavier than γ times its bulk (+1.9 % when written; −1.3 % to +1.1 % over the 4
+  // runs above); the floor reaction of a column at rest is its weight within ~0.5 %. At
+  // rest: the unbalanced-force ratio below 0.05 (3·10⁻⁵ to 7·10⁻⁴ in 3 of the 4 runs, 0.018
+  // in the one whose loose grain still rolled, and its weight +1.1 %). With the porosity
+  // window 5 % too large the column weighs +6 %.
   const Discs column = read_discs(dir / "silt.h5", 0);
   double area = 0.0;
   std::vector<double> strip_top(8, 0.0);
@@ -222,7 +247,7 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   const double weight = -last_value(dir / "silt.h5", "floor.fy");
   INFO("bulk below y = " << bulk_top << " m: porosity " << porosity << "; floor " << weight << " N/m against "
                          << 18.5e3 * area / (1.0 - porosity) << " N/m");
-  CHECK(last_value(dir / "silt.h5", "unbalanced_force") < 1e-3);
+  CHECK(last_value(dir / "silt.h5", "unbalanced_force") < 0.05);
   CHECK(weight == Approx(18.5e3 * area / (1.0 - porosity)).epsilon(0.03));
   // Collapsing: nearly every grain moves by more than a small radius and the heap spreads.
   CHECK(loose.median > 1.0e-2);
