@@ -67,7 +67,8 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   // 2.5 %: the backfill is weighed from 2·t above the sheet (its clearance at generation)
   // though it settles onto it (−0.8 %), the two levelled surfaces are rough at the grain
   // scale (1 mm of height is 0.4 %), and the rest is the equilibrium's (unbalanced force
-  // < 0.02). Measured when written: −1.4 %; with the porosity windows 5 % too large, +4.1 %.
+  // < 0.02). Measured when written: −1.4 % (−1.37 % and −1.36 % on the two trajectories of T_max's
+  // comment below); with the porosity windows 5 % too large, +4.1 %.
   const double soil_weight = 16.7e3 * (0.1 + 0.5) * (0.1 + 0.15 - 0.002), sheet_weight = 0.5 * 9.81 * 0.5;
   const double held = -(timeseries_column(h5, "floor.fy").front() + timeseries_column(h5, "front.fy").front() +
                         timeseries_column(h5, "back.fy").front());
@@ -85,6 +86,13 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   const double floor_share = field(geospar::test::line_starting(run.output, "geospar pullout: steps="), "floor_share");
   CHECK(floor_share == Approx(1.0).margin(0.01));
   CHECK(analytic == Approx(2.0 * 16.7 * 0.15 * 0.5 * std::tan(34.0 * 3.14159265358979 / 180.0)).epsilon(1e-3));
+  // T_max against the frictional estimate, which does not come from this code: the shipped
+  // sand run-out gives 0.975 of it (tests/validation/README.md), and this coarse one's
+  // T_max, the largest of a tension that fluctuates by about 10 % in stick-slip with 5–10
+  // grains over the cover, 0.996 when it was written and 1.026, 1.011 on two trajectories
+  // of today's code (ks changed in its last bits: 25000·(1 + k·4·10⁻¹²) kPa, k = 0, 1). So
+  // within 15 %: five times the 3 % the trajectories spread over, and 1.5 × the stick-slip's
+  // amplitude (a maximum can stand that far above the mean resistance, not farther).
   INFO("T_max / T_analytic = " << t_max / analytic);
   CHECK(std::abs(t_max / analytic - 1.0) < 0.15);
 
