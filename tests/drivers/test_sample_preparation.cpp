@@ -204,8 +204,9 @@ TEST_CASE("a column of the sandy silt stands where the cohesionless column colla
   // at activation) fall off, the bulk keeps its width and (almost) no bond breaks. How far
   // a standing column settles, slides or tilts is its trajectory's: over 4 runs whose ks
   // differed in its last bits (7500·(1 + k·4·10⁻¹²) kPa, k = 0…3) the median displacement
-  // was 0.21–0.54 mm, 2.9–7.2 % of the grains moved more than a small radius (3 mm), one
-  // loose grain rolled to 0.127 m (the discs' extent); in a build without fused
+  // was 0.21–0.54 mm, 2.9–7.2 % of the grains moved more than a small radius (3 mm), a
+  // loose grain rolled to 0.127 m (the discs' extent; to 0.189 m at k = 5, a fifth run
+  // that passes these bounds); in a build without fused
   // multiply-adds the column slid or tilted by 2.5 mm (median; tests/validation/README.md).
   // The cohesionless column's median was 49–65 mm, 93–95 % of its grains moved more than
   // 3 mm, its extent 0.34–0.40 m. So the bounds lie between the two with a factor of
