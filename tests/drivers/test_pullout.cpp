@@ -126,13 +126,18 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
   // trench excavated"); then the trench is backfilled and levelled at s, and the cover
   // deposited over it, each a deposit of its own. Each deposit's preparation friction is
   // searched from 4.5° until its bulk porosity is the soil's 0.185 within ±0.0025, at most
-  // three deposits (the nearest kept), and each is within ±0.005 of it. The trench's
-  // window holds about 20 large clusters, and its porosity jumps by up to 0.03 between
-  // deposits 0.5° of friction apart: that this one lands within ±0.005 is this packing's
-  // (the shipped decks' trenches are checked in the validation record). The trench is
-  // dug through the clusters: those across its faces keep their discs outside (`cut`).
-  // At equilibrium, the formwork out and the sheet free, each lies within ±0.01 of the
-  // soil's.
+  // three deposits (the nearest kept). Which deposit lands where is its trajectory's:
+  // the trench's window holds about 20 large clusters, and its porosity jumps by up to
+  // 0.04 between deposits (0.1747, 0.1987, 0.2157 at 4.5°, 9°, 6.4° on one trajectory).
+  // Over three trajectories (today's code, and ks changed in its last bits: 25000·(1 +
+  // k·4·10⁻¹²) kPa, k = 1, 2) the kept trench lay within 0.005, +0.006, −0.0103 of 0.185
+  // (the driver warns beyond 0.005), the foundation within 0.005, +0.0035, +0.0001, and at
+  // equilibrium (formwork out, sheet free) the foundation at +0.0072, the trench at −0.0116. So: the
+  // foundation and the cover within ±0.0075 as prepared and ±0.015 at equilibrium (about
+  // twice the worst seen), the trench within ±0.02 and ±0.025 (twice its worst, half its
+  // jumps): a deposit that misses the soil's porosity by a whole jump still fails (the
+  // shipped decks' trenches are checked in the validation record). The trench is dug
+  // through the clusters: those across its faces keep their discs outside (`cut`).
   // The driver's measure is checked against the tests' own grid sampler on snapshot 0
   // (the state at equilibrium) in the windows the driver describes — one large-disc
   // diameter, 20 mm, inside the floor, the side walls, the trench's faces and the
@@ -219,12 +224,12 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
     REQUIRE(at != std::string::npos);
     return std::stod(report.substr(at + key.size() + 2));
   };
-  CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.005));
-  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
-  CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
+  CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.0075));
+  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.02));
+  CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.0075));
   CHECK(prepared("foundation", "excavated") > 0.0);  // the trench's clusters removed
   CHECK(prepared("foundation", "cut") > 0.0);        // and those across its faces cut
-  CHECK(reported("foundation") == Approx(0.185).margin(0.01));
-  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.01));
-  CHECK(reported("cover") == Approx(0.185).margin(0.01));
+  CHECK(reported("foundation") == Approx(0.185).margin(0.015));
+  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.025));
+  CHECK(reported("cover") == Approx(0.185).margin(0.015));
 }
