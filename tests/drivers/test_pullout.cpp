@@ -67,7 +67,8 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   // 2.5 %: the backfill is weighed from 2·t above the sheet (its clearance at generation)
   // though it settles onto it (−0.8 %), the two levelled surfaces are rough at the grain
   // scale (1 mm of height is 0.4 %), and the rest is the equilibrium's (unbalanced force
-  // < 0.02). Measured when written: −1.4 %; with the porosity windows 5 % too large, +4.1 %.
+  // < 0.02). Measured when written: −1.4 % (−1.37 % and −1.36 % on the two trajectories of T_max's
+  // comment below); with the porosity windows 5 % too large, +4.1 %.
   const double soil_weight = 16.7e3 * (0.1 + 0.5) * (0.1 + 0.15 - 0.002), sheet_weight = 0.5 * 9.81 * 0.5;
   const double held = -(timeseries_column(h5, "floor.fy").front() + timeseries_column(h5, "front.fy").front() +
                         timeseries_column(h5, "back.fy").front());
@@ -85,6 +86,13 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   const double floor_share = field(geospar::test::line_starting(run.output, "geospar pullout: steps="), "floor_share");
   CHECK(floor_share == Approx(1.0).margin(0.01));
   CHECK(analytic == Approx(2.0 * 16.7 * 0.15 * 0.5 * std::tan(34.0 * 3.14159265358979 / 180.0)).epsilon(1e-3));
+  // T_max against the frictional estimate, which does not come from this code: the shipped
+  // sand run-out gives 0.975 of it (tests/validation/README.md), and this coarse one's
+  // T_max, the largest of a tension that fluctuates by about 10 % in stick-slip with 5–10
+  // grains over the cover, 0.996 when it was written and 1.026, 1.011 on two trajectories
+  // of today's code (ks changed in its last bits: 25000·(1 + k·4·10⁻¹²) kPa, k = 0, 1). So
+  // within 15 %: five times the 3 % the trajectories spread over, and 1.5 × the stick-slip's
+  // amplitude (a maximum can stand that far above the mean resistance, not farther).
   INFO("T_max / T_analytic = " << t_max / analytic);
   CHECK(std::abs(t_max / analytic - 1.0) < 0.15);
 
@@ -118,13 +126,18 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
   // trench excavated"); then the trench is backfilled and levelled at s, and the cover
   // deposited over it, each a deposit of its own. Each deposit's preparation friction is
   // searched from 4.5° until its bulk porosity is the soil's 0.185 within ±0.0025, at most
-  // three deposits (the nearest kept), and each is within ±0.005 of it. The trench's
-  // window holds about 20 large clusters, and its porosity jumps by up to 0.03 between
-  // deposits 0.5° of friction apart: that this one lands within ±0.005 is this packing's
-  // (the shipped decks' trenches are checked in the validation record). The trench is
-  // dug through the clusters: those across its faces keep their discs outside (`cut`).
-  // At equilibrium, the formwork out and the sheet free, each lies within ±0.01 of the
-  // soil's.
+  // three deposits (the nearest kept). Which deposit lands where is its trajectory's:
+  // the trench's window holds about 20 large clusters, and its porosity jumps by up to
+  // 0.04 between deposits (0.1747, 0.1987, 0.2157 at 4.5°, 9°, 6.4° on one trajectory).
+  // Over three trajectories (today's code, and ks changed in its last bits: 25000·(1 +
+  // k·4·10⁻¹²) kPa, k = 1, 2) the kept trench lay within 0.005, +0.006, −0.0103 of 0.185
+  // (the driver warns beyond 0.005), the foundation within 0.005, +0.0035, +0.0001, and at
+  // equilibrium (formwork out, sheet free) the foundation at +0.0072, the trench at −0.0116. So: the
+  // foundation and the cover within ±0.0075 as prepared and ±0.015 at equilibrium (about
+  // twice the worst seen), the trench within ±0.02 and ±0.025 (twice its worst, half its
+  // jumps): a deposit that misses the soil's porosity by a whole jump still fails (the
+  // shipped decks' trenches are checked in the validation record). The trench is dug
+  // through the clusters: those across its faces keep their discs outside (`cut`).
   // The driver's measure is checked against the tests' own grid sampler on snapshot 0
   // (the state at equilibrium) in the windows the driver describes — one large-disc
   // diameter, 20 mm, inside the floor, the side walls, the trench's faces and the
@@ -211,12 +224,12 @@ TEST_CASE("a pull-out's deposits reach the soil's porosity, its trench dug in th
     REQUIRE(at != std::string::npos);
     return std::stod(report.substr(at + key.size() + 2));
   };
-  CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.005));
-  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
-  CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.005));
+  CHECK(prepared("foundation", "bulk_porosity") == Approx(0.185).margin(0.0075));
+  CHECK(prepared("trench_backfill", "bulk_porosity") == Approx(0.185).margin(0.02));
+  CHECK(prepared("backfill", "bulk_porosity") == Approx(0.185).margin(0.0075));
   CHECK(prepared("foundation", "excavated") > 0.0);  // the trench's clusters removed
   CHECK(prepared("foundation", "cut") > 0.0);        // and those across its faces cut
-  CHECK(reported("foundation") == Approx(0.185).margin(0.01));
-  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.01));
-  CHECK(reported("cover") == Approx(0.185).margin(0.01));
+  CHECK(reported("foundation") == Approx(0.185).margin(0.015));
+  CHECK(reported("trench_backfill") == Approx(0.185).margin(0.025));
+  CHECK(reported("cover") == Approx(0.185).margin(0.015));
 }
