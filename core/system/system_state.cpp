@@ -175,14 +175,14 @@ void SystemState::build_lists() {
 }
 
 void SystemState::compute_interior_forces() {
-  compute_disc_row_forces(discs, table, params.dt, rows_, rows_.interior_discs);
+  compute_disc_row_forces(discs, table, params.dt, rows_, rows_.interior_discs, params.row_kernel);
   compute_wall_pair_forces(discs, walls, table, params.dt, wall_pairs_);
   node_sums_.assign(node_sum_count * sheets.nodes(), ExactSum{});
   compute_sheet_pair_forces(bodies, discs, sheets, table, params.dt, sheet_pairs_, node_sums_);
 }
 
 void SystemState::compute_ghost_forces() {
-  compute_disc_row_forces(discs, table, params.dt, rows_, rows_.boundary_discs);
+  compute_disc_row_forces(discs, table, params.dt, rows_, rows_.boundary_discs, params.row_kernel);
 }
 
 void SystemState::wall_partial_sums(std::vector<ExactSum>& sums) const {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/contact/contact_table.hpp"
+#include "core/contact/pair_forces.hpp"
 #include "core/diagnostics/exact_sum.hpp"
 #include "core/grid/cell_grid.hpp"
 #include "core/grid/contact_pairs.hpp"
@@ -34,6 +35,8 @@ struct SystemParams {
   double local_damping = 0.0;       // Cundall α ∈ [0, 1)
   double skin = 0.0;                // Verlet skin, m (> 0)
   double dt = 0.0;                  // time step, s
+  // The disc-row kernel (pair_forces.hpp): the same bits either way; tests run both.
+  RowKernel row_kernel = best_row_kernel();
 };
 
 // How a chain's interface with the grains is loaded: the sum of the normal forces of

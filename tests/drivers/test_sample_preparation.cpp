@@ -165,11 +165,15 @@ TEST_CASE("wall compaction reaches its stress; a lower preparation friction give
                                 2);
     CHECK_THAT(log, Catch::Matchers::Contains("settled=yes"));
     // The servo walls hold 50 kPa (over their 0.1 m length); the fixed walls opposite
-    // carry the same normal force; the walls stay frictionless during preparation.
+    // carry the same normal force but for the grains' net force, which the settle
+    // criterion (mean |resultant| < 1 % of the mean contact force) bounds only loosely:
+    // 171 bodies against about a dozen contacts per wall, up to ~14 %; measured up to
+    // 2.2 % over the trajectories of two kernels' arithmetic, so 5 %. The walls stay
+    // frictionless during preparation.
     CHECK(last_value(out, "top.stress") == Approx(50.0e3).epsilon(0.01));
     CHECK(last_value(out, "right.stress") == Approx(50.0e3).epsilon(0.01));
-    CHECK(-last_value(out, "bottom.fy") == Approx(last_value(out, "top.fy")).epsilon(0.02));
-    CHECK(-last_value(out, "left.fx") == Approx(last_value(out, "right.fx")).epsilon(0.02));
+    CHECK(-last_value(out, "bottom.fy") == Approx(last_value(out, "top.fy")).epsilon(0.05));
+    CHECK(-last_value(out, "left.fx") == Approx(last_value(out, "right.fx")).epsilon(0.05));
     CHECK(last_value(out, "bottom.fx") == Approx(0.0).margin(1e-9));
     porosity[k] = report_value(out, "box", "porosity");
     // Independently: the grid measure in the box the walls now form.
