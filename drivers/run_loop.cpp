@@ -57,8 +57,15 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
   io::SystemSnapshot snapshot;
   std::vector<double> row;
   engine.reset_profile();
+  // Everything that moves and whose kinetic energy the rows count: the owned bodies and
+  // the nodes of the owned sheets (a hanging sheet alone has no body).
   core::ExactSum mass;
-  for (std::size_t k = 0; k < engine.state().owned_bodies; ++k) mass.add(engine.state().bodies.mass[k]);
+  const core::SystemState& start = engine.state();
+  for (std::size_t k = 0; k < start.owned_bodies; ++k) mass.add(start.bodies.mass[k]);
+  for (const core::SheetChain& chain : start.sheets.chains)
+    if (chain.owned)
+      for (auto q = static_cast<std::size_t>(chain.node_begin); q < static_cast<std::size_t>(chain.node_end); ++q)
+        mass.add(start.sheets.mass[q]);
   const double energy_ceiling =
       core::kinetic_energy_ceiling(engine.global_sum(mass), engine.state().params.skin, engine.state().params.dt);
   auto record_row = [&] {

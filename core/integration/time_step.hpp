@@ -17,8 +17,8 @@ double critical_time_step(const BodyStore& bodies, const DiscStore& discs, const
                           const WallPairs& wall_pairs, const SheetPairs& sheet_pairs, const ContactTable& table,
                           std::size_t owned_bodies);
 
-// The kinetic energy above which a run is diverging: that of bodies of total mass
-// `mass` (kg/m) all moving at the speed that crosses half the Verlet skin in one step,
+// The kinetic energy above which a run is diverging: that of bodies (and sheet nodes) of
+// total mass `mass` (kg/m) all moving at the speed that crosses half the Verlet skin in one step,
 //   E = ½·mass·(skin / (2·dt))²   (J/m).
 // Beyond it the mean body outruns the lists: every step rebuilds them and contacts are
 // missed, and the energy grows without bound.

@@ -200,3 +200,17 @@ TEST_CASE("--check refuses a misspelt key as a run does, on two ranks too", "[dr
     CHECK_THAT(r.output, !Catch::Matchers::Contains("geospar check: "));
   }
 }
+
+TEST_CASE("a deck of a sheet alone runs: the divergence check counts the sheet's nodes", "[run]") {
+  // The catenary's sheet swings at about 0.1 m/s, far below the speed that crosses half
+  // the skin in one step; with no body in the deck, a ceiling over the bodies alone would
+  // be zero and stop the run at its first series row.
+  const fs::path dir = fs::temp_directory_path() / "geospar-test-sheet-alone";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deck = (fs::path(GEOSPAR_DECKS) / "catenary.toml").string();
+  const Result r = run("run " + deck + " --steps 3000 -o " + (dir / "out.h5").string() + " --quiet");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(fs::exists(dir / "out.h5"));
+}
