@@ -1,5 +1,5 @@
 // One owned disc's row of disc contacts evaluated and summed in the canonical order
-// (pair_forces.hpp, RowKernel). The two kernels give the same bits; each writes
+// (pair_forces.hpp, RowKernel). The kernels give the same bits; each writes
 // rows.force[i], rows.torque[i] and the row's histories and touching flags.
 #pragma once
 
@@ -13,9 +13,12 @@ namespace geospar::core {
 // One entry at a time (disc_pair_contact), any row.
 void disc_row_scalar(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows, std::size_t i);
 
-// Eight entries at a time; a row whose partners share one material (partner_material ≥ 0).
-// Entries with an intact bond are evaluated one at a time in their lanes.
+// Eight (AVX-512) or four (AVX2) entries at a time; a row whose partners share one material
+// (partner_material ≥ 0). Entries with an intact bond are evaluated one at a time in their
+// lanes. Where the build does not target the instructions, the kernel is the scalar one.
 void disc_row_avx512(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows, std::size_t i);
-bool avx512_rows_available();  // false when the build does not target AVX-512 (the kernel is then the scalar one)
+void disc_row_avx2(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows, std::size_t i);
+bool avx512_rows_available();
+bool avx2_rows_available();
 
 }  // namespace geospar::core

@@ -39,24 +39,22 @@ void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const Wa
 }
 
 RowKernel best_row_kernel() {
-#ifdef __AVX512F__
-  return RowKernel::avx512;
-#else
+  if (avx512_rows_available()) return RowKernel::avx512;
+  if (avx2_rows_available()) return RowKernel::avx2;
   return RowKernel::scalar;
-#endif
 }
 
 void compute_disc_row_forces(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows,
                              std::span<const std::int32_t> which, RowKernel kernel) {
-  const bool vectorised = kernel == RowKernel::avx512 && avx512_rows_available();
+  using Kernel = void (*)(const DiscStore&, const ContactTable&, double, DiscRows&, std::size_t);
+  const Kernel vectorised = kernel == RowKernel::avx512 ? disc_row_avx512
+                            : kernel == RowKernel::avx2 ? disc_row_avx2
+                                                        : disc_row_scalar;
   const auto count = static_cast<std::ptrdiff_t>(which.size());
 #pragma omp parallel for schedule(static) if (count >= min_parallel_items())
   for (std::ptrdiff_t k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(which[static_cast<std::size_t>(k)]);
-    if (vectorised && rows.partner_material[i] >= 0)
-      disc_row_avx512(discs, table, dt, rows, i);
-    else
-      disc_row_scalar(discs, table, dt, rows, i);
+    (rows.partner_material[i] >= 0 ? vectorised : disc_row_scalar)(discs, table, dt, rows, i);
   }
 }
 

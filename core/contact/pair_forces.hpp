@@ -76,15 +76,15 @@ inline DiscPairContact disc_pair_contact(const ContactParams& params, const Pair
 void set_pair_dashpots(const BodyStore& bodies, const DiscStore& discs, const WallStore& walls,
                        const ContactTable& table, DiscRows& rows, WallPairs& wall_pairs);
 
-// How a row is evaluated: one entry at a time, or eight lanes at a time (AVX-512, where
-// the build targets it). Both give the same bits: every lane computes what the scalar
+// How a row is evaluated: one entry at a time, or eight (AVX-512) or four (AVX2) lanes at
+// a time, where the build targets the instructions. All give the same bits: every lane computes what the scalar
 // law computes, in the same order of operations, and a row is summed in its order
 // (partner gid) from +0, an entry apart adding +0. A sum from +0 is never −0 (in
 // round-to-nearest only −0 + −0 is), so an added +0 changes no bit: the sum is that of
 // the touching entries alone, whatever candidates the last list build put beside them
 // (a resumed run builds its lists at another step).
-enum class RowKernel { scalar, avx512 };
-RowKernel best_row_kernel();  // avx512 where the build targets it, else scalar
+enum class RowKernel { scalar, avx2, avx512 };
+RowKernel best_row_kernel();  // the widest the build targets
 
 // The rows of the owned discs `which` (the interior discs, or those with a ghost
 // partner): rows.force and rows.torque of each, its entries' histories and touching flags.

@@ -1,6 +1,6 @@
-// The AVX-512 row kernel gives the scalar kernel's bits (pair_forces.hpp, RowKernel):
-// rows of 1 to 20 random partners (apart, touching, sliding, bonded and broken), each
-// evaluated by both kernels from the same state, compared by the bits of the disc's
+// The AVX-512 and AVX2 row kernels give the scalar kernel's bits (pair_forces.hpp,
+// RowKernel): rows of 1 to 20 random partners (apart, touching, sliding, bonded and
+// broken), each evaluated by every kernel from the same state, compared by the bits of the disc's
 // force and torque and of every entry's history and touching flag.
 #include <catch2/catch.hpp>
 
@@ -21,11 +21,9 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
 
 }  // namespace
 
-TEST_CASE("the vectorised row kernel gives the scalar kernel's bits", "[contact]") {
-  if (!avx512_rows_available()) {
-    WARN("this build does not target AVX-512: the vectorised kernel is the scalar one");
-    return;
-  }
+TEST_CASE("the vectorised row kernels give the scalar kernel's bits", "[contact]") {
+  if (!avx512_rows_available()) WARN("this build does not target AVX-512: that kernel is the scalar one");
+  if (!avx2_rows_available()) WARN("this build does not target AVX2: that kernel is the scalar one");
   std::mt19937_64 random(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::uniform_real_distribution<double> positive(0.1, 1.0);
@@ -69,19 +67,26 @@ TEST_CASE("the vectorised row kernel gives the scalar kernel's bits", "[contact]
     rows.partner_material = {grain};
     rows.force.assign(1, Vec2::Zero());
     rows.torque.assign(1, 0.0);
-    DiscRows vector_rows = rows;
+    DiscRows wide_rows = rows;
+    DiscRows avx2_rows = rows;
     disc_row_scalar(discs, table, dt, rows, 0);
-    disc_row_avx512(discs, table, dt, vector_rows, 0);
+    disc_row_avx512(discs, table, dt, wide_rows, 0);
+    disc_row_avx2(discs, table, dt, avx2_rows, 0);
     INFO("trial " << trial << ", " << partners << " partners");
-    REQUIRE(same_bits(rows.force[0].x(), vector_rows.force[0].x()));
-    REQUIRE(same_bits(rows.force[0].y(), vector_rows.force[0].y()));
-    REQUIRE(same_bits(rows.torque[0], vector_rows.torque[0]));
+    for (const DiscRows* vector_rows : {&wide_rows, &avx2_rows}) {
+      INFO((vector_rows == &wide_rows ? "AVX-512" : "AVX2"));
+      REQUIRE(same_bits(rows.force[0].x(), vector_rows->force[0].x()));
+      REQUIRE(same_bits(rows.force[0].y(), vector_rows->force[0].y()));
+      REQUIRE(same_bits(rows.torque[0], vector_rows->torque[0]));
+      for (std::size_t e = 0; e < rows.size(); ++e) {
+        INFO("entry " << e);
+        REQUIRE(same_bits(rows.history[e].shear, vector_rows->history[e].shear));
+        REQUIRE(rows.history[e].bond == vector_rows->history[e].bond);
+        REQUIRE(rows.touching[e] == vector_rows->touching[e]);
+      }
+    }
     bool slid = false, bonded = false;
     for (std::size_t e = 0; e < rows.size(); ++e) {
-      INFO("entry " << e);
-      REQUIRE(same_bits(rows.history[e].shear, vector_rows.history[e].shear));
-      REQUIRE(rows.history[e].bond == vector_rows.history[e].bond);
-      REQUIRE(rows.touching[e] == vector_rows.touching[e]);
       bonded = bonded || rows.history[e].bond == BondState::intact;
       // A contact loaded to half its spring's Coulomb limit (tan μ·kn·δ) or more: the slip
       // branch is taken in many of them.

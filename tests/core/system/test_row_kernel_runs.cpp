@@ -1,4 +1,4 @@
-// A run through the scalar row kernel and through the vectorised one gives the same
+// A run through the scalar row kernel and through the vectorised ones gives the same
 // bits (pair_forces.hpp, RowKernel): a box of two-disc clusters falling under gravity,
 // then bonded (local cohesion, so intact bonds take their lanes' scalar law) and pressed
 // on, compared body by body after every phase.
@@ -62,13 +62,11 @@ std::vector<std::uint64_t> body_bits(const core::SystemState& s) {
 
 }  // namespace
 
-TEST_CASE("the scalar and the vectorised row kernels run a deck to the same bits", "[system][contact]") {
-  if (!core::avx512_rows_available()) {
-    WARN("this build does not target AVX-512: the vectorised kernel is the scalar one");
-    return;
-  }
+TEST_CASE("the scalar and the vectorised row kernels run a box of clusters to the same bits", "[system][contact]") {
+  if (!core::avx512_rows_available()) WARN("this build does not target AVX-512: that kernel is the scalar one");
+  if (!core::avx2_rows_available()) WARN("this build does not target AVX2: that kernel is the scalar one");
   std::vector<core::Engine> engines;
-  for (const core::RowKernel kernel : {core::RowKernel::scalar, core::RowKernel::avx512}) {
+  for (const core::RowKernel kernel : {core::RowKernel::scalar, core::RowKernel::avx2, core::RowKernel::avx512}) {
     core::SystemState s = cluster_box();
     s.params.row_kernel = kernel;
     engines.push_back(core::serial_engine(std::move(s)));
@@ -77,6 +75,7 @@ TEST_CASE("the scalar and the vectorised row kernels run a deck to the same bits
     for (core::Engine& e : engines)
       for (int k = 0; k < steps; ++k) e.step();
     REQUIRE(body_bits(engines[0].state()) == body_bits(engines[1].state()));
+    REQUIRE(body_bits(engines[0].state()) == body_bits(engines[2].state()));
   };
   run(6000);  // falling and packing
   const core::Diagnostics packed = engines[0].diagnostics();
@@ -84,8 +83,10 @@ TEST_CASE("the scalar and the vectorised row kernels run a deck to the same bits
   for (core::Engine& e : engines) e.activate_cohesion();
   REQUIRE(engines[0].state().bonds_created > 50);
   REQUIRE(engines[0].state().bonds_created == engines[1].state().bonds_created);
+  REQUIRE(engines[0].state().bonds_created == engines[2].state().bonds_created);
   run(4000);  // bonded, under gravity: some bonds hold, some break
   const core::Diagnostics bonded = engines[0].diagnostics();
   CHECK(bonded.bonds_intact > 20);
   CHECK(bonded.bonds_intact == engines[1].diagnostics().bonds_intact);
+  CHECK(bonded.bonds_intact == engines[2].diagnostics().bonds_intact);
 }

@@ -1,8 +1,9 @@
-// The scalar and the AVX-512 row kernels, lane for lane the same arithmetic.
-#include "core/contact/disc_row_kernels.hpp"
-
-#include <cmath>
+// The AVX-512 row kernel: eight entries of a row at a time, lane for lane the scalar
+// kernel's arithmetic (disc_row_scalar.cpp).
 #include <cstdint>
+
+#include "core/contact/disc_row_kernels.hpp"
+#include "core/contact/pair_forces.hpp"
 
 #ifdef __AVX512F__
 #include <immintrin.h>
@@ -12,34 +13,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#include "core/contact/pair_forces.hpp"
-
 namespace geospar::core {
-
-namespace {
-
-constexpr std::size_t lanes = 8;
-
-}  // namespace
-
-void disc_row_scalar(const DiscStore& discs, const ContactTable& table, double dt, DiscRows& rows, std::size_t i) {
-  const DiscKinematics self{discs.x[i], discs.v[i], discs.omega[i], discs.radius[i]};
-  const std::int32_t material = discs.material[i];
-  double fx = 0.0, fy = 0.0, t = 0.0;
-  for (auto e = static_cast<std::size_t>(rows.begin[i]); e < static_cast<std::size_t>(rows.begin[i + 1]); ++e) {
-    const auto j = static_cast<std::size_t>(rows.partner[e]);
-    // Evaluated with the partner as a: the force on b is the force on this disc.
-    const DiscPairContact c =
-        disc_pair_contact(table(discs.material[j], material), rows.dashpots[e], dt,
-                          {discs.x[j], discs.v[j], discs.omega[j], discs.radius[j]}, self, rows.history[e]);
-    rows.touching[e] = c.touching;
-    fx += c.force.x();
-    fy += c.force.y();
-    t += c.torque_b;
-  }
-  rows.force[i] = Vec2(fx, fy);
-  rows.torque[i] = t;
-}
 
 #ifdef __AVX512F__
 
@@ -47,7 +21,8 @@ bool avx512_rows_available() { return true; }
 
 namespace {
 
-// The canonical reduction of a vector's eight lanes (reduce_lanes).
+constexpr std::size_t lanes = 8;
+
 // The lanes of a mask spread to the two doubles of each pair: lanes 0–3 (lo), 4–7 (hi).
 inline unsigned spread_lo(unsigned lanes_mask) {
   unsigned out = 0;
