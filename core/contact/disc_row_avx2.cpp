@@ -47,7 +47,8 @@ void disc_row_avx2(const DiscStore& discs, const ContactTable& table, double dt,
   const __m256d sx = _mm256_set1_pd(discs.x[i].x()), sy = _mm256_set1_pd(discs.x[i].y());
   const __m256d svx = _mm256_set1_pd(discs.v[i].x()), svy = _mm256_set1_pd(discs.v[i].y());
   const __m256d sw = _mm256_set1_pd(discs.omega[i]), sr = _mm256_set1_pd(discs.radius[i]);
-  double sum_fx = 0.0, sum_fy = 0.0, sum_t = 0.0;
+  Vec2 force = Vec2::Zero();
+  double torque = 0.0;
   const auto first = static_cast<std::size_t>(rows.begin[i]);
   const auto last = static_cast<std::size_t>(rows.begin[i + 1]);
   for (std::size_t e0 = first; e0 < last; e0 += lanes) {
@@ -110,9 +111,9 @@ void disc_row_avx2(const DiscStore& discs, const ContactTable& table, double dt,
     shear = _mm256_blendv_pd(shear, _mm256_add_pd(ft, _mm256_mul_pd(ct, vt)), slip);
     const __m256d contributes = _mm256_andnot_pd(apart, live);
     const __m256d touching = _mm256_and_pd(_mm256_cmp_pd(overlap, zero, _CMP_GT_OQ), contributes);
-    __m256d fx = _mm256_and_pd(contributes, _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, tx)));
-    __m256d fy = _mm256_and_pd(contributes, _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, ty)));
-    __m256d tb = _mm256_and_pd(contributes, _mm256_mul_pd(_mm256_xor_pd(arm_b, sign_bit), ft));
+    const __m256d fx = _mm256_and_pd(contributes, _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, tx)));
+    const __m256d fy = _mm256_and_pd(contributes, _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, ty)));
+    const __m256d tb = _mm256_and_pd(contributes, _mm256_mul_pd(_mm256_xor_pd(arm_b, sign_bit), ft));
     // A pair apart, or touching no more, forgets its history (a broken bond stays broken
     // while it touches). Written back but for the bonded lanes.
     shear = _mm256_and_pd(touching, shear);
@@ -133,30 +134,11 @@ void disc_row_avx2(const DiscStore& discs, const ContactTable& table, double dt,
     _mm256_store_pd(lane_fx, fx);
     _mm256_store_pd(lane_fy, fy);
     _mm256_store_pd(lane_t, tb);
-    if (bonded_lanes) {
-      const DiscKinematics self{discs.x[i], discs.v[i], discs.omega[i], discs.radius[i]};
-      for (std::size_t l = 0; l < n; ++l) {
-        if (!(bonded_lanes >> l & 1)) continue;
-        const std::size_t e = e0 + l;
-        const auto pj = static_cast<std::size_t>(rows.partner[e]);
-        const DiscPairContact c =
-            disc_pair_contact(p, rows.dashpots[e], dt, {discs.x[pj], discs.v[pj], discs.omega[pj], discs.radius[pj]},
-                              self, rows.history[e]);
-        rows.touching[e] = c.touching;
-        lane_fx[l] = c.force.x();
-        lane_fy[l] = c.force.y();
-        lane_t[l] = c.torque_b;
-      }
-    }
-    // Summed in row order, as the scalar kernel sums (an entry apart adds +0).
-    for (std::size_t l = 0; l < n; ++l) {
-      sum_fx += lane_fx[l];
-      sum_fy += lane_fy[l];
-      sum_t += lane_t[l];
-    }
+    finish_row_block(discs, p, dt, rows, i, {e0, n, static_cast<unsigned>(bonded_lanes), lane_fx, lane_fy, lane_t},
+                     force, torque);
   }
-  rows.force[i] = Vec2(sum_fx, sum_fy);
-  rows.torque[i] = sum_t;
+  rows.force[i] = force;
+  rows.torque[i] = torque;
 }
 
 #else

@@ -57,7 +57,8 @@ void disc_row_avx512(const DiscStore& discs, const ContactTable& table, double d
   const __m512i interleave_hi = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
   const __m512i low_byte = _mm512_set1_epi64(0xFF);
   const __m512i intact_word = _mm512_set1_epi64(static_cast<long long>(BondState::intact));
-  double sum_fx = 0.0, sum_fy = 0.0, sum_t = 0.0;
+  Vec2 force = Vec2::Zero();
+  double torque = 0.0;
   const auto first = static_cast<std::size_t>(rows.begin[i]);
   const auto last = static_cast<std::size_t>(rows.begin[i + 1]);
   for (std::size_t e0 = first; e0 < last; e0 += lanes) {
@@ -118,9 +119,9 @@ void disc_row_avx512(const DiscStore& discs, const ContactTable& table, double d
     shear = _mm512_mask_add_pd(shear, slip, ft, _mm512_mul_pd(ct, vt));
     const __mmask8 touching = static_cast<__mmask8>(_mm512_cmp_pd_mask(overlap, zero, _CMP_GT_OQ) & ~apart & live);
     const __mmask8 contributes = static_cast<__mmask8>(live & ~apart);
-    __m512d fx = _mm512_maskz_add_pd(contributes, _mm512_mul_pd(fn, nx), _mm512_mul_pd(ft, tx));
-    __m512d fy = _mm512_maskz_add_pd(contributes, _mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, ty));
-    __m512d tb = _mm512_maskz_mul_pd(contributes, _mm512_xor_pd(arm_b, sign_bit), ft);
+    const __m512d fx = _mm512_maskz_add_pd(contributes, _mm512_mul_pd(fn, nx), _mm512_mul_pd(ft, tx));
+    const __m512d fy = _mm512_maskz_add_pd(contributes, _mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, ty));
+    const __m512d tb = _mm512_maskz_mul_pd(contributes, _mm512_xor_pd(arm_b, sign_bit), ft);
     // A pair apart, or touching no more, forgets its history.
     shear = _mm512_maskz_mov_pd(touching, shear);
     // Written back, but for the bonded lanes: the shear, the bond word (kept while
@@ -132,41 +133,14 @@ void disc_row_avx512(const DiscStore& discs, const ContactTable& table, double d
     _mm512_mask_storeu_pd(history, static_cast<__mmask8>(spread_lo(plain)), out_lo);
     _mm512_mask_storeu_pd(history + 8, static_cast<__mmask8>(spread_hi(plain)), out_hi);
     _mm_mask_storeu_epi8(rows.touching.data() + e0, plain, _mm_maskz_set1_epi8(touching, 1));
-    if (bonded) {
-      alignas(64) double lane_fx[lanes], lane_fy[lanes], lane_t[lanes];
-      _mm512_store_pd(lane_fx, fx);
-      _mm512_store_pd(lane_fy, fy);
-      _mm512_store_pd(lane_t, tb);
-      const DiscKinematics self{discs.x[i], discs.v[i], discs.omega[i], discs.radius[i]};
-      for (std::size_t l = 0; l < n; ++l) {
-        if (!(bonded >> l & 1u)) continue;
-        const std::size_t e = e0 + l;
-        const auto pj = static_cast<std::size_t>(rows.partner[e]);
-        const DiscPairContact c =
-            disc_pair_contact(p, rows.dashpots[e], dt, {discs.x[pj], discs.v[pj], discs.omega[pj], discs.radius[pj]},
-                              self, rows.history[e]);
-        rows.touching[e] = c.touching;
-        lane_fx[l] = c.force.x();
-        lane_fy[l] = c.force.y();
-        lane_t[l] = c.torque_b;
-      }
-      fx = _mm512_load_pd(lane_fx);
-      fy = _mm512_load_pd(lane_fy);
-      tb = _mm512_load_pd(lane_t);
-    }
-    // Summed in row order, as the scalar kernel sums (an entry apart adds +0).
-    alignas(64) double sum_x[lanes], sum_y[lanes], sum_z[lanes];
-    _mm512_store_pd(sum_x, fx);
-    _mm512_store_pd(sum_y, fy);
-    _mm512_store_pd(sum_z, tb);
-    for (std::size_t l = 0; l < n; ++l) {
-      sum_fx += sum_x[l];
-      sum_fy += sum_y[l];
-      sum_t += sum_z[l];
-    }
+    alignas(64) double lane_fx[lanes], lane_fy[lanes], lane_t[lanes];
+    _mm512_store_pd(lane_fx, fx);
+    _mm512_store_pd(lane_fy, fy);
+    _mm512_store_pd(lane_t, tb);
+    finish_row_block(discs, p, dt, rows, i, {e0, n, bonded, lane_fx, lane_fy, lane_t}, force, torque);
   }
-  rows.force[i] = Vec2(sum_fx, sum_fy);
-  rows.torque[i] = sum_t;
+  rows.force[i] = force;
+  rows.torque[i] = torque;
 }
 
 #else

@@ -21,4 +21,15 @@ void disc_row_avx2(const DiscStore& discs, const ContactTable& table, double dt,
 bool avx512_rows_available();
 bool avx2_rows_available();
 
+// A vector kernel's block of lanes [0, n) (row entries e0 …): the lanes with an intact bond
+// (bit l of `bonded`) evaluated by the scalar law into the lane arrays, then every lane's
+// force and torque added to `force` and `torque` in row order (an entry apart adds +0).
+struct RowBlock {
+  std::size_t e0, n;
+  unsigned bonded;
+  double *fx, *fy, *t;  // n lanes each
+};
+void finish_row_block(const DiscStore& discs, const ContactParams& p, double dt, DiscRows& rows, std::size_t i,
+                      const RowBlock& block, Vec2& force, double& torque);
+
 }  // namespace geospar::core

@@ -25,4 +25,27 @@ void disc_row_scalar(const DiscStore& discs, const ContactTable& table, double d
   rows.torque[i] = t;
 }
 
+void finish_row_block(const DiscStore& discs, const ContactParams& p, double dt, DiscRows& rows, std::size_t i,
+                      const RowBlock& block, Vec2& force, double& torque) {
+  if (block.bonded) {
+    const DiscKinematics self{discs.x[i], discs.v[i], discs.omega[i], discs.radius[i]};
+    for (std::size_t l = 0; l < block.n; ++l) {
+      if (!(block.bonded >> l & 1u)) continue;
+      const std::size_t e = block.e0 + l;
+      const auto j = static_cast<std::size_t>(rows.partner[e]);
+      const DiscPairContact c = disc_pair_contact(
+          p, rows.dashpots[e], dt, {discs.x[j], discs.v[j], discs.omega[j], discs.radius[j]}, self, rows.history[e]);
+      rows.touching[e] = c.touching;
+      block.fx[l] = c.force.x();
+      block.fy[l] = c.force.y();
+      block.t[l] = c.torque_b;
+    }
+  }
+  for (std::size_t l = 0; l < block.n; ++l) {
+    force.x() += block.fx[l];
+    force.y() += block.fy[l];
+    torque += block.t[l];
+  }
+}
+
 }  // namespace geospar::core
