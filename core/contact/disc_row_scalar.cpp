@@ -41,11 +41,16 @@ void finish_row_block(const DiscStore& discs, const ContactParams& p, double dt,
       block.t[l] = c.torque_b;
     }
   }
+  // Summed in locals: `force` and `torque` may alias the lane arrays for all the compiler
+  // knows, and through memory each addition would wait on the last one's store.
+  double fx = force.x(), fy = force.y(), t = torque;
   for (std::size_t l = 0; l < block.n; ++l) {
-    force.x() += block.fx[l];
-    force.y() += block.fy[l];
-    torque += block.t[l];
+    fx += block.fx[l];
+    fy += block.fy[l];
+    t += block.t[l];
   }
+  force = Vec2(fx, fy);
+  torque = t;
 }
 
 }  // namespace geospar::core
