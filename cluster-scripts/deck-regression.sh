@@ -14,6 +14,7 @@ set -uo pipefail
 old=$(realpath "$1"); new=$(realpath "$2"); work=$3; np_new=${4:-1}; np_old=${5:-1}
 here=$(cd "$(dirname "$0")/.." && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+export GEOSPAR_PREPARED=none  # every run prepares: the preparation is what is compared
 
 run_deck() {  # geospar ranks outdir deck
   local bin=$1 np=$2 out=$3 deck=$4 name kind where args

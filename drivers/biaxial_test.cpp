@@ -155,6 +155,7 @@ BiaxialDeck read_biaxial_deck(io::Deck& deck) {
   hooks.read_deck = [&](const io::DeckTable& root, io::RunSpec& spec) { out.biaxial = read_biaxial(root, spec); };
   out.run = read_run_spec(deck, "biaxial", hooks);
   out.resolved = deck.resolved_toml();
+  out.preparation_deck = preparation_deck_text(deck, {});
   return out;
 }
 
@@ -199,7 +200,8 @@ int run_biaxial(const RunOptions& options, const parallel::Communicator& mpi, co
     consolidated = c.settled;
   };
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, run_spec, spec.resolved, hooks, run); status != 0 || options.check)
+  if (const int status = prepare_run(options, mpi, run_spec, spec.resolved, spec.preparation_deck, hooks, run);
+      status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();

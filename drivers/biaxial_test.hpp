@@ -24,6 +24,9 @@ struct BiaxialDeck {
   io::RunSpec run;       // the shared sections (one [[sample]], the rectangle; no walls)
   BiaxialSpec biaxial;   // [biaxial]
   std::string resolved;  // the resolved deck, the record of the run
+  // The key of its preparation (preparation_deck_text): the biaxial table's keys too, since
+  // the box's servo walls, in the prepared state, have its σ3.
+  std::string preparation_deck;
 };
 
 // Reads a deck of kind "biaxial" (every key checked). Throws DeckError.

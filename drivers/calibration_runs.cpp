@@ -25,7 +25,11 @@ RunOptions test_options(const CalibrationPlan& plan, const RunOptions& options, 
                         const CalibrationTest& test) {
   char text[96];
   std::snprintf(text, sizeof text, "sigma3-%g-seed-%lld.h5", test.sigma3_kPa, static_cast<long long>(test.seed));
-  return member_options(options, plan.biaxial_deck, (folder / text).string(), !options.restart.empty());
+  RunOptions run = member_options(options, plan.biaxial_deck, (folder / text).string(), !options.restart.empty());
+  // A test's σ3 and seed are set in its spec (test_spec), not in the deck text a store's key
+  // is made of (prepared_store.hpp): its sample is prepared every time.
+  run.prepared = "none";
+  return run;
 }
 
 constexpr const char* test_record_format = "geospar calibration test";

@@ -36,8 +36,21 @@ struct RunOptions {
   std::int64_t checkpoint_every = 0;
   double checkpoint_minutes = 0.0;
   std::string restart;
+  // The store of prepared states (drivers/prepared_store.hpp): its folder, "none" for
+  // none, empty for the default; entries beyond the limit go, least recently used first.
+  std::string prepared;
+  double prepared_limit_mb = 2048.0;
   std::string command_line;
 };
+
+// geospar prepared list|clean: the entries of a store of prepared states
+// (drivers/prepared_store.hpp; `folder` as --prepared: empty for the default), the most
+// recently used first, or every one removed.
+struct PreparedOptions {
+  std::string action;  // "list" or "clean"
+  std::string folder;
+};
+int prepared_command(const PreparedOptions& options, const parallel::Communicator& mpi);
 
 // geospar run DECK: the deck, read once, and its `kind` choose the driver
 // ("simulation": run_deck; "pullout", "biaxial", "calibration", "study": as their own commands).

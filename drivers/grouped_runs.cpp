@@ -23,6 +23,8 @@ RunOptions member_options(const RunOptions& options, const std::string& deck, co
   run.command_line = options.command_line;
   run.checkpoint_every = options.checkpoint_every;
   run.checkpoint_minutes = options.checkpoint_minutes;
+  run.prepared = options.prepared;
+  run.prepared_limit_mb = options.prepared_limit_mb;
   if (resume)
     if (const auto kept = io::checkpoints_of(run.output); !kept.empty()) run.restart = kept.back().second;
   return run;

@@ -41,6 +41,12 @@ int main(int argc, char** argv) {
     cmd->add_flag("-q,--quiet", options.quiet, "No progress lines");
     cmd->add_flag("--check", options.check,
                   "Read and check the deck, then stop before preparing the samples (nothing written)");
+    cmd->add_option("--prepared", options.prepared,
+                    "The store of prepared states (default $GEOSPAR_PREPARED, else ~/.cache/geospar/prepared; "
+                    "none: prepare every time)");
+    cmd->add_option("--prepared-limit", options.prepared_limit_mb,
+                    "The store's size in MB beyond which its least recently used entries go (default 2048)")
+        ->check(CLI::PositiveNumber);
     return cmd;
   };
   const char* h5_help = "HDF5 output file (default out/<deck stem>.h5; .h5 appended when missing)";
@@ -91,6 +97,13 @@ int main(int argc, char** argv) {
   study_cmd->add_flag("--collect", study_mode.collect, "Run no case: the table from the cases' records");
   study_cmd->add_flag("--slurm", study_mode.slurm,
                       "Submit a SLURM job array, one task per case, and a job that collects the table after it");
+
+  geospar::drivers::PreparedOptions prepared;
+  auto* prepared_cmd = app.add_subcommand("prepared", "The store of prepared states: list its entries, or clean it");
+  prepared_cmd->add_option("action", prepared.action, "list or clean")
+      ->required()
+      ->check(CLI::IsMember({"list", "clean"}));
+  prepared_cmd->add_option("--prepared", prepared.folder, "The store (default as the runs')");
 
   geospar::drivers::DiscBedOptions bed;
   auto* bench_cmd = app.add_subcommand("bench", "Throughput benchmarks beside a peer code");
@@ -147,6 +160,7 @@ int main(int argc, char** argv) {
     if (*bench_cmd->get_subcommand("biaxial")) return geospar::drivers::bench_biaxial(bench_biaxial, mpi);
     if (*bench_cmd->get_subcommand("pullout")) return geospar::drivers::bench_pullout(bench_pullout, mpi);
     if (*diff_cmd) return geospar::drivers::diff_files(diff, mpi);
+    if (*prepared_cmd) return geospar::drivers::prepared_command(prepared, mpi);
   } catch (const geospar::core::StepFault& e) {  // every rank alike: the run stops, the output closed
     if (mpi.rank() == 0)
       std::fprintf(stderr, "geospar: error: the run stopped at step %lld: %s\n", static_cast<long long>(e.step()),

@@ -31,6 +31,13 @@ namespace geospar::drivers {
 
 namespace {
 
+// The pull's keys that only the equilibrium, the pull and its outputs read (after_preparation
+// and the loop), left out of its preparation's key (prepared_store.hpp): a pull-out that
+// differs from a stored one only in them restores its samples. The head's speed, angle
+// and guide are not among them: the sheet in the prepared state has them.
+const std::vector<std::string> pull_keys_after_preparation = {"pull.max_displacement", "pull.profile_displacements",
+                                                              "pull.local_damping", "pull.equilibrium"};
+
 const PreparationReport& report_of(const PreparedRun& run, const char* name) {
   for (const PreparationReport& r : run.prepared)
     if (r.name == name) return r;
@@ -191,17 +198,20 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     if (spec.pull_damping) run.engine->set_local_damping(*spec.pull_damping);
   };
   io::RunSpec run_spec;
-  std::string resolved;
+  std::string resolved, preparation_deck;
   if (const int status = collective_status(options, mpi,
                                            [&] {
                                              run_spec = read_run_spec(deck, "pullout", hooks);
                                              resolved = deck.resolved_toml();
+                                             preparation_deck =
+                                                 preparation_deck_text(deck, pull_keys_after_preparation);
                                              return 0;
                                            });
       status != 0)
     return status;
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, run_spec, resolved, hooks, run); status != 0 || options.check)
+  if (const int status = prepare_run(options, mpi, run_spec, resolved, preparation_deck, hooks, run);
+      status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();

@@ -39,17 +39,19 @@ int run_any(const RunOptions& options, const parallel::Communicator& mpi) {
 int run_deck(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck) {
   // ---- read deck, materials, geometry, solver, sample preparation ----
   io::RunSpec spec;
-  std::string resolved;
+  std::string resolved, preparation_deck;
   if (const int status = collective_status(options, mpi,
                                            [&] {
                                              spec = read_run_spec(deck, "simulation", {});
                                              resolved = deck.resolved_toml();
+                                             preparation_deck = preparation_deck_text(deck, {});
                                              return 0;
                                            });
       status != 0)
     return status;
   PreparedRun run;
-  if (const int status = prepare_run(options, mpi, spec, resolved, {}, run); status != 0 || options.check)
+  if (const int status = prepare_run(options, mpi, spec, resolved, preparation_deck, {}, run);
+      status != 0 || options.check)
     return status;
   core::Engine& engine = *run.engine;
   const core::SystemState& system = engine.state();

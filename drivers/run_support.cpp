@@ -11,6 +11,7 @@
 #include "core/contact/bond_models.hpp"
 #include "core/sheets/element_forces.hpp"
 #include "core/storage/units.hpp"
+#include "drivers/prepared_store.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/stop_signals.hpp"
 #include "geospar/build_info.hpp"
@@ -131,6 +132,20 @@ const io::Checkpoint& read_restart(const RunOptions& options, const parallel::Co
   return c;
 }
 
+// The reports of the samples a preparation checkpoint had prepared (its driver stream).
+// Throws io::CheckpointError for a stream that does not read back.
+std::vector<PreparationReport> prepared_reports(const io::Checkpoint& c, std::size_t samples) {
+  core::ByteReader in(c.driver, "checkpoint /driver");
+  try {
+    std::vector<PreparationReport> prepared = read_reports(in);
+    in.expect_end();
+    if (prepared.size() > samples) in.fail("more samples prepared than the deck has");
+    return prepared;
+  } catch (const core::ArchiveError& e) {
+    throw io::CheckpointError(e.what());
+  }
+}
+
 // The checkpoint's engine state resumed on this run's ranks.
 void resume_engine(const parallel::Communicator& mpi, const io::Checkpoint& c,
                    const parallel::DecompositionParams& decomposition, PreparedRun& run) {
@@ -197,7 +212,8 @@ class PreparationCheckpoints {
 }  // namespace
 
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
-                const std::string& resolved, const RunHooks& hooks, PreparedRun& run) {
+                const std::string& resolved, const std::string& preparation_deck, const RunHooks& hooks,
+                PreparedRun& run) {
   const bool talk = mpi.rank() == 0 && !options.quiet;
   const int status = collective_status(options, mpi, [&] {
     run.title = spec.title;
@@ -208,21 +224,36 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     run.samples = std::move(setup.samples);
     const parallel::DecompositionParams decomposition = decomposition_of(spec, run.samples, setup.state.params.skin);
     std::vector<PreparationReport> prepared;
-    if (!options.restart.empty()) {
+    // The store of prepared states: not for a restart (its state is the checkpoint's) nor a check.
+    std::optional<PreparedStore> store;
+    std::filesystem::path entry;
+    if (options.restart.empty() && !options.check)
+      if (const auto folder = prepared_store_folder(options.prepared)) {
+        store.emplace(*folder, static_cast<std::uintmax_t>(options.prepared_limit_mb * 1024.0 * 1024.0));
+        entry = store->entry_path(spec.kind, preparation_deck);
+      }
+    std::optional<io::Checkpoint> stored;
+    if (store) stored = find_prepared(mpi.comm(), *store, entry, spec.kind, preparation_deck, talk);
+    if (stored) {
+      resume_engine(mpi, *stored, decomposition, run);
+      prepared = prepared_reports(*stored, run.samples.size());
+      if (talk)
+        std::printf("geospar prepare: the samples as prepared before, restored from %s (step %lld)\n",
+                    entry.string().c_str(), static_cast<long long>(stored->step));
+      run.output = std::filesystem::absolute(output_path(options, mpi)).string();
+    } else if (!options.restart.empty()) {
       const io::Checkpoint& c = read_restart(options, mpi, spec.kind, resolved, run);
       resume_engine(mpi, c, decomposition, run);
       core::ByteReader& in = run.resume.emplace(c.driver, "checkpoint /driver");
-      try {
-        if (c.stage == io::CheckpointStage::preparation) {
-          prepared = read_reports(in);
-          in.expect_end();
-          if (prepared.size() > run.samples.size()) in.fail("more samples prepared than the deck has");
-        } else {
+      if (c.stage == io::CheckpointStage::preparation) {
+        prepared = prepared_reports(c, run.samples.size());
+      } else {
+        try {
           in.get(run.prepare_steps);
           in.get(run.dt_critical);
+        } catch (const core::ArchiveError& e) {
+          throw io::CheckpointError(e.what());
         }
-      } catch (const core::ArchiveError& e) {
-        throw io::CheckpointError(e.what());
       }
       if (options.check && mpi.rank() == 0)
         std::printf("geospar check: %s: kind %s, checkpoint %s at step %lld: ok\n", options.deck.c_str(),
@@ -252,6 +283,14 @@ int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, co
     PreparationCheckpoints checkpoints(options, mpi, engine, spec.kind, resolved, run.output, talk);
     run.prepared = prepare_samples(engine, run.samples, talk, std::move(prepared), std::ref(checkpoints));
     if (checkpoints.stopped()) return report_checkpointed("geospar prepare", engine, mpi, run.output);
+    if (store && !stored) {
+      core::ByteWriter reports;
+      write_reports(reports, run.prepared);
+      store_prepared(mpi.comm(), *store, entry, spec.kind, preparation_deck, engine.state(), reports.bytes(), talk);
+    }
+    // What the run reads before its first step (its first time-series row) is of the state
+    // alone: the same whether it prepared, restored a stored preparation or restarted in one.
+    engine.evaluate_forces_of_state();
     engine.remove_formwork();  // what is left of it
     if (hooks.after_preparation) hooks.after_preparation(run);
     if (cohesive_pair(engine.state().table)) engine.activate_cohesion();

@@ -12,6 +12,7 @@
 
 #include "core/storage/byte_archive.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/prepared_store.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/sample_preparation.hpp"
 #include "io/checkpoint/checkpoint_file.hpp"
@@ -75,8 +76,12 @@ int collective_status(const RunOptions& options, const parallel::Communicator& m
 // after them and run.checkpoint the output to reopen (open_output). Returns 2 after
 // reporting once a checkpoint that cannot be used. With options.check it stops after
 // reading it.
+// The store of prepared states (prepared_store.hpp; options.prepared): a run that is not a
+// restart restores its samples as prepared before when the store has `preparation_deck`
+// (preparation_deck_text) of its kind, and otherwise stores them once prepared.
 int prepare_run(const RunOptions& options, const parallel::Communicator& mpi, const io::RunSpec& spec,
-                const std::string& resolved, const RunHooks& hooks, PreparedRun& run);
+                const std::string& resolved, const std::string& preparation_deck, const RunHooks& hooks,
+                PreparedRun& run);
 
 // What a checkpoint keeps of the PreparedRun, first in the driver's stream.
 void write_run_values(core::ByteWriter& out, const PreparedRun& run);

@@ -59,6 +59,16 @@ function(geospar_add_mpi_test name)
   endforeach()
 endfunction()
 
+# The tests never use a user's store of prepared states (drivers/prepared_store.hpp): a
+# test that prepares, prepares; the store's own test names a store of its own. Called at
+# the end of a folder's CMakeLists.txt, for the tests added there.
+function(geospar_tests_without_prepared_store)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT "GEOSPAR_PREPARED=none")
+  endforeach()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(parallel)
 add_subdirectory(io)

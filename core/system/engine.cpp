@@ -107,6 +107,15 @@ void Engine::evaluate_contacts() {
   refresh_sheets();
 }
 
+void Engine::evaluate_forces_of_state() {
+  SystemState& s = state_;
+  domain_->start_forward(s);
+  domain_->finish_forward(s);
+  SystemState::PairHistories kept = s.pair_histories();
+  evaluate_contacts();
+  s.restore_pair_histories(std::move(kept));
+}
+
 void Engine::rebuild_in_place(SystemState* incoming) {
   SystemState& s = state_;
   s.drop_ghosts();

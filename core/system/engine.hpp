@@ -71,6 +71,13 @@ class Engine {
   // needs its current position) and the wall resultants first. Collective.
   Diagnostics diagnostics();
 
+  // Every contact force, touching flag, wall resultant and sheet node sum evaluated at the
+  // current state, the ghosts refreshed first, the contact histories left as they were: what
+  // was derived from the last step's forces becomes a function of the state alone, so an
+  // engine that took steps and one resumed from its saved state (whose lists are new and
+  // whose pair forces are not saved) read the same from here on. Collective.
+  void evaluate_forces_of_state();
+
   // ---- changes of state between steps (collective; the same arguments on every rank) ----
   // Local cohesion on every touching cohesive pair (DESIGN §2.3); a bond that could
   // outstretch half the skin is std::invalid_argument on every rank.

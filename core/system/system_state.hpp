@@ -156,6 +156,17 @@ class SystemState {
   // pairs (no ghost needed), then of the rows with a ghost partner (after the forward halo).
   void compute_interior_forces();
   void compute_ghost_forces();
+  // Every pair's contact history (disc rows, wall pairs, sheet pairs), copied out and put
+  // back: a force evaluation that must leave them as they were.
+  struct PairHistories {
+    std::vector<ContactHistory> rows, walls, sheets;
+  };
+  PairHistories pair_histories() const { return {rows_.history, wall_pairs_.history, sheet_pairs_.history}; }
+  void restore_pair_histories(PairHistories h) {
+    rows_.history = std::move(h.rows);
+    wall_pairs_.history = std::move(h.walls);
+    sheet_pairs_.history = std::move(h.sheets);
+  }
   // Wall resultants: this rank's exact partial sums (per wall: fx, fy, Σkn, contacts),
   // then the global sums set on every wall.
   static constexpr std::size_t wall_sum_count = 4;

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "geospar/build_info.hpp"
+#include "io/checkpoint/fnv1a64.hpp"
 #include "io/output/h5_attributes.hpp"
 #include "io/output/h5_check.hpp"
 #include "parallel/mpi/mpi_check.hpp"
@@ -23,14 +24,7 @@ namespace {
 
 constexpr const char* checkpoint_format = "geospar checkpoint";
 
-std::uint64_t fnv1a64(const std::vector<char>& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
+std::string_view view(const std::vector<char>& bytes) { return {bytes.data(), bytes.size()}; }
 
 void write_bytes(hid_t parent, const std::string& name, const std::vector<char>& bytes) {
   const hsize_t size = bytes.size();
@@ -39,7 +33,7 @@ void write_bytes(hid_t parent, const std::string& name, const std::vector<char>&
       GEOSPAR_H5(H5Dcreate2(parent, name.c_str(), H5T_STD_U8LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)),
       H5Dclose};
   if (size > 0) GEOSPAR_H5(H5Dwrite(dataset.get(), H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()));
-  write_scalar_attribute(dataset.get(), "fnv1a64", H5T_STD_U64LE, H5T_NATIVE_UINT64, fnv1a64(bytes));
+  write_scalar_attribute(dataset.get(), "fnv1a64", H5T_STD_U64LE, H5T_NATIVE_UINT64, fnv1a64(view(bytes)));
 }
 
 std::vector<char> read_bytes(hid_t parent, const std::string& name) {
@@ -51,7 +45,7 @@ std::vector<char> read_bytes(hid_t parent, const std::string& name) {
   GEOSPAR_H5(H5Sget_simple_extent_dims(space.get(), &size, nullptr));
   std::vector<char> bytes(size);
   if (size > 0) GEOSPAR_H5(H5Dread(dataset.get(), H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()));
-  if (read_scalar_attribute<std::uint64_t>(dataset.get(), "fnv1a64", H5T_NATIVE_UINT64) != fnv1a64(bytes))
+  if (read_scalar_attribute<std::uint64_t>(dataset.get(), "fnv1a64", H5T_NATIVE_UINT64) != fnv1a64(view(bytes)))
     throw CheckpointError(name + " does not match its checksum");
   return bytes;
 }

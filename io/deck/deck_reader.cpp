@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 #include <utility>
 
@@ -558,6 +559,23 @@ void Deck::check_all_keys_used() const {
 std::string Deck::resolved_toml() const {
   std::ostringstream os;
   emit_table(os, impl_->doc, "");
+  return os.str();
+}
+
+std::string Deck::resolved_toml_without(const std::vector<std::string>& dotted_keys) const {
+  toml::table doc = impl_->doc;
+  for (const std::string& dotted : dotted_keys) {
+    toml::table* table = &doc;
+    std::string_view rest = dotted;
+    for (std::size_t dot = rest.find('.'); table && dot != std::string_view::npos; dot = rest.find('.')) {
+      toml::node* next = table->get(rest.substr(0, dot));
+      table = next ? next->as_table() : nullptr;
+      rest.remove_prefix(dot + 1);
+    }
+    if (table) table->erase(rest);
+  }
+  std::ostringstream os;
+  emit_table(os, doc, "");
   return os.str();
 }
 

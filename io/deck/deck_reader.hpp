@@ -48,6 +48,9 @@ class Deck {
 
   // The deck re-serialised as TOML, with every default that a getter filled in.
   std::string resolved_toml() const;
+  // The same without the keys named by dotted paths through tables ("pull.speed", or a
+  // whole table: "pull.equilibrium"); a path the deck does not have is skipped.
+  std::string resolved_toml_without(const std::vector<std::string>& dotted_keys) const;
 
  private:
   Deck();

@@ -169,8 +169,10 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     run.walls.push_back(face_formwork("formwork.trench" + std::to_string(k++), wall_material, a, b));
 
   // ---- the samples: the foundation, then the trench's backfill and the cover over the laid sheet ----
+  // A height within a millionth of a layer of a whole number of layers is that many
+  // (a 0.4 m cover between levels 0.7 and 1.1 m is 0.40000000000000013 m: 4 layers of 0.1 m).
   const auto layers = [&](double height) {
-    const double count = std::ceil(height / layer);
+    const double count = std::ceil(height / layer - 1e-6);
     if (!(count <= limits::layers))
       throw soil.error("layer_thickness", "a deposit of " + limits::text(height) + " m would take " +
                                               limits::text(count) + " layers, more than " +

@@ -118,3 +118,14 @@ geospar_add_mpi_test(test_preparation_procedures SOURCES test_preparation_proced
 
 # The shared run loop (run_stage, run_loop) on a small disc bed, on one rank and two.
 geospar_add_mpi_test(test_run_loop SOURCES test_run_loop.cpp LIBS geospar::scenarios RANKS 1 2 THREADS 1)
+
+# The store of prepared states: stored and restored bitwise on 1 and 2 ranks, a key the
+# preparation does not read, one it does, a damaged entry, two runs sharing a store at
+# once, `geospar prepared list|clean` (on two layers grown under a servo lid).
+add_test(NAME prepared_store
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prepared_store.sh $<TARGET_FILE:geospar>
+                 ${CMAKE_CURRENT_BINARY_DIR}/prepared-store ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+set_tests_properties(prepared_store PROPERTIES TIMEOUT 300 PROCESSORS 2
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+geospar_tests_without_prepared_store()

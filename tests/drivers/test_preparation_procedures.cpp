@@ -77,12 +77,13 @@ Prepared prepare(const std::string& text, const std::function<void(io::SampleSpe
   drivers::RunOptions options;
   options.deck = "procedure.toml";
   options.quiet = true;
+  options.prepared = "none";  // `edit` changes what the deck text, the store's key, says
   Prepared p;
   io::Deck deck = io::Deck::from_string(text, options.deck);
   io::RunSpec spec = drivers::read_run_spec(deck, "simulation", {});
   if (edit)
     for (io::SampleSpec& sample : spec.samples) edit(sample);
-  p.status = drivers::prepare_run(options, mpi, spec, deck.resolved_toml(), {}, p.run);
+  p.status = drivers::prepare_run(options, mpi, spec, deck.resolved_toml(), deck.resolved_toml(), {}, p.run);
   return p;
 }
 

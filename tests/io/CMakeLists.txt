@@ -9,3 +9,5 @@ add_test(NAME test_xdmf_readers
                  ${CMAKE_CURRENT_BINARY_DIR}/xdmf-readers)
 set_tests_properties(test_xdmf_readers PROPERTIES TIMEOUT 300 PROCESSORS 2 SKIP_RETURN_CODE 77
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+geospar_tests_without_prepared_store()

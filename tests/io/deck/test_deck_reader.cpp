@@ -411,6 +411,23 @@ k = 1
   CHECK(again.root().array_of_tables("walls")[1].table("extra", "extra").integer("k", 0, 9, "k") == 1);
 }
 
+TEST_CASE("resolved_toml_without() leaves out keys and tables by their dotted paths", "[deck]") {
+  const Deck deck = Deck::from_string(R"(title = "t"
+[pull]
+speed = 0.02
+max_displacement = 0.1
+[pull.equilibrium]
+max_steps = 10
+[run]
+steps = 5
+)",
+                                      "without.toml");
+  const std::string text = deck.resolved_toml_without(
+      {"pull.max_displacement", "pull.equilibrium", "run.steps", "run.missing", "absent.key", "title.not_a_table"});
+  CHECK(text == "title = 't'\n\n[pull]\nspeed = 0.02\n\n[run]\n");
+  CHECK_THAT(deck.resolved_toml(), Contains("max_displacement = 0.1"));  // the deck itself unchanged
+}
+
 TEST_CASE("set() overrides values before reading", "[deck]") {
   Deck deck = Deck::from_string(time_deck + "\n[[walls]]\nkn = 1.0\n", "demo.toml");
   deck.set("time.dt=0.5");

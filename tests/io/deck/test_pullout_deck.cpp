@@ -170,6 +170,9 @@ TEST_CASE("an L-shaped pull-out deck expands into box, samples and a sheet pulle
   CHECK(backfill.fill.region.vertices == core::cover_region(g, top + 5.0 * layer, 0.004).vertices);
   CHECK(backfill.fill_height == top + layer);
   CHECK(backfill.trim_above == top);
+  // The cover's fill, a layer above H = 0.3 m, is (1.1 − 0.7) / 0.1 = 4.000000000000001 layers: 4.
+  CHECK((backfill.fill_height - s) / layer > 4.0);
+  CHECK(backfill.layers == 4);
   CHECK(foundation.fill.seed == 1);
   CHECK(backfill.fill.seed == 2);      // the cover's own packing
   CHECK(trench.fill.seed == 3);        // and the trench's
