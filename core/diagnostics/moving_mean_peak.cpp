@@ -18,9 +18,9 @@ void MovingMeanPeak::add(double x, double y) {
     window_.pop_front();
   }
   if (x - window_.front().first < width_) return;
-  const double mean = sum_.value() / static_cast<double>(window_.size());
-  if (!has_peak_ || mean > peak_) {
-    peak_ = mean;
+  const double now = mean();
+  if (!has_peak_ || now > peak_) {
+    peak_ = now;
     peak_x_ = 0.5 * (window_.front().first + x);
     has_peak_ = true;
   }

@@ -1,5 +1,6 @@
 // The peak of a noisy curve y(x) sampled at non-decreasing x (a biaxial test's deviator
-// against axial strain): the largest mean of y over a window of x of a given width,
+// against axial strain, a pull-out's tension against head displacement): the largest
+// mean of y over a window of x of a given width,
 //   ȳ(k) = mean of y_i over the samples i with x_i ≥ x_k − w, once x_k − x_0 ≥ w
 // (the first window spans the whole width), with the raw maximum beside it. The sums are
 // exact (ExactSum), so the mean of a window does not depend on how it was reached.
@@ -25,9 +26,12 @@ class MovingMeanPeak {
   bool has_peak() const { return has_peak_; }
   double peak() const { return peak_; }      // the largest window mean
   double peak_x() const { return peak_x_; }  // the middle of that window, (x_first + x_last) / 2
+  // The mean of the window ending at the last sample; meaningful once has_peak().
+  double mean() const { return sum_.value() / static_cast<double>(window_.size()); }
   double raw_peak() const { return raw_peak_; }
   double raw_peak_x() const { return raw_peak_x_; }
   std::size_t samples() const { return samples_; }
+  double last_x() const { return window_.back().first; }  // the last sample's x; pre: samples() > 0
 
   // Its samples so far, saved and read back (a checkpoint); restore throws ArchiveError
   // for a stream that does not read back.
