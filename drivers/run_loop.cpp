@@ -165,6 +165,7 @@ LoopSummary run_loop(core::Engine& engine, io::OutputFile& out, const LoopSettin
   if (!summary.interrupted) {
     if (engine.step_index() % settings.series_every != 0) record_row();
     write_snapshot();
+    if (hooks.results) out.write_results(hooks.results());
   }
   out.close();
   summary.elapsed_s = progress.elapsed_s();

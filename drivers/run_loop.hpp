@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/storage/byte_archive.hpp"
@@ -87,6 +88,9 @@ struct LoopHooks {
   std::function<bool()> after_step;
   // The monitored value of a progress line (default: kinetic energy of the last row).
   std::function<double(const core::Diagnostics& last_row)> progress_value;
+  // The run's results, written as root attributes of `out` after the closing row
+  // (OutputFile::write_results).
+  std::function<std::vector<std::pair<std::string, std::string>>()> results;
   // The hooks' own state in a checkpoint, and read back on a restart (in the same order).
   std::function<void(core::ByteWriter&)> save_state;
   std::function<void(core::ByteReader&)> load_state;
@@ -108,7 +112,7 @@ struct LoopSummary {
 // until last_step or a hook stops it: a row every series_every steps, a snapshot every
 // snapshot_every steps (before the last step) and when a row asks for one, a checkpoint
 // when due (after the step's row and snapshot); then a closing row (unless this step
-// had one) and a closing snapshot, and closes `out`. A stop signal ends the loop after
+// had one), a closing snapshot and the hooks' results, and closes `out`. A stop signal ends the loop after
 // a checkpoint of the step it arrived in, without the closing row and snapshot
 // (summary.interrupted). The engine's profile covers the loop. A row whose kinetic
 // energy is not finite or above core::kinetic_energy_ceiling is a core::StepFault (the

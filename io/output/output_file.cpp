@@ -752,6 +752,16 @@ OutputFile::OutputFile(MPI_Comm comm, const OutputProgress& at, const std::strin
   impl_ = impl.release();
 }
 
+void OutputFile::write_results(const std::vector<std::pair<std::string, std::string>>& results) {
+  Impl& m = *impl_;
+  m.require_open("write_results");
+  const hid_t root = m.file.get();
+  for (const auto& [key, value] : results) {
+    if (GEOSPAR_H5(H5Aexists(root, key.c_str())) > 0) GEOSPAR_H5(H5Adelete(root, key.c_str()));
+    write_string_attribute(root, key, value);
+  }
+}
+
 OutputProgress OutputFile::progress() {
   Impl& m = *impl_;
   m.require_open("progress");

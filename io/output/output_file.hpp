@@ -102,6 +102,11 @@ class OutputFile {
   // every snapshot.
   void write_snapshot(std::int64_t step, double time, const SnapshotTable& table);
 
+  // Collective. Writes root string attributes of the run's results (known at its end),
+  // replacing any of the same name (a run restarted from a checkpoint of a finished one);
+  // every rank passes the same pairs.
+  void write_results(const std::vector<std::pair<std::string, std::string>>& results);
+
   // Collective. Flushes the time series and the file (a killed run's file is readable up
   // to here) and returns what a checkpoint keeps of it (the rows on rank 0 only).
   OutputProgress progress();
