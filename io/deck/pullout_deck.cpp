@@ -99,6 +99,18 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
         "max_displacement",
         "the pull would last max_displacement / speed = " + limits::text(spec.max_displacement / spec.speed) +
             " s of simulated time, more than " + limits::text(limits::duration) + " s");
+  core::PeakPassedCriterion& peak = spec.peak;
+  peak.window = pull.real_or("peak_window", peak.window, Range::positive(),
+                             "the head displacement in m over which T_peak's moving mean of T is taken");
+  if (!(peak.window < spec.max_displacement))
+    throw pull.error("peak_window", "the moving mean's window, " + limits::text(peak.window) +
+                                        " m, must be shorter than max_displacement, " +
+                                        limits::text(spec.max_displacement) + " m");
+  peak.margin = pull.real_or("peak_drop", peak.margin, {0.0, 1.0, true, true},
+                             "the fall of the moving mean below T_peak that ends the pull, a fraction in (0, 1)");
+  peak.distance =
+      pull.real_or("peak_drop_distance", peak.distance, Range::positive(),
+                   "the further head displacement in m over which the moving mean stays peak_drop below T_peak");
   if (pull.has("profile_displacements"))
     spec.profile_displacements =
         pull.reals("profile_displacements", "head displacements in m at which the tension along the sheet is saved");

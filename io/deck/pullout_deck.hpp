@@ -8,8 +8,8 @@
 //   [anchorage]  shape (runout | L | V), runout_length, cover_height, soil_friction_deg
 //   [trench]     depth, width
 //   [box]        back_length, base_depth, wall_material
-//   [pull]       speed, angle_deg, max_displacement, profile_displacements,
-//                local_damping, [pull.equilibrium] unbalanced_force, max_steps
+//   [pull]       speed, angle_deg, max_displacement, peak_window, peak_drop, peak_drop_distance,
+//                profile_displacements, local_damping, [pull.equilibrium] unbalanced_force, max_steps
 //   [surcharge]  stress_kPa, gain, integral_gain, max_speed: a servo plate on the cover (optional)
 //   [sheet]      what a [[sheets]] table takes but points and pull (copied in)
 //   [soil]       layer_thickness, and what a [[sample]] table takes but name, region and
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/anchorage/trench_geometry.hpp"
+#include "core/diagnostics/peak_passed.hpp"
 #include "core/walls/wall_store.hpp"
 #include "io/deck/deck_reader.hpp"
 #include "io/deck/run_spec.hpp"
@@ -31,10 +32,12 @@ namespace geospar::io {
 
 struct PulloutSpec {
   core::AnchorageGeometry geometry;
-  std::optional<double> soil_friction;        // φ, rad, for K0 in the estimate (trenches)
-  double speed = 0.0;                         // m/s
-  double head_angle = 0.0;                    // β, rad: the pull direction (−cos β, sin β)
-  double max_displacement = 0.0;              // m
+  std::optional<double> soil_friction;  // φ, rad, for K0 in the estimate (trenches)
+  double speed = 0.0;                   // m/s
+  double head_angle = 0.0;              // β, rad: the pull direction (−cos β, sin β)
+  double max_displacement = 0.0;        // m: the cap, when the peak is not passed before
+  // T_peak's moving mean and the end of the pull once its peak is passed (m, fraction, m).
+  core::PeakPassedCriterion peak{0.005, 0.1, 0.01};
   std::vector<double> profile_displacements;  // m: snapshots when the head passes them
   SettleCriterion equilibrium;                // before the pull
   std::optional<double> pull_damping;         // Cundall α during the pull (else [physics] local_damping)

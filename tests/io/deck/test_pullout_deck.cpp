@@ -1,10 +1,12 @@
 // The pull-out deck's expansion (io/deck/pullout_deck.hpp): an L-shaped anchorage
 // becomes the box walls, the trench formwork, the three deposited samples and the sheet
 // laid along the trench, its head pulled at the angle β; a [surcharge] adds the plate that
-// will hold q on the cover; tables the expansion makes itself are refused in the user's deck;
-// a soil state ([soils.<material>]) gives the samples' porosity and the estimate's φ.
+// will hold q on the cover; the pull's end at its passed peak read from [pull]; tables the expansion makes itself are
+// refused in the user's deck; a soil state ([soils.<material>]) gives the samples' porosity and the estimate's φ.
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -257,6 +259,34 @@ TEST_CASE("a pull-out deck refuses the tables its expansion makes", "[deck][pull
     io::Deck deck = io::Deck::from_string(std::string(l_shaped) + table, "pullout.toml");
     CHECK_THROWS_WITH(io::refuse_own_tables(deck.root()),
                       Catch::Matchers::Contains("a pull-out deck makes its box, soil and sheet"));
+  }
+}
+
+TEST_CASE("the pull ends at its passed peak: window, drop and distance from [pull], with defaults", "[deck][pullout]") {
+  const core::PeakPassedCriterion defaults = expand().pullout.peak;
+  CHECK(defaults.window == 0.005);
+  CHECK(defaults.margin == 0.1);
+  CHECK(defaults.distance == 0.01);
+  std::string text = std::string(l_shaped) + shared;
+  const std::string pull = "local_damping = 0.02\n";
+  text.replace(text.find(pull), pull.size(),
+               pull + "peak_window = 0.004\npeak_drop = 0.2\npeak_drop_distance = 0.02\n");
+  io::Deck deck = io::Deck::from_string(text, "pullout.toml");
+  io::RunSpec run = io::read_run_spec(deck.root(), "pullout");
+  const core::PeakPassedCriterion given = io::expand_pullout(deck.root(), run).peak;
+  CHECK(given.window == 0.004);
+  CHECK(given.margin == 0.2);
+  CHECK(given.distance == 0.02);
+  for (const auto& [value, key] : {std::pair{"peak_window = 0.1", "pull.peak_window"},
+                                   {"peak_drop = 1.0", "pull.peak_drop"},
+                                   {"peak_drop = 0.0", "pull.peak_drop"},
+                                   {"peak_drop_distance = 0.0", "pull.peak_drop_distance"}}) {
+    std::string bad = std::string(l_shaped) + shared;
+    bad.replace(bad.find(pull), pull.size(), pull + value + "\n");
+    io::Deck refused = io::Deck::from_string(bad, "pullout.toml");
+    io::RunSpec r = io::read_run_spec(refused.root(), "pullout");
+    CHECK_THROWS_WITH(io::expand_pullout(refused.root(), r),
+                      Catch::Matchers::Contains(std::string("key '") + key + "'"));
   }
 }
 
