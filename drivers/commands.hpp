@@ -69,13 +69,18 @@ int biaxial_test(const RunOptions& options, const parallel::Communicator& mpi, i
 int calibrate(const RunOptions& options, const parallel::Communicator& mpi);
 int calibrate(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck);
 
-// geospar pullout DECK (deck kind "pullout"): an anchorage pulled out of its trench;
-// options.steps, when given, replaces the pull's steps (max_displacement / (speed·dt)).
-// `result`, when given, receives the outcome (the same on every rank).
+// geospar pullout DECK (deck kind "pullout"): an anchorage pulled out of its trench until
+// its peak is passed (io::PulloutSpec::peak); options.steps, when given, replaces the
+// pull's cap (max_displacement / (speed·dt) steps). `result`, when given, receives the
+// outcome (the same on every rank).
 struct PulloutResult {
+  double t_peak = 0.0;             // N/m: the largest moving mean of T over pull.peak_window of u
+  double u_at_t_peak = 0.0;        // m: the middle of that window
   double t_max = 0.0;              // N/m: the largest pull tension of a row
   double u_at_t_max = 0.0;         // m: the head displacement at that row
-  double head_displacement = 0.0;  // m, at the end
+  bool peak_passed = false;        // the peak passed ended the pull (else the cap)
+  double pulled = 0.0;             // m: the head's displacement along the pull at the end
+  double head_displacement = 0.0;  // m: the head's distance from its start, at the end
   double analytic = 0.0, analytic_runout = 0.0, analytic_legs = 0.0, analytic_with_bend_gain = 0.0;  // N/m
   std::int64_t steps = 0;  // the run's last step, the preparation's included
 };

@@ -3,9 +3,10 @@
 // layers and levelled → trench dug, its faces held by formwork → sheet laid → the
 // trench's backfill deposited and levelled at s → the cover deposited and levelled →
 // formwork out, sheet released, equilibrium (the floor carrying the soil's weight) →
-// cohesion → head pulled at constant speed to the displacement limit. Reports the
-// tension–displacement curve, T_max and the frictional limit-equilibrium estimate
-// (core/anchorage/anchorage_capacity.hpp).
+// cohesion → head pulled at constant speed until the peak of T is passed (or to the
+// displacement cap). Reports the tension–displacement curve, T_peak (the largest moving
+// mean of T over a window of head displacement) beside the raw T_max, what ended the
+// pull, and the frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "core/anchorage/anchorage_capacity.hpp"
+#include "core/diagnostics/peak_passed.hpp"
 #include "core/sheets/element_forces.hpp"
 #include "drivers/commands.hpp"
 #include "drivers/run_loop.hpp"
@@ -153,6 +155,29 @@ void read_preparation(core::ByteReader& in, std::int64_t& equilibrium_steps, boo
   }
 }
 
+// The pull's answer, read from its moving mean: T_peak (the raw T_max when the pull ended
+// before one window of head displacement) beside T_max, and what ended the pull.
+struct PullPeak {
+  double t_peak = 0.0, u_at_t_peak = 0.0;  // N/m; m, the middle of T_peak's window
+  double t_max = 0.0, u_at_t_max = 0.0;    // N/m, m: the largest T of a row
+  bool full_window = false;                // T_peak a mean over a whole window
+  bool peak_passed = false;                // the criterion ended the pull (else the cap)
+  double pulled = 0.0;                     // m: the head's displacement along the pull at the end
+};
+
+PullPeak pull_peak(const core::PeakPassed& criterion) {
+  const core::MovingMeanPeak& p = criterion.peak();
+  PullPeak r;
+  r.full_window = p.has_peak();
+  r.t_peak = r.full_window ? p.peak() : p.raw_peak();
+  r.u_at_t_peak = r.full_window ? p.peak_x() : p.raw_peak_x();
+  r.t_max = p.raw_peak();
+  r.u_at_t_max = p.raw_peak_x();
+  r.peak_passed = criterion.passed();
+  r.pulled = p.last_x();
+  return r;
+}
+
 }  // namespace
 
 int pullout(const RunOptions& options, const parallel::Communicator& mpi, PulloutResult* result) {
@@ -240,12 +265,14 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   if (talk)
     std::printf(
         "geospar pullout: %s anchorage, L = %.3g m, H = %.3g m, D = %.3g m, B = %.3g m; equilibrium %s "
-        "after %lld steps; surcharge %.4g kPa; pull at %.4g m/s to %.4g m (%lld steps), local damping %g\n",
+        "after %lld steps; surcharge %.4g kPa; pull at %.4g m/s until the peak is passed (the moving mean over "
+        "%.4g m %.3g %% below T_peak over %.4g m), at most to %.4g m (%lld steps), local damping %g\n",
         core::anchorage_keyword(spec.geometry.shape).c_str(), spec.geometry.runout_length, spec.geometry.cover_height,
         spec.geometry.has_trench() ? spec.geometry.trench_depth : 0.0,
         spec.geometry.has_trench() ? spec.geometry.trench_width : 0.0, equilibrium_reached ? "reached" : "NOT reached",
-        static_cast<long long>(equilibrium_steps), surcharge * 1e-3, spec.speed, spec.max_displacement,
-        static_cast<long long>(pull_steps), system.params.local_damping);
+        static_cast<long long>(equilibrium_steps), surcharge * 1e-3, spec.speed, spec.peak.window,
+        100.0 * spec.peak.margin, spec.peak.distance, spec.max_displacement, static_cast<long long>(pull_steps),
+        system.params.local_damping);
   if (talk)
     std::printf(
         "geospar pullout: at equilibrium the floor carries %.4g kN/m of the soil's weight %.4g kN/m and the "
@@ -277,6 +304,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                      {"pullout.unit_weight_N_per_m3", io::exact_number(unit_weight)},
                      {"pullout.surcharge_Pa", io::exact_number(surcharge)},
                      {"pullout.tan_delta", io::exact_number(tan_delta)},
+                     {"pullout.head_angle_rad", io::exact_number(spec.head_angle)},
                      {"pullout.profile_displacements", profiles},
                      {"pullout.column_width", io::exact_number(spec.geometry.box_length() / 24.0)},
                      {"pullout.zone_x0", io::exact_number(spec.zone_lower.x())},
@@ -291,9 +319,13 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   if (!output) return 2;
   io::OutputFile& out = *output;
 
-  // ---- the pull: T_max and the head displacement u followed at every row ----
+  // ---- the pull: T's moving mean against the head's displacement along the pull at every row, until its peak is
+  // passed. Along the pull the head's motion is prescribed, so that displacement never decreases; its distance u
+  // from where it started (the profiles' and the soil displacement ratio's measure) also holds its motion across. ----
   std::optional<core::Vec2> head0;  // the head's position at the first row, where u = 0
-  double t_max = 0.0, u_at_t_max = 0.0, u = 0.0;
+  const core::Vec2 pull_direction(-std::cos(spec.head_angle), std::sin(spec.head_angle));
+  core::PeakPassed peak(spec.peak);  // over the displacement along the pull
+  double u = 0.0;
   std::size_t next_profile = 0;
   LoopSettings loop;
   loop.last_step = last_step;
@@ -308,12 +340,9 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     const core::Vec2 head_position(head.head_x, head.head_y);
     if (!head0) head0 = head_position;
     u = (head_position - *head0).norm();
-    if (head.pull_tension > t_max) {
-      t_max = head.pull_tension;
-      u_at_t_max = u;
-    }
-    // A snapshot at each profile displacement (the soil's displacement field, paper Fig. 8).
     RowAction action;
+    action.stop = peak.add((head_position - *head0).dot(pull_direction), head.pull_tension);
+    // A snapshot at each profile displacement (the soil's displacement field, paper Fig. 8).
     action.snapshot = next_profile < spec.profile_displacements.size() && u >= spec.profile_displacements[next_profile];
     if (action.snapshot && engine.step_index() > run.prepare_steps) ++next_profile;
     return action;
@@ -321,26 +350,42 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   loop_hooks.progress_value = [](const core::Diagnostics& row) { return row.sheets.front().pull_tension; };
   loop_hooks.save_state = [&](core::ByteWriter& state) {
     state.put(head0);
-    state.put(t_max);
-    state.put(u_at_t_max);
+    peak.save(state);
     state.put(u);
     state.put(static_cast<std::uint64_t>(next_profile));
   };
   loop_hooks.load_state = [&](core::ByteReader& state) {
     state.get(head0);
-    state.get(t_max);
-    state.get(u_at_t_max);
+    peak.restore(state);
     state.get(u);
     next_profile = static_cast<std::size_t>(state.get<std::uint64_t>());
+  };
+  loop_hooks.results = [&]() -> std::vector<std::pair<std::string, std::string>> {
+    const PullPeak p = pull_peak(peak);
+    return {{"pullout.T_peak_N_per_m", io::exact_number(p.t_peak)},
+            {"pullout.head_displacement_at_T_peak_m", io::exact_number(p.u_at_t_peak)},
+            {"pullout.T_peak_full_window", p.full_window ? "true" : "false"},
+            {"pullout.T_max_N_per_m", io::exact_number(p.t_max)},
+            {"pullout.head_displacement_at_T_max_m", io::exact_number(p.u_at_t_max)},
+            {"pullout.peak_window_m", io::exact_number(spec.peak.window)},
+            {"pullout.peak_drop", io::exact_number(spec.peak.margin)},
+            {"pullout.peak_drop_distance_m", io::exact_number(spec.peak.distance)},
+            {"pullout.pull_end", p.peak_passed ? "peak" : "cap"},
+            {"pullout.pulled_m", io::exact_number(p.pulled)}};
   };
   loop.checkpoints = loop_checkpoints(options, run, "pullout", std::move(prefix));
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
   if (summary.interrupted) return report_checkpointed("geospar pullout", engine, mpi, out.path());
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar pullout pull", *summary.performance);
 
+  const PullPeak answer = pull_peak(peak);
   if (result)
-    *result = {t_max,
-               u_at_t_max,
+    *result = {answer.t_peak,
+               answer.u_at_t_peak,
+               answer.t_max,
+               answer.u_at_t_max,
+               answer.peak_passed,
+               answer.pulled,
                u,
                analytic.total,
                analytic.runout,
@@ -357,10 +402,26 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
         analytic.with_bend_gain * 1e-3, tan_delta, surcharge * 1e-3, balance.floor_share(),
         static_cast<long long>(summary.snapshots), summary.elapsed_s, out.path().c_str(), out.xdmf_path().c_str(),
         out.csv_path().c_str());
+    if (answer.peak_passed)
+      std::printf(
+          "geospar pullout: peak passed at u = %.5g m: the moving mean of T over %.4g m stayed %.3g %% below "
+          "T_peak from u = %.5g m on\n",
+          peak.passed_at(), spec.peak.window, 100.0 * spec.peak.margin, peak.fell_at());
+    else
+      std::printf("geospar pullout: cap reached before the peak was passed, at u = %.5g m (%s)\n", answer.pulled,
+                  options.steps ? "--steps" : "pull.max_displacement");
+    if (!answer.full_window)
+      std::printf("geospar pullout: the pull ended before one window of %.4g m: T_peak is the raw T_max\n",
+                  spec.peak.window);
     std::printf(
-        "T_max_kN_per_m=%.4f head_displacement_at_T_max_m=%.5f analytic_kN_per_m=%.4f "
-        "unit_weight_kN_per_m3=%.3f\n",
-        t_max * 1e-3, u_at_t_max, analytic.total * 1e-3, unit_weight * 1e-3);
+        "geospar pullout: T_peak / frictional estimate = %.4f (T_max / it = %.4f); with the bend gain %.4f (%.4f)\n",
+        answer.t_peak / analytic.total, answer.t_max / analytic.total, answer.t_peak / analytic.with_bend_gain,
+        answer.t_max / analytic.with_bend_gain);
+    std::printf(
+        "T_peak_kN_per_m=%.4f head_displacement_at_T_peak_m=%.5f T_max_kN_per_m=%.4f "
+        "head_displacement_at_T_max_m=%.5f pull_end=%s analytic_kN_per_m=%.4f unit_weight_kN_per_m3=%.3f\n",
+        answer.t_peak * 1e-3, answer.u_at_t_peak, answer.t_max * 1e-3, answer.u_at_t_max,
+        answer.peak_passed ? "peak" : "cap", analytic.total * 1e-3, unit_weight * 1e-3);
   }
   return 0;
 }

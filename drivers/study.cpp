@@ -192,7 +192,9 @@ int study(const RunOptions& options, const StudyOptions& study, const parallel::
           std::printf("  %s (%s) on %d rank(s): %s", c.name().c_str(), values.c_str(), part.size(),
                       status_word(outcome.status));
           if (outcome.status == 0 && spec.base_kind == "pullout")
-            std::printf(", T_max = %.4f kN/m", outcome.result.t_max * 1e-3);
+            std::printf(", T_peak = %.4f kN/m (T_max %.4f), %s at u = %.4g m", outcome.result.t_peak * 1e-3,
+                        outcome.result.t_max * 1e-3, outcome.result.peak_passed ? "peak passed" : "cap reached",
+                        outcome.result.pulled);
           if (outcome.status != 0) std::printf(": %s", outcome.message.c_str());
           std::printf(" (%.1f s)\n", outcome.wall_s);
           std::fflush(stdout);

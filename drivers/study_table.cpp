@@ -29,8 +29,12 @@ template <class Outcome, class Visit>
 void visit_outcome(Outcome& o, Visit&& visit) {
   visit(o.status);
   visit(o.message);
+  visit(o.result.t_peak);
+  visit(o.result.u_at_t_peak);
   visit(o.result.t_max);
   visit(o.result.u_at_t_max);
+  visit(o.result.peak_passed);
+  visit(o.result.pulled);
   visit(o.result.head_displacement);
   visit(o.result.analytic);
   visit(o.result.analytic_runout);
@@ -206,9 +210,9 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
   std::ofstream csv(folder / "study.csv");
   csv << "case";
   for (const std::string& key : spec.keys) csv << ',' << csv_text(key);
-  csv << ",seed,status,T_max_kN_per_m,head_displacement_at_T_max_m,analytic_kN_per_m,analytic_runout_kN_per_m,"
-         "analytic_legs_kN_per_m,analytic_with_bend_gain_kN_per_m,soil_displacement_ratio,steps,wall_s,output,"
-         "message\n";
+  csv << ",seed,status,T_peak_kN_per_m,head_displacement_at_T_peak_m,T_max_kN_per_m,head_displacement_at_T_max_m,"
+         "analytic_kN_per_m,analytic_runout_kN_per_m,analytic_legs_kN_per_m,analytic_with_bend_gain_kN_per_m,"
+         "soil_displacement_ratio,pull_end,pulled_m,steps,wall_s,output,message\n";
   const bool pullout = spec.base_kind == "pullout";
   const auto kN = [](double v) { return v / 1e3; };
   for (const Row& r : rows) {
@@ -216,16 +220,18 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
     for (const io::StudyValue& v : r.c->values) csv << ',' << csv_text(v.text);
     csv << ',' << (r.c->seed ? std::to_string(*r.c->seed) : std::string());
     if (!r.outcome) {
-      csv << ",not run,,,,,,,,,,," << csv_text(r.c->name() + ".h5") << ",\n";
+      csv << ",not run,,,,,,,,,,,,,,," << csv_text(r.c->name() + ".h5") << ",\n";
       continue;
     }
     const CaseOutcome& o = *r.outcome;
     const PulloutResult& p = o.result;
     const bool values = pullout && o.status == 0;
     csv << ',' << status_word(o.status);
-    for (const double v : {kN(p.t_max), p.u_at_t_max, kN(p.analytic), kN(p.analytic_runout), kN(p.analytic_legs),
-                           kN(p.analytic_with_bend_gain), r.ratio})
+    for (const double v : {kN(p.t_peak), p.u_at_t_peak, kN(p.t_max), p.u_at_t_max, kN(p.analytic),
+                           kN(p.analytic_runout), kN(p.analytic_legs), kN(p.analytic_with_bend_gain), r.ratio})
       csv << ',' << (values ? number_text(v) : std::string());
+    csv << ',' << (values ? (p.peak_passed ? "peak" : "cap") : "") << ','
+        << (values ? number_text(p.pulled) : std::string());
     csv << ',' << (o.status == 0 ? std::to_string(p.steps) : std::string()) << ',' << seconds_text(o.wall_s) << ','
         << csv_text(r.c->name() + ".h5") << ',' << csv_text(o.message) << '\n';
   }
@@ -250,12 +256,16 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
     column("vary:" + spec.keys[k], [k](const Row& r) { return r.c->values[k].number; });
   column("seed", [](const Row& r) { return r.c->seed ? static_cast<double>(*r.c->seed) : nan; });
   column("status", [](const Row& r) { return r.outcome ? static_cast<double>(r.outcome->status) : nan; });
+  column("T_peak_N_per_m", [&](const Row& r) { return ok(r) ? r.outcome->result.t_peak : nan; });
+  column("head_displacement_at_T_peak_m", [&](const Row& r) { return ok(r) ? r.outcome->result.u_at_t_peak : nan; });
   column("T_max_N_per_m", [&](const Row& r) { return ok(r) ? r.outcome->result.t_max : nan; });
   column("head_displacement_at_T_max_m", [&](const Row& r) { return ok(r) ? r.outcome->result.u_at_t_max : nan; });
   column("analytic_N_per_m", [&](const Row& r) { return ok(r) ? r.outcome->result.analytic : nan; });
   column("analytic_with_bend_gain_N_per_m",
          [&](const Row& r) { return ok(r) ? r.outcome->result.analytic_with_bend_gain : nan; });
   column("soil_displacement_ratio", [](const Row& r) { return r.ratio; });
+  column("peak_passed", [&](const Row& r) { return ok(r) ? (r.outcome->result.peak_passed ? 1.0 : 0.0) : nan; });
+  column("pulled_m", [&](const Row& r) { return ok(r) ? r.outcome->result.pulled : nan; });
   column("wall_s", [](const Row& r) { return r.outcome ? r.outcome->wall_s : nan; });
   io::H5Id cases{io::h5_check(H5Gcreate2(file, "cases", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate2(/cases)"),
                  H5Gclose};

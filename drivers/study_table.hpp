@@ -35,10 +35,10 @@ std::optional<CaseOutcome> read_case_record(const io::StudySpec& spec, const io:
                                             const std::filesystem::path& folder);
 
 // The table of the study from its records (rank 0): study.csv, one row per case (its
-// values, seed, status, the pull-out's T_max, u at T_max, estimates and the soil's
-// displacement ratio, steps, run time, output, message; a case without a record is
-// "not run"), and study.h5 (the same columns as datasets, an external link to each
-// case's output under /cases). Returns the number of cases done.
+// values, seed, status, the pull-out's T_peak and T_max with their u, estimates, the
+// soil's displacement ratio, what ended the pull and its last u, steps, run time, output, message; a case without a
+// record is "not run"), and study.h5 (the same columns as datasets, an external link to each case's output under
+// /cases). Returns the number of cases done.
 int write_study_table(const io::StudySpec& spec, const std::filesystem::path& folder);
 
 }  // namespace geospar::drivers

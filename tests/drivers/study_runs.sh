@@ -9,7 +9,7 @@
 #              run times).
 #   alone:     each case run alone by `geospar pullout --set …` gives the study's case
 #              output bitwise (geospar diff), and its largest pull tension is the
-#              study's T_max exactly; the study's soil displacement ratio is the one
+#              study's T_max exactly, its output's T_peak attribute the study's T_peak; the study's soil displacement ratio is the one
 #              io/scripts/plot_pullout.py computes from the case's file (within 1e-12;
 #              skipped when /usr/bin/python3 has no matplotlib, which the script imports).
 #   failing:   a case with a value the deck refuses is a row "failed" with the message,
@@ -75,7 +75,8 @@ ls stand-in/study-*.png > /dev/null 2>&1 || echo "SLURM stand-in: no plots (no m
 # ---- each case alone ----
 base=$decks/pullout-runout-coarse.toml
 sets=(--set anchorage.runout_length=0.2 --set box.base_depth=0.06 --set box.back_length=0.05
-      --set soil.layer_thickness=0.06 --set pull.max_displacement=0.0005 --set 'pull.profile_displacements=[0.00025]')
+      --set soil.layer_thickness=0.06 --set pull.max_displacement=0.0005 --set 'pull.profile_displacements=[0.00025]'
+      --set pull.peak_window=0.0001)
 case_sets() {  # case index → its --set of the cover height and the seed (the study's order: seeds innermost)
   local heights=(0.05 0.05 0.06 0.06) seeds=(1 2 1 2)
   echo "--set anchorage.cover_height=${heights[$1]} --set soil.clusters.seed=${seeds[$1]}"
@@ -99,9 +100,12 @@ import numpy as np
 row = [r for r in csv.DictReader(open("local/study.csv")) if r["case"] == sys.argv[1]][0]
 with h5py.File(sys.argv[2], "r") as f:
     alone = np.max(f["timeseries"]["sheet.pull_tension"][...]) / 1e3
-study = row["T_max_kN_per_m"]
+    alone_peak = float(f.attrs["pullout.T_peak_N_per_m"].decode()) / 1e3
+study, study_peak = row["T_max_kN_per_m"], row["T_peak_kN_per_m"]
+if float(study_peak) != alone_peak:
+    sys.exit(f"T_peak {study_peak} in the study, {alone_peak!r} alone")
 sys.exit(0 if float(study) == alone else f"T_max {study} in the study, {alone!r} alone")' \
-    "case-$task" "alone-$task.h5" || fail "alone: case-$task T_max"
+    "case-$task" "alone-$task.h5" || fail "alone: case-$task T_max and T_peak"
   /usr/bin/python3 - "case-$task" "local/case-$task.h5" "$scripts" << 'PY' || fail "case-$task: soil displacement ratio"
 import csv, importlib.util, sys
 if importlib.util.find_spec("matplotlib") is None:
@@ -128,7 +132,7 @@ kind = "study"
 [study]
 base_deck = "$base"
 set = ["anchorage.runout_length=0.2", "box.base_depth=0.06", "box.back_length=0.05", "soil.layer_thickness=0.06",
-       "pull.max_displacement=0.0005", "pull.profile_displacements=[0.00025]"]
+       "pull.max_displacement=0.0005", "pull.profile_displacements=[0.00025]", "pull.peak_window=0.0001"]
 [study.vary]
 "anchorage.cover_height" = [-1.0, 0.05]
 EOF

@@ -1,7 +1,8 @@
 // A coarse simple run-out pulled out (issue A1; tests/drivers/decks/pullout-runout-coarse.toml):
 // 480 clusters of the paper's sand, H = 0.15 m of cover over L = 0.5 m, δ = 34°. Its
 // anchoring capacity T_max against the frictional estimate T = 2·γ·H·L·tan δ
-// (1.69 kN/m) within 15 %; the soil's weight on the box and the sheet's clamp against
+// (1.69 kN/m) within 15 %, its T_peak (the largest moving mean of T) no higher than T_max and in the output's
+// attributes with what ended the pull; the soil's weight on the box and the sheet's clamp against
 // γ·(box area) within 2.5 %, the floor alone
 // carrying the grains' weight within 1 % (the head is guided, not clamped); the tension in the sheet never negative;
 // the head force equal to the tension of the head's element once that element is out of the box (the head is driven at
@@ -95,6 +96,17 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   // amplitude (a maximum can stand that far above the mean resistance, not farther).
   INFO("T_max / T_analytic = " << t_max / analytic);
   CHECK(std::abs(t_max / analytic - 1.0) < 0.15);
+  // T_peak, the largest mean of T over 5 mm of head displacement, is a mean of rows no
+  // higher than T_max; the output's attributes hold it (exact; the line's to 4 decimals
+  // in kN/m) and what ended the pull, as the result line says.
+  const double t_peak = field(result, "T_peak_kN_per_m");
+  CHECK(t_peak > 0.0);
+  CHECK(t_peak <= t_max);
+  CHECK(std::stod(geospar::test::root_attribute(h5, "pullout.T_peak_N_per_m")) * 1e-3 == Approx(t_peak).margin(5e-5));
+  CHECK(std::stod(geospar::test::root_attribute(h5, "pullout.T_max_N_per_m")) * 1e-3 == Approx(t_max).margin(5e-5));
+  const std::string pull_end = geospar::test::root_attribute(h5, "pullout.pull_end");
+  CHECK((pull_end == "peak" || pull_end == "cap"));
+  CHECK_THAT(result, Catch::Matchers::Contains("pull_end=" + pull_end));
 
   const std::vector<double> tensions = all_element_tensions(h5);
   REQUIRE(tensions.size() >= 4 * 25);  // start, the two profile displacements, end × 25 elements

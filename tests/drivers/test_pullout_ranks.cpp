@@ -32,7 +32,7 @@ TEST_CASE("an L-shaped pull-out is bitwise the same on one rank and on two", "[p
       geospar::test::small_l_shape + " --quiet --set pull.local_damping=0.05 --set surcharge.stress_kPa=5";
   const std::string one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
   const std::string out1 = run("run " + deck + " -o " + one + l_shape, 0);  // `run` picks the pull-out driver
-  CHECK_THAT(geospar::test::last_line(out1), Catch::Matchers::StartsWith("T_max_kN_per_m="));
+  CHECK_THAT(geospar::test::last_line(out1), Catch::Matchers::StartsWith("T_peak_kN_per_m="));
   const std::string out2 = run("pullout " + deck + " -o " + two + l_shape, 2);
   CHECK(geospar::test::last_line(out1) == geospar::test::last_line(out2));
   CHECK_THAT(out1, Catch::Matchers::Contains("analytic_legs_kN_per_m=0.") ||
