@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """Plot a geosynthetic pull-out run (the sheet named "sheet") in three figures:
-PREFIX-tension.png, the pull-out tension against the head displacement, with the
-analytic estimate when the run gives one; PREFIX-profile.png, the tension along the
+PREFIX-tension.png, the pull-out tension against the head displacement, with T_peak
+(the largest moving mean of T, drawn over its window), the raw T_max, where the pull
+ended, and the analytic estimate when the run gives one (its ratio to T_peak); PREFIX-profile.png, the tension along the
 sheet at several head displacements; PREFIX-columns.png, the soil of the first and
 last snapshots with its clusters coloured by the vertical column they start in.
 Prints the soil displacement in the anchoring zone as a fraction of the head's.
-Root attributes read when present (strings, metres or N/m): pullout.analytic_N_per_m,
+Root attributes read when present (strings, metres or N/m): pullout.T_peak_N_per_m,
+pullout.head_displacement_at_T_peak_m, pullout.peak_window_m, pullout.pull_end, pullout.pulled_m,
+pullout.head_angle_rad (the pull's β: T is drawn against the head's displacement along the pull), pullout.analytic_N_per_m,
 pullout.analytic_source, pullout.analytic_with_bend_gain_N_per_m, pullout.profile_displacements (comma-separated),
 pullout.column_width, pullout.zone_x0, pullout.zone_x1, pullout.zone_y0, pullout.zone_y1.
 Usage: plot_pullout.py RUN.h5 PREFIX"""
@@ -65,26 +68,45 @@ def centroids(x, body):
     return bodies, centre
 
 
+def pulled(f):
+    """The head's displacement along the pull (−cos β, sin β) at every row, m: prescribed, so it never decreases."""
+    series = f["timeseries"]
+    head = np.column_stack([series[f"{SHEET}.head_x"][...], series[f"{SHEET}.head_y"][...]])
+    beta = float(text(f.attrs.get("pullout.head_angle_rad", "0")))
+    return (head - head[0]) @ np.array([-np.cos(beta), np.sin(beta)])
+
+
 def plot_tension(f, out):
     series = f["timeseries"]
     tension = series[f"{SHEET}.pull_tension"][...] / 1e3
-    head = np.column_stack([series[f"{SHEET}.head_x"][...], series[f"{SHEET}.head_y"][...]])
-    u = np.linalg.norm(head - head[0], axis=1) * 1e3
+    u = pulled(f) * 1e3
     fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
     ax.plot(u, tension, color="tab:blue", label="DEM")
     peak = np.argmax(tension)
     ax.plot(u[peak], tension[peak], "o", color="tab:red",
-            label=f"T_max = {tension[peak]:.2f} kN/m at u = {u[peak]:.2f} mm")
+            label=f"T_max = {tension[peak]:.2f} kN/m at u = {u[peak]:.2f} mm (the highest row)")
+    t_peak = float(text(f.attrs.get("pullout.T_peak_N_per_m", "nan"))) / 1e3
+    if np.isfinite(t_peak):
+        middle = float(text(f.attrs["pullout.head_displacement_at_T_peak_m"])) * 1e3
+        half = float(text(f.attrs["pullout.peak_window_m"])) * 1e3 / 2
+        ax.plot([middle - half, middle + half], [t_peak, t_peak], "-", color="tab:orange", linewidth=3,
+                label=f"T_peak = {t_peak:.2f} kN/m: the largest mean over {2 * half:.3g} mm, about u = {middle:.2f} mm")
+        end = float(text(f.attrs["pullout.pulled_m"])) * 1e3
+        ended = ("peak passed" if text(f.attrs["pullout.pull_end"]) == "peak"
+                 else "cap reached before the peak was passed")
+        ax.axvline(end, color="tab:gray", linestyle="-.", linewidth=1, label=f"{ended} at u = {end:.1f} mm")
     analytic = float("nan")
     if "pullout.analytic_N_per_m" in f.attrs:
         analytic = float(text(f.attrs["pullout.analytic_N_per_m"])) / 1e3
         label = text(f.attrs.get("pullout.analytic_source", "analytic"))
-        ax.axhline(analytic, color="black", linestyle="--", linewidth=1, label=f"{label}: {analytic:.2f} kN/m")
+        ratio = f" (T_peak / it = {t_peak / analytic:.3f})" if np.isfinite(t_peak) else ""
+        ax.axhline(analytic, color="black", linestyle="--", linewidth=1,
+                   label=f"{label}: {analytic:.2f} kN/m{ratio}")
     bent = float(text(f.attrs.get("pullout.analytic_with_bend_gain_N_per_m", "nan"))) / 1e3
     if np.isfinite(bent) and bent != analytic:
         ax.axhline(bent, color="black", linestyle=":", linewidth=1,
                    label=f"with the bend gain at the trench lip: {bent:.2f} kN/m")
-    ax.set_xlabel("head displacement u (mm)")
+    ax.set_xlabel("head displacement along the pull u (mm)")
     ax.set_ylabel("pull-out tension T (kN/m)")
     ax.set_ylim(bottom=0)
     # Below the axes: inside, it can hide the curve (a peak at the end of a pull).

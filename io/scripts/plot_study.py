@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """Plot a pull-out study (geospar study; its folder holds study.csv and each case's output):
-FOLDER/study-<key>.png for each varied key with numbers: T_max against the key, the mean
-over the seeds with their spread (min to max) as error bars, each seed's case as a dot,
-the estimates (frictional limit equilibrium, and with the bend gain) as lines, and a
-cross on the axis at a value where a case failed;
-FOLDER/study-curves.png: every done case's tension against head displacement, overlaid.
+FOLDER/study-<key>.png for each varied key with numbers: T_peak (the largest moving mean
+of T) against the key, the mean over the seeds with their spread (min to max) as error
+bars, each seed's case as a dot (an open one where the cap ended its pull before the
+peak was passed), each case's raw T_max as a faint cross, the estimates (frictional limit
+equilibrium, and with the bend gain) as lines, and a cross on the axis at a value where
+a case failed;
+FOLDER/study-curves.png: every done case's tension against head displacement, overlaid,
+its T_peak marked at the middle of its window.
 Prints one line per plot written.
 Usage: plot_study.py FOLDER"""
 import csv
@@ -18,10 +21,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_pullout  # noqa: E402  (the head's displacement along the pull, read as its plots read it)
+
 SHEET = "sheet"
-FIXED = ("case", "seed", "status", "T_max_kN_per_m", "head_displacement_at_T_max_m", "analytic_kN_per_m",
-         "analytic_runout_kN_per_m", "analytic_legs_kN_per_m", "analytic_with_bend_gain_kN_per_m",
-         "soil_displacement_ratio", "steps", "wall_s", "output", "message")
+FIXED = ("case", "seed", "status", "T_peak_kN_per_m", "head_displacement_at_T_peak_m", "T_max_kN_per_m",
+         "head_displacement_at_T_max_m", "analytic_kN_per_m", "analytic_runout_kN_per_m", "analytic_legs_kN_per_m",
+         "analytic_with_bend_gain_kN_per_m", "soil_displacement_ratio", "pull_end", "pulled_m", "steps",
+         "wall_s", "output", "message")
 
 
 def number(text):
@@ -40,15 +47,19 @@ def plot_key(rows, key, out):
     means, lows, highs, frictional, bent = [], [], [], [], []
     for v in values:
         at = [r for r in done if number(r[key]) == v]
-        t = np.array([number(r["T_max_kN_per_m"]) for r in at])
-        ax.plot([v] * len(t), t, ".", color="tab:blue", alpha=0.5)
+        t = np.array([number(r["T_peak_kN_per_m"]) for r in at])
+        capped = np.array([r["pull_end"] == "cap" for r in at])
+        ax.plot([v] * int((~capped).sum()), t[~capped], ".", color="tab:blue", alpha=0.5)
+        ax.plot([v] * int(capped.sum()), t[capped], "o", mfc="none", color="tab:blue", alpha=0.5)
+        ax.plot([v] * len(at), [number(r["T_max_kN_per_m"]) for r in at], "x", color="tab:gray", alpha=0.4)
         means.append(t.mean())
         lows.append(t.mean() - t.min())
         highs.append(t.max() - t.mean())
         frictional.append(np.mean([number(r["analytic_kN_per_m"]) for r in at]))
         bent.append(np.mean([number(r["analytic_with_bend_gain_kN_per_m"]) for r in at]))
     ax.errorbar(values, means, yerr=[lows, highs], fmt="o-", color="tab:blue", capsize=4,
-                label="DEM T_max (mean over the seeds; bars: their spread)")
+                label="DEM T_peak (mean over the seeds; bars: their spread; open: the cap ended the pull)")
+    ax.plot([], [], "x", color="tab:gray", alpha=0.4, label="each case's raw T_max")
     ax.plot(values, frictional, "--", color="black", linewidth=1, label="frictional limit equilibrium")
     if not np.allclose(bent, frictional):
         ax.plot(values, bent, ":", color="black", linewidth=1, label="with the bend gain at the trench lip")
@@ -57,7 +68,7 @@ def plot_key(rows, key, out):
         ax.plot(failed, [0.0] * len(failed), "x", color="tab:red", markersize=9, clip_on=False,
                 label="a case failed (its message: study.csv)")
     ax.set_xlabel(key)
-    ax.set_ylabel("T_max (kN/m)")
+    ax.set_ylabel("T_peak (kN/m)")
     ax.set_ylim(bottom=0)
     ax.legend(fontsize=8)
     fig.savefig(out, dpi=150)
@@ -73,16 +84,17 @@ def plot_curves(folder, rows, keys, out):
         if r["status"] != "done" or not os.path.exists(path):
             continue
         with h5py.File(path, "r") as f:
-            series = f["timeseries"]
-            tension = series[f"{SHEET}.pull_tension"][...] / 1e3
-            head = np.column_stack([series[f"{SHEET}.head_x"][...], series[f"{SHEET}.head_y"][...]])
-        u = np.linalg.norm(head - head[0], axis=1) * 1e3
+            tension = f["timeseries"][f"{SHEET}.pull_tension"][...] / 1e3
+            u = plot_pullout.pulled(f) * 1e3
         label = ", ".join(f"{k} = {r[k]}" for k in keys) + (f", seed {r['seed']}" if r["seed"] else "")
-        ax.plot(u, tension, linewidth=1, label=label)
+        line, = ax.plot(u, tension, linewidth=1, label=label)
+        ax.plot(number(r["head_displacement_at_T_peak_m"]) * 1e3, number(r["T_peak_kN_per_m"]), "o",
+                color=line.get_color(), markersize=4)
         drawn += 1
-    ax.set_xlabel("head displacement u (mm)")
+    ax.set_xlabel("head displacement along the pull u (mm)")
     ax.set_ylabel("pull-out tension T (kN/m)")
     ax.set_ylim(bottom=0)
+    ax.set_title("dots: each case's T_peak, at the middle of its window", fontsize=9)
     if drawn <= 12:
         ax.legend(fontsize=7)
     fig.savefig(out, dpi=150)
@@ -97,7 +109,7 @@ def main(folder):
     for key in keys:
         out = os.path.join(folder, f"study-{key}.png")
         if plot_key(rows, key, out):
-            print(f"T_max against {key}: {out}")
+            print(f"T_peak against {key}: {out}")
     out = os.path.join(folder, "study-curves.png")
     if plot_curves(folder, rows, keys, out):
         print(f"tension against head displacement, every case: {out}")
