@@ -18,7 +18,7 @@ mpirun --allow-run-as-root --oversubscribe -np "$ranks" build/drivers/geospar ru
 
 cat <<MSG
 
-Results of the pull-out demo (the T_max line above is the result):
+Results of the pull-out demo (the T_peak_kN_per_m= line above is the result):
   out/demo.h5            time series and snapshots (h5ls -r out/demo.h5)
   out/demo.xdmf          open in ParaView (Point Gaussian representation, radius column; the sheet as lines)
   out/demo.csv           time series for spreadsheets (sheet.pull_tension, sheet.head_x, ...)
