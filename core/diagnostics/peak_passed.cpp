@@ -16,22 +16,23 @@ bool PeakPassed::add(double x, double y) {
   return passed();
 }
 
+template <class Self, class Visit>
+void PeakPassed::visit_saved(Self& self, Visit&& visit) {
+  visit(self.criterion_.window);
+  visit(self.criterion_.margin);
+  visit(self.criterion_.distance);
+  visit(self.fell_at_);
+  visit(self.passed_at_);
+}
+
 void PeakPassed::save(ByteWriter& out) const {
-  out.put(criterion_.window);
-  out.put(criterion_.margin);
-  out.put(criterion_.distance);
   peak_.save(out);
-  out.put(fell_at_);
-  out.put(passed_at_);
+  visit_saved(*this, [&out](const auto& field) { out.put(field); });
 }
 
 void PeakPassed::restore(ByteReader& in) {
-  in.get(criterion_.window);
-  in.get(criterion_.margin);
-  in.get(criterion_.distance);
   peak_.restore(in);
-  in.get(fell_at_);
-  in.get(passed_at_);
+  visit_saved(*this, [&in](auto& field) { in.get(field); });
 }
 
 }  // namespace geospar::core

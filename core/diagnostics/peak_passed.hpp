@@ -38,6 +38,10 @@ class PeakPassed {
   void restore(ByteReader& in);
 
  private:
+  // Every saved field but the moving mean's, in one order (save, restore).
+  template <class Self, class Visit>
+  static void visit_saved(Self& self, Visit&& visit);
+
   PeakPassedCriterion criterion_;
   MovingMeanPeak peak_;
   std::optional<double> fell_at_;    // x_fall of the present stretch below the margin
