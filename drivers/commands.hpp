@@ -84,6 +84,8 @@ struct PulloutResult {
   double analytic = 0.0, analytic_runout = 0.0, analytic_legs = 0.0, analytic_with_bend_gain = 0.0;  // N/m
   std::int64_t steps = 0;  // the run's last step, the preparation's included
 };
+// What ended a pull, as its result line, attributes and study table say it: "peak" (passed) or "cap".
+inline const char* pull_end_word(bool peak_passed) { return peak_passed ? "peak" : "cap"; }
 int pullout(const RunOptions& options, const parallel::Communicator& mpi, PulloutResult* result = nullptr);
 int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::Deck& deck,
             PulloutResult* result = nullptr);

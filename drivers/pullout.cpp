@@ -370,7 +370,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
             {"pullout.peak_window_m", io::exact_number(spec.peak.window)},
             {"pullout.peak_drop", io::exact_number(spec.peak.margin)},
             {"pullout.peak_drop_distance_m", io::exact_number(spec.peak.distance)},
-            {"pullout.pull_end", p.peak_passed ? "peak" : "cap"},
+            {"pullout.pull_end", pull_end_word(p.peak_passed)},
             {"pullout.pulled_m", io::exact_number(p.pulled)}};
   };
   loop.checkpoints = loop_checkpoints(options, run, "pullout", std::move(prefix));
@@ -421,7 +421,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
         "T_peak_kN_per_m=%.4f head_displacement_at_T_peak_m=%.5f T_max_kN_per_m=%.4f "
         "head_displacement_at_T_max_m=%.5f pull_end=%s analytic_kN_per_m=%.4f unit_weight_kN_per_m3=%.3f\n",
         answer.t_peak * 1e-3, answer.u_at_t_peak, answer.t_max * 1e-3, answer.u_at_t_max,
-        answer.peak_passed ? "peak" : "cap", analytic.total * 1e-3, unit_weight * 1e-3);
+        pull_end_word(answer.peak_passed), analytic.total * 1e-3, unit_weight * 1e-3);
   }
   return 0;
 }

@@ -230,7 +230,7 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
     for (const double v : {kN(p.t_peak), p.u_at_t_peak, kN(p.t_max), p.u_at_t_max, kN(p.analytic),
                            kN(p.analytic_runout), kN(p.analytic_legs), kN(p.analytic_with_bend_gain), r.ratio})
       csv << ',' << (values ? number_text(v) : std::string());
-    csv << ',' << (values ? (p.peak_passed ? "peak" : "cap") : "") << ','
+    csv << ',' << (values ? pull_end_word(p.peak_passed) : "") << ','
         << (values ? number_text(p.pulled) : std::string());
     csv << ',' << (o.status == 0 ? std::to_string(p.steps) : std::string()) << ',' << seconds_text(o.wall_s) << ','
         << csv_text(r.c->name() + ".h5") << ',' << csv_text(o.message) << '\n';
