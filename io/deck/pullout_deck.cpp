@@ -201,6 +201,7 @@ PulloutSpec expand_pullout(const DeckTable& root, RunSpec& run) {
     gen.region = written(region);
     gen.seed = static_cast<std::uint64_t>(sample_seed);
     gen.layers = sample_layers;
+    gen.layer_thickness = layer;
     gen.fill_height = written(fill_height);
     gen.trim_above = written(trim_above);
     run.samples.push_back(read_sample(root, soil, run.samples.size(), run.table, run.params.gravity, &gen));

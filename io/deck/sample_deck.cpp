@@ -96,6 +96,11 @@ SampleSpec read_sample(const DeckTable& root, const DeckTable& t, std::size_t in
     sample.porosity = soil->porosity;
     sample.target_porosity = soil->porosity;
     sample.tan_friction = deposition ? soil->tan_deposition_friction : soil->tan_compaction_friction;
+    if (deposition && generated)
+      for (const FoundDepositFriction& found : soil->found_deposits)
+        if (found.sample == sample.name && found.cluster_radius == sample.fill.mix.radius &&
+            found.layer_thickness == generated->layer_thickness)
+          sample.tan_friction = found.tan_friction;
     if (deposition && sample.tan_friction) sample.friction_trials = soil->deposition_trials;
     if (sample.method == PreparationMethod::compaction && sample.tan_friction)
       sample.friction_trials = soil->compaction_trials;

@@ -105,8 +105,9 @@ struct GeneratedSample {
   core::Polygon region;
   std::uint64_t seed = 1;
   int layers = 1;
-  double fill_height = 0.0;  // m
-  double trim_above = 0.0;   // m
+  double layer_thickness = 0.0;  // m
+  double fill_height = 0.0;      // m
+  double trim_above = 0.0;       // m
 };
 
 // Reads one [[sample]] table (index: its place in the deck, for the default name), or,

@@ -32,6 +32,14 @@ std::optional<SoilState> read_soil_state(const DeckTable& root, const std::strin
   s.deposition_trials = static_cast<int>(t.integer_or(
       "deposition_trials", s.deposition_trials, 1, 50,
       "the most deposits tried, each at a friction the last ones suggest, until one reaches the porosity"));
+  for (const DeckTable& f : t.array_of_tables("found_deposits")) {
+    const std::string sample = f.string("sample", "the pull-out deposit: foundation, trench_backfill or backfill");
+    const double radius = f.real("cluster_radius", Range::positive(), "the clusters' radius in m");
+    const double layer = f.real("layer_thickness", Range::positive(), "the deposit's layer thickness in m");
+    const double friction = f.real_unit("preparation_friction", "deg", units::degree, angle,
+                                        "the preparation friction its search ended at");
+    s.found_deposits.push_back({sample, radius, layer, std::tan(friction)});
+  }
   s.unit_weight = t.real_unit_opt("unit_weight", "kN_m3", 1.0e3, Range::closed(1.0, limits::unit_weight),
                                   "the unit weight γ the solid density is set to give, in N/m³");
   s.friction_angle = t.real_unit_opt("friction_angle", "deg", units::degree, angle,

@@ -303,6 +303,41 @@ TEST_CASE("errors in the user's [soil] keys name the file, line and key", "[deck
       Catch::Matchers::Contains("pullout.toml:") && Catch::Matchers::Contains("key 'soil.preparation.porosity'"));
 }
 
+TEST_CASE("a deposit like one a search ended at is first made at that friction", "[deck][pullout]") {
+  // [[soils.sand.found_deposits]]: the foundation of this sample name, cluster radius (0.01 m)
+  // and layer thickness (0.1 m) takes its friction; the entries of another radius or layer
+  // thickness, and the samples without an entry, the soil's deposition friction.
+  std::string text = std::string(l_shaped) + shared + R"(
+[soils.sand]
+porosity = 0.185
+deposition_friction_deg = 10.0
+[[soils.sand.found_deposits]]
+sample = "foundation"
+cluster_radius = 0.01
+layer_thickness = 0.1
+preparation_friction_deg = 6.0
+[[soils.sand.found_deposits]]
+sample = "trench_backfill"
+cluster_radius = 0.012
+layer_thickness = 0.1
+preparation_friction_deg = 7.0
+[[soils.sand.found_deposits]]
+sample = "backfill"
+cluster_radius = 0.01
+layer_thickness = 0.05
+preparation_friction_deg = 8.0
+)";
+  text.erase(text.find("[soil.preparation]\nporosity = 0.25\n"), 35);
+  io::Deck deck = io::Deck::from_string(text, "pullout.toml");
+  io::RunSpec run = io::read_run_spec(deck.root(), "pullout");
+  io::expand_pullout(deck.root(), run);
+  REQUIRE(run.samples.size() == 3);  // foundation, the trench's backfill, the cover
+  const double degree = std::numbers::pi / 180.0;
+  CHECK(*run.samples[0].tan_friction == Approx(std::tan(6.0 * degree)));
+  CHECK(*run.samples[1].tan_friction == Approx(std::tan(10.0 * degree)));
+  CHECK(*run.samples[2].tan_friction == Approx(std::tan(10.0 * degree)));
+}
+
 TEST_CASE("a soil state gives the pull-out its porosity target and φ, once", "[deck][pullout]") {
   // The deck's own porosity and φ give way to the soil's: [soils.sand] defines both.
   std::string text = std::string(l_shaped) + shared +
