@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Quick start, main job: install what is missing, build, run the demo deck on 2 ranks
-# (or fewer when the machine has fewer cores), plot it, and say where the results are.
+# Quick start, main job: install what is missing, build, run the demo deck (one rank, a
+# thread per core), plot it, and say where the results are.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -10,10 +10,12 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGEOSPAR_BUILD_TESTS=OFF >/dev/n
 cmake --build build -j"$(nproc)"
 
 mkdir -p out
-ranks=$(( $(nproc) < 2 ? 1 : 2 ))
-# The pull-out demo: an L-shaped anchorage in sand, coarse grains (drivers/decks/demo.toml).
-mpirun --allow-run-as-root --oversubscribe -np "$ranks" build/drivers/geospar run drivers/decks/demo.toml -o out/demo.h5 |
-  tee out/demo.log
+# The pull-out demo: an L-shaped anchorage in sand, coarse grains (drivers/decks/demo.toml),
+# 2 655 discs: one rank with a thread per core (a deck this small spends half of a 2-rank
+# step in messages; README, Usage). Its samples, once prepared, are kept in the store of
+# prepared states (~/.cache/geospar/prepared): run again, it restores them.
+OMP_NUM_THREADS=$(nproc) mpirun --allow-run-as-root --bind-to none -np 1 -x OMP_NUM_THREADS \
+  build/drivers/geospar run drivers/decks/demo.toml -o out/demo.h5 | tee out/demo.log
 /usr/bin/python3 io/scripts/plot_pullout.py out/demo.h5 out/demo
 
 cat <<MSG
