@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--steps", options->steps, "Timed steps (default 2000)")->check(CLI::PositiveNumber);
     cmd->add_option("--set", options->sets, "Override a deck key (repeatable)");
     cmd->add_option("-o,--output", options->output, "HDF5 output (default out/bench-<deck stem>.h5)");
+    cmd->add_option("--prepared", options->prepared, "The store of prepared states, as the runs' (none: prepare)");
   }
 
   geospar::drivers::DiffOptions diff;
