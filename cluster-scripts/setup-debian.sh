@@ -3,6 +3,9 @@
 # packages named as arguments (e.g. `setup-debian.sh lammps` for the speed comparison;
 # `setup-debian.sh python3-paraview`, about 550 MB with ParaView, for test_xdmf_readers,
 # which opens the XDMF in ParaView 5.11's three XDMF readers and is skipped without it).
+# `setup-debian.sh slurm` installs a SLURM of one node's parts (slurm-wlm: slurmctld,
+# slurmd and the commands; munge, its authentication) for the tests labelled "slurm",
+# which start it themselves (tests/drivers/slurm_cluster.sh) and are skipped without it.
 # Idempotent: a no-op (no apt call at all) when every package is already there.
 set -euo pipefail
 
@@ -17,8 +20,13 @@ packages=(
   libtomlplusplus-dev                 # TOML decks
   libcli11-dev                        # command line
   python3-matplotlib python3-h5py python3-numpy   # plots (/usr/bin/python3)
-  "$@"
 )
+for extra in "$@"; do
+  case $extra in
+    slurm) packages+=(slurm-wlm munge) ;;  # Debian's "slurm" is a network monitor
+    *) packages+=("$extra") ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
