@@ -12,8 +12,9 @@
 # is also written every GEOSPAR_CHECKPOINT_MINUTES (default 30) minutes of wall time,
 # so a node failure or a kill loses at most that much.
 #
-# Without srun (a workstation, the tests) the ranks are started by mpirun, GEOSPAR_RANKS
-# of them (default 2); GEOSPAR (default build/drivers/geospar) is the executable.
+# The ranks are started by srun with the PMI and CPU binding the cluster offers
+# (slurm-lib.sh); without SLURM (a workstation, the tests) by mpirun, GEOSPAR_RANKS of
+# them (default 2); GEOSPAR (default build/drivers/geospar) is the executable.
 #SBATCH --job-name=geospar
 #SBATCH --output=geospar-%j.log
 #SBATCH --open-mode=append
@@ -28,6 +29,11 @@ geospar=${GEOSPAR:-build/drivers/geospar}
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 export OMP_PLACES=cores OMP_PROC_BIND=close
 mkdir -p "$(dirname "$out")"
+# This script's folder: SLURM runs a copy of it, and `scontrol show job` names the original
+# (its Command, before the arguments; an array job shows one per task left).
+here=$(dirname "${BASH_SOURCE[0]}")
+[ -z "${SLURM_JOB_ID:-}" ] || here=$(dirname "$(scontrol show job "$SLURM_JOB_ID" | sed -n 's/^ *Command=\([^ ]*\).*/\1/p' | head -n 1)")
+source "$here/slurm-lib.sh"
 
 # The newest checkpoint of this output, by step.
 restart=()
@@ -37,16 +43,5 @@ if [ -n "$newest" ]; then
   restart=(--restart "$newest")
 fi
 
-if command -v srun > /dev/null; then
-  launch=(srun --cpu-bind=cores --kill-on-bad-exit=1)  # a rank that dies ends the others
-else
-  launch=(mpirun --oversubscribe -np "${GEOSPAR_RANKS:-2}")
-fi
-status=0
-"${launch[@]}" "$geospar" run "$deck" -o "$out" --quiet \
-  --checkpoint-minutes "${GEOSPAR_CHECKPOINT_MINUTES:-30}" "${restart[@]}" "$@" || status=$?
-if [ "$status" -eq 75 ] && [ -n "${SLURM_JOB_ID:-}" ] && command -v scontrol > /dev/null; then
-  echo "slurm-run: checkpointed before the time limit; requeueing job $SLURM_JOB_ID"
-  scontrol requeue "$SLURM_JOB_ID"
-fi
-exit "$status"
+geospar_launch slurm-run "$geospar" run "$deck" -o "$out" --quiet \
+  --checkpoint-minutes "${GEOSPAR_CHECKPOINT_MINUTES:-30}" "${restart[@]}" "$@"

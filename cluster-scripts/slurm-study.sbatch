@@ -14,9 +14,10 @@
 # and study.h5 in FOLDER, then the plots (io/scripts/plot_study.py) when /usr/bin/python3
 # has matplotlib.
 #
-# Without srun (a workstation, the tests) the ranks are started by mpirun, GEOSPAR_RANKS
-# of them (default 2); GEOSPAR (default build/drivers/geospar) is the executable; the
-# array is run by setting SLURM_ARRAY_TASK_ID by hand, one case after the other.
+# The ranks are started by srun with the PMI and CPU binding the cluster offers
+# (slurm-lib.sh); without SLURM (a workstation) by mpirun, GEOSPAR_RANKS of them
+# (default 2), and the array is run by setting SLURM_ARRAY_TASK_ID by hand, one case
+# after the other; GEOSPAR (default build/drivers/geospar) is the executable.
 #SBATCH --job-name=geospar-study
 #SBATCH --output=geospar-study-%A_%a.log
 #SBATCH --open-mode=append
@@ -28,14 +29,18 @@ deck=${1:?usage: sbatch slurm-study.sbatch DECK FOLDER [args...]}
 folder=${2:?usage: sbatch slurm-study.sbatch DECK FOLDER [args...]}
 shift 2
 geospar=${GEOSPAR:-build/drivers/geospar}
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# This script's folder: SLURM runs a copy of it, and `scontrol show job` names the original
+# (its Command, before the arguments; an array job shows one per task left).
+here=$(dirname "${BASH_SOURCE[0]}")
+[ -z "${SLURM_JOB_ID:-}" ] || here=$(dirname "$(scontrol show job "$SLURM_JOB_ID" | sed -n 's/^ *Command=\([^ ]*\).*/\1/p' | head -n 1)")
+source "$here/slurm-lib.sh"
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 export OMP_PLACES=cores OMP_PROC_BIND=close
 
 if [ -n "${GEOSPAR_STUDY_COLLECT:-}" ]; then
   "$geospar" study "$deck" -o "$folder" --collect "$@"
   if /usr/bin/python3 -c "import matplotlib, h5py" 2> /dev/null; then
-    /usr/bin/python3 "$here/io/scripts/plot_study.py" "$folder"
+    /usr/bin/python3 "$here/../io/scripts/plot_study.py" "$folder"
   else
     echo "slurm-study: no matplotlib/h5py for /usr/bin/python3: plot later with io/scripts/plot_study.py $folder"
   fi
@@ -43,16 +48,5 @@ if [ -n "${GEOSPAR_STUDY_COLLECT:-}" ]; then
 fi
 
 task=${SLURM_ARRAY_TASK_ID:?slurm-study: no SLURM_ARRAY_TASK_ID: submit with --array (or set it by hand)}
-if command -v srun > /dev/null; then
-  launch=(srun --cpu-bind=cores --kill-on-bad-exit=1)  # a rank that dies ends the others
-else
-  launch=(mpirun --oversubscribe -np "${GEOSPAR_RANKS:-2}")
-fi
-status=0
-"${launch[@]}" "$geospar" study "$deck" -o "$folder" --case "$task" --quiet \
-  --checkpoint-minutes "${GEOSPAR_CHECKPOINT_MINUTES:-30}" "$@" || status=$?
-if [ "$status" -eq 75 ] && [ -n "${SLURM_JOB_ID:-}" ] && command -v scontrol > /dev/null; then
-  echo "slurm-study: case $task checkpointed before the time limit; requeueing job $SLURM_JOB_ID"
-  scontrol requeue "$SLURM_JOB_ID"
-fi
-exit "$status"
+geospar_launch "slurm-study: case $task" "$geospar" study "$deck" -o "$folder" --case "$task" --quiet \
+  --checkpoint-minutes "${GEOSPAR_CHECKPOINT_MINUTES:-30}" "$@"
