@@ -14,11 +14,12 @@
 # pull-outs). ctest runs tests side by
 # side, one per core (a test of N ranks counts N). CTEST_ARGS (environment) is passed
 # to both ctest runs. Last, a short strong-scaling benchmark prints its efficiencies
-# (cluster-scripts/strong-scaling.sh).
+# (cluster-scripts/strong-scaling.sh). The test labelled "slurm" starts a one-node
+# SLURM of its own (slurm-wlm and munge, installed here) and submits the batch scripts.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
-bash cluster-scripts/setup-debian.sh
+bash cluster-scripts/setup-debian.sh slurm
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 section() {  # title: a header with the time since the start (where CI spends its time)

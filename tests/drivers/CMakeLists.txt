@@ -90,8 +90,23 @@ set_tests_properties(interruptions PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS lo
 add_test(NAME study_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_runs.sh $<TARGET_FILE:geospar> ${CMAKE_CURRENT_BINARY_DIR}/study-runs
                  ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/cluster-scripts/slurm-study.sbatch)
-set_tests_properties(study_runs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long
+set_tests_properties(study_runs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long FIXTURES_SETUP local_study
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The batch scripts on a real one-node SLURM that the test starts and stops
+# (slurm_cluster.sh; cluster-scripts/setup-debian.sh slurm installs it): a job signalled,
+# requeued and gone on with, a job cut by its time limit and submitted again (both
+# bitwise the direct run), ranks that cannot start MPI, and `geospar study --slurm` with
+# a task cancelled (its study.csv compared with study_runs' local study). Skipped, with
+# the reason, where SLURM cannot start. Not in the sanitizer build: it tests the scripts.
+if(NOT GEOSPAR_SANITIZE)
+  add_test(NAME slurm_jobs
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_jobs.sh $<TARGET_FILE:geospar> ${CMAKE_CURRENT_BINARY_DIR}/slurm-jobs
+                   ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/cluster-scripts
+                   ${CMAKE_CURRENT_BINARY_DIR}/study-runs/local/study.csv)
+  set_tests_properties(slurm_jobs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS slurm SKIP_RETURN_CODE 77
+                       FIXTURES_REQUIRED local_study)
+endif()
 
 # The generated pass of bad input: every numeric key of the shipped decks set to nan,
 # inf, -inf, 0, -1 and 1e300, the decks cut short, random bytes; each `--check` must exit
