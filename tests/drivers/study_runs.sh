@@ -141,7 +141,10 @@ echo "failing: case-0 failed with its message, case-1 done"
 
 # ---- --slurm ----
 code=0
-PATH=/usr/bin:/bin "$geospar" study "$study" -o local --slurm > slurm-none.log 2>&1 || code=$?
+# A rank whose PATH has no sbatch, also where SLURM is installed (the slurm tests);
+# mpirun starts it, as a process alone would need Open MPI's daemon on its PATH.
+mkdir -p no-sbatch
+"${mpi[@]}" -np 1 env PATH="$PWD/no-sbatch" "$geospar" study "$study" -o local --slurm > slurm-none.log 2>&1 || code=$?
 [ $code = 2 ] && grep -q "no sbatch" slurm-none.log || fail "--slurm without sbatch: status $code: $(cat slurm-none.log)"
 mkdir -p bin
 printf '#!/usr/bin/env bash\necho "$*" >> "$SBATCH_LOG"\necho "4242;cluster"\n' > bin/sbatch
