@@ -38,6 +38,11 @@ geospar_launch() {
   local errors status=0
   errors=$(mktemp)
   { "${launch[@]}" "$@" 2>&1 1>&3 3>&- | tee "$errors" >&2 3>&-; } 3>&1 || status=$?
+  # srun may return 0 when it could not launch the step: nothing ran, the job is not done.
+  if [ "$status" -eq 0 ] && grep -q 'launch failed\|aborted before step completely launched' "$errors"; then
+    echo "$name: error: srun did not start the ranks (above); status 1" >&2
+    status=1
+  fi
   if [ "$status" -eq 75 ] && [ -n "${SLURM_JOB_ID:-}" ]; then
     echo "$name: checkpointed on a stop signal; requeueing job $SLURM_JOB_ID"
     scontrol requeue "$SLURM_JOB_ID"

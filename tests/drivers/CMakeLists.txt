@@ -99,12 +99,15 @@ set_tests_properties(study_runs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long 
 # bitwise the direct run), ranks that cannot start MPI, and `geospar study --slurm` with
 # a task cancelled (its study.csv compared with study_runs' local study). Skipped, with
 # the reason, where SLURM cannot start. Not in the sanitizer build: it tests the scripts.
+# One processor: of its two minutes it spends most waiting for a job's time limit (a
+# minute at least, checked by slurmctld every 30 s), its jobs using a core at most
+# beside the other tests (two study tasks for some 30 s).
 if(NOT GEOSPAR_SANITIZE)
   add_test(NAME slurm_jobs
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_jobs.sh $<TARGET_FILE:geospar> ${CMAKE_CURRENT_BINARY_DIR}/slurm-jobs
                    ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/cluster-scripts
                    ${CMAKE_CURRENT_BINARY_DIR}/study-runs/local/study.csv)
-  set_tests_properties(slurm_jobs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS slurm SKIP_RETURN_CODE 77
+  set_tests_properties(slurm_jobs PROPERTIES TIMEOUT 600 PROCESSORS 1 LABELS slurm SKIP_RETURN_CODE 77
                        FIXTURES_REQUIRED local_study)
 endif()
 

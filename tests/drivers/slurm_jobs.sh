@@ -55,15 +55,17 @@ compare() {  # label, output
     fail "$1: differs from the direct run"
   fi
 }
-# Waits for the job to be requeued (pending again), then lets it start: 2 s later, as
-# slurmd refuses a job credential issued in the second its previous one was revoked.
+# Waits for the job to be requeued (pending again) and for its first attempt's step
+# daemons to be gone (a new step of the same id cannot open its PMIx socket before),
+# then lets it start, a second later: slurmd refuses a job credential issued in the
+# second its previous one was revoked.
 lift_requeue_hold() {  # job
   local deadline=$((SECONDS + 60))
-  until [ "$(slurm_job_state "$1")" = PENDING ]; do
+  until [ "$(slurm_job_state "$1")" = PENDING ] && ! pgrep -f "^slurmstepd: \\[$1\\." > /dev/null; do
     [ $SECONDS -lt $deadline ] || { fail "job $1 was not requeued: $(slurm_job_state "$1")"; return; }
     sleep 0.2
   done
-  sleep 2
+  sleep 1
   scontrol update JobId="$1" StartTime=now
 }
 deck=$decks/pullout-runout-coarse.toml
