@@ -138,10 +138,15 @@ H5Id open_checked(const std::string& path, const std::string& format) {
   return file;
 }
 
-// `write` fills a file created at path.tmp, which is then flushed and renamed to path.
+// `write` fills a file created at path.tmp-<host>-<pid>, which is then flushed and
+// renamed to path. The temporary is the writer's own: two jobs that write one file at
+// once (the record of a study folder that two array tasks claim) each rename a whole
+// file, the last one staying.
 template <class Write>
 void write_atomically(const std::string& path, const char* format, Write write) {
-  const std::string temporary = path + ".tmp";
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  const std::string temporary = path + ".tmp-" + host + "-" + std::to_string(getpid());
   try {
     {
       H5Id file = create_with_format(temporary, format);

@@ -14,6 +14,9 @@
 #              skipped when /usr/bin/python3 has no matplotlib, which the script imports).
 #   failing:   a case with a value the deck refuses is a row "failed" with the message,
 #              and the other case is done.
+#   shared:    two tasks (--case 0, --case 1) started at once in a fresh folder, six
+#              times: both claim it and record their case (each writer renames a whole
+#              file of its own), and --collect finds both.
 #   --slurm:   with no sbatch, status 2 and how to run the cases by hand; with a stand-in
 #              sbatch on PATH (it logs its arguments and prints a job id), the array of
 #              the 4 cases and the collecting job that depends on it are submitted.
@@ -138,6 +141,31 @@ code=0
 grep -q '^case-0,-1.0,,failed,.*cover_height' failing/study.csv || fail "failing: case-0's row: $(cat failing/study.csv)"
 grep -q '^case-1,0.05,,done,' failing/study.csv || fail "failing: case-1 not done: $(cat failing/study.csv)"
 echo "failing: case-0 failed with its message, case-1 done"
+
+# ---- a shared folder ----
+# Two array tasks started at once in a fresh folder both claim it (its record) and each
+# records its case; here cases that fail at once (a cover the deck refuses), six times.
+cat > shared.toml << EOF
+kind = "study"
+[study]
+base_deck = "$base"
+[study.vary]
+"anchorage.cover_height" = [-1.0, -2.0]
+EOF
+for round in 1 2 3 4 5 6; do
+  tasks=()
+  for task in 0 1; do
+    "$geospar" study shared.toml -o "shared-$round" --case $task --quiet > "shared-$round-$task.log" 2>&1 &
+    tasks+=($!)
+  done
+  for pid in "${tasks[@]}"; do
+    wait "$pid" || fail "a shared folder: round $round, a task failed: $(cat "shared-$round"-*.log)"
+  done
+  "$geospar" study shared.toml -o "shared-$round" --collect > "shared-$round.log" 2>&1 || true
+  [ "$(grep -c ',failed,.*cover_height' "shared-$round/study.csv")" = 2 ] ||
+    fail "a shared folder: round $round: $(cat "shared-$round.log" "shared-$round/study.csv")"
+done
+echo "a shared folder: two tasks at once in a fresh folder, six times: both cases recorded"
 
 # ---- --slurm ----
 code=0
