@@ -84,12 +84,13 @@ set_tests_properties(interruptions PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS lo
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Studies (geospar study) on the tiny study: locally on 2 ranks, again (nothing runs),
-# through cluster-scripts/slurm-study.sbatch by a local stand-in (the same study.csv),
-# each case alone (bitwise its study output and T_max), a failing case. The sanitizer
-# pass skips it (the study deck's expansion runs there in test_deck_reader).
+# each case alone (bitwise its study output and T_max), a failing case, two tasks at
+# once in one folder. Its local study is slurm_jobs' reference (fixture local_study),
+# which runs cluster-scripts/slurm-study.sbatch through SLURM. The sanitizer pass skips
+# it (the study deck's expansion runs there in test_deck_reader).
 add_test(NAME study_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_runs.sh $<TARGET_FILE:geospar> ${CMAKE_CURRENT_BINARY_DIR}/study-runs
-                 ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/cluster-scripts/slurm-study.sbatch)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/io/scripts)
 set_tests_properties(study_runs PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS long FIXTURES_SETUP local_study
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 

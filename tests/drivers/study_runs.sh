@@ -3,10 +3,8 @@
 # of a coarse run-out pull-out):
 #   local:     geospar study on 2 ranks (two cases side by side); every case done.
 #   re-run:    the same command again finds every case done and runs none.
-#   SLURM:     cluster-scripts/slurm-study.sbatch run by a local stand-in (no sbatch):
-#              its array task for each case (SLURM_ARRAY_TASK_ID set by hand, mpirun for
-#              srun), then its collecting job; its study.csv is the local one (but the
-#              run times).
+#   (SLURM:    cluster-scripts/slurm-study.sbatch through a real SLURM, its study.csv
+#              compared with this one's: slurm_jobs.sh, which takes local/ as a fixture.)
 #   alone:     each case run alone by `geospar pullout --set …` gives the study's case
 #              output bitwise (geospar diff), and its largest pull tension is the
 #              study's T_max exactly; the study's soil displacement ratio is the one
@@ -20,13 +18,12 @@
 #   --slurm:   with no sbatch, status 2 and how to run the cases by hand; with a stand-in
 #              sbatch on PATH (it logs its arguments and prints a job id), the array of
 #              the 4 cases and the collecting job that depends on it are submitted.
-# Usage: study_runs.sh GEOSPAR WORKDIR TEST_DECKS SLURM_STUDY_SCRIPT
+# Usage: study_runs.sh GEOSPAR WORKDIR TEST_DECKS IO_SCRIPTS (io/scripts: plot_pullout.py)
 set -euo pipefail
 geospar=$1
 work=$2
 decks=$3
-script=$4
-scripts=$(cd "$(dirname "$script")/../io/scripts" && pwd)
+scripts=$4
 study=$decks/study-tiny.toml
 rm -rf "$work"
 mkdir -p "$work"
@@ -39,16 +36,6 @@ fail() {
   status=1
 }
 
-# study.csv without its run-time column (wall_s), which no two runs share.
-without_times() {
-  /usr/bin/python3 -c '
-import csv, sys
-rows = list(csv.reader(open(sys.argv[1])))
-drop = rows[0].index("wall_s")
-for r in rows:
-    print(",".join(v for k, v in enumerate(r) if k != drop))' "$1"
-}
-
 # ---- local, then again ----
 "${mpi[@]}" -np 2 "$geospar" study "$study" -o local --quiet > local.log 2>&1 || { cat local.log; fail "local: status"; }
 [ "$(grep -c ',done,' local/study.csv)" = 4 ] || fail "local: not 4 cases done: $(cat local/study.csv)"
@@ -58,22 +45,6 @@ before=$(stat -c %Y local/case-*.h5 | sort | tr '\n' ' ')
 grep -q "study: 4 of 4 case(s) done" again.log || fail "re-run: $(tail -n 1 again.log)"
 grep -q "case-.*on .* rank" again.log && fail "re-run: it ran a case: $(grep 'case-' again.log)"
 echo "local: 4 cases done; the re-run ran none"
-
-# ---- the SLURM script, by a local stand-in ----
-for task in 0 1 2 3; do
-  SLURM_ARRAY_TASK_ID=$task GEOSPAR=$geospar GEOSPAR_RANKS=2 bash "$script" "$study" stand-in > "task-$task.log" 2>&1 ||
-    { cat "task-$task.log"; fail "SLURM stand-in: task $task"; }
-done
-[ -e stand-in/study.csv ] && fail "SLURM stand-in: an array task wrote the table"
-GEOSPAR_STUDY_COLLECT=1 GEOSPAR=$geospar bash "$script" "$study" stand-in > collect.log 2>&1 ||
-  { cat collect.log; fail "SLURM stand-in: the collecting job"; }
-if diff <(without_times local/study.csv) <(without_times stand-in/study.csv) > csv.diff; then
-  echo "SLURM stand-in: study.csv the same as the local study's (but the run times)"
-else
-  cat csv.diff
-  fail "SLURM stand-in: study.csv differs from the local study's"
-fi
-ls stand-in/study-*.png > /dev/null 2>&1 || echo "SLURM stand-in: no plots (no matplotlib for /usr/bin/python3)"
 
 # ---- each case alone ----
 base=$decks/pullout-runout-coarse.toml
