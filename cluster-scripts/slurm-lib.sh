@@ -17,18 +17,21 @@ geospar_launch() {
   shift
   if [ -n "${SLURM_JOB_ID:-}" ] && command -v srun > /dev/null; then
     launch=(srun --kill-on-bad-exit=1)  # a rank that dies ends the others
+    local plugins
+    plugins=$(srun --mpi=list 2>&1 | sed -n 's/^\s\+\([a-z0-9_]\+\)$/\1/p' | tr '\n' ' ')
     if [ -n "${SLURM_MPI_TYPE:-}" ]; then
       why="SLURM_MPI_TYPE=$SLURM_MPI_TYPE"
-    elif srun --mpi=list 2>&1 | grep -w pmix > /dev/null; then  # no -q: srun must not meet a closed pipe
+    elif [[ " $plugins " == *" pmix "* ]]; then
       launch+=(--mpi=pmix)
       why="--mpi=pmix"
     else
       why="the cluster's MpiDefault (this srun has no PMIx)"
     fi
+    # (grep without -q: scontrol must not write into a pipe closed early, under pipefail)
     if scontrol show config 2> /dev/null | grep '^TaskPlugin .*task/\(affinity\|cgroup\)' > /dev/null; then
       launch+=(--cpu-bind=cores)
     fi
-    echo "$name: ${launch[*]} ($why; srun --mpi=list: $(srun --mpi=list 2>&1 | sed -n 's/^\s\+\([a-z0-9_]\+\)$/\1/p' | tr '\n' ' '))"
+    echo "$name: ${launch[*]} ($why; srun --mpi=list: $plugins)"
   else
     launch=(mpirun --oversubscribe -np "${GEOSPAR_RANKS:-2}")
   fi

@@ -108,7 +108,7 @@ if(NOT GEOSPAR_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_jobs.sh $<TARGET_FILE:geospar> ${CMAKE_CURRENT_BINARY_DIR}/slurm-jobs
                    ${CMAKE_CURRENT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/cluster-scripts
                    ${CMAKE_CURRENT_BINARY_DIR}/study-runs/local/study.csv)
-  set_tests_properties(slurm_jobs PROPERTIES TIMEOUT 600 PROCESSORS 1 LABELS slurm SKIP_RETURN_CODE 77
+  set_tests_properties(slurm_jobs PROPERTIES TIMEOUT 900 PROCESSORS 1 LABELS slurm SKIP_RETURN_CODE 77
                        FIXTURES_REQUIRED local_study)
 endif()
 

@@ -10,7 +10,10 @@
 #               checkpoint and completes. The log holds both attempts.
 #   time limit: the same job with --time=1 and no checkpoint yet (its ranks stopped
 #               with SIGSTOP once its output exists, so that the minute costs no CPU):
-#               SLURM ends it at the limit (TIMEOUT); submitted again, it ends whole.
+#               SLURM ends it at the limit (TIMEOUT; the warning, due at once under
+#               a 1-minute limit, and the limit's SIGTERM reach the ranks together as
+#               SLURM resumes them, so they write a checkpoint or not); submitted
+#               again, it goes on or starts over, and ends whole.
 #   no PMI:     SLURM_MPI_TYPE=none (srun as Debian's default starts it): the ranks cannot
 #               start MPI and the log says why.
 #   study:      `geospar study --slurm` of the tiny study: the array and its afterany
@@ -19,7 +22,9 @@
 #               and study.csv is the local study's (study_runs, LOCAL_STUDY_CSV), but
 #               the run times.
 # A requeued job waits 2 minutes before SLURM starts it again (slurmctld's fixed hold);
-# the test lifts the hold (scontrol update StartTime=now) as an administrator can.
+# the test lifts the hold (scontrol update StartTime=now) as an administrator can. Jobs
+# that must not be signalled but by the test ask 10 minutes: under a limit of 5 or less
+# the script's --signal=USR1@300 comes at slurmctld's first check (within 30 s).
 # Usage: slurm_jobs.sh GEOSPAR WORKDIR TEST_DECKS CLUSTER_SCRIPTS LOCAL_STUDY_CSV
 set -euo pipefail
 geospar=$1
@@ -55,12 +60,14 @@ compare() {  # label, output
     fail "$1: differs from the direct run"
   fi
 }
+# The waits are generous: a signal in the preparation is answered when the sample being
+# prepared is done, and a busy machine makes that minutes.
 # Waits for the job to be requeued (pending again) and for its first attempt's step
 # daemons to be gone (a new step of the same id cannot open its PMIx socket before),
 # then lets it start, a second later: slurmd refuses a job credential issued in the
 # second its previous one was revoked.
 lift_requeue_hold() {  # job
-  local deadline=$((SECONDS + 60))
+  local deadline=$((SECONDS + 240))
   until [ "$(slurm_job_state "$1")" = PENDING ] && ! pgrep -f "^slurmstepd: \\[$1\\." > /dev/null; do
     [ $SECONDS -lt $deadline ] || { fail "job $1 was not requeued: $(slurm_job_state "$1")"; return; }
     sleep 0.2
@@ -92,11 +99,11 @@ compgen -G "limit.ckpt-*.h5" > /dev/null && fail "time limit: a checkpoint befor
 
 # ---- signal ----
 start=$SECONDS
-job=$(submit signal.log --ntasks=1 --time=5 -- signal.h5 "${tiny[@]}" --checkpoint-every 2000)
-wait_for "signal.ckpt-*.h5" 120 || fail "signal: no checkpoint"
+job=$(submit signal.log --ntasks=1 --time=10 -- signal.h5 "${tiny[@]}" --checkpoint-every 2000)
+wait_for "signal.ckpt-*.h5" 300 || fail "signal: no checkpoint"
 scancel --signal=USR1 "$job"
 lift_requeue_hold "$job"
-state=$(slurm_wait_job "$job" 180) || true
+state=$(slurm_wait_job "$job" 300) || true
 echo "signal: job $job $state after $((SECONDS - start)) s, restarts: $(scontrol show job "$job" | sed -n 's/.*Restarts=\([0-9]*\).*/\1/p')"
 [ "$state" = COMPLETED ] || { cat signal.log; fail "signal: the job ended $state"; }
 grep -q "requeueing job $job" signal.log || fail "signal: the first attempt did not requeue the job"
@@ -119,8 +126,8 @@ state=$(slurm_wait_job "$limited" 150) || true
 grep -q "DUE TO TIME LIMIT" limit.log || fail "time limit: the log does not say so"
 compgen -G "limit.ckpt-*.h5" > /dev/null && echo "time limit: its SIGTERM left $(ls limit.ckpt-*.h5)"
 start=$SECONDS
-again=$(submit limit.log --ntasks=1 --time=5 -- limit.h5 "${tiny[@]}")
-state=$(slurm_wait_job "$again" 180) || true
+again=$(submit limit.log --ntasks=1 --time=10 -- limit.h5 "${tiny[@]}")
+state=$(slurm_wait_job "$again" 300) || true
 echo "time limit: submitted again, job $again $state after $((SECONDS - start)) s"
 [ "$state" = COMPLETED ] || { cat limit.log; fail "time limit: the second job ended $state"; }
 compare "time limit: a job cut at its limit, then submitted again" limit.h5
