@@ -1,8 +1,6 @@
 // The store of prepared states (prepared_store.hpp).
 #include "drivers/prepared_store.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -40,7 +38,8 @@ bool is_entry(const std::filesystem::path& p) {
   return name.size() == 19 && p.extension() == ".h5" && name.find_first_not_of("0123456789abcdef") == 16;
 }
 
-bool is_partial(const std::filesystem::path& p) { return p.filename().string().find(".partial-") == 16; }
+// A temporary of an entry's writer (io/checkpoint: <entry>.tmp-<host>-<pid>).
+bool is_temporary(const std::filesystem::path& p) { return p.filename().string().find(".h5.tmp-") == 16; }
 
 }  // namespace
 
@@ -69,19 +68,12 @@ std::filesystem::path PreparedStore::entry_path(const std::string& kind, const s
   return folder_ / (hex16(io::fnv1a64(deck_text, h)) + ".h5");
 }
 
-std::filesystem::path PreparedStore::partial_path(const std::filesystem::path& entry) const {
-  char host[256] = "host";
-  gethostname(host, sizeof host - 1);
-  return folder_ / (entry.stem().string() + ".partial-" + host + "-" + std::to_string(getpid()) + ".h5");
-}
-
 void PreparedStore::mark_used(const std::filesystem::path& entry) const {
   std::error_code ignored;  // a store another run cleans meanwhile: nothing to mark
   std::filesystem::last_write_time(entry, std::filesystem::file_time_type::clock::now(), ignored);
 }
 
-void PreparedStore::commit(const std::filesystem::path& partial, const std::filesystem::path& entry) const {
-  std::filesystem::rename(partial, entry);
+void PreparedStore::commit(const std::filesystem::path& entry) const {
   mark_used(entry);
   std::vector<PreparedEntry> all = entries();
   std::uintmax_t total = 0;
@@ -112,7 +104,7 @@ std::size_t PreparedStore::clean() const {
   std::size_t removed = 0;
   std::error_code error;
   for (const auto& file : std::filesystem::directory_iterator(folder_, error))
-    if (is_entry(file.path()) || is_partial(file.path())) removed += std::filesystem::remove(file.path(), error);
+    if (is_entry(file.path()) || is_temporary(file.path())) removed += std::filesystem::remove(file.path(), error);
   return removed;
 }
 
@@ -148,23 +140,16 @@ void store_prepared(MPI_Comm comm, const PreparedStore& store, const std::filesy
                     const std::vector<char>& driver, bool talk) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  std::string partial;
   if (rank == 0) {
-    std::error_code error;
-    std::filesystem::create_directories(store.folder(), error);
-    partial = store.partial_path(entry).string();
+    std::error_code ignored;  // a folder that cannot be made fails the write below
+    std::filesystem::create_directories(store.folder(), ignored);
   }
-  parallel::broadcast_text(comm, partial);
   std::string failure;
   try {
-    io::write_preparation_checkpoint(comm, partial, partial, kind, deck_text, state, driver, 1);
-    if (rank == 0) store.commit(partial, entry);
+    io::write_preparation_checkpoint(comm, entry.string(), entry.string(), kind, deck_text, state, driver, 1);
+    if (rank == 0) store.commit(entry);
   } catch (const std::exception& e) {
     failure = e.what();
-    if (rank == 0) {
-      std::error_code ignored;
-      std::filesystem::remove(partial, ignored);
-    }
   }
   if (rank != 0) return;
   if (!failure.empty())

@@ -9,9 +9,9 @@
 // preparation_deck_text) and the build (a hash of the executable's bytes: another build,
 // even of the same commit, prepares again). An entry is <folder>/<16 hex digits>.h5, the
 // FNV-1a hash of the key; the checkpoint in it names its kind and holds its deck text,
-// both compared when it is found. An entry is written under a name of its own process
-// and renamed into place, so runs that share a store never see half an entry; a store
-// larger than its limit loses its least recently used entries.
+// both compared when it is found. An entry is written as a checkpoint is (a temporary of
+// the writer's own, renamed into place), so runs that share a store never see half an
+// entry; a store larger than its limit loses its least recently used entries.
 #pragma once
 
 #include <mpi.h>
@@ -57,16 +57,14 @@ class PreparedStore {
   const std::filesystem::path& folder() const { return folder_; }
   // <folder>/<fnv1a64 of the build, kind and deck text, 16 hex digits>.h5
   std::filesystem::path entry_path(const std::string& kind, const std::string& deck_text) const;
-  // Where this process writes `entry` before commit: a name no other process uses.
-  std::filesystem::path partial_path(const std::filesystem::path& entry) const;
-  // `partial` renamed to `entry` (it replaces an entry of the same key whole), marked
-  // used; then, while the store is above its limit, its least recently used other
-  // entries removed. Throws std::filesystem::filesystem_error when the rename fails.
-  void commit(const std::filesystem::path& partial, const std::filesystem::path& entry) const;
+  // After `entry` is written: marked used, then, while the store is above its limit, its
+  // least recently used other entries removed.
+  void commit(const std::filesystem::path& entry) const;
   void mark_used(const std::filesystem::path& entry) const;
   // Its entries, the most recently used first.
   std::vector<PreparedEntry> entries() const;
-  // Removes every entry and every partial one; returns how many files went.
+  // Removes every entry and every temporary one left by a writer that stopped; returns
+  // how many files went.
   std::size_t clean() const;
 
  private:
