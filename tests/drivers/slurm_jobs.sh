@@ -78,7 +78,7 @@ lift_requeue_hold() {  # job
 deck=$decks/pullout-runout-coarse.toml
 tiny=(--set anchorage.runout_length=0.2 --set anchorage.cover_height=0.05 --set box.base_depth=0.06
   --set box.back_length=0.05 --set soil.layer_thickness=0.06 --set pull.max_displacement=0.0005
-  --set 'pull.profile_displacements=[0.00025]')
+  --set 'pull.profile_displacements=[0.00025]' --set pull.peak_window=0.0001)
 submit() {  # log, sbatch options..., --, script arguments...: the job id
   local log=$1 options=()
   shift
