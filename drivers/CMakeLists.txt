@@ -5,7 +5,7 @@ add_library(geospar_scenarios)
 add_library(geospar::scenarios ALIAS geospar_scenarios)
 target_sources(geospar_scenarios PRIVATE
   run_loop.cpp stop_signals.cpp run_support.cpp run_deck.cpp sample_preparation.cpp preparation_friction.cpp
-  biaxial_test.cpp calibrate.cpp calibration_runs.cpp grouped_runs.cpp pullout.cpp study.cpp study_table.cpp
+  biaxial_test.cpp calibrate.cpp calibration_runs.cpp grouped_runs.cpp pullout.cpp pullout_mechanisms.cpp study.cpp study_table.cpp
   performance_report.cpp bench_disc_bed.cpp bench_scenarios.cpp diff_command.cpp prepared_store.cpp
   prepared_command.cpp)
 target_link_libraries(geospar_scenarios PUBLIC geospar::io geospar_flags)

@@ -96,6 +96,13 @@ struct PulloutResult {
   double head_displacement = 0.0;  // m: the head's distance from its start, at the end
   double analytic = 0.0, analytic_runout = 0.0, analytic_legs = 0.0, analytic_with_bend_gain = 0.0;  // N/m
   std::int64_t steps = 0;  // the run's last step, the preparation's included
+  // The mechanisms at T_peak (means over its window; core/anchorage/anchorage_mechanisms.hpp):
+  double upper_face_resistance = 0.0, lower_face_resistance = 0.0;  // N/m, the run-out's
+  double lip_ratio = 0.0;                                           // T_in / T_out at the trench's lip
+  double near_leg_pressure = 0.0, far_leg_pressure = 0.0;           // K = σn / σv at the legs' mid-depth
+  double front_wall_on_cover = 0.0;                                 // N/m
+  double components_sum = 0.0;  // N/m, R_upper + R_lower + lip ratio · legs' shear
+  double restated = 0.0;        // N/m, the frictional estimate with the measured K and friction
 };
 // What ended a pull, as its result line, attributes and study table say it: "peak" (passed) or "cap".
 inline const char* pull_end_word(bool peak_passed) { return peak_passed ? "peak" : "cap"; }

@@ -6,7 +6,9 @@
 // cohesion → head pulled at constant speed until the peak of T is passed (or to the
 // displacement cap). Reports the tension–displacement curve, T_peak (the largest moving
 // mean of T over a window of head displacement) beside the raw T_max, what ended the
-// pull, and the frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp).
+// pull, the frictional limit-equilibrium estimate (core/anchorage/anchorage_capacity.hpp),
+// and the mechanisms at T_peak (core/anchorage/anchorage_mechanisms.hpp) with that estimate
+// restated from them.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,8 +21,10 @@
 
 #include "core/anchorage/anchorage_capacity.hpp"
 #include "core/diagnostics/peak_passed.hpp"
+#include "core/diagnostics/peak_window_means.hpp"
 #include "core/sheets/element_forces.hpp"
 #include "drivers/commands.hpp"
+#include "drivers/pullout_mechanisms.hpp"
 #include "drivers/run_loop.hpp"
 #include "drivers/run_support.hpp"
 #include "io/deck/pullout_deck.hpp"
@@ -336,6 +340,12 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   std::optional<core::Vec2> head0;  // the head's position at the first row, where u = 0
   const core::Vec2 pull_direction(-std::cos(spec.head_angle), std::sin(spec.head_angle));
   core::PeakPassed peak(spec.peak);  // over the displacement along the pull
+  // The mechanisms of every row, averaged over T_peak's window: like T_peak itself a mean
+  // over the same rows, so that they are read through the stick-slip alike and their sum
+  // compares with it term by term (a mean is linear; one row near the window's middle
+  // would be one tooth of the sawtooth).
+  const core::MechanismSites sites = mechanism_sites(spec, system);
+  core::PeakWindowMeans mechanisms(spec.peak.window, std::size(core::mechanism_fields));
   double u = 0.0;
   std::size_t next_profile = 0;
   LoopSettings loop;
@@ -352,7 +362,9 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     if (!head0) head0 = head_position;
     u = (head_position - *head0).norm();
     RowAction action;
-    action.stop = peak.add((head_position - *head0).dot(pull_direction), head.pull_tension);
+    const double along = (head_position - *head0).dot(pull_direction);
+    action.stop = peak.add(along, head.pull_tension);
+    mechanisms.add(along, core::mechanism_values(row_mechanisms(engine, sites)), peak.peak());
     // A snapshot at each profile displacement (the soil's displacement field, paper Fig. 8).
     action.snapshot = next_profile < spec.profile_displacements.size() && u >= spec.profile_displacements[next_profile];
     if (action.snapshot && engine.step_index() > run.prepare_steps) ++next_profile;
@@ -362,18 +374,22 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   loop_hooks.save_state = [&](core::ByteWriter& state) {
     state.put(head0);
     peak.save(state);
+    mechanisms.save(state);
     state.put(u);
     state.put(static_cast<std::uint64_t>(next_profile));
   };
   loop_hooks.load_state = [&](core::ByteReader& state) {
     state.get(head0);
     peak.restore(state);
+    mechanisms.restore(state);
     state.get(u);
     next_profile = static_cast<std::size_t>(state.get<std::uint64_t>());
   };
+  const auto at_peak = [&] { return core::mechanisms_from_values(mechanisms.at_peak()); };
+  const auto readouts = [&] { return core::read_mechanisms(at_peak(), spec.geometry, stresses, tan_delta, spec.head_angle); };
   loop_hooks.results = [&]() -> std::vector<std::pair<std::string, std::string>> {
     const PullPeak p = pull_peak(peak);
-    return {{"pullout.T_peak_N_per_m", io::exact_number(p.t_peak)},
+    std::vector<std::pair<std::string, std::string>> results = {{"pullout.T_peak_N_per_m", io::exact_number(p.t_peak)},
             {"pullout.head_displacement_at_T_peak_m", io::exact_number(p.u_at_t_peak)},
             {"pullout.T_peak_full_window", p.full_window ? "true" : "false"},
             {"pullout.T_max_N_per_m", io::exact_number(p.t_max)},
@@ -383,6 +399,8 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
             {"pullout.peak_drop_distance_m", io::exact_number(spec.peak.distance)},
             {"pullout.pull_end", pull_end_word(p.peak_passed)},
             {"pullout.pulled_m", io::exact_number(p.pulled)}};
+    for (auto& attribute : mechanism_attributes(at_peak(), readouts(), p.t_peak)) results.push_back(std::move(attribute));
+    return results;
   };
   loop.checkpoints = loop_checkpoints(options, run, "pullout", std::move(prefix));
   const LoopSummary summary = run_loop(engine, out, loop, loop_hooks);
@@ -390,6 +408,8 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
   if (mpi.rank() == 0 && summary.performance) print_performance("geospar pullout pull", *summary.performance);
 
   const PullPeak answer = pull_peak(peak);
+  const core::Mechanisms mechanisms_at_peak = at_peak();
+  const core::MechanismReadouts mechanism_readouts = readouts();
   if (result)
     *result = {answer.t_peak,
                answer.u_at_t_peak,
@@ -402,7 +422,15 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
                analytic.runout,
                analytic.legs,
                analytic.with_bend_gain,
-               system.step_index()};
+               system.step_index(),
+               mechanisms_at_peak.upper_resistance,
+               mechanisms_at_peak.lower_resistance,
+               mechanism_readouts.lip_ratio,
+               mechanism_readouts.leg_pressure[0],
+               mechanism_readouts.leg_pressure[1],
+               mechanisms_at_peak.front_wall_on_cover,
+               mechanism_readouts.components_sum,
+               mechanism_readouts.restated.total};
   // ---- report: the last line is the result ----
   if (mpi.rank() == 0 && options.report) {
     std::printf(
@@ -428,6 +456,7 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
         "geospar pullout: T_peak / frictional estimate = %.4f (T_max / it = %.4f); with the bend gain %.4f (%.4f)\n",
         answer.t_peak / analytic.total, answer.t_max / analytic.total, answer.t_peak / analytic.with_bend_gain,
         answer.t_max / analytic.with_bend_gain);
+    print_mechanisms(mechanisms_at_peak, mechanism_readouts, answer.t_peak, spec.geometry);
     std::printf(
         "T_peak_kN_per_m=%.4f head_displacement_at_T_peak_m=%.5f T_max_kN_per_m=%.4f "
         "head_displacement_at_T_max_m=%.5f pull_end=%s analytic_kN_per_m=%.4f unit_weight_kN_per_m3=%.3f\n",

@@ -41,6 +41,14 @@ void visit_outcome(Outcome& o, Visit&& visit) {
   visit(o.result.analytic_legs);
   visit(o.result.analytic_with_bend_gain);
   visit(o.result.steps);
+  visit(o.result.upper_face_resistance);
+  visit(o.result.lower_face_resistance);
+  visit(o.result.lip_ratio);
+  visit(o.result.near_leg_pressure);
+  visit(o.result.far_leg_pressure);
+  visit(o.result.front_wall_on_cover);
+  visit(o.result.components_sum);
+  visit(o.result.restated);
   visit(o.wall_s);
 }
 
@@ -212,7 +220,8 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
   for (const std::string& key : spec.keys) csv << ',' << csv_text(key);
   csv << ",seed,status,T_peak_kN_per_m,head_displacement_at_T_peak_m,T_max_kN_per_m,head_displacement_at_T_max_m,"
          "analytic_kN_per_m,analytic_runout_kN_per_m,analytic_legs_kN_per_m,analytic_with_bend_gain_kN_per_m,"
-         "soil_displacement_ratio,pull_end,pulled_m,steps,wall_s,output,message\n";
+         "upper_face_resistance_kN_per_m,lower_face_resistance_kN_per_m,lip_ratio,near_leg_K,far_leg_K,"
+         "front_wall_on_cover_kN_per_m,components_sum_kN_per_m,restated_kN_per_m,soil_displacement_ratio,pull_end,pulled_m,steps,wall_s,output,message\n";
   const bool pullout = spec.base_kind == "pullout";
   const auto kN = [](double v) { return v / 1e3; };
   for (const Row& r : rows) {
@@ -220,7 +229,7 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
     for (const io::StudyValue& v : r.c->values) csv << ',' << csv_text(v.text);
     csv << ',' << (r.c->seed ? std::to_string(*r.c->seed) : std::string());
     if (!r.outcome) {
-      csv << ",not run,,,,,,,,,,,,,,," << csv_text(r.c->name() + ".h5") << ",\n";
+      csv << ",not run,,,,,,,,,,,,,,,,,,,,,," << csv_text(r.c->name() + ".h5") << ",\n";
       continue;
     }
     const CaseOutcome& o = *r.outcome;
@@ -228,7 +237,9 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
     const bool values = pullout && o.status == 0;
     csv << ',' << status_word(o.status);
     for (const double v : {kN(p.t_peak), p.u_at_t_peak, kN(p.t_max), p.u_at_t_max, kN(p.analytic),
-                           kN(p.analytic_runout), kN(p.analytic_legs), kN(p.analytic_with_bend_gain), r.ratio})
+                           kN(p.analytic_runout), kN(p.analytic_legs), kN(p.analytic_with_bend_gain),
+                           kN(p.upper_face_resistance), kN(p.lower_face_resistance), p.lip_ratio, p.near_leg_pressure,
+                           p.far_leg_pressure, kN(p.front_wall_on_cover), kN(p.components_sum), kN(p.restated), r.ratio})
       csv << ',' << (values ? number_text(v) : std::string());
     csv << ',' << (values ? pull_end_word(p.peak_passed) : "") << ','
         << (values ? number_text(p.pulled) : std::string());
@@ -263,6 +274,17 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
   column("analytic_N_per_m", [&](const Row& r) { return ok(r) ? r.outcome->result.analytic : nan; });
   column("analytic_with_bend_gain_N_per_m",
          [&](const Row& r) { return ok(r) ? r.outcome->result.analytic_with_bend_gain : nan; });
+  const auto result_column = [&](const std::string& name, double PulloutResult::*field) {
+    column(name, [&, field](const Row& r) { return ok(r) ? r.outcome->result.*field : nan; });
+  };
+  result_column("upper_face_resistance_N_per_m", &PulloutResult::upper_face_resistance);
+  result_column("lower_face_resistance_N_per_m", &PulloutResult::lower_face_resistance);
+  result_column("lip_ratio", &PulloutResult::lip_ratio);
+  result_column("near_leg_K", &PulloutResult::near_leg_pressure);
+  result_column("far_leg_K", &PulloutResult::far_leg_pressure);
+  result_column("front_wall_on_cover_N_per_m", &PulloutResult::front_wall_on_cover);
+  result_column("components_sum_N_per_m", &PulloutResult::components_sum);
+  result_column("restated_N_per_m", &PulloutResult::restated);
   column("soil_displacement_ratio", [](const Row& r) { return r.ratio; });
   column("peak_passed", [&](const Row& r) { return ok(r) ? (r.outcome->result.peak_passed ? 1.0 : 0.0) : nan; });
   column("pulled_m", [&](const Row& r) { return ok(r) ? r.outcome->result.pulled : nan; });

@@ -1,1 +1,1 @@
-target_sources(geospar_core PRIVATE trench_geometry.cpp anchorage_capacity.cpp)
+target_sources(geospar_core PRIVATE trench_geometry.cpp anchorage_capacity.cpp anchorage_mechanisms.cpp)

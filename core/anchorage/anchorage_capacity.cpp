@@ -6,34 +6,60 @@
 
 namespace geospar::core {
 
-AnchorageCapacity anchorage_capacity(const AnchorageGeometry& g, const SoilStresses& soil, double tan_delta,
-                                     double head_angle) {
-  const double H = g.cover_height, L = g.runout_length, D = g.trench_depth, B = g.trench_width;
+double lip_bend_angle(const AnchorageGeometry& g) {
+  switch (g.shape) {
+    case AnchorageShape::runout:
+      return 0.0;
+    case AnchorageShape::l_shaped:
+      return 0.5 * std::numbers::pi;
+    case AnchorageShape::v_shaped:
+      return std::atan2(g.trench_depth, 0.5 * g.trench_width);
+  }
+  return 0.0;
+}
+
+double assumed_leg_pressure(const AnchorageGeometry& g, const SoilStresses& soil) {
   const double k0 = 1.0 - std::sin(soil.soil_friction);
+  switch (g.shape) {
+    case AnchorageShape::runout:
+      return 0.0;
+    case AnchorageShape::l_shaped:
+      return k0;
+    case AnchorageShape::v_shaped: {
+      const double theta = lip_bend_angle(g);
+      return std::cos(theta) * std::cos(theta) + k0 * std::sin(theta) * std::sin(theta);
+    }
+  }
+  return 0.0;
+}
+
+AnchorageCapacity frictional_capacity(const AnchorageGeometry& g, const SoilStresses& soil, double friction,
+                                      const std::array<double, 2>& leg_pressure, double head_angle) {
+  const double H = g.cover_height, L = g.runout_length, D = g.trench_depth, B = g.trench_width;
   const double sigma_mid = soil.unit_weight * (H + 0.5 * D) + soil.surcharge;  // σv at the legs' mid-depth
-  const auto gain = [tan_delta](double bend) { return std::exp(tan_delta * bend); };
   AnchorageCapacity c;
-  c.runout = 2.0 * (soil.unit_weight * H + soil.surcharge) * L * tan_delta;
-  double bent = 0.0;  // the legs' contribution with the bends' gain
+  c.runout = 2.0 * (soil.unit_weight * H + soil.surcharge) * L * friction;
   switch (g.shape) {
     case AnchorageShape::runout:
       break;
     case AnchorageShape::l_shaped:
-      c.legs = 2.0 * k0 * sigma_mid * D * tan_delta;
-      bent = gain(0.5 * std::numbers::pi) * c.legs;
+      c.legs = 2.0 * leg_pressure[0] * sigma_mid * D * friction;
       break;
-    case AnchorageShape::v_shaped: {
-      const double leg = std::hypot(D, 0.5 * B);
-      const double cos_theta = 0.5 * B / leg, sin_theta = D / leg;
-      const double sigma_n = sigma_mid * (cos_theta * cos_theta + k0 * sin_theta * sin_theta);
-      c.legs = 4.0 * leg * sigma_n * tan_delta;
-      bent = gain(std::atan2(sin_theta, cos_theta)) * c.legs;  // the lip only: none at the apex
+    case AnchorageShape::v_shaped:
+      c.legs = 2.0 * std::hypot(D, 0.5 * B) * sigma_mid * (leg_pressure[0] + leg_pressure[1]) * friction;
       break;
-    }
   }
+  // The lip's gain only: none at the V's apex.
+  const double bent = std::exp(friction * lip_bend_angle(g)) * c.legs;
   c.total = (c.runout + c.legs) / std::cos(head_angle);
   c.with_bend_gain = (c.runout + bent) / std::cos(head_angle);
   return c;
+}
+
+AnchorageCapacity anchorage_capacity(const AnchorageGeometry& g, const SoilStresses& soil, double tan_delta,
+                                     double head_angle) {
+  const double k = assumed_leg_pressure(g, soil);
+  return frictional_capacity(g, soil, tan_delta, {k, k}, head_angle);
 }
 
 }  // namespace geospar::core

@@ -22,7 +22,14 @@
 // lift, not into in-situ soil. Neither estimate bounds T_max: both are idealisations.
 //   L: T = (T_R + e^(tan δ·π/2)·T_L) / cos β
 //   V: T = (T_R + e^(tan δ·θ_V)·T_V) / cos β
+//
+// The same estimate restated with measured values in place of the assumed ones
+// (frictional_capacity): a friction μ on every face in place of tan δ, and each leg's own
+// K = σn / σv(mid-depth) in place of the assumed one (L: K0; V: cos²θ + K0·sin²θ), so
+//   L: T_L = 2·K·σv·D·μ,   V: T_V = 2·ℓ·σv·(K_near + K_far)·μ,   σv = γ·(H + D/2) + q.
 #pragma once
+
+#include <array>
 
 #include "core/anchorage/trench_geometry.hpp"
 
@@ -44,5 +51,20 @@ struct AnchorageCapacity {
 // tan_delta: the soil–sheet friction; head_angle: β, rad, |β| < π/2.
 AnchorageCapacity anchorage_capacity(const AnchorageGeometry& g, const SoilStresses& soil, double tan_delta,
                                      double head_angle);
+
+// The K = σn / σv at the legs' mid-depth that anchorage_capacity assumes on each trench
+// leg: K0 = 1 − sin φ on the L's vertical leg, cos²θ + K0·sin²θ on a V's; 0 for a run-out.
+double assumed_leg_pressure(const AnchorageGeometry& g, const SoilStresses& soil);
+
+// The estimate with friction μ (a tan) on every face and leg_pressure[i] the K of leg i
+// (the L's one leg: [0], [1] unused; the V's near and far legs); the gain at the lip is
+// e^(μ·θ). anchorage_capacity(g, soil, tan δ, β) is this with μ = tan δ and both K
+// assumed_leg_pressure(g, soil).
+AnchorageCapacity frictional_capacity(const AnchorageGeometry& g, const SoilStresses& soil, double friction,
+                                      const std::array<double, 2>& leg_pressure, double head_angle);
+
+// The angle θ the sheet turns through at the trench's lip, rad: L: π/2; V: atan(2D/B);
+// 0 for a run-out.
+double lip_bend_angle(const AnchorageGeometry& g);
 
 }  // namespace geospar::core

@@ -141,6 +141,7 @@ class Engine {
   double imbalance() const;  // max/mean owned bodies per rank
   // Collective reductions for drivers (which never see a rank): an exact sum, a max, a min.
   double global_sum(const ExactSum& local) const;
+  void global_sum(std::span<ExactSum> local) const { domain_->sum(local); }  // element-wise, in place
   double global_max(double local) const { return domain_->max(local); }
   void global_max(std::span<double> local) const { domain_->max(local); }
   double global_min(double local) const { return -domain_->max(-local); }

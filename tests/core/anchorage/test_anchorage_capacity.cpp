@@ -64,3 +64,28 @@ TEST_CASE("V-shaped legs: normal stress from σv and σh on the inclined faces",
   CHECK(anchorage_capacity(g, {gamma, 0.0, phi}, tan_delta, 0.0).legs ==
         Approx(2.0 * anchorage_capacity(l, {gamma, 0.0, phi}, tan_delta, 0.0).legs));
 }
+
+TEST_CASE("the estimate restated with given K and friction reduces to the assumed one", "[anchorage]") {
+  AnchorageGeometry g;  // L = 1, D = 0.5, B = 0.3, H = 0.3
+  const SoilStresses soil{16.7e3, 2.0e3, 41.0 * degree};
+  const double tan_delta = std::tan(34.0 * degree), k0 = 1.0 - std::sin(41.0 * degree);
+  for (const AnchorageShape shape : {AnchorageShape::l_shaped, AnchorageShape::v_shaped}) {
+    g.shape = shape;
+    const double k = assumed_leg_pressure(g, soil);
+    const AnchorageCapacity assumed = anchorage_capacity(g, soil, tan_delta, 0.1);
+    const AnchorageCapacity restated = frictional_capacity(g, soil, tan_delta, {k, k}, 0.1);
+    CHECK(restated.total == Approx(assumed.total));
+    CHECK(restated.with_bend_gain == Approx(assumed.with_bend_gain));
+  }
+  g.shape = AnchorageShape::l_shaped;
+  CHECK(assumed_leg_pressure(g, soil) == Approx(k0));
+  CHECK(lip_bend_angle(g) == Approx(std::numbers::pi / 2.0));
+  g.shape = AnchorageShape::v_shaped;
+  const double theta = std::atan(2.0 * 0.5 / 0.3);
+  CHECK(lip_bend_angle(g) == Approx(theta));
+  CHECK(assumed_leg_pressure(g, soil) == Approx(std::cos(theta) * std::cos(theta) + k0 * std::sin(theta) * std::sin(theta)));
+  // Each V leg's K enters alone: the far leg without pressure halves the legs' term.
+  const double k = assumed_leg_pressure(g, soil);
+  CHECK(frictional_capacity(g, soil, tan_delta, {k, 0.0}, 0.0).legs ==
+        Approx(0.5 * frictional_capacity(g, soil, tan_delta, {k, k}, 0.0).legs));
+}

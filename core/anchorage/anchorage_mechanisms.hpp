@@ -1,0 +1,113 @@
+// The mechanisms of an anchorage's pull-out resistance, read from the state of its sheet
+// and of the grains on it: the shear the soil exerts on the run-out's upper and lower
+// faces, the tensions either side of the trench's lip, the normal force and shear on each
+// trench leg, and the front wall's force on the cover.
+//
+// The parts of the sheet are the segments of its laid polyline (sheet_path): the run-out
+// (head → lip), then the legs (L: the near face; V: the near and the far face). A sheet
+// element belongs to the segment nearest its midpoint now (the first of equal ones), so
+// the sheet drawn round the lip counts where it lies, not where it was laid. A contact
+// pair belongs to its element's part; with f its force on the disc, n its normal (from
+// the sheet to the disc) and ê its element's unit vector away from the head:
+//   resistance R = Σ −f·ê   (the grains' shear on the sheet against its pull, along it),
+//   normal     N = Σ  f·n   (compression positive),
+// and on the run-out the upper face is the side of the left normal of the segment
+// (−d_y, d_x), the backfill's side, the lower face the other. The lip node is the first
+// node of the first element of a leg (in chain order); its tensions are those of the
+// element before it (the run-out side, T_in) and of that first leg element (T_out).
+//
+// Ownership: the pair sums are this rank's pairs (each on its disc's owner) and combine by
+// sum; the lip's tensions are read by the chain's owner (−∞ on other ranks) and combine
+// by max, as the sheet readouts (SheetReadout) are.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/anchorage/anchorage_capacity.hpp"
+#include "core/diagnostics/exact_sum.hpp"
+#include "core/grid/contact_pairs.hpp"
+#include "core/sheets/sheet_pairs.hpp"
+#include "core/sheets/sheet_store.hpp"
+#include "core/storage/disc_store.hpp"
+#include "core/walls/wall_store.hpp"
+
+namespace geospar::core {
+
+// Where the mechanisms are read.
+struct MechanismSites {
+  std::vector<Vec2> path;     // the sheet's laid polyline: head, lip, [apex], end (≤ 3 segments)
+  std::size_t chain = 0;      // the sheet's chain
+  std::size_t front_wall = 0; // index of the front wall in the walls
+  double cover_base = 0.0;    // y of the foundation's surface s: a disc centred above it is the cover's, m
+};
+
+// The mechanisms of one state, global (every rank's share combined), N/m.
+struct Mechanisms {
+  double upper_resistance = 0.0, lower_resistance = 0.0;  // R of the run-out's faces
+  double upper_normal = 0.0, lower_normal = 0.0;          // N of the run-out's faces
+  double lip_tension_runout = 0.0;                        // T_in, on the run-out side of the lip node
+  double lip_tension_trench = 0.0;                        // T_out, past it down the trench face
+  double near_leg_normal = 0.0, near_leg_resistance = 0.0;  // the leg from the lip (both faces)
+  double far_leg_normal = 0.0, far_leg_resistance = 0.0;    // a V's second leg (0 otherwise)
+  double front_wall_on_cover = 0.0;  // Σ f_x of the front wall on the cover's discs (into the box)
+};
+// Every field, in one order (window means, checkpoints, attributes).
+inline constexpr double Mechanisms::*mechanism_fields[] = {
+    &Mechanisms::upper_resistance,    &Mechanisms::lower_resistance,   &Mechanisms::upper_normal,
+    &Mechanisms::lower_normal,        &Mechanisms::lip_tension_runout, &Mechanisms::lip_tension_trench,
+    &Mechanisms::near_leg_normal,     &Mechanisms::near_leg_resistance, &Mechanisms::far_leg_normal,
+    &Mechanisms::far_leg_resistance,  &Mechanisms::front_wall_on_cover};
+static_assert(sizeof(Mechanisms) == std::size(mechanism_fields) * sizeof(double), "a mechanism field is not listed");
+
+// The fields as values in mechanism_fields' order, and back (pre: as many values).
+std::vector<double> mechanism_values(const Mechanisms& m);
+Mechanisms mechanisms_from_values(const std::vector<double>& values);
+
+// This rank's share of the mechanisms.
+struct MechanismSums {
+  enum Exact : std::size_t {
+    upper_resistance,
+    lower_resistance,
+    upper_normal,
+    lower_normal,
+    near_leg_normal,
+    near_leg_resistance,
+    far_leg_normal,
+    far_leg_resistance,
+    front_wall_on_cover,
+    exact_entries
+  };
+  std::array<ExactSum, exact_entries> exact{};  // combine by sum
+  std::array<double, 2> lip{};                  // T_in, T_out: the owner's, −∞ elsewhere (combine by max)
+};
+
+// The part of the sheet an element belongs to: the index of the segment of `path`
+// nearest its midpoint (0: the run-out).
+std::size_t sheet_part(const SheetStore& sheets, std::size_t e, const std::vector<Vec2>& path);
+
+// This rank's share, from its touching sheet pairs and front-wall pairs and, on the
+// chain's owner, its element tensions (T_in = T_out = 0 without a leg).
+MechanismSums mechanism_sums(const SheetStore& sheets, const SheetPairs& sheet_pairs, const DiscStore& discs,
+                             const WallPairs& wall_pairs, const MechanismSites& sites);
+// The global mechanisms from the combined sums.
+Mechanisms combined_mechanisms(const MechanismSums& combined);
+
+// What the mechanisms say against the frictional estimate's assumptions.
+struct MechanismReadouts {
+  double face_estimate = 0.0;       // (γ·H + q)·L·tan δ: what each run-out face holds in the estimate, N/m
+  double lip_ratio = 0.0;           // T_in / T_out (0 without a leg or without T_out)
+  double lip_gain_estimate = 1.0;   // e^(θ·tan δ), θ the lip's bend angle
+  std::array<double, 2> leg_pressure{};  // K = σn / σv at mid-depth, σn = N / (2·ℓ) (ℓ the leg's length)
+  double assumed_leg_pressure = 0.0;     // the estimate's K (L: K0; V: cos²θ + K0·sin²θ)
+  double mobilised_friction = 0.0;  // μ = ΣR / ΣN over the run-out and the legs (0 without normal force)
+  // R_upper + R_lower + (T_in / T_out)·(R_near + R_far): the pull the measured components
+  // make along the run-out (the legs' shear carried round the lip at its measured gain), N/m.
+  double components_sum = 0.0;
+  AnchorageCapacity restated;  // frictional_capacity with μ and the measured K
+};
+MechanismReadouts read_mechanisms(const Mechanisms& m, const AnchorageGeometry& g, const SoilStresses& soil,
+                                  double tan_delta, double head_angle);
+
+}  // namespace geospar::core
