@@ -16,11 +16,6 @@ double squared_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + t * d)).squaredNorm();
 }
 
-Vec2 element_direction(const SheetStore& sheets, std::size_t e) {
-  const auto q = static_cast<std::size_t>(sheets.element_node[e]);
-  return (sheets.x[q + 1] - sheets.x[q]).normalized();
-}
-
 }  // namespace
 
 std::size_t sheet_part(const SheetStore& sheets, std::size_t e, const std::vector<Vec2>& path) {
@@ -40,17 +35,17 @@ MechanismSums mechanism_sums(const SheetStore& sheets, const SheetPairs& sheet_p
                              const WallPairs& wall_pairs, const MechanismSites& sites) {
   using S = MechanismSums;
   MechanismSums sums;
-  const Vec2 runout = sites.path[1] - sites.path[0];
-  const Vec2 upper_side(-runout.y(), runout.x());
   for (std::size_t p = 0; p < sheet_pairs.size(); ++p) {
     const auto e = static_cast<std::size_t>(sheet_pairs.element[p]);
     if (!sheet_pairs.touching[p] || static_cast<std::size_t>(sheets.element_chain[e]) != sites.chain) continue;
+    const std::size_t part = sheet_part(sheets, e, sites.path);
+    const Vec2 along = (sites.path[part + 1] - sites.path[part]).normalized();
+    const Vec2 left(-along.y(), along.x());
     const Vec2& f = sheet_pairs.force[p];
-    const Vec2& n = sheet_pairs.geometry[p].normal;
-    const double resistance = -f.dot(element_direction(sheets, e)), normal = f.dot(n);
-    switch (sheet_part(sheets, e, sites.path)) {
+    const bool upper = sheet_pairs.geometry[p].normal.dot(left) > 0.0;
+    const double resistance = -f.dot(along), normal = (upper ? 1.0 : -1.0) * f.dot(left);
+    switch (part) {
       case 0: {
-        const bool upper = n.dot(upper_side) > 0.0;
         sums.exact[upper ? S::upper_resistance : S::lower_resistance].add(resistance);
         sums.exact[upper ? S::upper_normal : S::lower_normal].add(normal);
         break;

@@ -7,12 +7,14 @@
 // (head → lip), then the legs (L: the near face; V: the near and the far face). A sheet
 // element belongs to the segment nearest its midpoint now (the first of equal ones), so
 // the sheet drawn round the lip counts where it lies, not where it was laid. A contact
-// pair belongs to its element's part; with f its force on the disc, n its normal (from
-// the sheet to the disc) and ê its element's unit vector away from the head:
-//   resistance R = Σ −f·ê   (the grains' shear on the sheet against its pull, along it),
-//   normal     N = Σ  f·n   (compression positive),
-// and on the run-out the upper face is the side of the left normal of the segment
-// (−d_y, d_x), the backfill's side, the lower face the other. The lip node is the first
+// pair belongs to its element's part; with f its force on the disc, d̂ its part's segment
+// direction (away from the head), ℓ̂ = (−d̂_y, d̂_x) its left normal (the backfill's side)
+// and σ = ±1 the side of ℓ̂ the contact's normal points to (the side the disc is on):
+//   resistance R = Σ −f·d̂    (the grains' force on the sheet against its pull, along the face),
+//   normal     N = Σ σ·f·ℓ̂   (across the face, compression positive).
+// Along the face, not along each element: the normal forces on a sheet that waves at the
+// grains' scale resist the pull too (with the shear, they are what the face holds). On the
+// run-out the upper face is σ = +1, the lower face σ = −1. The lip node is the first
 // node of the first element of a leg (in chain order); its tensions are those of the
 // element before it (the run-out side, T_in) and of that first leg element (T_out).
 //

@@ -4,13 +4,17 @@ PREFIX-tension.png, the pull-out tension against the head displacement, with T_p
 (the largest moving mean of T, drawn over its window), the raw T_max, where the pull
 ended, and the analytic estimate when the run gives one (its ratio to T_peak); PREFIX-profile.png, the tension along the
 sheet at several head displacements; PREFIX-columns.png, the soil of the first and
-last snapshots with its clusters coloured by the vertical column they start in.
+last snapshots with its clusters coloured by the vertical column they start in; PREFIX-mechanisms.png (when the run
+has them), the mechanisms at T_peak against their estimates: each run-out face's shear against (γH + q)·L·tan δ, the
+legs' shear against the estimate's legs term, the components' sum and the restated estimate against T_peak; the lip's
+tension ratio against e^(θ·tan δ), each leg's K against the assumed one, the mobilised friction against tan δ.
 Prints the soil displacement in the anchoring zone as a fraction of the head's.
 Root attributes read when present (strings, metres or N/m): pullout.T_peak_N_per_m,
 pullout.head_displacement_at_T_peak_m, pullout.peak_window_m, pullout.pull_end, pullout.pulled_m,
 pullout.head_angle_rad (the pull's β: T is drawn against the head's displacement along the pull), pullout.analytic_N_per_m,
 pullout.analytic_source, pullout.analytic_with_bend_gain_N_per_m, pullout.profile_displacements (comma-separated),
-pullout.column_width, pullout.zone_x0, pullout.zone_x1, pullout.zone_y0, pullout.zone_y1.
+pullout.column_width, pullout.zone_x0, pullout.zone_x1, pullout.zone_y0, pullout.zone_y1, pullout.analytic_legs_N_per_m,
+pullout.tan_delta, pullout.shape and pullout.mechanisms.* (io/output/README.md).
 Usage: plot_pullout.py RUN.h5 PREFIX"""
 import io
 import sys
@@ -116,6 +120,47 @@ def plot_tension(f, out):
     plt.close(fig)
 
 
+def plot_mechanisms(f, out):
+    """The mechanisms at T_peak (means over its window) beside their estimates: forces left, ratios right."""
+    def value(key, scale=1.0):
+        return float(text(f.attrs[key])) * scale
+    m = "pullout.mechanisms."
+    kN = 1e-3
+    face = value(m + "face_estimate_N_per_m", kN)
+    forces = [("upper face", value(m + "upper_face_resistance_N_per_m", kN), face),
+              ("lower face", value(m + "lower_face_resistance_N_per_m", kN), face)]
+    trench = text(f.attrs.get("pullout.shape", "runout")) != "runout"
+    if trench:
+        forces.append(("legs", value(m + "near_leg_resistance_N_per_m", kN) + value(m + "far_leg_resistance_N_per_m", kN),
+                       value("pullout.analytic_legs_N_per_m", kN)))
+    t_peak = value("pullout.T_peak_N_per_m", kN)
+    forces += [("components' sum", value(m + "components_sum_N_per_m", kN), t_peak),
+               ("restated estimate", value(m + "restated_N_per_m", kN), t_peak),
+               ("front wall on cover", value(m + "front_wall_on_cover_N_per_m", kN), float("nan"))]
+    ratios = [("mobilised friction", value(m + "mobilised_friction"), value("pullout.tan_delta"))]
+    if trench:
+        ratios += [("lip tension ratio", value(m + "lip_ratio"), value(m + "lip_gain_estimate")),
+                   ("near leg K", value(m + "near_leg_K"), value(m + "assumed_leg_K"))]
+        if value(m + "far_leg_normal_N_per_m") != 0.0:
+            ratios.append(("far leg K", value(m + "far_leg_K"), value(m + "assumed_leg_K")))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), gridspec_kw={"width_ratios": [len(forces), len(ratios) + 1]})
+    for ax, rows, unit in ((axes[0], forces, "kN/m"), (axes[1], ratios, "")):
+        x = np.arange(len(rows))
+        ax.bar(x - 0.2, [r[1] for r in rows], width=0.4, color="tab:blue", label="measured at T_peak")
+        ax.bar(x + 0.2, [r[2] for r in rows], width=0.4, color="lightgray", edgecolor="black",
+               label="estimate (T_peak for the sums)")
+        ax.set_xticks(x)
+        ax.set_xticklabels([r[0] for r in rows], rotation=25, ha="right", fontsize=8)
+        ax.set_ylabel(unit)
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[0].set_title(f"T_peak = {t_peak:.3f} kN/m; components' sum / T_peak = "
+                      f"{value(m + 'components_sum_over_T_peak'):.3f}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+    plt.close(fig)
+
+
 def profile_choice(f, displacement):
     """Indices of the snapshots to draw: the closest to each requested displacement, and the last."""
     if "pullout.profile_displacements" in f.attrs:
@@ -199,7 +244,7 @@ def zone_ratio(f, first, last, head_displacement):
 
 
 def main(path, prefix):
-    outs = {name: f"{prefix}-{name}.png" for name in ("tension", "profile", "columns")}
+    outs = {name: f"{prefix}-{name}.png" for name in ("tension", "profile", "columns", "mechanisms")}
     with h5py.File(path, "r") as f:
         disc_snaps = snapshot_groups(f, "discs")
         nodes = snapshot_groups(f, "sheet_nodes")
@@ -209,8 +254,12 @@ def main(path, prefix):
         plot_profile(f, nodes, displacement, outs["profile"])
         plot_columns(f, disc_snaps[0], disc_snaps[-1], nodes, displacement, outs["columns"])
         ratio = zone_ratio(f, disc_snaps[0], disc_snaps[-1], displacement[-1])
+        mechanisms = "pullout.mechanisms.components_sum_N_per_m" in f.attrs
+        if mechanisms:
+            plot_mechanisms(f, outs["mechanisms"])
     print(f"trench_soil_displacement_ratio={ratio:.6g} head_displacement_m={displacement[-1]:.6g} "
-          f"tension_png={outs['tension']} profile_png={outs['profile']} columns_png={outs['columns']}")
+          f"tension_png={outs['tension']} profile_png={outs['profile']} columns_png={outs['columns']}"
+          + (f" mechanisms_png={outs['mechanisms']}" if mechanisms else ""))
 
 
 if __name__ == "__main__":

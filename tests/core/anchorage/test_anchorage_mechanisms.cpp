@@ -97,6 +97,18 @@ TEST_CASE("the mechanisms of a hand-built L: face shears, lip tensions, leg forc
   CHECK(ghost.exact[MechanismSums::upper_resistance].value() == Approx(100.0));
 }
 
+TEST_CASE("a face's resistance and normal force are along and across its segment, not its element",
+          "[anchorage]") {
+  HandBuiltL l;
+  // A grain on a waving stretch of the run-out's upper face (contact normal tilted 37°):
+  // its horizontal push against the pull is the face's resistance, and nothing of its
+  // normal force is across the face.
+  l.add(2, {0.6, 0.8}, {-50.0, 0.0}, true);
+  const Mechanisms m = combined_mechanisms(mechanism_sums(l.sheets, l.pairs, l.discs, l.walls, l.sites));
+  CHECK(m.upper_resistance == Approx(150.0));
+  CHECK(m.upper_normal == Approx(500.0));
+}
+
 TEST_CASE("the readouts: K = N/(2ℓσv), μ = ΣR/ΣN, the components' sum and the restated estimate",
           "[anchorage]") {
   HandBuiltL l;
