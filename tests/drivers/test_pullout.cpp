@@ -7,7 +7,8 @@
 // carrying the grains' weight within 1 % (the head is guided, not clamped); the tension in the sheet never negative;
 // the head force equal to the tension of the head's element once that element is out of the box (the head is driven at
 // constant velocity, so it is in equilibrium with its element alone: no inertia term) within 2 % plus the head node's
-// weight; and, on a coarse L with a soil state (decks/pullout-L-soil.toml), the bulk porosity of the foundation, the
+// weight; the mechanisms at T_peak in the attributes, the run-out's two face resistances summing to T_peak within
+// [0.85, 1.02]; and, on a coarse L with a soil state (decks/pullout-L-soil.toml), the bulk porosity of the foundation, the
 // trench's backfill and the cover against the soil's and against the tests' own grid sampler. (A pull-out on two
 // ranks is bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the optimised build only (label
 // "physics").
@@ -107,6 +108,34 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   const std::string pull_end = geospar::test::root_attribute(h5, "pullout.pull_end");
   CHECK((pull_end == "peak" || pull_end == "cap"));
   CHECK_THAT(result, Catch::Matchers::Contains("pull_end=" + pull_end));
+
+  // The mechanisms at T_peak (means over its window) are in the attributes, finite. On a
+  // run-out the components are the two faces' resistances, the grains' force on the sheet
+  // along it; T less them is the sheet nodes' inertia and local damping (α = 0.3 here,
+  // in a stick-slip pull). Measured when written: (R_upper + R_lower) / T_peak = 0.928
+  // (0.617 + 0.761 kN/m against 1.484), the same as the series' interface_resistance over
+  // pull_tension on that window; the faces' normal forces 0.95 and 0.96 of γ·H·L. So
+  // within [0.85, 1.02]: twice the measured shortfall below, the 2 % of a noisy mean above
+  // (the grains cannot resist more than the head pulls). Resistances read along each element
+  // instead of along the run-out (the normal forces on the waving sheet left out) gave 0.79.
+  for (const char* name :
+       {"upper_face_resistance_N_per_m", "lower_face_resistance_N_per_m", "face_estimate_N_per_m",
+        "upper_face_normal_N_per_m", "lower_face_normal_N_per_m", "lip_ratio", "lip_gain_estimate",
+        "near_leg_normal_N_per_m", "near_leg_K", "mobilised_friction", "front_wall_on_cover_N_per_m",
+        "components_sum_N_per_m", "components_sum_over_T_peak", "restated_N_per_m"}) {
+    INFO(name);
+    CHECK(std::isfinite(std::stod(geospar::test::root_attribute(h5, std::string("pullout.mechanisms.") + name))));
+  }
+  const double upper = std::stod(geospar::test::root_attribute(h5, "pullout.mechanisms.upper_face_resistance_N_per_m"));
+  const double lower = std::stod(geospar::test::root_attribute(h5, "pullout.mechanisms.lower_face_resistance_N_per_m"));
+  const double explained = (upper + lower) / (t_peak * 1e3);
+  INFO("(R_upper + R_lower) / T_peak = " << explained);
+  CHECK(upper > 0.0);
+  CHECK(lower > 0.0);
+  CHECK(explained >= 0.85);
+  CHECK(explained <= 1.02);
+  CHECK(std::stod(geospar::test::root_attribute(h5, "pullout.mechanisms.components_sum_over_T_peak")) ==
+        Approx(explained).epsilon(1e-4));
 
   const std::vector<double> tensions = all_element_tensions(h5);
   REQUIRE(tensions.size() >= 4 * 25);  // start, the two profile displacements, end × 25 elements
