@@ -25,5 +25,6 @@ Results of the pull-out demo (the T_peak_kN_per_m= line above is the result):
   out/demo-tension.png   pull-out tension against head displacement, with the analytic estimates
   out/demo-profile.png   tension along the sheet at several head displacements
   out/demo-columns.png   coloured soil columns before and after the pull-out (the paper's Fig. 8/9)
+  out/demo-mechanisms.png the mechanisms at T_peak (face shears, lip tension ratio, legs' K) against their estimates
   out/demo.log           the run's log
 MSG
