@@ -101,8 +101,8 @@ struct PulloutResult {
   double lip_ratio = 0.0;                                           // T_in / T_out at the trench's lip
   double near_leg_pressure = 0.0, far_leg_pressure = 0.0;           // K = σn / σv at the legs' mid-depth
   double front_wall_on_cover = 0.0;                                 // N/m
-  double components_sum = 0.0;  // N/m, R_upper + R_lower + lip ratio · legs' shear
-  double restated = 0.0;        // N/m, the frictional estimate with the measured K and friction
+  double components_sum = 0.0;                                      // N/m, R_upper + R_lower + lip ratio · legs' shear
+  double restated = 0.0;  // N/m, the frictional estimate with the measured K and friction
 };
 // What ended a pull, as its result line, attributes and study table say it: "peak" (passed) or "cap".
 inline const char* pull_end_word(bool peak_passed) { return peak_passed ? "peak" : "cap"; }

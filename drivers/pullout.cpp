@@ -386,20 +386,24 @@ int pullout(const RunOptions& options, const parallel::Communicator& mpi, io::De
     next_profile = static_cast<std::size_t>(state.get<std::uint64_t>());
   };
   const auto at_peak = [&] { return core::mechanisms_from_values(mechanisms.at_peak()); };
-  const auto readouts = [&] { return core::read_mechanisms(at_peak(), spec.geometry, stresses, tan_delta, spec.head_angle); };
+  const auto readouts = [&] {
+    return core::read_mechanisms(at_peak(), spec.geometry, stresses, tan_delta, spec.head_angle);
+  };
   loop_hooks.results = [&]() -> std::vector<std::pair<std::string, std::string>> {
     const PullPeak p = pull_peak(peak);
-    std::vector<std::pair<std::string, std::string>> results = {{"pullout.T_peak_N_per_m", io::exact_number(p.t_peak)},
-            {"pullout.head_displacement_at_T_peak_m", io::exact_number(p.u_at_t_peak)},
-            {"pullout.T_peak_full_window", p.full_window ? "true" : "false"},
-            {"pullout.T_max_N_per_m", io::exact_number(p.t_max)},
-            {"pullout.head_displacement_at_T_max_m", io::exact_number(p.u_at_t_max)},
-            {"pullout.peak_window_m", io::exact_number(spec.peak.window)},
-            {"pullout.peak_drop", io::exact_number(spec.peak.margin)},
-            {"pullout.peak_drop_distance_m", io::exact_number(spec.peak.distance)},
-            {"pullout.pull_end", pull_end_word(p.peak_passed)},
-            {"pullout.pulled_m", io::exact_number(p.pulled)}};
-    for (auto& attribute : mechanism_attributes(at_peak(), readouts(), p.t_peak)) results.push_back(std::move(attribute));
+    std::vector<std::pair<std::string, std::string>> results = {
+        {"pullout.T_peak_N_per_m", io::exact_number(p.t_peak)},
+        {"pullout.head_displacement_at_T_peak_m", io::exact_number(p.u_at_t_peak)},
+        {"pullout.T_peak_full_window", p.full_window ? "true" : "false"},
+        {"pullout.T_max_N_per_m", io::exact_number(p.t_max)},
+        {"pullout.head_displacement_at_T_max_m", io::exact_number(p.u_at_t_max)},
+        {"pullout.peak_window_m", io::exact_number(spec.peak.window)},
+        {"pullout.peak_drop", io::exact_number(spec.peak.margin)},
+        {"pullout.peak_drop_distance_m", io::exact_number(spec.peak.distance)},
+        {"pullout.pull_end", pull_end_word(p.peak_passed)},
+        {"pullout.pulled_m", io::exact_number(p.pulled)}};
+    for (auto& attribute : mechanism_attributes(at_peak(), readouts(), p.t_peak))
+      results.push_back(std::move(attribute));
     return results;
   };
   loop.checkpoints = loop_checkpoints(options, run, "pullout", std::move(prefix));

@@ -31,8 +31,7 @@ core::Mechanisms row_mechanisms(const core::Engine& engine, const core::Mechanis
 }
 
 std::vector<std::pair<std::string, std::string>> mechanism_attributes(const core::Mechanisms& m,
-                                                                      const core::MechanismReadouts& r,
-                                                                      double t_peak) {
+                                                                      const core::MechanismReadouts& r, double t_peak) {
   const auto n = [](double v) { return io::exact_number(v); };
   const std::string p = "pullout.mechanisms.";
   return {{p + "read_as", "means over the T_peak window"},

@@ -23,8 +23,7 @@ core::Mechanisms row_mechanisms(const core::Engine& engine, const core::Mechanis
 // The mechanisms at T_peak (means over its window) and what they say, as result
 // attributes "pullout.mechanisms.*".
 std::vector<std::pair<std::string, std::string>> mechanism_attributes(const core::Mechanisms& m,
-                                                                      const core::MechanismReadouts& r,
-                                                                      double t_peak);
+                                                                      const core::MechanismReadouts& r, double t_peak);
 
 // The report's lines of the mechanisms at T_peak, the last one key=value.
 void print_mechanisms(const core::Mechanisms& m, const core::MechanismReadouts& r, double t_peak,

@@ -221,7 +221,8 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
   csv << ",seed,status,T_peak_kN_per_m,head_displacement_at_T_peak_m,T_max_kN_per_m,head_displacement_at_T_max_m,"
          "analytic_kN_per_m,analytic_runout_kN_per_m,analytic_legs_kN_per_m,analytic_with_bend_gain_kN_per_m,"
          "upper_face_resistance_kN_per_m,lower_face_resistance_kN_per_m,lip_ratio,near_leg_K,far_leg_K,"
-         "front_wall_on_cover_kN_per_m,components_sum_kN_per_m,restated_kN_per_m,soil_displacement_ratio,pull_end,pulled_m,steps,wall_s,output,message\n";
+         "front_wall_on_cover_kN_per_m,components_sum_kN_per_m,restated_kN_per_m,soil_displacement_ratio,pull_end,"
+         "pulled_m,steps,wall_s,output,message\n";
   const bool pullout = spec.base_kind == "pullout";
   const auto kN = [](double v) { return v / 1e3; };
   for (const Row& r : rows) {
@@ -236,10 +237,11 @@ int write_study_table(const io::StudySpec& spec, const fs::path& folder) {
     const PulloutResult& p = o.result;
     const bool values = pullout && o.status == 0;
     csv << ',' << status_word(o.status);
-    for (const double v : {kN(p.t_peak), p.u_at_t_peak, kN(p.t_max), p.u_at_t_max, kN(p.analytic),
-                           kN(p.analytic_runout), kN(p.analytic_legs), kN(p.analytic_with_bend_gain),
-                           kN(p.upper_face_resistance), kN(p.lower_face_resistance), p.lip_ratio, p.near_leg_pressure,
-                           p.far_leg_pressure, kN(p.front_wall_on_cover), kN(p.components_sum), kN(p.restated), r.ratio})
+    for (const double v :
+         {kN(p.t_peak), p.u_at_t_peak, kN(p.t_max), p.u_at_t_max, kN(p.analytic), kN(p.analytic_runout),
+          kN(p.analytic_legs), kN(p.analytic_with_bend_gain), kN(p.upper_face_resistance), kN(p.lower_face_resistance),
+          p.lip_ratio, p.near_leg_pressure, p.far_leg_pressure, kN(p.front_wall_on_cover), kN(p.components_sum),
+          kN(p.restated), r.ratio})
       csv << ',' << (values ? number_text(v) : std::string());
     csv << ',' << (values ? pull_end_word(p.peak_passed) : "") << ','
         << (values ? number_text(p.pulled) : std::string());

@@ -119,13 +119,12 @@ MechanismReadouts read_mechanisms(const Mechanisms& m, const AnchorageGeometry& 
   r.lip_gain_estimate = std::exp(lip_bend_angle(g) * tan_delta);
   r.assumed_leg_pressure = assumed_leg_pressure(g, soil);
   if (g.has_trench()) {
-    const double leg = g.shape == AnchorageShape::l_shaped ? g.trench_depth
-                                                           : std::hypot(g.trench_depth, 0.5 * g.trench_width);
+    const double leg =
+        g.shape == AnchorageShape::l_shaped ? g.trench_depth : std::hypot(g.trench_depth, 0.5 * g.trench_width);
     const double sigma_mid = soil.unit_weight * (g.cover_height + 0.5 * g.trench_depth) + soil.surcharge;
     r.leg_pressure = {m.near_leg_normal / (2.0 * leg * sigma_mid), m.far_leg_normal / (2.0 * leg * sigma_mid)};
   }
-  const double resistance =
-      m.upper_resistance + m.lower_resistance + m.near_leg_resistance + m.far_leg_resistance;
+  const double resistance = m.upper_resistance + m.lower_resistance + m.near_leg_resistance + m.far_leg_resistance;
   const double normal = m.upper_normal + m.lower_normal + m.near_leg_normal + m.far_leg_normal;
   r.mobilised_friction = normal > 0.0 ? resistance / normal : 0.0;
   r.components_sum =

@@ -39,28 +39,28 @@ namespace geospar::core {
 
 // Where the mechanisms are read.
 struct MechanismSites {
-  std::vector<Vec2> path;     // the sheet's laid polyline: head, lip, [apex], end (≤ 3 segments)
-  std::size_t chain = 0;      // the sheet's chain
-  std::size_t front_wall = 0; // index of the front wall in the walls
-  double cover_base = 0.0;    // y of the foundation's surface s: a disc centred above it is the cover's, m
+  std::vector<Vec2> path;      // the sheet's laid polyline: head, lip, [apex], end (≤ 3 segments)
+  std::size_t chain = 0;       // the sheet's chain
+  std::size_t front_wall = 0;  // index of the front wall in the walls
+  double cover_base = 0.0;     // y of the foundation's surface s: a disc centred above it is the cover's, m
 };
 
 // The mechanisms of one state, global (every rank's share combined), N/m.
 struct Mechanisms {
-  double upper_resistance = 0.0, lower_resistance = 0.0;  // R of the run-out's faces
-  double upper_normal = 0.0, lower_normal = 0.0;          // N of the run-out's faces
-  double lip_tension_runout = 0.0;                        // T_in, on the run-out side of the lip node
-  double lip_tension_trench = 0.0;                        // T_out, past it down the trench face
+  double upper_resistance = 0.0, lower_resistance = 0.0;    // R of the run-out's faces
+  double upper_normal = 0.0, lower_normal = 0.0;            // N of the run-out's faces
+  double lip_tension_runout = 0.0;                          // T_in, on the run-out side of the lip node
+  double lip_tension_trench = 0.0;                          // T_out, past it down the trench face
   double near_leg_normal = 0.0, near_leg_resistance = 0.0;  // the leg from the lip (both faces)
   double far_leg_normal = 0.0, far_leg_resistance = 0.0;    // a V's second leg (0 otherwise)
   double front_wall_on_cover = 0.0;  // Σ f_x of the front wall on the cover's discs (into the box)
 };
 // Every field, in one order (window means, checkpoints, attributes).
 inline constexpr double Mechanisms::*mechanism_fields[] = {
-    &Mechanisms::upper_resistance,    &Mechanisms::lower_resistance,   &Mechanisms::upper_normal,
-    &Mechanisms::lower_normal,        &Mechanisms::lip_tension_runout, &Mechanisms::lip_tension_trench,
-    &Mechanisms::near_leg_normal,     &Mechanisms::near_leg_resistance, &Mechanisms::far_leg_normal,
-    &Mechanisms::far_leg_resistance,  &Mechanisms::front_wall_on_cover};
+    &Mechanisms::upper_resistance,   &Mechanisms::lower_resistance,    &Mechanisms::upper_normal,
+    &Mechanisms::lower_normal,       &Mechanisms::lip_tension_runout,  &Mechanisms::lip_tension_trench,
+    &Mechanisms::near_leg_normal,    &Mechanisms::near_leg_resistance, &Mechanisms::far_leg_normal,
+    &Mechanisms::far_leg_resistance, &Mechanisms::front_wall_on_cover};
 static_assert(sizeof(Mechanisms) == std::size(mechanism_fields) * sizeof(double), "a mechanism field is not listed");
 
 // The fields as values in mechanism_fields' order, and back (pre: as many values).
@@ -98,12 +98,12 @@ Mechanisms combined_mechanisms(const MechanismSums& combined);
 
 // What the mechanisms say against the frictional estimate's assumptions.
 struct MechanismReadouts {
-  double face_estimate = 0.0;       // (γ·H + q)·L·tan δ: what each run-out face holds in the estimate, N/m
-  double lip_ratio = 0.0;           // T_in / T_out (0 without a leg or without T_out)
-  double lip_gain_estimate = 1.0;   // e^(θ·tan δ), θ the lip's bend angle
+  double face_estimate = 0.0;            // (γ·H + q)·L·tan δ: what each run-out face holds in the estimate, N/m
+  double lip_ratio = 0.0;                // T_in / T_out (0 without a leg or without T_out)
+  double lip_gain_estimate = 1.0;        // e^(θ·tan δ), θ the lip's bend angle
   std::array<double, 2> leg_pressure{};  // K = σn / σv at mid-depth, σn = N / (2·ℓ) (ℓ the leg's length)
   double assumed_leg_pressure = 0.0;     // the estimate's K (L: K0; V: cos²θ + K0·sin²θ)
-  double mobilised_friction = 0.0;  // μ = ΣR / ΣN over the run-out and the legs (0 without normal force)
+  double mobilised_friction = 0.0;       // μ = ΣR / ΣN over the run-out and the legs (0 without normal force)
   // R_upper + R_lower + (T_in / T_out)·(R_near + R_far): the pull the measured components
   // make along the run-out (the legs' shear carried round the lip at its measured gain), N/m.
   double components_sum = 0.0;

@@ -37,10 +37,10 @@ class PeakWindowMeans {
  private:
   double width_;
   std::size_t count_;
-  std::deque<double> x_;              // the window's samples' x
+  std::deque<double> x_;                    // the window's samples' x
   std::deque<std::vector<double>> values_;  // and their values
-  std::vector<ExactSum> sums_;        // Σ over the window, per value
-  std::vector<double> at_peak_;       // the means kept at the peak
+  std::vector<ExactSum> sums_;              // Σ over the window, per value
+  std::vector<double> at_peak_;             // the means kept at the peak
   // The peak as last seen: whether it was a window mean, and its value and x.
   bool seen_ = false, seen_window_ = false;
   double seen_peak_ = 0.0, seen_x_ = 0.0;

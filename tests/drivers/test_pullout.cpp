@@ -8,8 +8,8 @@
 // the head force equal to the tension of the head's element once that element is out of the box (the head is driven at
 // constant velocity, so it is in equilibrium with its element alone: no inertia term) within 2 % plus the head node's
 // weight; the mechanisms at T_peak in the attributes, the run-out's two face resistances summing to T_peak within
-// [0.85, 1.02]; and, on a coarse L with a soil state (decks/pullout-L-soil.toml), the bulk porosity of the foundation, the
-// trench's backfill and the cover against the soil's and against the tests' own grid sampler. (A pull-out on two
+// [0.85, 1.02]; and, on a coarse L with a soil state (decks/pullout-L-soil.toml), the bulk porosity of the foundation,
+// the trench's backfill and the cover against the soil's and against the tests' own grid sampler. (A pull-out on two
 // ranks is bitwise the one on one rank: test_pullout_ranks.cpp.) A physics run: the optimised build only (label
 // "physics").
 #include <algorithm>
@@ -118,11 +118,10 @@ TEST_CASE("a simple run-out holds T = 2·γ·H·L·tan δ within 15 %", "[pullou
   // within [0.85, 1.02]: twice the measured shortfall below, the 2 % of a noisy mean above
   // (the grains cannot resist more than the head pulls). Resistances read along each element
   // instead of along the run-out (the normal forces on the waving sheet left out) gave 0.79.
-  for (const char* name :
-       {"upper_face_resistance_N_per_m", "lower_face_resistance_N_per_m", "face_estimate_N_per_m",
-        "upper_face_normal_N_per_m", "lower_face_normal_N_per_m", "lip_ratio", "lip_gain_estimate",
-        "near_leg_normal_N_per_m", "near_leg_K", "mobilised_friction", "front_wall_on_cover_N_per_m",
-        "components_sum_N_per_m", "components_sum_over_T_peak", "restated_N_per_m"}) {
+  for (const char* name : {"upper_face_resistance_N_per_m", "lower_face_resistance_N_per_m", "face_estimate_N_per_m",
+                           "upper_face_normal_N_per_m", "lower_face_normal_N_per_m", "lip_ratio", "lip_gain_estimate",
+                           "near_leg_normal_N_per_m", "near_leg_K", "mobilised_friction", "front_wall_on_cover_N_per_m",
+                           "components_sum_N_per_m", "components_sum_over_T_peak", "restated_N_per_m"}) {
     INFO(name);
     CHECK(std::isfinite(std::stod(geospar::test::root_attribute(h5, std::string("pullout.mechanisms.") + name))));
   }

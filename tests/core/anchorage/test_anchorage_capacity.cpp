@@ -83,7 +83,8 @@ TEST_CASE("the estimate restated with given K and friction reduces to the assume
   g.shape = AnchorageShape::v_shaped;
   const double theta = std::atan(2.0 * 0.5 / 0.3);
   CHECK(lip_bend_angle(g) == Approx(theta));
-  CHECK(assumed_leg_pressure(g, soil) == Approx(std::cos(theta) * std::cos(theta) + k0 * std::sin(theta) * std::sin(theta)));
+  CHECK(assumed_leg_pressure(g, soil) ==
+        Approx(std::cos(theta) * std::cos(theta) + k0 * std::sin(theta) * std::sin(theta)));
   // Each V leg's K enters alone: the far leg without pressure halves the legs' term.
   const double k = assumed_leg_pressure(g, soil);
   CHECK(frictional_capacity(g, soil, tan_delta, {k, 0.0}, 0.0).legs ==

@@ -36,11 +36,11 @@ struct HandBuiltL {
     sheets.tension[3] = 3000.0;  // ends at the lip node: T_in
     sheets.tension[4] = 1500.0;  // starts at it, down the leg: T_out
     // (element, normal from the sheet to the disc, force on the disc, touching)
-    add(1, {0.0, 1.0}, {-100.0, 500.0}, true);    // upper face: R = 100, N = 500
-    add(2, {0.0, -1.0}, {-80.0, -400.0}, true);   // lower face: R = 80, N = 400
-    add(0, {0.0, 1.0}, {-1e4, 1e4}, false);       // not touching: nothing
-    add(4, {1.0, 0.0}, {300.0, 60.0}, true);      // leg, backfill side (ê = −y): R = 60, N = 300
-    add(5, {-1.0, 0.0}, {-200.0, 40.0}, true);    // leg, foundation side: R = 40, N = 200
+    add(1, {0.0, 1.0}, {-100.0, 500.0}, true);   // upper face: R = 100, N = 500
+    add(2, {0.0, -1.0}, {-80.0, -400.0}, true);  // lower face: R = 80, N = 400
+    add(0, {0.0, 1.0}, {-1e4, 1e4}, false);      // not touching: nothing
+    add(4, {1.0, 0.0}, {300.0, 60.0}, true);     // leg, backfill side (ê = −y): R = 60, N = 300
+    add(5, {-1.0, 0.0}, {-200.0, 40.0}, true);   // leg, foundation side: R = 40, N = 200
     discs.x = {{0.05, 1.2}, {0.05, 0.8}, {0.05, 1.3}};
     wall(0, 0, {250.0, 0.0});  // the front wall on a cover disc
     wall(1, 0, {999.0, 0.0});  // on a foundation disc: not the cover's
@@ -97,8 +97,7 @@ TEST_CASE("the mechanisms of a hand-built L: face shears, lip tensions, leg forc
   CHECK(ghost.exact[MechanismSums::upper_resistance].value() == Approx(100.0));
 }
 
-TEST_CASE("a face's resistance and normal force are along and across its segment, not its element",
-          "[anchorage]") {
+TEST_CASE("a face's resistance and normal force are along and across its segment, not its element", "[anchorage]") {
   HandBuiltL l;
   // A grain on a waving stretch of the run-out's upper face (contact normal tilted 37°):
   // its horizontal push against the pull is the face's resistance, and nothing of its
@@ -109,8 +108,7 @@ TEST_CASE("a face's resistance and normal force are along and across its segment
   CHECK(m.upper_normal == Approx(500.0));
 }
 
-TEST_CASE("the readouts: K = N/(2ℓσv), μ = ΣR/ΣN, the components' sum and the restated estimate",
-          "[anchorage]") {
+TEST_CASE("the readouts: K = N/(2ℓσv), μ = ΣR/ΣN, the components' sum and the restated estimate", "[anchorage]") {
   HandBuiltL l;
   const Mechanisms m = combined_mechanisms(mechanism_sums(l.sheets, l.pairs, l.discs, l.walls, l.sites));
   AnchorageGeometry g;  // L = 1, D = 0.5, H = 0.3
