@@ -24,7 +24,8 @@ core::MechanismSites mechanism_sites(const io::PulloutSpec& spec, const core::Sy
 
 core::Mechanisms row_mechanisms(const core::Engine& engine, const core::MechanismSites& sites) {
   const core::SystemState& s = engine.state();
-  core::MechanismSums sums = core::mechanism_sums(s.sheets, s.sheet_pairs(), s.discs, s.wall_pairs(), sites);
+  const double lip = engine.global_max(core::lip_node_gid(s.sheets, sites));
+  core::MechanismSums sums = core::mechanism_sums(s.sheets, s.sheet_pairs(), s.discs, s.wall_pairs(), sites, lip);
   engine.global_sum(sums.exact);
   engine.global_max(sums.lip);
   return core::combined_mechanisms(sums);

@@ -16,8 +16,8 @@ namespace geospar::drivers {
 // The sheet's laid path and chain, the front wall and the cover's base of a pull-out.
 core::MechanismSites mechanism_sites(const io::PulloutSpec& spec, const core::SystemState& state);
 
-// The mechanisms of the present state: each rank's pairs summed, the lip read by the
-// sheet's owner. Collective.
+// The mechanisms of the present state: the lip read by the sheet's owner, then each
+// rank's pairs summed. Collective.
 core::Mechanisms row_mechanisms(const core::Engine& engine, const core::MechanismSites& sites);
 
 // The mechanisms at T_peak (means over its window) and what they say, as result

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace geospar::core {
 
@@ -31,33 +32,48 @@ std::size_t sheet_part(const SheetStore& sheets, std::size_t e, const std::vecto
   return part;
 }
 
+double lip_node_gid(const SheetStore& sheets, const MechanismSites& sites) {
+  const SheetChain& chain = sheets.chains[sites.chain];
+  if (!chain.owned) return -std::numeric_limits<double>::infinity();
+  for (auto e = static_cast<std::size_t>(chain.element_begin); e < static_cast<std::size_t>(chain.element_end); ++e)
+    if (sheet_part(sheets, e, sites.path) > 0)
+      return static_cast<double>(sheets.node_gid[static_cast<std::size_t>(sheets.element_node[e])]);
+  return std::numeric_limits<double>::infinity();
+}
+
 MechanismSums mechanism_sums(const SheetStore& sheets, const SheetPairs& sheet_pairs, const DiscStore& discs,
-                             const WallPairs& wall_pairs, const MechanismSites& sites) {
+                             const WallPairs& wall_pairs, const MechanismSites& sites, double lip_gid) {
   using S = MechanismSums;
   MechanismSums sums;
   for (std::size_t p = 0; p < sheet_pairs.size(); ++p) {
     const auto e = static_cast<std::size_t>(sheet_pairs.element[p]);
     if (!sheet_pairs.touching[p] || static_cast<std::size_t>(sheets.element_chain[e]) != sites.chain) continue;
-    const std::size_t part = sheet_part(sheets, e, sites.path);
-    const Vec2 along = (sites.path[part + 1] - sites.path[part]).normalized();
-    const Vec2 left(-along.y(), along.x());
-    const Vec2& f = sheet_pairs.force[p];
-    const bool upper = sheet_pairs.geometry[p].normal.dot(left) > 0.0;
-    const double resistance = -f.dot(along), normal = (upper ? 1.0 : -1.0) * f.dot(left);
-    switch (part) {
-      case 0: {
-        sums.exact[upper ? S::upper_resistance : S::lower_resistance].add(resistance);
-        sums.exact[upper ? S::upper_normal : S::lower_normal].add(normal);
-        break;
+    const auto q = static_cast<std::size_t>(sheets.element_node[e]);
+    const double s = sheet_pairs.geometry[p].s;
+    const std::size_t element_part = sheet_part(sheets, e, sites.path);
+    for (const auto& [node, weight] : {std::pair{q, 1.0 - s}, std::pair{q + 1, s}}) {
+      const auto gid = static_cast<double>(sheets.node_gid[node]);
+      if (gid == lip_gid || weight == 0.0) continue;  // the bend's
+      const std::size_t part = gid < lip_gid ? 0 : std::max<std::size_t>(element_part, 1);
+      const Vec2 along = (sites.path[part + 1] - sites.path[part]).normalized();
+      const Vec2 left(-along.y(), along.x());
+      const Vec2 f = weight * sheet_pairs.force[p];
+      const bool upper = sheet_pairs.geometry[p].normal.dot(left) > 0.0;
+      const double resistance = -f.dot(along), normal = (upper ? 1.0 : -1.0) * f.dot(left);
+      switch (part) {
+        case 0:
+          sums.exact[upper ? S::upper_resistance : S::lower_resistance].add(resistance);
+          sums.exact[upper ? S::upper_normal : S::lower_normal].add(normal);
+          break;
+        case 1:
+          sums.exact[S::near_leg_resistance].add(resistance);
+          sums.exact[S::near_leg_normal].add(normal);
+          break;
+        default:
+          sums.exact[S::far_leg_resistance].add(resistance);
+          sums.exact[S::far_leg_normal].add(normal);
+          break;
       }
-      case 1:
-        sums.exact[S::near_leg_resistance].add(resistance);
-        sums.exact[S::near_leg_normal].add(normal);
-        break;
-      default:
-        sums.exact[S::far_leg_resistance].add(resistance);
-        sums.exact[S::far_leg_normal].add(normal);
-        break;
     }
   }
   for (std::size_t p = 0; p < wall_pairs.size(); ++p) {
@@ -72,7 +88,7 @@ MechanismSums mechanism_sums(const SheetStore& sheets, const SheetPairs& sheet_p
     sums.lip = {0.0, 0.0};
     for (auto e = static_cast<std::size_t>(chain.element_begin) + 1; e < static_cast<std::size_t>(chain.element_end);
          ++e)
-      if (sheet_part(sheets, e, sites.path) > 0) {
+      if (static_cast<double>(sheets.node_gid[static_cast<std::size_t>(sheets.element_node[e])]) == lip_gid) {
         sums.lip = {sheets.tension[e - 1], sheets.tension[e]};
         break;
       }

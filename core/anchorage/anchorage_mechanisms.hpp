@@ -6,21 +6,27 @@
 // The parts of the sheet are the segments of its laid polyline (sheet_path): the run-out
 // (head → lip), then the legs (L: the near face; V: the near and the far face). A sheet
 // element belongs to the segment nearest its midpoint now (the first of equal ones), so
-// the sheet drawn round the lip counts where it lies, not where it was laid. A contact
-// pair belongs to its element's part; with f its force on the disc, d̂ its part's segment
+// the sheet drawn round the lip counts where it lies, not where it was laid. The lip node
+// is the first node of the first element of a leg (in chain order; node gids grow from the
+// head). A contact pair's force goes to its element's nodes q, q + 1 with the weights
+// 1 − s and s (as the sheet feels it, sheet_pairs.hpp); a share on a node before the lip
+// node is the run-out's, one past it the legs' (its element's part, the near leg for a
+// run-out element past the lip), and one on the lip node is the bend's: the lip's
+// reaction, which turns T_out into T_in, counted in neither. So the run-out's nodes hold
+//   T_head = R_upper + R_lower + T_in,   and the legs' T_out = R_near + R_far,
+// up to the sheet's inertia and its nodes' damping. With f a share's force on the disc, d̂ its part's segment
 // direction (away from the head), ℓ̂ = (−d̂_y, d̂_x) its left normal (the backfill's side)
 // and σ = ±1 the side of ℓ̂ the contact's normal points to (the side the disc is on):
 //   resistance R = Σ −f·d̂    (the grains' force on the sheet against its pull, along the face),
 //   normal     N = Σ σ·f·ℓ̂   (across the face, compression positive).
 // Along the face, not along each element: the normal forces on a sheet that waves at the
 // grains' scale resist the pull too (with the shear, they are what the face holds). On the
-// run-out the upper face is σ = +1, the lower face σ = −1. The lip node is the first
-// node of the first element of a leg (in chain order); its tensions are those of the
-// element before it (the run-out side, T_in) and of that first leg element (T_out).
+// run-out the upper face is σ = +1, the lower face σ = −1. The lip's tensions are those of
+// the element before the lip node (the run-out side, T_in) and of the one it starts (T_out).
 //
-// Ownership: the pair sums are this rank's pairs (each on its disc's owner) and combine by
-// sum; the lip's tensions are read by the chain's owner (−∞ on other ranks) and combine
-// by max, as the sheet readouts (SheetReadout) are.
+// Ownership: the lip node and the lip's tensions are read by the chain's owner (−∞ on other
+// ranks) and combine by max, as the sheet readouts (SheetReadout) are; the pair sums are
+// this rank's pairs (each on its disc's owner), given the lip node, and combine by sum.
 #pragma once
 
 #include <array>
@@ -89,10 +95,15 @@ struct MechanismSums {
 // nearest its midpoint (0: the run-out).
 std::size_t sheet_part(const SheetStore& sheets, std::size_t e, const std::vector<Vec2>& path);
 
-// This rank's share, from its touching sheet pairs and front-wall pairs and, on the
-// chain's owner, its element tensions (T_in = T_out = 0 without a leg).
+// The lip node's gid on the chain's owner (+∞ without a leg: every node is the run-out's),
+// −∞ on other ranks.
+double lip_node_gid(const SheetStore& sheets, const MechanismSites& sites);
+
+// This rank's share, from its touching sheet pairs and front-wall pairs given the lip node
+// (lip_node_gid, combined) and, on the chain's owner, its element tensions (T_in = T_out =
+// 0 without a leg).
 MechanismSums mechanism_sums(const SheetStore& sheets, const SheetPairs& sheet_pairs, const DiscStore& discs,
-                             const WallPairs& wall_pairs, const MechanismSites& sites);
+                             const WallPairs& wall_pairs, const MechanismSites& sites, double lip_gid);
 // The global mechanisms from the combined sums.
 Mechanisms combined_mechanisms(const MechanismSums& combined);
 
