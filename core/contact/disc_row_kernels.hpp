@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "core/contact/contact_table.hpp"
+#include "core/contact/pair_forces.hpp"
 #include "core/grid/contact_pairs.hpp"
 
 namespace geospar::core {
@@ -29,7 +30,33 @@ struct RowBlock {
   unsigned bonded;
   double *fx, *fy, *t;  // n lanes each
 };
-void finish_row_block(const DiscStore& discs, const ContactParams& p, double dt, DiscRows& rows, std::size_t i,
-                      const RowBlock& block, Vec2& force, double& torque);
+// Inline: each vector kernel keeps its lanes and the running sum in registers.
+inline void finish_row_block(const DiscStore& discs, const ContactParams& p, double dt, DiscRows& rows, std::size_t i,
+                             const RowBlock& block, Vec2& force, double& torque) {
+  if (block.bonded) {
+    const DiscKinematics self{discs.x[i], discs.v[i], discs.omega[i], discs.radius[i]};
+    for (std::size_t l = 0; l < block.n; ++l) {
+      if (!(block.bonded >> l & 1u)) continue;
+      const std::size_t e = block.e0 + l;
+      const auto j = static_cast<std::size_t>(rows.partner[e]);
+      const DiscPairContact c = disc_pair_contact(
+          p, rows.dashpots[e], dt, {discs.x[j], discs.v[j], discs.omega[j], discs.radius[j]}, self, rows.history[e]);
+      rows.touching[e] = c.touching;
+      block.fx[l] = c.force.x();
+      block.fy[l] = c.force.y();
+      block.t[l] = c.torque_b;
+    }
+  }
+  // Summed in locals: `force` and `torque` may alias the lane arrays for all the compiler
+  // knows, and through memory each addition would wait on the last one's store.
+  double fx = force.x(), fy = force.y(), t = torque;
+  for (std::size_t l = 0; l < block.n; ++l) {
+    fx += block.fx[l];
+    fy += block.fy[l];
+    t += block.t[l];
+  }
+  force = Vec2(fx, fy);
+  torque = t;
+}
 
 }  // namespace geospar::core
