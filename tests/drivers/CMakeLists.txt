@@ -140,11 +140,13 @@ geospar_add_mpi_test(test_run_loop SOURCES test_run_loop.cpp LIBS geospar::scena
 
 # The store of prepared states: stored and restored bitwise on 1 and 2 ranks, a key the
 # preparation does not read, one it does, a damaged entry, two runs sharing a store at
-# once, `geospar prepared list|clean` (on two layers grown under a servo lid).
+# once, `geospar prepared list|clean` (on two layers grown under a servo lid). The
+# sanitizer pass skips it (label long: 33 s there, both cores; the checkpoint reading and
+# writing it stands on runs there in restart_identity and test_restart_refusals).
 add_test(NAME prepared_store
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prepared_store.sh $<TARGET_FILE:geospar>
                  ${CMAKE_CURRENT_BINARY_DIR}/prepared-store ${CMAKE_CURRENT_SOURCE_DIR}/decks)
-set_tests_properties(prepared_store PROPERTIES TIMEOUT 300 PROCESSORS 2
+set_tests_properties(prepared_store PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS long
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 geospar_tests_without_prepared_store()
